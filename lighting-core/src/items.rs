@@ -1,0 +1,135 @@
+//! The item table and kernel descriptors that `#[light_model]` emits.
+
+use crate::value::{GpuArgs, GpuValue};
+
+/// What an item of the table is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ItemKind {
+    /// A WGSL helper that gives a built-in Rust's meaning (`rs_round`, ...).
+    Helper,
+    Struct,
+    Const,
+    Function,
+}
+
+/// One item of a light model: its WGSL text and what it depends on.
+#[derive(Clone, Copy, Debug)]
+pub struct Item {
+    /// The Rust name (helpers: their WGSL name).
+    pub name: &'static str,
+    /// The WGSL name (differs from `name` only for WGSL reserved words).
+    pub wgsl_name: &'static str,
+    pub kind: ItemKind,
+    /// This item's own WGSL declaration.
+    pub wgsl: &'static str,
+    /// Names of the items it uses directly.
+    pub deps: &'static [&'static str],
+}
+
+/// An item asked for by name is not in the table.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SelectError {
+    pub name: String,
+}
+
+impl std::fmt::Display for SelectError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "light model has no item named `{}`", self.name)
+    }
+}
+
+impl std::error::Error for SelectError {}
+
+/// The WGSL of the items named in `roots` and everything they depend on, in
+/// table order, and nothing else.
+///
+/// ```
+/// use lighting_core::light_model;
+/// #[light_model]
+/// mod m {
+///     pub const K: f32 = 2.0;
+///     pub fn twice(x: f32) -> f32 { x * K }
+///     pub fn unused(x: f32) -> f32 { x.round() }
+/// }
+/// let wgsl = lighting_core::select(m::ITEMS, &["twice"]).unwrap();
+/// assert!(wgsl.contains("const K") && wgsl.contains("fn twice"));
+/// assert!(!wgsl.contains("unused") && !wgsl.contains("rs_round"));
+/// assert!(lighting_core::select(m::ITEMS, &["nope"]).is_err());
+/// ```
+pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
+    let mut keep = vec![false; items.len()];
+    let mut stack: Vec<&str> = Vec::new();
+    for r in roots {
+        if !items.iter().any(|i| i.name == *r) {
+            return Err(SelectError { name: r.to_string() });
+        }
+        stack.push(r);
+    }
+    while let Some(n) = stack.pop() {
+        if let Some(i) = items.iter().position(|x| x.name == n) {
+            if !keep[i] {
+                keep[i] = true;
+                stack.extend(items[i].deps.iter().copied());
+            }
+        }
+    }
+    let mut out = String::new();
+    for (i, item) in items.iter().enumerate() {
+        if keep[i] {
+            if !out.is_empty() {
+                out.push('\n');
+            }
+            out.push_str(item.wgsl);
+        }
+    }
+    Ok(out)
+}
+
+/// Operations in a function (its callees included) whose GPU accuracy is
+/// bounded by the WGSL accuracy rules rather than correct rounding.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCounts {
+    /// `+ - *` (correctly rounded; may be fused into fma on the GPU).
+    pub arith: u32,
+    /// Divisions (2.5 ULP in WGSL).
+    pub div: u32,
+    /// Square roots and what is built on them (inherited from inverseSqrt).
+    pub sqrt: u32,
+    /// `exp`, `exp2`, `ln`, `log2`, `powf`.
+    pub exp_log: u32,
+    /// Trigonometric and hyperbolic functions.
+    pub trig: u32,
+}
+
+/// A function of a light model, ready to run on a GPU: its compute-shader
+/// wrapper, its CPU function and its f64 twin.
+///
+/// `A` is the tuple of parameter types, `O` the result type.
+#[derive(Clone, Copy)]
+pub struct Kernel<A: GpuArgs, O: GpuValue> {
+    pub name: &'static str,
+    pub module: &'static str,
+    pub wgsl_name: &'static str,
+    /// A complete compute shader (validated by naga at compile time) that
+    /// reads argument tuples from binding 0, writes results to binding 1 and
+    /// takes the count from the uniform at binding 2.
+    pub shader: &'static str,
+    pub words_in: usize,
+    pub words_out: usize,
+    pub ops: OpCounts,
+    /// The CPU function, as written.
+    pub cpu: fn(A) -> O,
+    /// The f64 twin.
+    pub reference: fn(A::Wide) -> O::Wide,
+}
+
+impl<A: GpuArgs, O: GpuValue> std::fmt::Debug for Kernel<A, O> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Kernel")
+            .field("name", &format!("{}::{}", self.module, self.name))
+            .field("words_in", &self.words_in)
+            .field("words_out", &self.words_out)
+            .field("ops", &self.ops)
+            .finish()
+    }
+}

@@ -1,0 +1,51 @@
+//! One source of light math for the CPU and the GPU.
+//!
+//! Write a light model once, in Rust, inside a [`light_model`] module. The
+//! module's functions stay ordinary CPU functions on [`glam`]; the attribute
+//! adds their WGSL (validated by naga at compile time), an f64 twin for
+//! reference, an item table, and kernel descriptors that run any function on
+//! a GPU.
+//!
+//! ```
+//! use lighting_core::light_model;
+//!
+//! #[light_model]
+//! pub mod falloff {
+//!     pub const EPS: f32 = 1.0e-4;
+//!     pub fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32 {
+//!         1.0 / (q * d * d + l * d + c)
+//!     }
+//! }
+//!
+//! let cpu = falloff::attenuation(2.0, 1.0, 0.09, 0.032);
+//! let reference = falloff::f64::attenuation(2.0, 1.0, 0.09, 0.032);
+//! assert!((cpu as f64 - reference).abs() < 1e-7);
+//! assert!(falloff::WGSL.contains("fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32"));
+//! assert_eq!(falloff::kernels::attenuation.words_in, 4);
+//! ```
+#![doc = include_str!("../SEMANTICS.md")]
+#![forbid(unsafe_code)]
+
+extern crate self as lighting_core;
+
+pub use glam;
+pub use lighting_macros::light_model;
+
+mod items;
+mod value;
+
+pub use items::{select, Item, ItemKind, Kernel, OpCounts, SelectError};
+pub use value::{GpuArgs, GpuValue, Lane};
+
+/// A struct declared in a light model: it has a GPU twin with WGSL's layout.
+pub trait GpuStruct {
+    /// The `#[repr(C)]` twin with explicit padding, laid out as WGSL lays out
+    /// the struct.
+    type Gpu: bytemuck::Pod;
+    fn to_gpu(&self) -> Self::Gpu;
+}
+
+#[doc(hidden)]
+pub mod __private {
+    pub use bytemuck;
+}

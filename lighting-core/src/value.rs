@@ -1,0 +1,237 @@
+//! Values that cross to the GPU in kernel buffers, flattened to 32-bit words.
+
+use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
+
+/// One lane of a value, for comparing results: floats by ULP, the rest exactly.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Lane {
+    F32(f32),
+    Int(i64),
+    Bool(bool),
+}
+
+/// A value a kernel takes or returns. It is written to the kernel's flat
+/// `array<u32>` buffers lane by lane (no padding: the kernel shader rebuilds
+/// the value from its lanes), and has a wide twin for the f64 reference.
+///
+/// ```
+/// use lighting_core::{GpuValue, glam::Vec3};
+/// let mut words = Vec::new();
+/// Vec3::new(1.0, 2.0, 3.0).write_words(&mut words);
+/// assert_eq!(words.len(), 3);
+/// assert_eq!(Vec3::read_words(&words), Vec3::new(1.0, 2.0, 3.0));
+/// ```
+pub trait GpuValue: Copy + std::fmt::Debug + 'static {
+    /// The f64 twin's type (`f32 -> f64`, `Vec3 -> DVec3`).
+    type Wide: Copy + std::fmt::Debug;
+    /// Words this value takes in a kernel buffer.
+    const WORDS: usize;
+    fn write_words(&self, out: &mut Vec<u32>);
+    /// Reads a value from the first `WORDS` words.
+    fn read_words(words: &[u32]) -> Self;
+    fn widen(&self) -> Self::Wide;
+    fn lanes(&self, out: &mut Vec<Lane>);
+    /// The lanes of the wide twin, as f64.
+    fn wide_lanes(wide: &Self::Wide, out: &mut Vec<f64>);
+}
+
+impl GpuValue for f32 {
+    type Wide = f64;
+    const WORDS: usize = 1;
+    fn write_words(&self, out: &mut Vec<u32>) {
+        out.push(self.to_bits());
+    }
+    fn read_words(w: &[u32]) -> Self {
+        f32::from_bits(w[0])
+    }
+    fn widen(&self) -> f64 {
+        *self as f64
+    }
+    fn lanes(&self, out: &mut Vec<Lane>) {
+        out.push(Lane::F32(*self));
+    }
+    fn wide_lanes(w: &f64, out: &mut Vec<f64>) {
+        out.push(*w);
+    }
+}
+
+impl GpuValue for i32 {
+    type Wide = i32;
+    const WORDS: usize = 1;
+    fn write_words(&self, out: &mut Vec<u32>) {
+        out.push(*self as u32);
+    }
+    fn read_words(w: &[u32]) -> Self {
+        w[0] as i32
+    }
+    fn widen(&self) -> i32 {
+        *self
+    }
+    fn lanes(&self, out: &mut Vec<Lane>) {
+        out.push(Lane::Int(*self as i64));
+    }
+    fn wide_lanes(w: &i32, out: &mut Vec<f64>) {
+        out.push(*w as f64);
+    }
+}
+
+impl GpuValue for u32 {
+    type Wide = u32;
+    const WORDS: usize = 1;
+    fn write_words(&self, out: &mut Vec<u32>) {
+        out.push(*self);
+    }
+    fn read_words(w: &[u32]) -> Self {
+        w[0]
+    }
+    fn widen(&self) -> u32 {
+        *self
+    }
+    fn lanes(&self, out: &mut Vec<Lane>) {
+        out.push(Lane::Int(*self as i64));
+    }
+    fn wide_lanes(w: &u32, out: &mut Vec<f64>) {
+        out.push(*w as f64);
+    }
+}
+
+impl GpuValue for bool {
+    type Wide = bool;
+    const WORDS: usize = 1;
+    fn write_words(&self, out: &mut Vec<u32>) {
+        out.push(*self as u32);
+    }
+    fn read_words(w: &[u32]) -> Self {
+        w[0] != 0
+    }
+    fn widen(&self) -> bool {
+        *self
+    }
+    fn lanes(&self, out: &mut Vec<Lane>) {
+        out.push(Lane::Bool(*self));
+    }
+    fn wide_lanes(w: &bool, out: &mut Vec<f64>) {
+        out.push(if *w { 1.0 } else { 0.0 });
+    }
+}
+
+macro_rules! vec_value {
+    ($v:ty, $d:ty, $n:expr, [$($c:ident),*]) => {
+        impl GpuValue for $v {
+            type Wide = $d;
+            const WORDS: usize = $n;
+            fn write_words(&self, out: &mut Vec<u32>) {
+                $(out.push(self.$c.to_bits());)*
+            }
+            fn read_words(w: &[u32]) -> Self {
+                let a: [f32; $n] = std::array::from_fn(|i| f32::from_bits(w[i]));
+                <$v>::from_array(a)
+            }
+            fn widen(&self) -> $d {
+                self.as_dvec()
+            }
+            fn lanes(&self, out: &mut Vec<Lane>) {
+                $(out.push(Lane::F32(self.$c));)*
+            }
+            fn wide_lanes(w: &$d, out: &mut Vec<f64>) {
+                $(out.push(w.$c);)*
+            }
+        }
+    };
+}
+
+trait AsDVec<D> {
+    fn as_dvec(&self) -> D;
+}
+impl AsDVec<DVec2> for Vec2 {
+    fn as_dvec(&self) -> DVec2 {
+        self.as_dvec2()
+    }
+}
+impl AsDVec<DVec3> for Vec3 {
+    fn as_dvec(&self) -> DVec3 {
+        self.as_dvec3()
+    }
+}
+impl AsDVec<DVec4> for Vec4 {
+    fn as_dvec(&self) -> DVec4 {
+        self.as_dvec4()
+    }
+}
+
+vec_value!(Vec2, DVec2, 2, [x, y]);
+vec_value!(Vec3, DVec3, 3, [x, y, z]);
+vec_value!(Vec4, DVec4, 4, [x, y, z, w]);
+
+impl<T: GpuValue, const N: usize> GpuValue for [T; N] {
+    type Wide = [T::Wide; N];
+    const WORDS: usize = T::WORDS * N;
+    fn write_words(&self, out: &mut Vec<u32>) {
+        for v in self {
+            v.write_words(out);
+        }
+    }
+    fn read_words(w: &[u32]) -> Self {
+        std::array::from_fn(|i| T::read_words(&w[i * T::WORDS..]))
+    }
+    fn widen(&self) -> Self::Wide {
+        std::array::from_fn(|i| self[i].widen())
+    }
+    fn lanes(&self, out: &mut Vec<Lane>) {
+        for v in self {
+            v.lanes(out);
+        }
+    }
+    fn wide_lanes(w: &Self::Wide, out: &mut Vec<f64>) {
+        for v in w {
+            T::wide_lanes(v, out);
+        }
+    }
+}
+
+/// The argument tuple of a kernel: `(f32,)`, `(f32, Vec3)`, ...
+///
+/// ```
+/// use lighting_core::GpuArgs;
+/// let mut words = Vec::new();
+/// (1.0f32, 2u32).write_words(&mut words);
+/// assert_eq!(words, vec![1.0f32.to_bits(), 2]);
+/// assert_eq!(<(f32, u32) as GpuArgs>::WORDS, 2);
+/// ```
+pub trait GpuArgs: Copy + std::fmt::Debug + 'static {
+    type Wide: Copy + std::fmt::Debug;
+    const WORDS: usize;
+    fn write_words(&self, out: &mut Vec<u32>);
+    fn widen(&self) -> Self::Wide;
+}
+
+macro_rules! args_tuple {
+    ($($t:ident $i:tt),*) => {
+        impl<$($t: GpuValue),*> GpuArgs for ($($t,)*) {
+            type Wide = ($($t::Wide,)*);
+            const WORDS: usize = 0 $(+ $t::WORDS)*;
+            #[allow(unused_variables)]
+            fn write_words(&self, out: &mut Vec<u32>) {
+                $(self.$i.write_words(out);)*
+            }
+            #[allow(clippy::unused_unit)]
+            fn widen(&self) -> Self::Wide {
+                ($(self.$i.widen(),)*)
+            }
+        }
+    };
+}
+
+args_tuple!();
+args_tuple!(A 0);
+args_tuple!(A 0, B 1);
+args_tuple!(A 0, B 1, C 2);
+args_tuple!(A 0, B 1, C 2, D 3);
+args_tuple!(A 0, B 1, C 2, D 3, E 4);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5, G 6);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10);
+args_tuple!(A 0, B 1, C 2, D 3, E 4, F 5, G 6, H 7, I 8, J 9, K 10, L 11);

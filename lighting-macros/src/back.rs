@@ -1,0 +1,556 @@
+//! Back end: the typed IR becomes WGSL text.
+//!
+//! The writer records, for every expression and statement, which byte range
+//! of the WGSL it produced and which Rust tokens it came from, so a naga error
+//! in the generated text can be reported under the user's code.
+
+use crate::ir::*;
+use crate::names::{Fresh, Helper};
+use crate::span::Sp;
+
+/// Generated text plus the Rust origin of its byte ranges.
+#[derive(Clone, Debug, Default)]
+pub struct Frag {
+    pub text: String,
+    pub spans: Vec<(usize, usize, Sp)>,
+}
+
+impl Frag {
+    fn push(&mut self, s: &str) {
+        self.text.push_str(s);
+    }
+    fn append(&mut self, other: Frag) {
+        let base = self.text.len();
+        self.text.push_str(&other.text);
+        self.spans
+            .extend(other.spans.into_iter().map(|(a, b, sp)| (a + base, b + base, sp)));
+    }
+    fn mark(&mut self, start: usize, sp: Sp) {
+        self.spans.push((start, self.text.len(), sp));
+    }
+}
+
+/// The WGSL spelling of a type.
+pub fn wgsl_ty(t: &Ty, model: &Model) -> String {
+    match t {
+        Ty::Bool => "bool".into(),
+        Ty::I32 | Ty::IntVar(_) => "i32".into(),
+        Ty::U32 => "u32".into(),
+        Ty::F32 => "f32".into(),
+        Ty::Vec(n) => format!("vec{n}<f32>"),
+        Ty::Struct(i) => model.structs[*i].wgsl_name.clone(),
+        Ty::Array(e, n) => format!("array<{}, {n}>", wgsl_ty(e, model)),
+        Ty::Unit | Ty::Never | Ty::Error => "i32".into(),
+    }
+}
+
+/// An f32 literal that WGSL parses back to the same value.
+pub fn f32_lit(v: f32) -> String {
+    let s = format!("{v:?}");
+    let s = if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    };
+    if v.is_sign_negative() {
+        format!("({s}f)")
+    } else {
+        format!("{s}f")
+    }
+}
+
+fn doc_comment(doc: &[String], out: &mut Frag) {
+    for line in doc {
+        if line.is_empty() {
+            out.push("//\n");
+        } else {
+            out.push(&format!("// {line}\n"));
+        }
+    }
+}
+
+/// Writes one struct declaration. `attrs[i]` is placed before field `i`
+/// (layout attributes from the layout pass).
+pub fn write_struct(s: &Struct, model: &Model, attrs: &[String]) -> Frag {
+    let mut out = Frag::default();
+    doc_comment(&s.doc, &mut out);
+    let start = out.text.len();
+    out.push(&format!("struct {} {{\n", s.wgsl_name));
+    out.mark(start, s.sp);
+    for (i, f) in s.fields.iter().enumerate() {
+        let start = out.text.len();
+        let a = attrs.get(i).map(|a| a.as_str()).unwrap_or("");
+        out.push(&format!("    {a}{}: {},\n", f.wgsl_name, wgsl_ty(&f.ty, model)));
+        out.mark(start, f.sp);
+    }
+    out.push("}\n");
+    out
+}
+
+pub fn write_const(c: &Const, model: &Model) -> Frag {
+    let mut w = Writer::new(model, &[], Fresh::default());
+    let mut out = Frag::default();
+    doc_comment(&c.doc, &mut out);
+    let start = out.text.len();
+    out.push(&format!("const {}: {} = ", c.wgsl_name, wgsl_ty(&c.ty, model)));
+    let v = w.expr(&c.value, true);
+    out.append(v);
+    out.push(";\n");
+    out.mark(start, c.value.sp);
+    out
+}
+
+pub fn write_fn(f: &Function, model: &Model) -> Frag {
+    let taken: Vec<String> = model
+        .structs
+        .iter()
+        .map(|s| s.wgsl_name.clone())
+        .chain(model.consts.iter().map(|c| c.wgsl_name.clone()))
+        .chain(model.fns.iter().map(|f| f.wgsl_name.clone()))
+        .chain(f.locals.iter().map(|l| l.wgsl_name.clone()))
+        .chain(f.params.iter().map(|p| p.wgsl_name.clone()))
+        .collect();
+    let mut w = Writer::new(model, &f.locals, Fresh::with_taken(&taken));
+    doc_comment(&f.doc, &mut w.out);
+    let start = w.out.text.len();
+    let params: Vec<String> = f
+        .params
+        .iter()
+        .map(|p| format!("{}: {}", p.wgsl_name, wgsl_ty(&p.ty, model)))
+        .collect();
+    let ret = if f.ret == Ty::Unit {
+        String::new()
+    } else {
+        format!(" -> {}", wgsl_ty(&f.ret, model))
+    };
+    w.out
+        .push(&format!("fn {}({}){ret} {{\n", f.wgsl_name, params.join(", ")));
+    w.out.mark(start, f.name_sp);
+    w.indent = 1;
+    for p in &f.params {
+        let l = &f.locals[p.local];
+        if l.wgsl_name != p.wgsl_name {
+            w.line(&format!(
+                "var {}: {} = {};",
+                l.wgsl_name,
+                wgsl_ty(&l.ty, model),
+                p.wgsl_name
+            ));
+        }
+    }
+    let target = if f.ret == Ty::Unit {
+        Target::Discard
+    } else {
+        Target::Return
+    };
+    w.block_body(&f.body, &target);
+    w.out.push("}\n");
+    w.out
+}
+
+/// Where the value of a block or `if` goes.
+#[derive(Clone, Debug)]
+enum Target {
+    Discard,
+    Return,
+    Assign(String),
+}
+
+struct Writer<'m> {
+    model: &'m Model,
+    locals: &'m [Local],
+    fresh: Fresh,
+    out: Frag,
+    indent: usize,
+}
+
+impl<'m> Writer<'m> {
+    fn new(model: &'m Model, locals: &'m [Local], fresh: Fresh) -> Writer<'m> {
+        Writer {
+            model,
+            locals,
+            fresh,
+            out: Frag::default(),
+            indent: 0,
+        }
+    }
+
+    fn pad(&mut self) {
+        for _ in 0..self.indent {
+            self.out.push("    ");
+        }
+    }
+
+    fn line(&mut self, s: &str) {
+        self.pad();
+        self.out.push(s);
+        self.out.push("\n");
+    }
+
+    /// A statement line built from a fragment, recorded against `sp`.
+    fn stmt(&mut self, prefix: &str, frag: Frag, suffix: &str, sp: Sp) {
+        self.pad();
+        let start = self.out.text.len();
+        self.out.push(prefix);
+        self.out.append(frag);
+        self.out.push(suffix);
+        self.out.mark(start, sp);
+        self.out.push("\n");
+    }
+
+    fn ty(&self, t: &Ty) -> String {
+        wgsl_ty(t, self.model)
+    }
+
+    fn block_body(&mut self, b: &Block, target: &Target) {
+        for s in &b.stmts {
+            self.stmt_ir(s);
+        }
+        match &b.tail {
+            Some(t) => self.value(t, target),
+            None => {}
+        }
+    }
+
+    fn stmt_ir(&mut self, s: &Stmt) {
+        match s {
+            Stmt::Let { local, init, sp } => {
+                let l = &self.locals[*local];
+                let name = l.wgsl_name.clone();
+                let ty = self.ty(&l.ty);
+                let keyword = if l.mutable || matches!(l.ty, Ty::Array(..)) {
+                    "var"
+                } else {
+                    "let"
+                };
+                match init {
+                    None => {
+                        let f = Frag::default();
+                        self.stmt(&format!("var {name}: {ty}"), f, ";", *sp);
+                    }
+                    Some(e) if is_compound(e) => {
+                        self.stmt(&format!("var {name}: {ty}"), Frag::default(), ";", *sp);
+                        self.value(e, &Target::Assign(name));
+                    }
+                    Some(e) => {
+                        let f = self.expr(e, true);
+                        self.stmt(&format!("{keyword} {name}: {ty} = "), f, ";", *sp);
+                    }
+                }
+            }
+            Stmt::Expr(e) => self.stmt_expr(e),
+        }
+    }
+
+    /// Emits `e` and delivers its value to `target`.
+    fn value(&mut self, e: &Expr, target: &Target) {
+        match &e.kind {
+            ExprKind::If(..) | ExprKind::Block(_) => self.compound(e, target),
+            _ if e.ty == Ty::Never || e.ty == Ty::Unit => {
+                self.stmt_expr(e);
+                if let (Target::Return, Ty::Unit) = (target, &e.ty) {
+                    // a unit-returning body: nothing to return
+                }
+            }
+            _ => {
+                let f = self.expr(e, true);
+                match target {
+                    Target::Discard => self.stmt("_ = ", f, ";", e.sp),
+                    Target::Return => self.stmt("return ", f, ";", e.sp),
+                    Target::Assign(n) => {
+                        let n = format!("{n} = ");
+                        self.stmt(&n, f, ";", e.sp)
+                    }
+                }
+            }
+        }
+    }
+
+    /// An `if` or block statement whose branches deliver to `target`.
+    fn compound(&mut self, e: &Expr, target: &Target) {
+        match &e.kind {
+            ExprKind::If(cond, then, els) => {
+                let c = self.expr(cond, true);
+                self.stmt("if ", c, " {", cond.sp);
+                self.indent += 1;
+                self.block_body(then, target);
+                self.indent -= 1;
+                let mut els = els.as_deref();
+                loop {
+                    match els {
+                        None => {
+                            self.line("}");
+                            break;
+                        }
+                        Some(Expr {
+                            kind: ExprKind::If(c2, t2, e2),
+                            ..
+                        }) => {
+                            let c = self.expr(c2, true);
+                            self.stmt("} else if ", c, " {", c2.sp);
+                            self.indent += 1;
+                            self.block_body(t2, target);
+                            self.indent -= 1;
+                            els = e2.as_deref();
+                        }
+                        Some(other) => {
+                            self.line("} else {");
+                            self.indent += 1;
+                            match &other.kind {
+                                ExprKind::Block(b) => self.block_body(b, target),
+                                _ => self.value(other, target),
+                            }
+                            self.indent -= 1;
+                            self.line("}");
+                            break;
+                        }
+                    }
+                }
+            }
+            ExprKind::Block(b) => {
+                self.line("{");
+                self.indent += 1;
+                self.block_body(b, target);
+                self.indent -= 1;
+                self.line("}");
+            }
+            _ => self.value(e, target),
+        }
+    }
+
+    fn stmt_expr(&mut self, e: &Expr) {
+        match &e.kind {
+            ExprKind::If(..) | ExprKind::Block(_) => self.compound(e, &Target::Discard),
+            ExprKind::Loop(l) => self.loop_ir(l, e.sp),
+            ExprKind::Return(None) => self.stmt("return", Frag::default(), ";", e.sp),
+            ExprKind::Return(Some(v)) => self.value(v, &Target::Return),
+            ExprKind::Break => self.stmt("break", Frag::default(), ";", e.sp),
+            ExprKind::Continue => self.stmt("continue", Frag::default(), ";", e.sp),
+            ExprKind::Assign(place, op, value) => {
+                let mut f = self.expr(place, true);
+                let op = match op {
+                    Some(op) => format!(" {}= ", op.wgsl()),
+                    None => " = ".to_string(),
+                };
+                f.push(&op);
+                let v = self.expr(value, true);
+                f.append(v);
+                self.stmt("", f, ";", e.sp);
+            }
+            ExprKind::Call(..) if e.ty == Ty::Unit => {
+                let f = self.expr(e, true);
+                self.stmt("", f, ";", e.sp);
+            }
+            _ if e.ty == Ty::Unit => {}
+            _ => {
+                let f = self.expr(e, true);
+                self.stmt("_ = ", f, ";", e.sp);
+            }
+        }
+    }
+
+    fn loop_ir(&mut self, l: &Loop, sp: Sp) {
+        match l {
+            Loop::For {
+                var,
+                start,
+                end,
+                body,
+            } => {
+                let local = &self.locals[*var];
+                let (name, ty) = (local.wgsl_name.clone(), self.ty(&local.ty));
+                let one = if local.ty == Ty::U32 { "1u" } else { "1i" };
+                // Rust evaluates the end of the range once, before the loop.
+                self.line("{");
+                self.indent += 1;
+                let end_name = self.fresh.name(&format!("{name}_end"));
+                let ef = self.expr(end, true);
+                self.stmt(&format!("let {end_name}: {ty} = "), ef, ";", end.sp);
+                let mut head = Frag::default();
+                head.push(&format!("for (var {name}: {ty} = "));
+                let sf = self.expr(start, true);
+                head.append(sf);
+                head.push(&format!("; {name} < {end_name}; {name} = {name} + {one}) {{"));
+                self.stmt("", head, "", sp);
+                self.indent += 1;
+                self.block_body(body, &Target::Discard);
+                self.indent -= 1;
+                self.line("}");
+                self.indent -= 1;
+                self.line("}");
+            }
+            Loop::While { cond, body } => {
+                let c = self.expr(cond, true);
+                self.stmt("while ", c, " {", sp);
+                self.indent += 1;
+                self.block_body(body, &Target::Discard);
+                self.indent -= 1;
+                self.line("}");
+            }
+            Loop::Loop { body } => {
+                self.stmt("loop {", Frag::default(), "", sp);
+                self.indent += 1;
+                self.block_body(body, &Target::Discard);
+                self.indent -= 1;
+                self.line("}");
+            }
+        }
+    }
+
+    /// An expression; `top` is false for operands (which get parentheses).
+    fn expr(&mut self, e: &Expr, top: bool) -> Frag {
+        let mut f = Frag::default();
+        let start = 0;
+        match &e.kind {
+            ExprKind::Lit(Lit::Float(v)) => f.push(&f32_lit(*v)),
+            ExprKind::Lit(Lit::Int(v)) => {
+                let v = *v;
+                match e.ty {
+                    Ty::U32 => f.push(&format!("{v}u")),
+                    _ if v == i32::MIN as i128 => f.push("i32(-2147483648)"),
+                    _ if v < 0 => f.push(&format!("({v}i)")),
+                    _ => f.push(&format!("{v}i")),
+                }
+            }
+            ExprKind::Lit(Lit::Bool(b)) => f.push(if *b { "true" } else { "false" }),
+            ExprKind::Local(l) => f.push(&self.locals[*l].wgsl_name),
+            ExprKind::Const(c) => f.push(&self.model.consts[*c].wgsl_name),
+            ExprKind::Unary(op, a) => {
+                let o = match op {
+                    UnOp::Neg => "-",
+                    UnOp::Not => "!",
+                    UnOp::BitNot => "~",
+                };
+                if !top {
+                    f.push("(");
+                }
+                f.push(o);
+                let a = self.expr(a, false);
+                f.append(a);
+                if !top {
+                    f.push(")");
+                }
+            }
+            ExprKind::Binary(op, a, b) => {
+                let vec_cmp = matches!(a.ty, Ty::Vec(_)) && matches!(op, BinOp::Eq | BinOp::Ne);
+                if vec_cmp {
+                    f.push(if *op == BinOp::Eq { "all(" } else { "any(" });
+                } else if !top {
+                    f.push("(");
+                }
+                let a = self.expr(a, false);
+                f.append(a);
+                f.push(&format!(" {} ", op.wgsl()));
+                let b = self.expr(b, false);
+                f.append(b);
+                if vec_cmp || !top {
+                    f.push(")");
+                }
+            }
+            ExprKind::Call(fi, args) => {
+                let name = self.model.fns[*fi].wgsl_name.clone();
+                self.call(&mut f, &name, args);
+            }
+            ExprKind::Builtin(name, args) => self.call(&mut f, name, args),
+            ExprKind::Helper(h, args) => {
+                let name = h.wgsl_name();
+                self.call(&mut f, &name, args);
+            }
+            ExprKind::Construct(t, args) => {
+                let name = self.ty(t);
+                self.call(&mut f, &name, args);
+            }
+            ExprKind::Field(base, name) => {
+                let b = self.expr(base, false);
+                f.append(b);
+                f.push(&format!(".{name}"));
+            }
+            ExprKind::Index(base, index) => {
+                let b = self.expr(base, false);
+                f.append(b);
+                f.push("[");
+                let i = self.expr(index, true);
+                f.append(i);
+                f.push("]");
+            }
+            ExprKind::Cast(v, to) => {
+                let from = v.ty.clone();
+                let inner = self.expr(v, true);
+                match (&from, to) {
+                    (a, b) if a == b => {
+                        f.push("(");
+                        f.append(inner);
+                        f.push(")");
+                    }
+                    (Ty::F32, Ty::I32) | (Ty::F32, Ty::U32) => {
+                        let h = if *to == Ty::I32 {
+                            Helper::F32ToI32
+                        } else {
+                            Helper::F32ToU32
+                        };
+                        f.push(&format!("{}(", h.wgsl_name()));
+                        f.append(inner);
+                        f.push(")");
+                    }
+                    (Ty::I32, Ty::U32) | (Ty::U32, Ty::I32) => {
+                        f.push(&format!("bitcast<{}>(", self.ty(to)));
+                        f.append(inner);
+                        f.push(")");
+                    }
+                    (Ty::Bool, _) => {
+                        let one = if *to == Ty::U32 { "1u" } else { "1i" };
+                        let zero = if *to == Ty::U32 { "0u" } else { "0i" };
+                        f.push(&format!("select({zero}, {one}, "));
+                        f.append(inner);
+                        f.push(")");
+                    }
+                    _ => {
+                        f.push(&format!("{}(", self.ty(to)));
+                        f.append(inner);
+                        f.push(")");
+                    }
+                }
+            }
+            ExprKind::If(..) | ExprKind::Block(_) => {
+                // Hoisted in front of the statement being written.
+                let tmp = self.fresh.name("tmp");
+                let ty = self.ty(&e.ty);
+                self.line(&format!("var {tmp}: {ty};"));
+                self.compound(e, &Target::Assign(tmp.clone()));
+                f.push(&tmp);
+            }
+            ExprKind::Loop(_)
+            | ExprKind::Return(_)
+            | ExprKind::Break
+            | ExprKind::Continue
+            | ExprKind::Assign(..) => {
+                // Diverging or unit expressions in operand position: emit them
+                // as statements; their "value" is never used.
+                self.stmt_expr(e);
+                let tmp = self.fresh.name("unreachable");
+                let ty = self.ty(&e.ty);
+                self.line(&format!("var {tmp}: {ty};"));
+                f.push(&tmp);
+            }
+        }
+        f.mark(start, e.sp);
+        f
+    }
+
+    fn call(&mut self, f: &mut Frag, name: &str, args: &[Expr]) {
+        f.push(name);
+        f.push("(");
+        for (i, a) in args.iter().enumerate() {
+            if i > 0 {
+                f.push(", ");
+            }
+            let a = self.expr(a, true);
+            f.append(a);
+        }
+        f.push(")");
+    }
+}
+
+fn is_compound(e: &Expr) -> bool {
+    matches!(e.kind, ExprKind::If(..) | ExprKind::Block(_))
+}

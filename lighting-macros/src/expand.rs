@@ -1,0 +1,567 @@
+//! Expansion: assembles the output of `#[light_model]`.
+//!
+//! The user's items come out unchanged; beside them go `WGSL`, the f64 twin,
+//! the item table and the kernel descriptors. On any error the user's items
+//! are still emitted, with stubs for the generated names, so the build shows
+//! the real errors and no cascade of "cannot find" errors.
+
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote, quote_spanned};
+
+use crate::back::{self, Frag};
+use crate::front;
+use crate::ir::*;
+use crate::names::{Fresh, Helper};
+use crate::span::{Errors, Sp};
+use crate::twin;
+use crate::valid;
+
+pub fn light_model(args: TokenStream, item: TokenStream) -> TokenStream {
+    match expand(args, item) {
+        Ok(t) => t,
+        Err(e) => e.to_compile_error(),
+    }
+}
+
+/// One entry of the item table.
+pub struct ItemInfo {
+    pub name: String,
+    pub wgsl_name: String,
+    pub kind: &'static str,
+    pub text: Frag,
+    pub deps: Vec<String>,
+}
+
+/// Everything generated from a model, before it becomes tokens.
+pub struct Generated {
+    pub model: Model,
+    pub items: Vec<ItemInfo>,
+    pub wgsl: String,
+    pub kernels: Vec<KernelInfo>,
+}
+
+pub struct KernelInfo {
+    pub func: usize,
+    pub shader: String,
+    pub words_in: usize,
+    pub words_out: usize,
+    pub ops: OpCounts,
+}
+
+fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
+    if !args.is_empty() {
+        return Err(syn::Error::new_spanned(
+            args,
+            "#[light_model] takes no arguments",
+        ));
+    }
+    let module: syn::ItemMod = match syn::parse2(item.clone()) {
+        Ok(m) => m,
+        Err(_) => {
+            return Err(syn::Error::new_spanned(
+                item,
+                "#[light_model] goes on an inline module: `#[light_model] pub mod name { ... }`",
+            ))
+        }
+    };
+    let Some((_, items)) = &module.content else {
+        return Err(syn::Error::new_spanned(
+            &module,
+            "#[light_model] needs the module's items inline: `mod name { ... }`, not `mod name;`",
+        ));
+    };
+    let mut errors = Errors::default();
+    let generated = generate(&module.ident.to_string(), items, &mut errors);
+    Ok(emit(&module, items, generated.as_ref(), errors))
+}
+
+/// Runs the pipeline on a module's items: lower, write WGSL, validate.
+pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> Option<Generated> {
+    let model = front::lower(items, errors);
+    if !errors.is_empty() {
+        return None;
+    }
+    let infos = item_table(&model);
+    let (wgsl, spans) = join(module_name, &infos, None);
+    if let Err(e) = valid::validate(&wgsl, &spans, Sp::call_site()) {
+        errors.push(e);
+        return None;
+    }
+    let mut kernels = Vec::new();
+    for (fi, f) in model.fns.iter().enumerate() {
+        if let Some(k) = kernel(&model, &infos, fi) {
+            if let Err(e) = valid::validate(&k.shader, &[], f.name_sp) {
+                errors.push(e);
+                continue;
+            }
+            kernels.push(k);
+        }
+    }
+    if !errors.is_empty() {
+        return None;
+    }
+    Some(Generated { model, items: infos, wgsl, kernels })
+}
+
+fn item_table(model: &Model) -> Vec<ItemInfo> {
+    let mut helpers: Vec<Helper> = model.fns.iter().flat_map(|f| f.helpers.iter().copied()).collect();
+    helpers.sort();
+    helpers.dedup();
+    let mut infos = Vec::new();
+    for h in helpers {
+        infos.push(ItemInfo {
+            name: h.wgsl_name(),
+            wgsl_name: h.wgsl_name(),
+            kind: "Helper",
+            text: Frag { text: h.wgsl(), spans: vec![] },
+            deps: vec![],
+        });
+    }
+    for s in &model.structs {
+        infos.push(ItemInfo {
+            name: s.name.clone(),
+            wgsl_name: s.wgsl_name.clone(),
+            kind: "Struct",
+            text: back::write_struct(s, model, &[]),
+            deps: s.structs.iter().map(|&i| model.structs[i].name.clone()).collect(),
+        });
+    }
+    for c in &model.consts {
+        infos.push(ItemInfo {
+            name: c.name.clone(),
+            wgsl_name: c.wgsl_name.clone(),
+            kind: "Const",
+            text: back::write_const(c, model),
+            deps: c
+                .structs
+                .iter()
+                .map(|&i| model.structs[i].name.clone())
+                .chain(c.consts.iter().map(|&i| model.consts[i].name.clone()))
+                .collect(),
+        });
+    }
+    for f in &model.fns {
+        infos.push(ItemInfo {
+            name: f.name.clone(),
+            wgsl_name: f.wgsl_name.clone(),
+            kind: "Function",
+            text: back::write_fn(f, model),
+            deps: f
+                .helpers
+                .iter()
+                .map(|h| h.wgsl_name())
+                .chain(f.structs.iter().map(|&i| model.structs[i].name.clone()))
+                .chain(f.consts.iter().map(|&i| model.consts[i].name.clone()))
+                .chain(f.calls.iter().map(|&i| model.fns[i].name.clone()))
+                .collect(),
+        });
+    }
+    infos
+}
+
+/// The items (all, or those marked in `only`) as one WGSL text, in table order.
+fn join(module_name: &str, infos: &[ItemInfo], only: Option<&[bool]>) -> (String, Vec<(usize, usize, Sp)>) {
+    let mut out = Frag::default();
+    out.text.push_str(&format!(
+        "// WGSL of light model `{module_name}`, generated from its Rust source by #[light_model].\n"
+    ));
+    for (i, info) in infos.iter().enumerate() {
+        if only.map(|o| !o[i]).unwrap_or(false) {
+            continue;
+        }
+        out.text.push('\n');
+        let base = out.text.len();
+        out.text.push_str(&info.text.text);
+        out.spans
+            .extend(info.text.spans.iter().map(|(a, b, sp)| (a + base, b + base, *sp)));
+    }
+    (out.text, out.spans)
+}
+
+/// Marks `root` and everything it depends on.
+fn closure(infos: &[ItemInfo], root: &str) -> Vec<bool> {
+    let mut keep = vec![false; infos.len()];
+    let mut stack = vec![root.to_string()];
+    while let Some(n) = stack.pop() {
+        if let Some(i) = infos.iter().position(|x| x.name == n) {
+            if !keep[i] {
+                keep[i] = true;
+                stack.extend(infos[i].deps.iter().cloned());
+            }
+        }
+    }
+    keep
+}
+
+/// Words (u32) a value of `t` takes in a kernel's flat buffers.
+pub fn words(t: &Ty, model: &Model) -> usize {
+    match t {
+        Ty::Bool | Ty::I32 | Ty::U32 | Ty::F32 | Ty::IntVar(_) => 1,
+        Ty::Vec(n) => *n as usize,
+        Ty::Struct(i) => model.structs[*i].fields.iter().map(|f| words(&f.ty, model)).sum(),
+        Ty::Array(e, n) => words(e, model) * *n as usize,
+        Ty::Unit | Ty::Never | Ty::Error => 0,
+    }
+}
+
+/// WGSL that reads a value of `t` from `buf` starting at word `base + off`.
+fn load(t: &Ty, model: &Model, buf: &str, base: &str, off: &mut usize) -> String {
+    let word = |off: &mut usize| {
+        let s = format!("{buf}[{base} + {}u]", *off);
+        *off += 1;
+        s
+    };
+    match t {
+        Ty::F32 => format!("bitcast<f32>({})", word(off)),
+        Ty::I32 | Ty::IntVar(_) => format!("bitcast<i32>({})", word(off)),
+        Ty::U32 => word(off),
+        Ty::Bool => format!("({} != 0u)", word(off)),
+        Ty::Vec(n) => {
+            let lanes: Vec<String> = (0..*n).map(|_| format!("bitcast<f32>({})", word(off))).collect();
+            format!("vec{n}<f32>({})", lanes.join(", "))
+        }
+        Ty::Struct(i) => {
+            let s = &model.structs[*i];
+            let fields: Vec<String> = s.fields.iter().map(|f| load(&f.ty, model, buf, base, off)).collect();
+            format!("{}({})", s.wgsl_name, fields.join(", "))
+        }
+        Ty::Array(e, n) => {
+            let elems: Vec<String> = (0..*n).map(|_| load(e, model, buf, base, off)).collect();
+            format!("{}({})", back::wgsl_ty(t, model), elems.join(", "))
+        }
+        Ty::Unit | Ty::Never | Ty::Error => String::new(),
+    }
+}
+
+/// WGSL statements that write `value` of type `t` to `buf` from word `base + off`.
+fn store(t: &Ty, model: &Model, value: &str, buf: &str, base: &str, off: &mut usize, out: &mut String) {
+    match t {
+        Ty::F32 | Ty::I32 | Ty::IntVar(_) | Ty::U32 | Ty::Bool => {
+            let v = match t {
+                Ty::F32 | Ty::I32 | Ty::IntVar(_) => format!("bitcast<u32>({value})"),
+                Ty::Bool => format!("select(0u, 1u, {value})"),
+                _ => value.to_string(),
+            };
+            out.push_str(&format!("    {buf}[{base} + {}u] = {v};\n", *off));
+            *off += 1;
+        }
+        Ty::Vec(n) => {
+            for c in ["x", "y", "z", "w"].iter().take(*n as usize) {
+                store(&Ty::F32, model, &format!("{value}.{c}"), buf, base, off, out);
+            }
+        }
+        Ty::Struct(i) => {
+            for f in &model.structs[*i].fields {
+                store(&f.ty, model, &format!("{value}.{}", f.wgsl_name), buf, base, off, out);
+            }
+        }
+        Ty::Array(e, n) => {
+            for k in 0..*n {
+                store(e, model, &format!("{value}[{k}]"), buf, base, off, out);
+            }
+        }
+        Ty::Unit | Ty::Never | Ty::Error => {}
+    }
+}
+
+/// Operation counts of a function and everything it calls.
+fn total_ops(model: &Model, fi: usize) -> OpCounts {
+    let mut total = OpCounts::default();
+    let mut stack = vec![(fi, 0usize)];
+    while let Some((f, depth)) = stack.pop() {
+        if depth > 64 {
+            break;
+        }
+        total.add(&model.fns[f].ops);
+        stack.extend(model.fns[f].calls.iter().map(|&c| (c, depth + 1)));
+    }
+    total
+}
+
+/// The compute shader that evaluates function `fi` over a batch: arguments
+/// come from a storage buffer (never constants, which naga would fold), one
+/// invocation per argument tuple.
+fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
+    let f = &model.fns[fi];
+    if matches!(f.ret, Ty::Unit | Ty::Never | Ty::Error) {
+        return None;
+    }
+    let keep = closure(infos, &f.name);
+    let (mut shader, _) = join(&format!("kernel {}", f.name), infos, Some(&keep));
+    let taken: Vec<String> = infos.iter().map(|i| i.wgsl_name.clone()).collect();
+    let mut fresh = Fresh::with_taken(&taken);
+    let input = fresh.name("kernel_in");
+    let output = fresh.name("kernel_out");
+    let count = fresh.name("kernel_count");
+    let main = fresh.name("kernel_main");
+    let id = fresh.name("id");
+    let i = fresh.name("i");
+    let base_in = fresh.name("base_in");
+    let base_out = fresh.name("base_out");
+    let result = fresh.name("result");
+    let words_in: usize = f.params.iter().map(|p| words(&p.ty, model)).sum();
+    let words_out = words(&f.ret, model);
+    shader.push_str(&format!(
+        "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
+         @group(0) @binding(0) var<storage, read> {input}: array<u32>;\n\
+         @group(0) @binding(1) var<storage, read_write> {output}: array<u32>;\n\
+         @group(0) @binding(2) var<uniform> {count}: vec4<u32>;\n\n\
+         @compute @workgroup_size(64)\n\
+         fn {main}(@builtin(global_invocation_id) {id}: vec3<u32>) {{\n    \
+         let {i} = {id}.x;\n    if {i} >= {count}.x {{\n        return;\n    }}\n    \
+         let {base_in} = {i} * {words_in}u;\n",
+        name = f.name
+    ));
+    let mut off = 0;
+    let mut args = Vec::new();
+    for p in &f.params {
+        let a = fresh.name(&format!("arg_{}", p.wgsl_name));
+        let l = load(&p.ty, model, &input, &base_in, &mut off);
+        shader.push_str(&format!("    let {a}: {} = {l};\n", back::wgsl_ty(&p.ty, model)));
+        args.push(a);
+    }
+    shader.push_str(&format!(
+        "    let {result}: {} = {}({});\n    let {base_out} = {i} * {words_out}u;\n",
+        back::wgsl_ty(&f.ret, model),
+        f.wgsl_name,
+        args.join(", ")
+    ));
+    let mut off = 0;
+    store(&f.ret, model, &result, &output, &base_out, &mut off, &mut shader);
+    shader.push_str("}\n");
+    Some(KernelInfo { func: fi, shader, words_in, words_out, ops: total_ops(model, fi) })
+}
+
+/// The Rust type of a model type, by full path.
+fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
+    match t {
+        Ty::Bool => quote!(bool),
+        Ty::I32 | Ty::IntVar(_) => quote!(i32),
+        Ty::U32 => quote!(u32),
+        Ty::F32 => quote!(f32),
+        Ty::Vec(2) => quote!(::lighting_core::glam::Vec2),
+        Ty::Vec(3) => quote!(::lighting_core::glam::Vec3),
+        Ty::Vec(_) => quote!(::lighting_core::glam::Vec4),
+        Ty::Struct(i) => {
+            let n = format_ident!("{}", model.structs[*i].name);
+            quote!(super::#n)
+        }
+        Ty::Array(e, n) => {
+            let e = rust_ty(e, model);
+            let n = *n as usize;
+            quote!([#e; #n])
+        }
+        Ty::Unit | Ty::Never | Ty::Error => quote!(()),
+    }
+}
+
+fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, errors: Errors) -> TokenStream {
+    let attrs = &module.attrs;
+    let vis = &module.vis;
+    let ident = &module.ident;
+    let unsafety = &module.unsafety;
+    let twin_items = twin::twin(items);
+    let compile_errors = errors.into_error().map(|e| e.to_compile_error());
+    let mod_name = ident.to_string();
+
+    let (wgsl, table, kernels) = match g {
+        Some(g) => {
+            let wgsl = &g.wgsl;
+            let entries = g.items.iter().map(|i| {
+                let name = &i.name;
+                let wname = &i.wgsl_name;
+                let kind = format_ident!("{}", i.kind);
+                let text = &i.text.text;
+                let deps = &i.deps;
+                quote! {
+                    ::lighting_core::Item {
+                        name: #name,
+                        wgsl_name: #wname,
+                        kind: ::lighting_core::ItemKind::#kind,
+                        wgsl: #text,
+                        deps: &[#(#deps),*],
+                    }
+                }
+            });
+            let table = quote! {
+                /// The item table: every item's WGSL and what it depends on.
+                pub const ITEMS: &[::lighting_core::Item] = &[#(#entries),*];
+            };
+            let kernels = g.kernels.iter().map(|k| kernel_tokens(&g.model, k, &mod_name));
+            (quote!(#wgsl), table, quote!(#(#kernels)*))
+        }
+        None => (
+            quote!(""),
+            quote! { pub const ITEMS: &[::lighting_core::Item] = &[]; },
+            quote!(),
+        ),
+    };
+    let doc_wgsl = format!(
+        "The WGSL of light model `{mod_name}`: every item translated from its Rust source, \
+         parsed and validated by naga at compile time."
+    );
+    quote! {
+        #(#attrs)*
+        #vis #unsafety mod #ident {
+            #(#items)*
+
+            #compile_errors
+
+            #[doc = #doc_wgsl]
+            pub const WGSL: &str = #wgsl;
+
+            #table
+
+            /// The f64 twin of every item (`f32 -> f64`, `VecN -> DVecN`): the
+            /// reference for accuracy measurements.
+            #[allow(dead_code, unused_imports, unused_mut, unused_variables, clippy::all, clippy::pedantic)]
+            pub mod f64 {
+                #(#twin_items)*
+            }
+
+            /// One descriptor per function: its compute-shader wrapper, its CPU
+            /// function and its f64 twin, for evaluation on a GPU.
+            #[allow(non_upper_case_globals, clippy::all)]
+            pub mod kernels {
+                #kernels
+            }
+        }
+    }
+}
+
+fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
+    let f = &model.fns[k.func];
+    let name = format_ident!("{}", f.name);
+    let cpu = format_ident!("__cpu_{}", f.name);
+    let reference = format_ident!("__f64_{}", f.name);
+    let arg_tys: Vec<TokenStream> = f.params.iter().map(|p| rust_ty(&p.ty, model)).collect();
+    let args_ty = quote!((#(#arg_tys,)*));
+    let ret_ty = rust_ty(&f.ret, model);
+    let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
+    let shader = &k.shader;
+    let fname = &f.name;
+    let wgsl_name = &f.wgsl_name;
+    let (wi, wo) = (k.words_in, k.words_out);
+    let OpCounts { arith, div, sqrt, exp_log, trig } = k.ops;
+    let doc = format!("Kernel descriptor of `{module}::{fname}`.");
+    let sp = f.name_sp.start;
+    quote_spanned! {sp=>
+        #[doc = #doc]
+        pub const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
+            name: #fname,
+            module: #module,
+            wgsl_name: #wgsl_name,
+            shader: #shader,
+            words_in: #wi,
+            words_out: #wo,
+            ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },
+            cpu: #cpu,
+            reference: #reference,
+        };
+        #[allow(non_snake_case)]
+        fn #cpu(a: #args_ty) -> #ret_ty {
+            super::#name(#(a.#idx),*)
+        }
+        #[allow(non_snake_case)]
+        fn #reference(a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
+            super::f64::#name(#(a.#idx),*)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::quote;
+
+    fn gen(tokens: TokenStream) -> Result<Generated, String> {
+        let module: syn::ItemMod = syn::parse2(tokens).map_err(|e| e.to_string())?;
+        let items = module.content.map(|c| c.1).unwrap_or_default();
+        let mut errors = Errors::default();
+        let g = generate("m", &items, &mut errors);
+        match errors.into_error() {
+            Some(e) => Err(e.into_iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")),
+            None => g.ok_or_else(|| "no output".to_string()),
+        }
+    }
+
+    #[test]
+    fn attenuation_translates_and_validates() {
+        let g = gen(quote! {
+            mod m {
+                pub const EPS: f32 = 1.0e-4;
+                pub fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32 { 1.0 / (q * d * d + l * d + c) }
+            }
+        })
+        .expect("translates");
+        assert!(g.wgsl.contains("fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32"), "{}", g.wgsl);
+        assert!(g.wgsl.contains("const EPS: f32 = 0.0001f;"), "{}", g.wgsl);
+        assert_eq!(g.kernels.len(), 1);
+        assert_eq!(g.kernels[0].words_in, 4);
+        assert_eq!(g.kernels[0].ops.div, 1);
+    }
+
+    #[test]
+    fn errors_are_collected() {
+        let err = gen(quote! {
+            mod m {
+                pub fn a(x: f64) -> f32 { let c = |y| y; 1.0 }
+                pub fn b(x: &f32) -> f32 { println!("hi"); 1.0 }
+            }
+        })
+        .err()
+        .unwrap_or_default();
+        assert!(err.contains("f64"), "{err}");
+        assert!(err.contains("closures"), "{err}");
+        assert!(err.contains("references"), "{err}");
+        assert!(err.contains("macros"), "{err}");
+    }
+
+    #[test]
+    fn recursion_is_rejected() {
+        let err = gen(quote! {
+            mod m {
+                pub fn a(x: f32) -> f32 { b(x) }
+                pub fn b(x: f32) -> f32 { if x > 0.0 { a(x - 1.0) } else { x } }
+            }
+        })
+        .err()
+        .unwrap_or_default();
+        assert!(err.contains("recursion"), "{err}");
+    }
+
+    #[test]
+    fn integer_literals_take_their_type_from_use() {
+        let g = gen(quote! {
+            mod m {
+                pub fn f(n: u32) -> u32 { let mut acc = 0; for i in 0..n { acc += i; } acc }
+            }
+        })
+        .expect("translates");
+        assert!(g.wgsl.contains("var acc: u32 = 0u;"), "{}", g.wgsl);
+        assert!(g.wgsl.contains("for (var i: u32 = 0u;"), "{}", g.wgsl);
+    }
+
+    #[test]
+    fn shadowing_gets_unique_wgsl_names() {
+        let g = gen(quote! {
+            mod m {
+                pub fn f(x: f32) -> f32 { let y = x * 2.0; let y = y + 1.0; let length = y; length }
+            }
+        })
+        .expect("translates");
+        assert!(g.wgsl.contains("let y_1: f32"), "{}", g.wgsl);
+        assert!(g.wgsl.contains("let length_: f32"), "{}", g.wgsl);
+    }
+
+    #[test]
+    fn if_expressions_in_operands_are_hoisted() {
+        let g = gen(quote! {
+            mod m {
+                pub fn f(x: f32) -> f32 { 1.0 + if x > 0.0 { x } else { -x } }
+            }
+        })
+        .expect("translates");
+        assert!(g.wgsl.contains("var tmp: f32;"), "{}", g.wgsl);
+    }
+}

@@ -1,0 +1,279 @@
+//! The typed intermediate representation of a light model.
+//!
+//! Every node keeps the extent (`Sp`) of the Rust tokens it came from, so the
+//! WGSL writer can record which Rust tokens produced which WGSL bytes.
+
+use crate::span::Sp;
+
+/// A type of the subset.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Ty {
+    Unit,
+    /// The type of `return`, `break` and `continue`: unifies with anything.
+    Never,
+    Bool,
+    I32,
+    U32,
+    F32,
+    /// `Vec2`, `Vec3`, `Vec4` (f32 components).
+    Vec(u8),
+    /// An integer literal whose type is not yet known; index into the
+    /// function's inference table. Defaults to `i32`, as in Rust.
+    IntVar(usize),
+    /// A struct of the module (index into `Model::structs`).
+    Struct(usize),
+    /// `[T; N]`.
+    Array(Box<Ty>, u32),
+    /// A type error was already reported; suppresses follow-up errors.
+    Error,
+}
+
+impl Ty {
+    pub fn is_float_like(&self) -> bool {
+        matches!(self, Ty::F32 | Ty::Vec(_))
+    }
+    pub fn is_int(&self) -> bool {
+        matches!(self, Ty::I32 | Ty::U32 | Ty::IntVar(_))
+    }
+    pub fn is_numeric_scalar(&self) -> bool {
+        matches!(self, Ty::F32 | Ty::I32 | Ty::U32 | Ty::IntVar(_))
+    }
+}
+
+/// Operations whose GPU accuracy differs from a correctly rounded CPU result;
+/// counted per function (transitively) so parity bounds can be derived from
+/// the WGSL accuracy rules.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct OpCounts {
+    /// `+ - *` and friends: correctly rounded, but may be contracted to fma.
+    pub arith: u32,
+    /// `/` and `recip`: 2.5 ULP.
+    pub div: u32,
+    /// `sqrt`, `length`, `normalize`, `distance`: inherited from inverseSqrt.
+    pub sqrt: u32,
+    /// `exp`, `exp2`, `ln`, `log2`, `powf`.
+    pub exp_log: u32,
+    /// `sin`, `cos`, `tan` and the inverse and hyperbolic functions.
+    pub trig: u32,
+}
+
+impl OpCounts {
+    pub fn add(&mut self, o: &OpCounts) {
+        self.arith += o.arith;
+        self.div += o.div;
+        self.sqrt += o.sqrt;
+        self.exp_log += o.exp_log;
+        self.trig += o.trig;
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Rem,
+    And,
+    Or,
+    BitAnd,
+    BitOr,
+    BitXor,
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+}
+
+impl BinOp {
+    pub fn wgsl(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+            BinOp::Rem => "%",
+            BinOp::And => "&&",
+            BinOp::Or => "||",
+            BinOp::BitAnd => "&",
+            BinOp::BitOr => "|",
+            BinOp::BitXor => "^",
+            BinOp::Eq => "==",
+            BinOp::Ne => "!=",
+            BinOp::Lt => "<",
+            BinOp::Le => "<=",
+            BinOp::Gt => ">",
+            BinOp::Ge => ">=",
+        }
+    }
+    pub fn is_comparison(self) -> bool {
+        matches!(
+            self,
+            BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge
+        )
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UnOp {
+    Neg,
+    /// `!` on `bool`.
+    Not,
+    /// `!` on integers (bitwise complement).
+    BitNot,
+}
+
+/// A literal.
+#[derive(Clone, Debug)]
+pub enum Lit {
+    /// The f32 value, as Rust rounds the literal.
+    Float(f32),
+    Int(i128),
+    Bool(bool),
+}
+
+#[derive(Clone, Debug)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub ty: Ty,
+    pub sp: Sp,
+}
+
+#[derive(Clone, Debug)]
+pub enum ExprKind {
+    Lit(Lit),
+    Local(usize),
+    /// A constant of the module (index into `Model::consts`).
+    Const(usize),
+    Unary(UnOp, Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// A call of a module function (index into `Model::fns`).
+    Call(usize, Vec<Expr>),
+    /// A WGSL built-in function, written as is.
+    Builtin(&'static str, Vec<Expr>),
+    /// A helper function that gives WGSL Rust's meaning (see `names::Helper`).
+    Helper(crate::names::Helper, Vec<Expr>),
+    /// A value constructor: `vec3<f32>(...)`, a struct literal, an array.
+    Construct(Ty, Vec<Expr>),
+    /// A vector component or struct field, by WGSL name.
+    Field(Box<Expr>, String),
+    Index(Box<Expr>, Box<Expr>),
+    Cast(Box<Expr>, Ty),
+    If(Box<Expr>, Box<Block>, Option<Box<Expr>>),
+    Block(Box<Block>),
+    Loop(Box<Loop>),
+    Return(Option<Box<Expr>>),
+    Break,
+    Continue,
+    /// `place = value` or `place op= value`.
+    Assign(Box<Expr>, Option<BinOp>, Box<Expr>),
+}
+
+#[derive(Clone, Debug)]
+pub enum Loop {
+    /// `for var in start..end { body }`
+    For {
+        var: usize,
+        start: Expr,
+        end: Expr,
+        body: Block,
+    },
+    While {
+        cond: Expr,
+        body: Block,
+    },
+    Loop {
+        body: Block,
+    },
+}
+
+#[derive(Clone, Debug)]
+pub struct Block {
+    pub stmts: Vec<Stmt>,
+    pub tail: Option<Expr>,
+    pub sp: Sp,
+}
+
+#[derive(Clone, Debug)]
+pub enum Stmt {
+    Let { local: usize, init: Option<Expr>, sp: Sp },
+    Expr(Expr),
+}
+
+/// A local variable (parameters included).
+#[derive(Clone, Debug)]
+pub struct Local {
+    pub wgsl_name: String,
+    pub ty: Ty,
+    /// Declared `mut`, or assigned after a `let` without initialiser.
+    pub mutable: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Param {
+    pub local: usize,
+    /// The parameter's own WGSL name (differs from the local's when the
+    /// parameter is `mut` and the body works on a copy).
+    pub wgsl_name: String,
+    pub ty: Ty,
+    pub ty_sp: Sp,
+}
+
+#[derive(Clone, Debug)]
+pub struct Function {
+    pub name: String,
+    pub wgsl_name: String,
+    pub name_sp: Sp,
+    pub doc: Vec<String>,
+    pub params: Vec<Param>,
+    pub ret: Ty,
+    pub locals: Vec<Local>,
+    pub body: Block,
+    /// Direct dependencies.
+    pub calls: Vec<usize>,
+    pub consts: Vec<usize>,
+    pub helpers: Vec<crate::names::Helper>,
+    pub structs: Vec<usize>,
+    /// Operation counts of this function's own body.
+    pub ops: OpCounts,
+}
+
+#[derive(Clone, Debug)]
+pub struct Const {
+    pub name: String,
+    pub wgsl_name: String,
+    pub doc: Vec<String>,
+    pub ty: Ty,
+    pub value: Expr,
+    pub consts: Vec<usize>,
+    pub structs: Vec<usize>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Field {
+    pub name: String,
+    pub wgsl_name: String,
+    pub ty: Ty,
+    pub sp: Sp,
+}
+
+#[derive(Clone, Debug)]
+pub struct Struct {
+    pub name: String,
+    pub wgsl_name: String,
+    pub doc: Vec<String>,
+    pub fields: Vec<Field>,
+    pub sp: Sp,
+    /// Structs used by its fields.
+    pub structs: Vec<usize>,
+}
+
+/// A whole translated module.
+#[derive(Clone, Debug, Default)]
+pub struct Model {
+    pub structs: Vec<Struct>,
+    pub consts: Vec<Const>,
+    pub fns: Vec<Function>,
+}

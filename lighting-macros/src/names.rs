@@ -1,0 +1,245 @@
+//! WGSL names: reserved words, fresh names, and the helper functions that
+//! give WGSL Rust's meaning where the two languages differ.
+
+use std::collections::HashSet;
+
+/// WGSL keywords and reserved words (WGSL spec, "Keyword and Token Summary"
+/// and "Reserved Words"), plus the predeclared types and built-in functions a
+/// light model is likely to shadow. A Rust identifier in this list is renamed
+/// by appending `_`.
+const RESERVED: &[&str] = &[
+    // keywords
+    "alias", "break", "case", "const", "const_assert", "continue", "continuing", "default",
+    "diagnostic", "discard", "else", "enable", "false", "fn", "for", "if", "let", "loop",
+    "override", "requires", "return", "struct", "switch", "true", "var", "while",
+    // reserved words
+    "NULL", "Self", "abstract", "active", "alignas", "alignof", "as", "asm", "asm_fragment",
+    "async", "attribute", "auto", "await", "become", "cast", "catch", "class", "co_await",
+    "co_return", "co_yield", "coherent", "column_major", "common", "compile",
+    "compile_fragment", "concept", "const_cast", "consteval", "constexpr", "constinit",
+    "crate", "debugger", "decltype", "delete", "demote", "demote_to_helper", "do",
+    "dynamic_cast", "enum", "explicit", "export", "extends", "extern", "external",
+    "fallthrough", "filter", "final", "finally", "friend", "from", "fxgroup", "get", "goto",
+    "groupshared", "highp", "impl", "implements", "import", "inline", "instanceof",
+    "interface", "layout", "lowp", "macro", "macro_rules", "match", "mediump", "meta", "mod",
+    "module", "move", "mut", "mutable", "namespace", "new", "nil", "noexcept", "noinline",
+    "nointerpolation", "non_coherent", "noncoherent", "noperspective", "null", "nullptr",
+    "of", "operator", "package", "packoffset", "partition", "pass", "patch", "pixelfragment",
+    "precise", "precision", "premerge", "priv", "protected", "pub", "public", "readonly",
+    "ref", "regardless", "register", "reinterpret_cast", "require", "resource", "restrict",
+    "self", "set", "shared", "sizeof", "smooth", "snorm", "static", "static_assert",
+    "static_cast", "std", "subroutine", "super", "target", "template", "this",
+    "thread_local", "throw", "trait", "try", "type", "typedef", "typeid", "typename",
+    "typeof", "union", "unless", "unorm", "unsafe", "unsized", "use", "using", "varying",
+    "virtual", "volatile", "wgsl", "where", "with", "writeonly", "yield",
+    // predeclared types and enumerants
+    "bool", "f16", "f32", "i32", "u32", "vec2", "vec3", "vec4", "mat2x2", "mat2x3", "mat2x4",
+    "mat3x2", "mat3x3", "mat3x4", "mat4x2", "mat4x3", "mat4x4", "array", "atomic", "ptr",
+    "sampler", "sampler_comparison", "vec2f", "vec3f", "vec4f", "vec2i", "vec3i", "vec4i",
+    "vec2u", "vec3u", "vec4u", "read", "write", "read_write", "function", "private",
+    "workgroup", "uniform", "storage", "bitcast",
+    // built-in functions
+    "abs", "acos", "acosh", "all", "any", "arrayLength", "asin", "asinh", "atan", "atan2",
+    "atanh", "ceil", "clamp", "cos", "cosh", "countLeadingZeros", "countOneBits",
+    "countTrailingZeros", "cross", "degrees", "determinant", "distance", "dot", "exp", "exp2",
+    "extractBits", "faceForward", "firstLeadingBit", "firstTrailingBit", "floor", "fma",
+    "fract", "frexp", "insertBits", "inverseSqrt", "ldexp", "length", "log", "log2", "max",
+    "min", "mix", "modf", "normalize", "pow", "quantizeToF16", "radians", "reflect",
+    "refract", "reverseBits", "round", "saturate", "select", "sign", "sin", "sinh",
+    "smoothstep", "sqrt", "step", "tan", "tanh", "transpose", "trunc", "dpdx", "dpdy",
+    "fwidth", "textureSample", "workgroupBarrier", "storageBarrier",
+];
+
+/// Whether `name` may not be used as a WGSL identifier as it is.
+pub fn is_reserved(name: &str) -> bool {
+    RESERVED.contains(&name) || name.starts_with("__") || name == "_" || name.starts_with("rs_")
+}
+
+/// The WGSL spelling of a Rust identifier: unchanged unless reserved.
+pub fn wgsl_ident(rust: &str) -> String {
+    let rust = rust.strip_prefix("r#").unwrap_or(rust);
+    if rust == "_" {
+        "unused".to_string()
+    } else if is_reserved(rust) {
+        format!("{rust}_")
+    } else {
+        rust.to_string()
+    }
+}
+
+/// Hands out names that collide neither with each other nor with `taken`.
+#[derive(Default, Clone, Debug)]
+pub struct Fresh {
+    used: HashSet<String>,
+}
+
+impl Fresh {
+    pub fn with_taken<'a>(taken: impl IntoIterator<Item = &'a String>) -> Fresh {
+        Fresh {
+            used: taken.into_iter().cloned().collect(),
+        }
+    }
+
+    pub fn reserve(&mut self, name: &str) {
+        self.used.insert(name.to_string());
+    }
+
+    /// `base` if free, else `base_1`, `base_2`, ...
+    pub fn name(&mut self, base: &str) -> String {
+        if !self.used.contains(base) {
+            self.used.insert(base.to_string());
+            return base.to_string();
+        }
+        let mut i = 1;
+        loop {
+            let candidate = format!("{base}_{i}");
+            if !self.used.contains(&candidate) {
+                self.used.insert(candidate.clone());
+                return candidate;
+            }
+            i += 1;
+        }
+    }
+}
+
+/// Helper functions emitted into the WGSL where a built-in would not keep
+/// Rust's meaning. Each is an item of the module's item table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Helper {
+    /// `f32::round`: half away from zero (WGSL `round` is half to even).
+    Round,
+    /// `f32::fract`: `x - trunc(x)` (WGSL `fract` is `x - floor(x)`).
+    Fract,
+    /// `f32::signum`: `1.0` for `+0.0`, `-1.0` for `-0.0` (WGSL `sign` gives 0).
+    Signum,
+    /// `f32::powi`: compiler-rt's `__powisf2` loop, bit for bit.
+    Powi,
+    /// `f32 as i32`: saturating.
+    F32ToI32,
+    /// `f32 as u32`: saturating.
+    F32ToU32,
+    /// glam `normalize_or_zero`.
+    NormalizeOrZero(u8),
+    /// glam `length_squared`.
+    LengthSquared(u8),
+    /// glam `distance_squared`.
+    DistanceSquared(u8),
+    /// glam `lerp`.
+    Lerp(u8),
+    /// glam `min_element`.
+    MinElement(u8),
+    /// glam `max_element`.
+    MaxElement(u8),
+}
+
+fn vec_ty(n: u8) -> String {
+    format!("vec{n}<f32>")
+}
+
+fn components(n: u8) -> &'static [&'static str] {
+    &["x", "y", "z", "w"][..n as usize]
+}
+
+impl Helper {
+    pub fn wgsl_name(self) -> String {
+        match self {
+            Helper::Round => "rs_round".into(),
+            Helper::Fract => "rs_fract".into(),
+            Helper::Signum => "rs_signum".into(),
+            Helper::Powi => "rs_powi".into(),
+            Helper::F32ToI32 => "rs_f32_to_i32".into(),
+            Helper::F32ToU32 => "rs_f32_to_u32".into(),
+            Helper::NormalizeOrZero(n) => format!("rs_normalize_or_zero_vec{n}"),
+            Helper::LengthSquared(n) => format!("rs_length_squared_vec{n}"),
+            Helper::DistanceSquared(n) => format!("rs_distance_squared_vec{n}"),
+            Helper::Lerp(n) => format!("rs_lerp_vec{n}"),
+            Helper::MinElement(n) => format!("rs_min_element_vec{n}"),
+            Helper::MaxElement(n) => format!("rs_max_element_vec{n}"),
+        }
+    }
+
+    /// The helper's WGSL definition.
+    pub fn wgsl(self) -> String {
+        let name = self.wgsl_name();
+        match self {
+            Helper::Round => format!(
+                "// Rust `f32::round`: halfway cases away from zero.\n\
+                 fn {name}(x: f32) -> f32 {{\n    let t = trunc(x);\n    \
+                 return select(t, t + sign(x), abs(x - t) >= 0.5f);\n}}\n"
+            ),
+            Helper::Fract => format!(
+                "// Rust `f32::fract`: x - trunc(x).\n\
+                 fn {name}(x: f32) -> f32 {{\n    return x - trunc(x);\n}}\n"
+            ),
+            Helper::Signum => format!(
+                "// Rust `f32::signum`: the sign bit decides, so +0 gives 1 and -0 gives -1.\n\
+                 fn {name}(x: f32) -> f32 {{\n    \
+                 return select(1.0f, -1.0f, (bitcast<u32>(x) & 0x80000000u) != 0u);\n}}\n"
+            ),
+            Helper::Powi => format!(
+                "// Rust `f32::powi`: the square-and-multiply loop of compiler-rt's __powisf2.\n\
+                 fn {name}(x: f32, n: i32) -> f32 {{\n    var a = x;\n    var b = n;\n    \
+                 var r = 1.0f;\n    loop {{\n        if (b & 1) != 0 {{\n            r = r * a;\n        }}\n        \
+                 b = b / 2;\n        if b == 0 {{\n            break;\n        }}\n        a = a * a;\n    }}\n    \
+                 return select(r, 1.0f / r, n < 0);\n}}\n"
+            ),
+            Helper::F32ToI32 => format!(
+                "// Rust `f32 as i32`: saturating (2147483520 is the largest f32 below 2^31).\n\
+                 fn {name}(x: f32) -> i32 {{\n    \
+                 return select(i32(clamp(x, -2147483648.0f, 2147483520.0f)), 2147483647i, x >= 2147483648.0f);\n}}\n"
+            ),
+            Helper::F32ToU32 => format!(
+                "// Rust `f32 as u32`: saturating (4294967040 is the largest f32 below 2^32).\n\
+                 fn {name}(x: f32) -> u32 {{\n    \
+                 return select(u32(clamp(x, 0.0f, 4294967040.0f)), 4294967295u, x >= 4294967296.0f);\n}}\n"
+            ),
+            Helper::NormalizeOrZero(n) => {
+                let t = vec_ty(n);
+                format!(
+                    "// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.\n\
+                     fn {name}(v: {t}) -> {t} {{\n    let r = 1.0f / length(v);\n    \
+                     return select({t}(0.0f), v * r, r > 0.0f && r <= 3.40282347e38f);\n}}\n"
+                )
+            }
+            Helper::LengthSquared(n) => {
+                let t = vec_ty(n);
+                format!(
+                    "// glam `length_squared`: dot(v, v).\n\
+                     fn {name}(v: {t}) -> f32 {{\n    return dot(v, v);\n}}\n"
+                )
+            }
+            Helper::DistanceSquared(n) => {
+                let t = vec_ty(n);
+                format!(
+                    "// glam `distance_squared`: |a - b|^2.\n\
+                     fn {name}(a: {t}, b: {t}) -> f32 {{\n    let d = a - b;\n    return dot(d, d);\n}}\n"
+                )
+            }
+            Helper::Lerp(n) => {
+                let t = vec_ty(n);
+                format!(
+                    "// glam `lerp`: a * (1 - s) + b * s.\n\
+                     fn {name}(a: {t}, b: {t}, s: f32) -> {t} {{\n    return a * (1.0f - s) + b * s;\n}}\n"
+                )
+            }
+            Helper::MinElement(n) | Helper::MaxElement(n) => {
+                // glam: `let min = |a, b| if a < b { a } else { b }; min(x, min(y, z))`
+                let (f, op) = if matches!(self, Helper::MinElement(_)) {
+                    ("min", "<")
+                } else {
+                    ("max", ">")
+                };
+                let c = components(n);
+                let t = vec_ty(n);
+                let mut body = format!("    var m = v.{};\n", c[n as usize - 1]);
+                for comp in c[..n as usize - 1].iter().rev() {
+                    body.push_str(&format!("    m = select(m, v.{comp}, v.{comp} {op} m);\n"));
+                }
+                format!(
+                    "// glam `{f}_element`: `if a {op} b {{ a }} else {{ b }}`, folded from the last lane.\n\
+                     fn {name}(v: {t}) -> f32 {{\n{body}    return m;\n}}\n"
+                )
+            }
+        }
+    }
+}

@@ -1,0 +1,100 @@
+//! naga validation of generated WGSL, with errors mapped back to Rust tokens.
+
+use crate::span::Sp;
+
+/// Parses and validates `text` against the WebGPU baseline (no capabilities).
+/// On failure, returns an error under the Rust tokens that produced the
+/// offending WGSL (the innermost recorded range containing naga's span).
+pub fn validate(text: &str, spans: &[(usize, usize, Sp)], fallback: Sp) -> Result<naga::Module, syn::Error> {
+    let module = match naga::front::wgsl::parse_str(text) {
+        Ok(m) => m,
+        Err(e) => {
+            let ranges: Vec<(std::ops::Range<usize>, String)> = e
+                .labels()
+                .filter_map(|(s, l)| s.to_range().map(|r| (r, l.to_string())))
+                .collect();
+            return Err(report(text, spans, fallback, e.message(), &ranges));
+        }
+    };
+    let mut validator = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    );
+    if let Err(e) = validator.validate(&module) {
+        let mut msg = e.to_string();
+        let mut src: &dyn std::error::Error = e.as_inner();
+        while let Some(next) = src.source() {
+            msg.push_str(": ");
+            msg.push_str(&next.to_string());
+            src = next;
+        }
+        let ranges: Vec<(std::ops::Range<usize>, String)> = e
+            .spans()
+            .filter_map(|(s, l)| s.to_range().map(|r| (r, l.clone())))
+            .collect();
+        return Err(report(text, spans, fallback, &msg, &ranges));
+    }
+    Ok(module)
+}
+
+fn report(
+    text: &str,
+    spans: &[(usize, usize, Sp)],
+    fallback: Sp,
+    message: &str,
+    ranges: &[(std::ops::Range<usize>, String)],
+) -> syn::Error {
+    let (sp, detail) = match ranges.first() {
+        Some((r, label)) => {
+            let sp = innermost(spans, r.start, r.end.max(r.start)).unwrap_or(fallback);
+            let line_start = text[..r.start.min(text.len())].rfind('\n').map(|i| i + 1).unwrap_or(0);
+            let line_end = text[r.start.min(text.len())..]
+                .find('\n')
+                .map(|i| i + r.start)
+                .unwrap_or(text.len());
+            let line = text[line_start..line_end].trim();
+            let label = if label.is_empty() { String::new() } else { format!(" ({label})") };
+            (sp, format!("{label}\n  in the generated WGSL: `{line}`"))
+        }
+        None => (fallback, String::new()),
+    };
+    sp.error(format!("the WGSL generated for this code does not validate: {message}{detail}"))
+}
+
+/// The smallest recorded range that contains `start..end`.
+pub fn innermost(spans: &[(usize, usize, Sp)], start: usize, end: usize) -> Option<Sp> {
+    spans
+        .iter()
+        .filter(|(a, b, _)| *a <= start && end <= *b)
+        .min_by_key(|(a, b, _)| b - a)
+        .map(|(_, _, sp)| *sp)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn valid_wgsl_passes_and_invalid_reports_naga_message() {
+        assert!(validate("fn f(x: f32) -> f32 { return x * 2.0; }", &[], Sp::call_site()).is_ok());
+        let err = validate("fn f(x: f32) -> f32 { return x * true; }", &[], Sp::call_site())
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(err.contains("does not validate"), "{err}");
+    }
+
+    #[test]
+    fn f64_is_rejected_by_the_baseline() {
+        let err = validate("fn f(x: f64) -> f64 { return x; }", &[], Sp::call_site());
+        assert!(err.is_err());
+    }
+
+    #[test]
+    fn innermost_picks_the_smallest_containing_range() {
+        let a = Sp::call_site();
+        let spans = vec![(0, 100, a), (10, 20, a), (12, 14, a)];
+        assert!(innermost(&spans, 12, 13).is_some());
+        assert!(innermost(&spans, 150, 160).is_none());
+    }
+}
