@@ -31,6 +31,7 @@ extern crate self as lighting_core;
 pub use glam;
 pub use lighting_macros::light_model;
 
+pub mod gpu;
 mod items;
 mod value;
 

@@ -1,0 +1,458 @@
+//! Evaluating light-model functions on a real GPU through wgpu.
+//!
+//! [`GpuContext::new`] opens a headless device on whatever adapter exists
+//! (the standard wgpu variables `WGPU_BACKEND`, `WGPU_ADAPTER_NAME` and
+//! `WGPU_POWER_PREF` choose one). On machines without a GPU that is Mesa's
+//! software Vulkan driver, lavapipe (`llvmpipe`): a real Vulkan
+//! implementation, not a mock. [`GpuContext::eval`] runs a kernel descriptor
+//! (emitted by `#[light_model]` for every function) over a batch of argument
+//! tuples: arguments go through a storage buffer, never constants, so naga
+//! cannot fold them on the CPU.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+use wgpu::util::DeviceExt;
+
+use crate::items::Kernel;
+use crate::value::{GpuArgs, GpuValue};
+
+/// Invocations per workgroup in every kernel shader (`@workgroup_size(64)`).
+pub const WORKGROUP_SIZE: u32 = 64;
+
+/// What went wrong on the GPU side. Never a panic.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum GpuError {
+    /// No adapter matched; lists the adapters that exist.
+    NoAdapter { wanted: Option<String>, available: Vec<String> },
+    /// The adapter refused to open a device.
+    RequestDevice(String),
+    /// wgpu rejected a kernel's shader or pipeline.
+    Shader { kernel: String, message: String },
+    /// One argument tuple or one result is larger than a storage binding.
+    BatchTooLarge { kernel: String, words_per_item: usize, max_words: u64 },
+    /// More argument tuples than a `u32` count can address.
+    TooManyItems { kernel: String, items: usize },
+    /// The device was lost.
+    DeviceLost(String),
+    /// Submitting, waiting or reading back failed.
+    Readback(String),
+    /// A kernel returned a different number of words than it declares.
+    ShapeMismatch { kernel: String, expected: usize, got: usize },
+}
+
+impl std::fmt::Display for GpuError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GpuError::NoAdapter { wanted, available } => {
+                match wanted {
+                    Some(w) => write!(f, "no GPU adapter named like `{w}`")?,
+                    None => write!(f, "no GPU adapter found")?,
+                }
+                if available.is_empty() {
+                    write!(
+                        f,
+                        "; no adapter exists at all (install a Vulkan driver, e.g. Mesa's \
+                         `mesa-vulkan-drivers` for the software rasteriser lavapipe)"
+                    )
+                } else {
+                    write!(f, "; available: {}", available.join(", "))
+                }
+            }
+            GpuError::RequestDevice(m) => write!(f, "the adapter could not open a device: {m}"),
+            GpuError::Shader { kernel, message } => {
+                write!(f, "the GPU rejected the shader of kernel `{kernel}`: {message}")
+            }
+            GpuError::BatchTooLarge { kernel, words_per_item, max_words } => write!(
+                f,
+                "kernel `{kernel}` needs {words_per_item} words per item, more than a storage \
+                 binding holds on this device ({max_words} words)"
+            ),
+            GpuError::TooManyItems { kernel, items } => write!(
+                f,
+                "kernel `{kernel}` got {items} argument tuples; at most {} fit in one call",
+                u32::MAX
+            ),
+            GpuError::DeviceLost(m) => write!(f, "the GPU device was lost: {m}"),
+            GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
+            GpuError::ShapeMismatch { kernel, expected, got } => write!(
+                f,
+                "kernel `{kernel}` returned {got} words, expected {expected}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for GpuError {}
+
+/// A headless wgpu device and the pipelines built on it.
+///
+/// ```no_run
+/// use lighting_core::{gpu::GpuContext, light_model};
+///
+/// #[light_model]
+/// mod falloff {
+///     pub fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32 { 1.0 / (q * d * d + l * d + c) }
+/// }
+///
+/// let ctx = GpuContext::new()?;
+/// let out = ctx.eval(falloff::kernels::attenuation, &[(2.0, 1.0, 0.09, 0.032)])?;
+/// assert!((out[0] - falloff::attenuation(2.0, 1.0, 0.09, 0.032)).abs() < 1e-6);
+/// # Ok::<(), lighting_core::gpu::GpuError>(())
+/// ```
+pub struct GpuContext {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    info: wgpu::AdapterInfo,
+    limits: wgpu::Limits,
+    lost: Arc<Mutex<Option<String>>>,
+    pipelines: Mutex<HashMap<(usize, usize), wgpu::ComputePipeline>>,
+}
+
+impl std::fmt::Debug for GpuContext {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GpuContext").field("adapter", &self.adapter_name()).finish()
+    }
+}
+
+/// Anything that names a kernel: the descriptor or a reference to it.
+pub trait KernelRef {
+    type Args: GpuArgs;
+    type Out: GpuValue;
+    fn kernel(&self) -> &Kernel<Self::Args, Self::Out>;
+}
+
+impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
+    type Args = A;
+    type Out = O;
+    fn kernel(&self) -> &Kernel<A, O> {
+        self
+    }
+}
+
+impl<A: GpuArgs, O: GpuValue> KernelRef for &Kernel<A, O> {
+    type Args = A;
+    type Out = O;
+    fn kernel(&self) -> &Kernel<A, O> {
+        self
+    }
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+impl GpuContext {
+    /// Opens a device on the adapter the environment selects (blocking).
+    pub fn new() -> Result<GpuContext, GpuError> {
+        pollster::block_on(Self::new_async())
+    }
+
+    async fn new_async() -> Result<GpuContext, GpuError> {
+        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        let backends = desc.backends;
+        let instance = wgpu::Instance::new(desc);
+        let adapters = instance.enumerate_adapters(backends).await;
+        let names: Vec<String> = adapters
+            .iter()
+            .map(|a| {
+                let i = a.get_info();
+                format!("{} ({:?})", i.name, i.backend)
+            })
+            .collect();
+        let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().filter(|s| !s.is_empty());
+        let adapter = match &wanted {
+            Some(w) => {
+                let w = w.to_lowercase();
+                adapters
+                    .into_iter()
+                    .find(|a| a.get_info().name.to_lowercase().contains(&w))
+            }
+            None => instance
+                .request_adapter(&wgpu::RequestAdapterOptions {
+                    power_preference: wgpu::PowerPreference::from_env()
+                        .unwrap_or(wgpu::PowerPreference::HighPerformance),
+                    ..Default::default()
+                })
+                .await
+                .ok(),
+        };
+        let Some(adapter) = adapter else {
+            return Err(GpuError::NoAdapter { wanted, available: names });
+        };
+        let info = adapter.get_info();
+        let limits = adapter.limits();
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("lighting-core"),
+                required_features: wgpu::Features::empty(),
+                required_limits: wgpu::Limits {
+                    max_storage_buffer_binding_size: limits.max_storage_buffer_binding_size,
+                    max_buffer_size: limits.max_buffer_size,
+                    ..wgpu::Limits::downlevel_defaults()
+                },
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| GpuError::RequestDevice(e.to_string()))?;
+        let lost = Arc::new(Mutex::new(None));
+        let lost_cb = Arc::clone(&lost);
+        device.set_device_lost_callback(move |reason, message| {
+            *lock(&lost_cb) = Some(format!("{reason:?}: {message}"));
+        });
+        // Errors are caught by error scopes; anything else is logged, not a panic.
+        device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
+            eprintln!("lighting-core: uncaptured wgpu error: {e}");
+        }));
+        let limits = device.limits();
+        Ok(GpuContext {
+            device,
+            queue,
+            info,
+            limits,
+            lost,
+            pipelines: Mutex::new(HashMap::new()),
+        })
+    }
+
+    /// The adapter's name, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
+    pub fn adapter_name(&self) -> &str {
+        &self.info.name
+    }
+
+    /// Everything wgpu knows about the adapter.
+    pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
+        &self.info
+    }
+
+    /// `name (backend, device type)`, for reports.
+    pub fn describe(&self) -> String {
+        format!(
+            "{} ({:?}, {:?}, driver {})",
+            self.info.name, self.info.backend, self.info.device_type, self.info.driver_info
+        )
+    }
+
+    fn check_lost(&self) -> Result<(), GpuError> {
+        match lock(&self.lost).clone() {
+            Some(m) => Err(GpuError::DeviceLost(m)),
+            None => Ok(()),
+        }
+    }
+
+    fn pipeline(&self, name: &str, shader: &'static str) -> Result<wgpu::ComputePipeline, GpuError> {
+        let key = (shader.as_ptr() as usize, shader.len());
+        if let Some(p) = lock(&self.pipelines).get(&key) {
+            return Ok(p.clone());
+        }
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(name),
+            source: wgpu::ShaderSource::Wgsl(shader.into()),
+        });
+        let entry = entry_point(shader);
+        let pipeline = self.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(name),
+            layout: None,
+            module: &module,
+            entry_point: Some(&entry),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Shader { kernel: name.to_string(), message: e.to_string() });
+        }
+        lock(&self.pipelines).insert(key, pipeline.clone());
+        Ok(pipeline)
+    }
+
+    /// Evaluates `kernel` once per argument tuple, on the GPU.
+    pub fn eval<K: KernelRef>(&self, kernel: K, args: &[K::Args]) -> Result<Vec<K::Out>, GpuError> {
+        let k = kernel.kernel();
+        let name = format!("{}::{}", k.module, k.name);
+        let mut words = Vec::with_capacity(args.len() * k.words_in);
+        for a in args {
+            a.write_words(&mut words);
+        }
+        let out = self.run_words(&name, k.shader, &words, args.len(), k.words_in, k.words_out)?;
+        Ok(out.chunks_exact(k.words_out.max(1)).map(K::Out::read_words).collect())
+    }
+
+    /// Runs a kernel shader over `items` items of `words_in` input words each
+    /// and returns `items * words_out` words. Splits the batch into chunks
+    /// that fit the device's dispatch and binding limits.
+    pub fn run_words(
+        &self,
+        name: &str,
+        shader: &'static str,
+        input: &[u32],
+        items: usize,
+        words_in: usize,
+        words_out: usize,
+    ) -> Result<Vec<u32>, GpuError> {
+        self.check_lost()?;
+        if items == 0 {
+            return Ok(Vec::new());
+        }
+        if items > u32::MAX as usize {
+            return Err(GpuError::TooManyItems { kernel: name.to_string(), items });
+        }
+        let max_words = self.limits.max_storage_buffer_binding_size / 4;
+        let widest = words_in.max(words_out).max(1);
+        if widest as u64 > max_words {
+            return Err(GpuError::BatchTooLarge {
+                kernel: name.to_string(),
+                words_per_item: widest,
+                max_words,
+            });
+        }
+        let max_groups = self.limits.max_compute_workgroups_per_dimension as u64;
+        let chunk = (max_words / widest as u64)
+            .min(max_groups * WORKGROUP_SIZE as u64)
+            .max(1) as usize;
+        let pipeline = self.pipeline(name, shader)?;
+        let mut out = Vec::with_capacity(items * words_out);
+        let mut start = 0;
+        while start < items {
+            let n = chunk.min(items - start);
+            let inp = &input[start * words_in..(start + n) * words_in];
+            let got = self.dispatch(name, &pipeline, inp, n, words_out)?;
+            if got.len() != n * words_out {
+                return Err(GpuError::ShapeMismatch {
+                    kernel: name.to_string(),
+                    expected: n * words_out,
+                    got: got.len(),
+                });
+            }
+            out.extend_from_slice(&got);
+            start += n;
+        }
+        self.check_lost()?;
+        Ok(out)
+    }
+
+    fn dispatch(
+        &self,
+        name: &str,
+        pipeline: &wgpu::ComputePipeline,
+        input: &[u32],
+        items: usize,
+        words_out: usize,
+    ) -> Result<Vec<u32>, GpuError> {
+        let device = &self.device;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        // Bindings may not be empty: pad to one word.
+        let mut inp = input.to_vec();
+        if inp.is_empty() {
+            inp.push(0);
+        }
+        let out_bytes = ((items * words_out).max(1) * 4) as u64;
+        let src = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("kernel input"),
+            contents: bytemuck::cast_slice(&inp),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let count = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("kernel count"),
+            contents: bytemuck::cast_slice(&[items as u32, 0, 0, 0]),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let dst = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kernel output"),
+            size: out_bytes,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kernel readback"),
+            size: out_bytes,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let layout = pipeline.get_bind_group_layout(0);
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("kernel bindings"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: src.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: dst.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: count.as_entire_binding() },
+            ],
+        });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("kernel"),
+        });
+        {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("kernel"),
+                timestamp_writes: None,
+            });
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            pass.dispatch_workgroups((items as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
+        }
+        encoder.copy_buffer_to_buffer(&dst, 0, &readback, 0, out_bytes);
+        let index = self.queue.submit([encoder.finish()]);
+        if let Some(e) = pollster::block_on(oom.pop()) {
+            return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
+        }
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Shader { kernel: name.to_string(), message: e.to_string() });
+        }
+        let (tx, rx) = std::sync::mpsc::channel();
+        readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        device
+            .poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None })
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        self.check_lost()?;
+        rx.recv()
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let words = {
+            let view = readback
+                .get_mapped_range(..)
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
+            bytemuck::cast_slice::<u8, u32>(&view).to_vec()
+        };
+        readback.unmap();
+        Ok(words[..items * words_out].to_vec())
+    }
+}
+
+/// The name of the `@compute` entry point of a kernel shader.
+fn entry_point(shader: &str) -> String {
+    shader
+        .split("@compute")
+        .nth(1)
+        .and_then(|rest| rest.split("fn ").nth(1))
+        .and_then(|rest| rest.split('(').next())
+        .map(|s| s.trim().to_string())
+        .unwrap_or_else(|| "kernel_main".to_string())
+}
+
+/// For tests: a context, or `None` after saying loudly why there is none.
+/// With `LIGHTING_REQUIRE_GPU=1` a missing adapter is an error instead.
+///
+/// ```no_run
+/// if let Some(ctx) = lighting_core::gpu::test_context().unwrap() {
+///     println!("testing on {}", ctx.adapter_name());
+/// }
+/// ```
+pub fn test_context() -> Result<Option<GpuContext>, GpuError> {
+    match GpuContext::new() {
+        Ok(ctx) => Ok(Some(ctx)),
+        Err(e) => {
+            if std::env::var("LIGHTING_REQUIRE_GPU").map(|v| v == "1").unwrap_or(false) {
+                Err(e)
+            } else {
+                eprintln!(
+                    "\n*** GPU TEST SKIPPED: {e}\n*** (set LIGHTING_REQUIRE_GPU=1 to make this an error)\n"
+                );
+                Ok(None)
+            }
+        }
+    }
+}
