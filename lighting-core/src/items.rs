@@ -121,6 +121,8 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub cpu: fn(A) -> O,
     /// The f64 twin.
     pub reference: fn(A::Wide) -> O::Wide,
+    /// The error-bound twin (see [`crate::bound`]).
+    pub bound: fn(A::Bound) -> O::Bound,
 }
 
 impl<A: GpuArgs, O: GpuValue> std::fmt::Debug for Kernel<A, O> {

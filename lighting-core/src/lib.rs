@@ -31,7 +31,9 @@ extern crate self as lighting_core;
 pub use glam;
 pub use lighting_macros::light_model;
 
+pub mod bound;
 pub mod gpu;
+pub mod parity;
 mod items;
 mod value;
 

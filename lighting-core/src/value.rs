@@ -2,6 +2,8 @@
 
 use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
 
+use crate::bound::{BVec2, BVec3, BVec4, B};
+
 /// One lane of a value, for comparing results: floats by ULP, the rest exactly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Lane {
@@ -33,6 +35,12 @@ pub trait GpuValue: Copy + std::fmt::Debug + 'static {
     fn lanes(&self, out: &mut Vec<Lane>);
     /// The lanes of the wide twin, as f64.
     fn wide_lanes(wide: &Self::Wide, out: &mut Vec<f64>);
+    /// The type in the error-bound twin (`f32 -> B`, `Vec3 -> BVec3`).
+    type Bound: Copy + std::fmt::Debug;
+    /// This value as an exact input of the error-bound twin.
+    fn to_bound(&self) -> Self::Bound;
+    /// The lanes of a bound-twin value.
+    fn bound_lanes(b: &Self::Bound, out: &mut Vec<B>);
 }
 
 impl GpuValue for f32 {
@@ -52,6 +60,13 @@ impl GpuValue for f32 {
     }
     fn wide_lanes(w: &f64, out: &mut Vec<f64>) {
         out.push(*w);
+    }
+    type Bound = B;
+    fn to_bound(&self) -> B {
+        B::input(*self)
+    }
+    fn bound_lanes(b: &B, out: &mut Vec<B>) {
+        out.push(*b);
     }
 }
 
@@ -73,6 +88,13 @@ impl GpuValue for i32 {
     fn wide_lanes(w: &i32, out: &mut Vec<f64>) {
         out.push(*w as f64);
     }
+    type Bound = i32;
+    fn to_bound(&self) -> i32 {
+        *self
+    }
+    fn bound_lanes(b: &i32, out: &mut Vec<B>) {
+        out.push(B::exact(*b as f64));
+    }
 }
 
 impl GpuValue for u32 {
@@ -92,6 +114,13 @@ impl GpuValue for u32 {
     }
     fn wide_lanes(w: &u32, out: &mut Vec<f64>) {
         out.push(*w as f64);
+    }
+    type Bound = u32;
+    fn to_bound(&self) -> u32 {
+        *self
+    }
+    fn bound_lanes(b: &u32, out: &mut Vec<B>) {
+        out.push(B::exact(*b as f64));
     }
 }
 
@@ -113,10 +142,17 @@ impl GpuValue for bool {
     fn wide_lanes(w: &bool, out: &mut Vec<f64>) {
         out.push(if *w { 1.0 } else { 0.0 });
     }
+    type Bound = bool;
+    fn to_bound(&self) -> bool {
+        *self
+    }
+    fn bound_lanes(b: &bool, out: &mut Vec<B>) {
+        out.push(B::exact(if *b { 1.0 } else { 0.0 }));
+    }
 }
 
 macro_rules! vec_value {
-    ($v:ty, $d:ty, $n:expr, [$($c:ident),*]) => {
+    ($v:ty, $d:ty, $b:ty, $n:expr, [$($c:ident),*]) => {
         impl GpuValue for $v {
             type Wide = $d;
             const WORDS: usize = $n;
@@ -135,6 +171,13 @@ macro_rules! vec_value {
             }
             fn wide_lanes(w: &$d, out: &mut Vec<f64>) {
                 $(out.push(w.$c);)*
+            }
+            type Bound = $b;
+            fn to_bound(&self) -> $b {
+                <$b>::input(*self)
+            }
+            fn bound_lanes(b: &$b, out: &mut Vec<B>) {
+                $(out.push(b.$c);)*
             }
         }
     };
@@ -159,9 +202,9 @@ impl AsDVec<DVec4> for Vec4 {
     }
 }
 
-vec_value!(Vec2, DVec2, 2, [x, y]);
-vec_value!(Vec3, DVec3, 3, [x, y, z]);
-vec_value!(Vec4, DVec4, 4, [x, y, z, w]);
+vec_value!(Vec2, DVec2, BVec2, 2, [x, y]);
+vec_value!(Vec3, DVec3, BVec3, 3, [x, y, z]);
+vec_value!(Vec4, DVec4, BVec4, 4, [x, y, z, w]);
 
 impl<T: GpuValue, const N: usize> GpuValue for [T; N] {
     type Wide = [T::Wide; N];
@@ -187,6 +230,15 @@ impl<T: GpuValue, const N: usize> GpuValue for [T; N] {
             T::wide_lanes(v, out);
         }
     }
+    type Bound = [T::Bound; N];
+    fn to_bound(&self) -> Self::Bound {
+        std::array::from_fn(|i| self[i].to_bound())
+    }
+    fn bound_lanes(b: &Self::Bound, out: &mut Vec<B>) {
+        for v in b {
+            T::bound_lanes(v, out);
+        }
+    }
 }
 
 /// The argument tuple of a kernel: `(f32,)`, `(f32, Vec3)`, ...
@@ -200,6 +252,8 @@ impl<T: GpuValue, const N: usize> GpuValue for [T; N] {
 /// ```
 pub trait GpuArgs: Copy + std::fmt::Debug + 'static {
     type Wide: Copy + std::fmt::Debug;
+    type Bound: Copy + std::fmt::Debug;
+    fn to_bound(&self) -> Self::Bound;
     const WORDS: usize;
     fn write_words(&self, out: &mut Vec<u32>);
     fn widen(&self) -> Self::Wide;
@@ -209,6 +263,11 @@ macro_rules! args_tuple {
     ($($t:ident $i:tt),*) => {
         impl<$($t: GpuValue),*> GpuArgs for ($($t,)*) {
             type Wide = ($($t::Wide,)*);
+            type Bound = ($($t::Bound,)*);
+            #[allow(clippy::unused_unit)]
+            fn to_bound(&self) -> Self::Bound {
+                ($(self.$i.to_bound(),)*)
+            }
             const WORDS: usize = 0 $(+ $t::WORDS)*;
             #[allow(unused_variables)]
             fn write_words(&self, out: &mut Vec<u32>) {

@@ -361,6 +361,7 @@ fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, error
     let ident = &module.ident;
     let unsafety = &module.unsafety;
     let twin_items = twin::twin(items);
+    let bound_items = twin::bound_twin(items);
     let compile_errors = errors.into_error().map(|e| e.to_compile_error());
     let mod_name = ident.to_string();
 
@@ -419,6 +420,14 @@ fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, error
                 #(#twin_items)*
             }
 
+            /// The error-bound twin of every item (see `lighting_core::bound`):
+            /// first-order bounds on the CPU, GPU and f64 errors of each result.
+            #[doc(hidden)]
+            #[allow(dead_code, unused_imports, unused_mut, unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            pub mod __bound {
+                #(#bound_items)*
+            }
+
             /// One descriptor per function: its compute-shader wrapper, its CPU
             /// function and its f64 twin, for evaluation on a GPU.
             #[allow(non_upper_case_globals, clippy::all)]
@@ -434,6 +443,7 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
     let name = format_ident!("{}", f.name);
     let cpu = format_ident!("__cpu_{}", f.name);
     let reference = format_ident!("__f64_{}", f.name);
+    let bound = format_ident!("__bound_{}", f.name);
     let arg_tys: Vec<TokenStream> = f.params.iter().map(|p| rust_ty(&p.ty, model)).collect();
     let args_ty = quote!((#(#arg_tys,)*));
     let ret_ty = rust_ty(&f.ret, model);
@@ -457,6 +467,7 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
             ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },
             cpu: #cpu,
             reference: #reference,
+            bound: #bound,
         };
         #[allow(non_snake_case)]
         fn #cpu(a: #args_ty) -> #ret_ty {
@@ -465,6 +476,10 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
         #[allow(non_snake_case)]
         fn #reference(a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
             super::f64::#name(#(a.#idx),*)
+        }
+        #[allow(non_snake_case)]
+        fn #bound(a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
+            super::__bound::#name(#(a.#idx),*)
         }
     }
 }

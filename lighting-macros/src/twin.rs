@@ -119,3 +119,231 @@ mod tests {
         assert!(s.contains("DVec3") && s.contains("dvec3") && s.contains("DVec2 as V2"), "{s}");
     }
 }
+
+/// The error-bound twin: `f32 -> lighting_core::bound::B`,
+/// `VecN -> lighting_core::bound::BVecN`, literals to `B::lit`, casts through
+/// `lighting_core::bound::Cast`, constants from their f32/f64 pair.
+pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
+    let mut aliases = std::collections::HashMap::new();
+    let mut out = Vec::new();
+    for item in items {
+        if let syn::Item::Use(u) = item {
+            let mut leaves = Vec::new();
+            use_leaves(&u.tree, &mut Vec::new(), &mut leaves);
+            for (prefix, ident, alias) in leaves {
+                let target = match ident.as_str() {
+                    "Vec2" | "Vec3" | "Vec4" | "vec2" | "vec3" | "vec4" => {
+                        let b = format!("{}{}", if ident.starts_with('V') { "BVec" } else { "bvec" }, &ident[ident.len() - 1..]);
+                        aliases.insert(alias.clone(), ident.clone());
+                        format!("::lighting_core::bound::{b}")
+                    }
+                    _ if prefix.iter().any(|s| s == "consts") => format!("::lighting_core::bound::consts::{ident}"),
+                    _ => continue,
+                };
+                let tokens: proc_macro2::TokenStream =
+                    format!("use {target} as {alias};").parse().unwrap_or_default();
+                if let Ok(item) = syn::parse2::<syn::Item>(tokens) {
+                    out.push(item);
+                }
+            }
+        }
+    }
+    for item in items {
+        match item {
+            syn::Item::Use(_) => {}
+            syn::Item::Const(c) => {
+                let name = &c.ident;
+                let vis = &c.vis;
+                let attrs = &c.attrs;
+                let kind = const_kind(&c.ty, &aliases);
+                let tokens = match kind {
+                    Some(b) => {
+                        let b: proc_macro2::TokenStream = b.parse().unwrap_or_default();
+                        quote::quote! { #(#attrs)* #vis const #name: #b = #b::from_pair(super::#name, super::f64::#name); }
+                    }
+                    None => {
+                        let mut c = c.clone();
+                        ToBound.visit_item_const_mut(&mut c);
+                        quote::quote!(#c)
+                    }
+                };
+                if let Ok(item) = syn::parse2::<syn::Item>(tokens) {
+                    out.push(item);
+                }
+            }
+            syn::Item::Struct(s) => {
+                let mut s = s.clone();
+                s.attrs.retain(|a| !a.path().is_ident("derive"));
+                s.attrs.push(syn::parse_quote!(#[derive(Clone, Copy, Debug, Default, PartialEq)]));
+                ToBound.visit_item_struct_mut(&mut s);
+                out.push(syn::Item::Struct(s));
+            }
+            other => {
+                let mut other = other.clone();
+                ToBound.visit_item_mut(&mut other);
+                out.push(other);
+            }
+        }
+    }
+    out
+}
+
+fn use_leaves(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut Vec<(Vec<String>, String, String)>) {
+    match tree {
+        syn::UseTree::Path(p) => {
+            prefix.push(p.ident.to_string());
+            use_leaves(&p.tree, prefix, out);
+            prefix.pop();
+        }
+        syn::UseTree::Group(g) => g.items.iter().for_each(|t| use_leaves(t, prefix, out)),
+        syn::UseTree::Name(n) => out.push((prefix.clone(), n.ident.to_string(), n.ident.to_string())),
+        syn::UseTree::Rename(r) => out.push((prefix.clone(), r.ident.to_string(), r.rename.to_string())),
+        syn::UseTree::Glob(_) => {}
+    }
+}
+
+/// `Some(bound type)` for f32 and glam vector constants.
+fn const_kind(ty: &syn::Type, aliases: &std::collections::HashMap<String, String>) -> Option<String> {
+    let syn::Type::Path(p) = ty else { return None };
+    let last = p.path.segments.last()?.ident.to_string();
+    let glam = p.path.segments.iter().any(|s| s.ident == "glam");
+    let resolved = if p.path.segments.len() == 1 {
+        if last == "f32" {
+            return Some("::lighting_core::bound::B".into());
+        }
+        aliases.get(&last).cloned()?
+    } else if glam {
+        last
+    } else {
+        return None;
+    };
+    match resolved.as_str() {
+        "Vec2" | "Vec3" | "Vec4" => Some(format!("::lighting_core::bound::BVec{}", &resolved[3..])),
+        _ => None,
+    }
+}
+
+struct ToBound;
+
+fn float_digits(d: &str) -> String {
+    if d.contains('.') || d.contains('e') || d.contains('E') {
+        d.to_string()
+    } else {
+        format!("{d}.0")
+    }
+}
+
+fn bound_path(s: &str) -> syn::Path {
+    syn::parse_str(s).unwrap_or_else(|_| syn::parse_quote!(::lighting_core::bound::B))
+}
+
+fn rewrite_path(path: &mut syn::Path) {
+    let segs: Vec<String> = path.segments.iter().map(|s| s.ident.to_string()).collect();
+    if segs.is_empty() {
+        return;
+    }
+    // std::f32::consts::PI
+    if let Some(i) = segs.windows(2).position(|w| w[0] == "f32" && w[1] == "consts") {
+        if let Some(name) = segs.get(i + 2) {
+            *path = bound_path(&format!("::lighting_core::bound::consts::{name}"));
+            return;
+        }
+    }
+    if segs[0] == "f32" && path.leading_colon.is_none() {
+        let rest: Vec<String> = segs[1..].to_vec();
+        let mut s = "::lighting_core::bound::B".to_string();
+        for r in rest {
+            s.push_str("::");
+            s.push_str(&r);
+        }
+        *path = bound_path(&s);
+        return;
+    }
+    if let Some(g) = segs.iter().position(|s| s == "glam") {
+        if let Some(item) = segs.get(g + 1) {
+            let b = match item.as_str() {
+                "Vec2" | "Vec3" | "Vec4" => format!("BVec{}", &item[3..]),
+                "vec2" | "vec3" | "vec4" => format!("bvec{}", &item[3..]),
+                _ => return,
+            };
+            let mut s = format!("::lighting_core::bound::{b}");
+            for r in &segs[g + 2..] {
+                s.push_str("::");
+                s.push_str(r);
+            }
+            *path = bound_path(&s);
+        }
+    }
+}
+
+impl VisitMut for ToBound {
+    fn visit_path_mut(&mut self, path: &mut syn::Path) {
+        visit_mut::visit_path_mut(self, path);
+        rewrite_path(path);
+    }
+
+    fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
+        match e {
+            syn::Expr::Lit(l) => {
+                let digits = match &l.lit {
+                    syn::Lit::Float(f) if f.suffix() == "" || f.suffix() == "f32" => Some(f.base10_digits().to_string()),
+                    syn::Lit::Int(i) if i.suffix() == "f32" => Some(i.base10_digits().to_string()),
+                    _ => None,
+                };
+                if let Some(d) = digits {
+                    let d = float_digits(&d);
+                    let wide = syn::LitFloat::new(&format!("{d}f64"), l.lit.span());
+                    let narrow = syn::LitFloat::new(&format!("{d}f32"), l.lit.span());
+                    *e = syn::parse_quote!(::lighting_core::bound::B::lit(#wide, #narrow));
+                }
+            }
+            syn::Expr::Cast(c) => {
+                self.visit_expr_mut(&mut c.expr);
+                let target = match &*c.ty {
+                    syn::Type::Path(p) => p.path.segments.last().map(|s| s.ident.to_string()),
+                    _ => None,
+                };
+                let f = match target.as_deref() {
+                    Some("f32") => "to_b",
+                    Some("i32") => "to_i32",
+                    Some("u32") => "to_u32",
+                    Some("usize") => "to_usize",
+                    _ => return,
+                };
+                let f = syn::Ident::new(f, Span::call_site());
+                let inner = &c.expr;
+                *e = syn::parse_quote!(::lighting_core::bound::Cast::#f(#inner));
+            }
+            _ => visit_mut::visit_expr_mut(self, e),
+        }
+    }
+}
+
+#[cfg(test)]
+mod bound_tests {
+    use super::*;
+    use quote::quote;
+
+    #[test]
+    fn bound_twin_rewrites_literals_types_casts_and_consts() {
+        let items: syn::File = syn::parse2(quote! {
+            use lighting_core::glam::{Vec3, vec3};
+            use std::f32::consts::PI;
+            pub const EPS: f32 = 1.0e-4;
+            pub const UP: Vec3 = Vec3::Y;
+            fn f(a: f32, n: i32) -> f32 { let v = vec3(1.0, 2.0, 3.0); a * 2.0 + n as f32 + f32::MAX + PI + v.x }
+        })
+        .unwrap();
+        let out = bound_twin(&items.items);
+        let s = quote!(#(#out)*).to_string();
+        assert!(s.contains("use :: lighting_core :: bound :: BVec3 as Vec3"), "{s}");
+        assert!(s.contains("use :: lighting_core :: bound :: bvec3 as vec3"), "{s}");
+        assert!(s.contains("use :: lighting_core :: bound :: consts :: PI as PI"), "{s}");
+        assert!(s.contains("B :: from_pair (super :: EPS , super :: f64 :: EPS)"), "{s}");
+        assert!(s.contains("BVec3 :: from_pair (super :: UP"), "{s}");
+        assert!(s.contains("B :: lit (2.0f64 , 2.0f32)"), "{s}");
+        assert!(s.contains("Cast :: to_b (n)"), "{s}");
+        assert!(s.contains(":: lighting_core :: bound :: B :: MAX"), "{s}");
+        assert!(s.contains("a : :: lighting_core :: bound :: B"), "{s}");
+    }
+}

@@ -19,3 +19,12 @@ fn attenuation_runs_on_the_gpu() {
         assert!((c - g).abs() <= 4.0 * f32::EPSILON * c.abs(), "{a:?}: cpu {c} gpu {g}");
     }
 }
+
+#[test]
+fn attenuation_parity_report() {
+    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else { return };
+    let args: Vec<(f32, f32, f32, f32)> = (0..1000).map(|i| (i as f32 * 0.1, 1.0, 0.09, 0.032)).collect();
+    let report = lighting_core::parity::check(&ctx, falloff::kernels::attenuation, &args).expect("parity");
+    println!("{report}");
+    report.assert_within_bounds();
+}

@@ -1,0 +1,768 @@
+//! Running error bounds: the acceptance interval of every result, per input.
+//!
+//! `#[light_model]` emits a third twin of each function (beside the f32 code
+//! and the f64 twin) in which `f32` becomes [`B`] and `VecN` becomes
+//! [`BVec2`]/[`BVec3`]/[`BVec4`]. A [`B`] carries the value (in f64) and three
+//! first-order error bounds, propagated operation by operation (Wilkinson's
+//! running error analysis):
+//!
+//! - `ec`: how far the CPU's f32 evaluation may be from the exact result
+//!   (IEEE 754: `+ - * / sqrt` correctly rounded, 0.5 ULP; libm's
+//!   transcendental functions 1 ULP);
+//! - `eg`: how far a GPU's f32 evaluation may be, by the WGSL accuracy rules
+//!   (division 2.5 ULP, `sqrt` inherited from `1/inverseSqrt`, `exp` 3+2|x| ULP,
+//!   `log` 2^-21 absolute on [0.5, 2] else 3 ULP, `sin`/`cos` 2^-11 absolute on
+//!   [-π, π], `atan`/`atan2` 4096 ULP, `pow` inherited from
+//!   `exp2(y * log2(x))`, everything else inherited from its formula;
+//!   subnormal results may flush to zero; fusing into fma is never less
+//!   accurate, so it stays inside the bound);
+//! - `ef`: how far the f64 twin may be (0.5 ULP of f64 per operation).
+//!
+//! The parity harness accepts a CPU-vs-GPU difference up to `ec + eg`, a
+//! GPU-vs-f64 one up to `eg + ef`, and so on: bounds derived from the rules,
+//! not tuned epsilons. Where an input sits so close to a branch or a
+//! discontinuity (`if a < b`, `floor`, `as i32`) that the errors could send an
+//! evaluation the other way, or outside an operation's WGSL domain, the lane
+//! is flagged and reported instead of asserted.
+
+use std::cell::Cell;
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
+
+thread_local! {
+    static AMBIGUOUS: Cell<u32> = const { Cell::new(0) };
+    static OUT_OF_DOMAIN: Cell<u32> = const { Cell::new(0) };
+}
+
+/// What the running analysis noticed during one evaluation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Flags {
+    /// Comparisons or discontinuities the error bounds straddle.
+    pub ambiguous: u32,
+    /// Operations outside their WGSL accuracy domain (f32 overflow,
+    /// `sin` beyond [-π, π], `pow` of a non-positive base, ...).
+    pub out_of_domain: u32,
+}
+
+/// Clears the flags (call before evaluating one input).
+pub fn reset_flags() {
+    AMBIGUOUS.with(|c| c.set(0));
+    OUT_OF_DOMAIN.with(|c| c.set(0));
+}
+
+/// The flags raised since the last [`reset_flags`].
+pub fn flags() -> Flags {
+    Flags {
+        ambiguous: AMBIGUOUS.with(|c| c.get()),
+        out_of_domain: OUT_OF_DOMAIN.with(|c| c.get()),
+    }
+}
+
+fn flag_ambiguous() {
+    AMBIGUOUS.with(|c| c.set(c.get() + 1));
+}
+
+fn flag_domain() {
+    OUT_OF_DOMAIN.with(|c| c.set(c.get() + 1));
+}
+
+const F32_MIN_NORMAL: f64 = 1.175_494_350_822_287_5e-38;
+
+/// The spacing of f32 values at `r` (the ULP at `r`).
+pub fn ulp32(r: f64) -> f64 {
+    let a = r.abs();
+    if !a.is_finite() {
+        return f64::INFINITY;
+    }
+    if a < F32_MIN_NORMAL {
+        return 2f64.powi(-149);
+    }
+    let e = a.log2().floor() as i32;
+    // log2 may round up at exact powers of two from below.
+    let e = if 2f64.powi(e) > a { e - 1 } else { e };
+    2f64.powi(e - 23)
+}
+
+/// The spacing of f64 values at `r`.
+pub fn ulp64(r: f64) -> f64 {
+    let a = r.abs();
+    if !a.is_finite() {
+        return f64::INFINITY;
+    }
+    if a < f64::MIN_POSITIVE {
+        return 2f64.powi(-1074);
+    }
+    let e = a.log2().floor() as i32;
+    let e = if 2f64.powi(e) > a { e - 1 } else { e };
+    2f64.powi(e - 52)
+}
+
+/// A value with first-order error bounds for the CPU, the GPU and the f64 twin.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct B {
+    /// The value, evaluated in f64.
+    pub v: f64,
+    /// Bound on |CPU f32 result - exact|.
+    pub ec: f64,
+    /// Bound on |GPU f32 result - exact| under the WGSL accuracy rules.
+    pub eg: f64,
+    /// Bound on |f64 twin - exact|.
+    pub ef: f64,
+}
+
+/// Rounding added by one operation with result `r`: CPU `cpu_ulps` and GPU
+/// `gpu_ulps` of f32, f64 `f64_ulps` of f64.
+fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) -> B {
+    if !r.is_finite() || r.abs() > f32::MAX as f64 {
+        flag_domain();
+    }
+    let u = ulp32(r);
+    // Any result may be flushed to zero on the GPU if it is subnormal.
+    let flush = if r.abs() < F32_MIN_NORMAL { r.abs().max(F32_MIN_NORMAL) } else { 0.0 };
+    B {
+        v: r,
+        ec: prop[0] + cpu_ulps * u,
+        eg: prop[1] + gpu_ulps * u + flush,
+        ef: prop[2] + f64_ulps * ulp64(r),
+    }
+}
+
+impl B {
+    /// An exact input (a kernel argument). A subnormal input may be flushed on the GPU.
+    pub fn input(x: f32) -> B {
+        let v = x as f64;
+        let eg = if v != 0.0 && v.abs() < F32_MIN_NORMAL { v.abs() } else { 0.0 };
+        B { v, ec: 0.0, eg, ef: 0.0 }
+    }
+
+    /// A literal: `exact` as the f64 twin reads it, `rounded` as f32 code reads it.
+    pub const fn lit(exact: f64, rounded: f32) -> B {
+        let d = exact - rounded as f64;
+        let d = if d < 0.0 { -d } else { d };
+        B { v: exact, ec: d, eg: d, ef: 0.0 }
+    }
+
+    /// A constant of the model: its f32 value and its f64 twin's value.
+    pub const fn from_pair(f32_value: f32, f64_value: f64) -> B {
+        B::lit(f64_value, f32_value)
+    }
+
+    /// An exactly known value.
+    pub const fn exact(v: f64) -> B {
+        B { v, ec: 0.0, eg: 0.0, ef: 0.0 }
+    }
+
+    pub const MAX: B = B::exact(f32::MAX as f64);
+    pub const MIN: B = B::exact(f32::MIN as f64);
+    pub const EPSILON: B = B::exact(f32::EPSILON as f64);
+    pub const MIN_POSITIVE: B = B::exact(f32::MIN_POSITIVE as f64);
+
+    fn errs(self) -> [f64; 3] {
+        [self.ec, self.eg, self.ef]
+    }
+
+    fn map(self, f: impl Fn(f64) -> f64) -> [f64; 3] {
+        [f(self.ec), f(self.eg), f(self.ef)]
+    }
+
+    /// The largest of the three bounds.
+    pub fn worst(self) -> f64 {
+        self.ec.max(self.eg).max(self.ef)
+    }
+
+    fn discontinuity(self, f: impl Fn(f64) -> f64) {
+        let e = self.worst();
+        if e > 0.0 && f(self.v - e) != f(self.v + e) {
+            flag_ambiguous();
+        }
+    }
+
+    fn piecewise(self, f: impl Fn(f64) -> f64) -> B {
+        self.discontinuity(&f);
+        B { v: f(self.v), ec: 0.0, eg: 0.0, ef: 0.0 }
+    }
+
+    pub fn abs(self) -> B {
+        B { v: self.v.abs(), ..self }
+    }
+    pub fn sqrt(self) -> B {
+        if self.v < 0.0 {
+            flag_domain();
+        }
+        let r = self.v.max(0.0).sqrt();
+        let prop = self.map(|e| {
+            if self.v > e {
+                e / ((self.v - e).sqrt() + r)
+            } else {
+                (self.v.max(0.0) + e).sqrt()
+            }
+        });
+        // WGSL: sqrt is inherited from 1 / inverseSqrt(x): 2 ULP, then 2.5 ULP.
+        let mut out = rounded(r, prop, 0.5, 2.5, 0.5);
+        out.eg += 2.0 * f32::EPSILON as f64 * r;
+        out
+    }
+    pub fn recip(self) -> B {
+        B::exact(1.0) / self
+    }
+    fn exp_with(self, base_ln: f64, f: impl Fn(f64) -> f64) -> B {
+        let r = f(self.v);
+        let prop = self.map(|e| r * ((base_ln * e).exp() - 1.0));
+        rounded(r, prop, 1.0, 3.0 + 2.0 * self.v.abs(), 1.0)
+    }
+    pub fn exp(self) -> B {
+        self.exp_with(1.0, f64::exp)
+    }
+    pub fn exp2(self) -> B {
+        self.exp_with(std::f64::consts::LN_2, f64::exp2)
+    }
+    fn log_with(self, scale: f64, f: impl Fn(f64) -> f64) -> B {
+        if self.v <= 0.0 {
+            flag_domain();
+            return B { v: f(self.v), ec: f64::INFINITY, eg: f64::INFINITY, ef: f64::INFINITY };
+        }
+        let r = f(self.v);
+        let prop = self.map(|e| if self.v > e { scale * (self.v / (self.v - e)).ln() } else { f64::INFINITY });
+        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        if (0.5..=2.0).contains(&self.v) {
+            out.eg += 2f64.powi(-21);
+        } else {
+            out.eg += 3.0 * ulp32(r);
+        }
+        out
+    }
+    pub fn ln(self) -> B {
+        self.log_with(1.0, f64::ln)
+    }
+    pub fn log2(self) -> B {
+        self.log_with(std::f64::consts::LOG2_E, f64::log2)
+    }
+    pub fn powf(self, y: B) -> B {
+        if self.v <= 0.0 {
+            // WGSL pow goes through log2(x): undefined for x <= 0.
+            flag_domain();
+        }
+        let r = self.v.powf(y.v);
+        let x = self.v;
+        let dx = if x != 0.0 { (y.v * r / x).abs() } else { f64::INFINITY };
+        let dy = if x > 0.0 { (r * x.ln()).abs() } else { 0.0 };
+        let prop = [dx * self.ec + dy * y.ec, 0.0, dx * self.ef + dy * y.ef];
+        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        // GPU: inherited from exp2(y * log2(x)).
+        if x > 0.0 {
+            out.eg = (y * self.log2()).exp2().eg;
+        } else {
+            out.eg = f64::INFINITY;
+        }
+        out
+    }
+    pub fn powi(self, n: i32) -> B {
+        // compiler-rt's __powisf2, which the WGSL helper repeats.
+        let mut a = self;
+        let mut b = n;
+        let mut r = B::exact(1.0);
+        loop {
+            if b & 1 != 0 {
+                r = r * a;
+            }
+            b /= 2;
+            if b == 0 {
+                break;
+            }
+            a = a * a;
+        }
+        if n < 0 {
+            B::exact(1.0) / r
+        } else {
+            r
+        }
+    }
+    fn trig(self, f: impl Fn(f64) -> f64, lipschitz: f64) -> B {
+        let r = f(self.v);
+        let prop = self.map(|e| (lipschitz * e).min(2.0));
+        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        if self.v.abs() <= std::f64::consts::PI {
+            out.eg += 2f64.powi(-11);
+        } else {
+            flag_domain();
+            out.eg = f64::INFINITY;
+        }
+        out
+    }
+    pub fn sin(self) -> B {
+        self.trig(f64::sin, 1.0)
+    }
+    pub fn cos(self) -> B {
+        self.trig(f64::cos, 1.0)
+    }
+    pub fn tan(self) -> B {
+        let r = self.v.tan();
+        let d = 1.0 + r * r;
+        let mut out = rounded(r, self.map(|e| d * e), 1.0, 0.0, 1.0);
+        out.eg = (self.sin() / self.cos()).eg;
+        out
+    }
+    fn atan_like(r: f64, prop: [f64; 3]) -> B {
+        rounded(r, prop, 1.0, 4096.0, 1.0)
+    }
+    pub fn atan(self) -> B {
+        let d = 1.0 / (1.0 + self.v * self.v);
+        B::atan_like(self.v.atan(), self.map(|e| d * e))
+    }
+    pub fn atan2(self, x: B) -> B {
+        let (yv, xv) = (self.v, x.v);
+        let n = xv * xv + yv * yv;
+        if n == 0.0 {
+            flag_domain();
+        }
+        let prop = [
+            (xv.abs() * self.ec + yv.abs() * x.ec) / n,
+            (xv.abs() * self.eg + yv.abs() * x.eg) / n,
+            (xv.abs() * self.ef + yv.abs() * x.ef) / n,
+        ];
+        B::atan_like(yv.atan2(xv), prop)
+    }
+    fn inv_trig(self, f: impl Fn(f64) -> f64, gpu: impl Fn(B) -> B) -> B {
+        if self.v.abs() > 1.0 {
+            flag_domain();
+        }
+        let r = f(self.v);
+        let s = (1.0 - self.v * self.v).max(0.0).sqrt();
+        let prop = self.map(|e| if s > e { e / (s - e) } else { std::f64::consts::PI });
+        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        out.eg = gpu(self).eg;
+        out
+    }
+    pub fn asin(self) -> B {
+        // WGSL: inherited from atan2(x, sqrt(1 - x * x)).
+        self.inv_trig(f64::asin, |x| x.atan2((B::exact(1.0) - x * x).sqrt()))
+    }
+    pub fn acos(self) -> B {
+        self.inv_trig(f64::acos, |x| (B::exact(1.0) - x * x).sqrt().atan2(x))
+    }
+    fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, gpu: B) -> B {
+        let r = f(self.v);
+        let mut out = rounded(r, self.map(|e| d * e * (1.0 + e)), 1.0, 0.0, 1.0);
+        out.eg = gpu.eg;
+        out
+    }
+    pub fn sinh(self) -> B {
+        let g = (self.exp() - (-self).exp()) * B::exact(0.5);
+        self.hyperbolic(f64::sinh, self.v.cosh(), g)
+    }
+    pub fn cosh(self) -> B {
+        let g = (self.exp() + (-self).exp()) * B::exact(0.5);
+        self.hyperbolic(f64::cosh, self.v.sinh().abs().max(self.v.cosh()), g)
+    }
+    pub fn tanh(self) -> B {
+        let g = self.sinh() / self.cosh();
+        let t = self.v.tanh();
+        self.hyperbolic(f64::tanh, 1.0 - t * t, g)
+    }
+    pub fn floor(self) -> B {
+        self.piecewise(f64::floor)
+    }
+    pub fn ceil(self) -> B {
+        self.piecewise(f64::ceil)
+    }
+    pub fn trunc(self) -> B {
+        self.piecewise(f64::trunc)
+    }
+    pub fn round(self) -> B {
+        self.piecewise(f64::round)
+    }
+    pub fn signum(self) -> B {
+        self.piecewise(f64::signum)
+    }
+    pub fn fract(self) -> B {
+        self.discontinuity(f64::trunc);
+        B { v: self.v - self.v.trunc(), ..self }
+    }
+    pub fn min(self, o: B) -> B {
+        let v = if self.v < o.v { self.v } else { o.v };
+        B { v, ec: self.ec.max(o.ec), eg: self.eg.max(o.eg), ef: self.ef.max(o.ef) }
+    }
+    pub fn max(self, o: B) -> B {
+        let v = if self.v > o.v { self.v } else { o.v };
+        B { v, ec: self.ec.max(o.ec), eg: self.eg.max(o.eg), ef: self.ef.max(o.ef) }
+    }
+    pub fn clamp(self, lo: B, hi: B) -> B {
+        self.max(lo).min(hi)
+    }
+    pub fn mul_add(self, a: B, b: B) -> B {
+        // CPU and f64: one rounding (fused). GPU: inherited from x * a + b.
+        let r = self.v * a.v + b.v;
+        let p = |ex: f64, ea: f64, eb: f64| self.v.abs() * ea + a.v.abs() * ex + ex * ea + eb;
+        let prop = [p(self.ec, a.ec, b.ec), 0.0, p(self.ef, a.ef, b.ef)];
+        let mut out = rounded(r, prop, 0.5, 0.0, 0.5);
+        out.eg = (self * a + b).eg;
+        out
+    }
+    pub fn to_radians(self) -> B {
+        self * B::lit(std::f64::consts::PI / 180.0, std::f32::consts::PI / 180.0)
+    }
+    pub fn to_degrees(self) -> B {
+        self * B::lit(180.0 / std::f64::consts::PI, 57.295_78)
+    }
+
+    fn compare(self, o: B) -> std::cmp::Ordering {
+        let e = (self.ec + o.ec).max(self.eg + o.eg).max(self.ef + o.ef);
+        if e > 0.0 && (self.v - o.v).abs() <= e {
+            flag_ambiguous();
+        }
+        self.v.partial_cmp(&o.v).unwrap_or(std::cmp::Ordering::Equal)
+    }
+}
+
+impl PartialEq for B {
+    fn eq(&self, o: &B) -> bool {
+        self.compare(*o);
+        self.v == o.v
+    }
+}
+
+impl PartialOrd for B {
+    fn partial_cmp(&self, o: &B) -> Option<std::cmp::Ordering> {
+        if self.v.is_nan() || o.v.is_nan() {
+            return None;
+        }
+        Some(self.compare(*o))
+    }
+}
+
+impl Add for B {
+    type Output = B;
+    fn add(self, o: B) -> B {
+        let r = self.v + o.v;
+        rounded(r, [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef], 0.5, 0.5, 0.5)
+    }
+}
+
+impl Sub for B {
+    type Output = B;
+    fn sub(self, o: B) -> B {
+        let r = self.v - o.v;
+        rounded(r, [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef], 0.5, 0.5, 0.5)
+    }
+}
+
+impl Mul for B {
+    type Output = B;
+    fn mul(self, o: B) -> B {
+        let r = self.v * o.v;
+        let p = |a: f64, b: f64| self.v.abs() * b + o.v.abs() * a + a * b;
+        rounded(r, [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)], 0.5, 0.5, 0.5)
+    }
+}
+
+impl Div for B {
+    type Output = B;
+    fn div(self, o: B) -> B {
+        let r = self.v / o.v;
+        let b = o.v.abs();
+        let p = |ea: f64, eb: f64| {
+            if b > eb {
+                (self.v.abs() * eb + b * ea) / (b * (b - eb))
+            } else {
+                f64::INFINITY
+            }
+        };
+        // WGSL: 2.5 ULP for |y| in [2^-126, 2^126], unbounded outside.
+        let in_range = (F32_MIN_NORMAL..=2f64.powi(126)).contains(&b);
+        if !in_range {
+            flag_domain();
+        }
+        let mut out = rounded(r, [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)], 0.5, 2.5, 0.5);
+        if !in_range {
+            out.eg = f64::INFINITY;
+        }
+        out
+    }
+}
+
+impl Rem for B {
+    type Output = B;
+    fn rem(self, o: B) -> B {
+        // Rust's % is exact (fmod); WGSL's is x - y * trunc(x / y).
+        let q = self / o;
+        q.discontinuity(f64::trunc);
+        let t = q.v.trunc();
+        let r = self.v % o.v;
+        let prop = [self.ec + t.abs() * o.ec, 0.0, self.ef + t.abs() * o.ef];
+        let mut out = rounded(r, prop, 0.0, 0.0, 0.0);
+        out.eg = (self - o * B::exact(t)).eg + t.abs() * o.eg;
+        out
+    }
+}
+
+impl Neg for B {
+    type Output = B;
+    fn neg(self) -> B {
+        B { v: -self.v, ..self }
+    }
+}
+
+macro_rules! assign_ops {
+    ($t:ty, $rhs:ty: $($tr:ident $f:ident $op:tt),*) => {
+        $(impl $tr<$rhs> for $t {
+            fn $f(&mut self, o: $rhs) {
+                *self = *self $op o;
+            }
+        })*
+    };
+}
+
+assign_ops!(B, B: AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /, RemAssign rem_assign %);
+
+/// `std::f32::consts` as bounded values (f32-rounded on the f32 side).
+pub mod consts {
+    use super::B;
+    macro_rules! c {
+        ($($n:ident),*) => {
+            $(pub const $n: B = B::lit(std::f64::consts::$n, std::f32::consts::$n);)*
+        };
+    }
+    c!(PI, TAU, E, FRAC_PI_2, FRAC_PI_3, FRAC_PI_4, FRAC_PI_6, FRAC_PI_8, FRAC_1_PI, FRAC_2_PI,
+       FRAC_2_SQRT_PI, SQRT_2, FRAC_1_SQRT_2, LN_2, LN_10, LOG2_E, LOG10_E, LOG2_10, LOG10_2);
+}
+
+/// `as` casts in the bound twin.
+pub trait Cast: Copy {
+    fn to_b(self) -> B;
+    fn to_i32(self) -> i32;
+    fn to_u32(self) -> u32;
+    fn to_usize(self) -> usize;
+}
+
+impl Cast for B {
+    fn to_b(self) -> B {
+        self
+    }
+    fn to_i32(self) -> i32 {
+        self.discontinuity(f64::trunc);
+        self.v as i32
+    }
+    fn to_u32(self) -> u32 {
+        self.discontinuity(f64::trunc);
+        self.v as u32
+    }
+    fn to_usize(self) -> usize {
+        self.to_u32() as usize
+    }
+}
+
+macro_rules! int_cast {
+    ($($t:ty),*) => {$(
+        impl Cast for $t {
+            fn to_b(self) -> B {
+                let v = self as f64;
+                let r = (self as f32) as f64;
+                let d = (v - r).abs();
+                B { v, ec: d, eg: d, ef: 0.0 }
+            }
+            fn to_i32(self) -> i32 { self as i32 }
+            fn to_u32(self) -> u32 { self as u32 }
+            fn to_usize(self) -> usize { self as usize }
+        }
+    )*};
+}
+
+int_cast!(i32, u32, usize);
+
+impl Cast for bool {
+    fn to_b(self) -> B {
+        B::exact(if self { 1.0 } else { 0.0 })
+    }
+    fn to_i32(self) -> i32 {
+        self as i32
+    }
+    fn to_u32(self) -> u32 {
+        self as u32
+    }
+    fn to_usize(self) -> usize {
+        self as usize
+    }
+}
+
+macro_rules! bvec {
+    ($name:ident, $ctor:ident, $n:expr, [$($c:ident),*], $dvec:ty, $vec:ty) => {
+        /// A glam vector with error bounds on every lane.
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct $name { $(pub $c: B),* }
+
+        /// The free constructor (`vec3(...)`).
+        pub const fn $ctor($($c: B),*) -> $name { $name { $($c),* } }
+
+        impl $name {
+            pub const fn new($($c: B),*) -> $name { $name { $($c),* } }
+            pub const fn splat(s: B) -> $name { $name { $($c: s),* } }
+            const fn lanes(a: [f64; $n]) -> $name {
+                let [$($c),*] = a;
+                $name { $($c: B::exact($c)),* }
+            }
+            pub const ZERO: $name = $name::lanes([0.0; $n]);
+            pub const ONE: $name = $name::lanes([1.0; $n]);
+            pub const NEG_ONE: $name = $name::lanes([-1.0; $n]);
+            pub const MAX: $name = $name::lanes([f32::MAX as f64; $n]);
+            pub const MIN: $name = $name::lanes([f32::MIN as f64; $n]);
+            /// A constant of the model: its f32 value and its f64 twin's value.
+            pub const fn from_pair(a: $vec, b: $dvec) -> $name {
+                $name { $($c: B::from_pair(a.$c, b.$c)),* }
+            }
+            pub fn input(v: $vec) -> $name { $name { $($c: B::input(v.$c)),* } }
+            fn zip(self, o: $name, f: impl Fn(B, B) -> B) -> $name { $name { $($c: f(self.$c, o.$c)),* } }
+            fn each(self, f: impl Fn(B) -> B) -> $name { $name { $($c: f(self.$c)),* } }
+            pub fn dot(self, o: $name) -> B {
+                let mut acc: Option<B> = None;
+                $(let p = self.$c * o.$c; acc = Some(match acc { None => p, Some(a) => a + p });)*
+                acc.unwrap_or_default()
+            }
+            pub fn length_squared(self) -> B { self.dot(self) }
+            pub fn length(self) -> B { self.dot(self).sqrt() }
+            pub fn distance(self, o: $name) -> B { (self - o).length() }
+            pub fn distance_squared(self, o: $name) -> B { (self - o).length_squared() }
+            pub fn normalize(self) -> $name {
+                let len = self.length();
+                // glam: self * (1 / |v|); WGSL: inherited from v / length(v).
+                let cpu = self * len.recip();
+                let gpu = self / len;
+                cpu.zip(gpu, |c, g| B { eg: g.eg, ..c })
+            }
+            pub fn normalize_or_zero(self) -> $name {
+                let rcp = self.length().recip();
+                if rcp.v.is_finite() && rcp > B::exact(0.0) { self * rcp } else { $name::ZERO }
+            }
+            pub fn lerp(self, o: $name, s: B) -> $name { self * (B::exact(1.0) - s) + o * s }
+            pub fn reflect(self, n: $name) -> $name { self - B::exact(2.0) * self.dot(n) * n }
+            pub fn abs(self) -> $name { self.each(B::abs) }
+            pub fn min(self, o: $name) -> $name { self.zip(o, B::min) }
+            pub fn max(self, o: $name) -> $name { self.zip(o, B::max) }
+            pub fn clamp(self, lo: $name, hi: $name) -> $name { self.max(lo).min(hi) }
+            pub fn min_element(self) -> B {
+                let l = [$(self.$c),*];
+                let mut m = l[$n - 1];
+                for x in l[..$n - 1].iter().rev() { m = if *x < m { *x } else { m }; }
+                m
+            }
+            pub fn max_element(self) -> B {
+                let l = [$(self.$c),*];
+                let mut m = l[$n - 1];
+                for x in l[..$n - 1].iter().rev() { m = if *x > m { *x } else { m }; }
+                m
+            }
+        }
+        impl Add for $name { type Output = $name; fn add(self, o: $name) -> $name { self.zip(o, |a, b| a + b) } }
+        impl Sub for $name { type Output = $name; fn sub(self, o: $name) -> $name { self.zip(o, |a, b| a - b) } }
+        impl Mul for $name { type Output = $name; fn mul(self, o: $name) -> $name { self.zip(o, |a, b| a * b) } }
+        impl Div for $name { type Output = $name; fn div(self, o: $name) -> $name { self.zip(o, |a, b| a / b) } }
+        impl Rem for $name { type Output = $name; fn rem(self, o: $name) -> $name { self.zip(o, |a, b| a % b) } }
+        impl Add<B> for $name { type Output = $name; fn add(self, s: B) -> $name { self.each(|a| a + s) } }
+        impl Sub<B> for $name { type Output = $name; fn sub(self, s: B) -> $name { self.each(|a| a - s) } }
+        impl Mul<B> for $name { type Output = $name; fn mul(self, s: B) -> $name { self.each(|a| a * s) } }
+        impl Div<B> for $name { type Output = $name; fn div(self, s: B) -> $name { self.each(|a| a / s) } }
+        impl Rem<B> for $name { type Output = $name; fn rem(self, s: B) -> $name { self.each(|a| a % s) } }
+        impl Add<$name> for B { type Output = $name; fn add(self, v: $name) -> $name { v.each(|a| self + a) } }
+        impl Sub<$name> for B { type Output = $name; fn sub(self, v: $name) -> $name { v.each(|a| self - a) } }
+        impl Mul<$name> for B { type Output = $name; fn mul(self, v: $name) -> $name { v.each(|a| self * a) } }
+        impl Div<$name> for B { type Output = $name; fn div(self, v: $name) -> $name { v.each(|a| self / a) } }
+        impl Rem<$name> for B { type Output = $name; fn rem(self, v: $name) -> $name { v.each(|a| self % a) } }
+        impl Neg for $name { type Output = $name; fn neg(self) -> $name { self.each(|a| -a) } }
+        assign_ops!($name, $name: AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /, RemAssign rem_assign %);
+        assign_ops!($name, B: AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /, RemAssign rem_assign %);
+    };
+}
+
+bvec!(BVec2, bvec2, 2, [x, y], glam::DVec2, glam::Vec2);
+bvec!(BVec3, bvec3, 3, [x, y, z], glam::DVec3, glam::Vec3);
+bvec!(BVec4, bvec4, 4, [x, y, z, w], glam::DVec4, glam::Vec4);
+
+impl BVec2 {
+    pub const X: BVec2 = BVec2::lanes([1.0, 0.0]);
+    pub const Y: BVec2 = BVec2::lanes([0.0, 1.0]);
+    pub const NEG_X: BVec2 = BVec2::lanes([-1.0, 0.0]);
+    pub const NEG_Y: BVec2 = BVec2::lanes([0.0, -1.0]);
+    pub fn extend(self, z: B) -> BVec3 {
+        BVec3::new(self.x, self.y, z)
+    }
+}
+
+impl BVec3 {
+    pub const X: BVec3 = BVec3::lanes([1.0, 0.0, 0.0]);
+    pub const Y: BVec3 = BVec3::lanes([0.0, 1.0, 0.0]);
+    pub const Z: BVec3 = BVec3::lanes([0.0, 0.0, 1.0]);
+    pub const NEG_X: BVec3 = BVec3::lanes([-1.0, 0.0, 0.0]);
+    pub const NEG_Y: BVec3 = BVec3::lanes([0.0, -1.0, 0.0]);
+    pub const NEG_Z: BVec3 = BVec3::lanes([0.0, 0.0, -1.0]);
+    pub fn cross(self, o: BVec3) -> BVec3 {
+        BVec3::new(
+            self.y * o.z - o.y * self.z,
+            self.z * o.x - o.z * self.x,
+            self.x * o.y - o.x * self.y,
+        )
+    }
+    pub fn extend(self, w: B) -> BVec4 {
+        BVec4::new(self.x, self.y, self.z, w)
+    }
+    pub fn truncate(self) -> BVec2 {
+        BVec2::new(self.x, self.y)
+    }
+}
+
+impl BVec4 {
+    pub const X: BVec4 = BVec4::lanes([1.0, 0.0, 0.0, 0.0]);
+    pub const Y: BVec4 = BVec4::lanes([0.0, 1.0, 0.0, 0.0]);
+    pub const Z: BVec4 = BVec4::lanes([0.0, 0.0, 1.0, 0.0]);
+    pub const W: BVec4 = BVec4::lanes([0.0, 0.0, 0.0, 1.0]);
+    pub const NEG_X: BVec4 = BVec4::lanes([-1.0, 0.0, 0.0, 0.0]);
+    pub const NEG_Y: BVec4 = BVec4::lanes([0.0, -1.0, 0.0, 0.0]);
+    pub const NEG_Z: BVec4 = BVec4::lanes([0.0, 0.0, -1.0, 0.0]);
+    pub const NEG_W: BVec4 = BVec4::lanes([0.0, 0.0, 0.0, -1.0]);
+    pub fn truncate(self) -> BVec3 {
+        BVec3::new(self.x, self.y, self.z)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ulp_of_one_is_epsilon() {
+        assert_eq!(ulp32(1.0), f32::EPSILON as f64);
+        assert_eq!(ulp32(1.5), f32::EPSILON as f64);
+        assert_eq!(ulp32(2.0), 2.0 * f32::EPSILON as f64);
+        assert_eq!(ulp64(1.0), f64::EPSILON);
+    }
+
+    #[test]
+    fn division_gets_the_wgsl_budget_on_the_gpu_and_half_an_ulp_on_the_cpu() {
+        let q = B::input(1.0) / B::input(3.0);
+        let u = ulp32(1.0 / 3.0);
+        assert_eq!(q.ec, 0.5 * u);
+        assert_eq!(q.eg, 2.5 * u);
+    }
+
+    #[test]
+    fn cancellation_grows_the_bound() {
+        // 1 - cos(x) for tiny x: the bound is far larger than the result.
+        reset_flags();
+        let x = B::input(1.0e-3);
+        let r = B::exact(1.0) - x.cos();
+        assert!(r.eg > r.v.abs(), "{r:?}");
+        // 2 sin^2(x/2): relative bound stays small on the CPU.
+        let h = x * B::exact(0.5);
+        let s = h.sin();
+        let r2 = B::exact(2.0) * s * s;
+        assert!(r2.ec < 1e-6 * r2.v, "{r2:?}");
+    }
+
+    #[test]
+    fn comparisons_inside_the_bound_are_flagged() {
+        reset_flags();
+        let a = B::input(1.0) / B::input(3.0);
+        let _ = a < B::exact(1.0 / 3.0);
+        assert_eq!(flags().ambiguous, 1);
+        reset_flags();
+        let _ = a < B::exact(0.5);
+        assert_eq!(flags().ambiguous, 0);
+    }
+}

@@ -1,0 +1,369 @@
+//! CPU-vs-GPU parity: one source, one answer, measured.
+//!
+//! [`check`] evaluates a kernel's function three ways over the same inputs
+//! (the CPU f32 function, the GPU through wgpu, the f64 twin) and measures
+//! each pair: ULP distance (max, p99, mean), largest absolute and relative
+//! error, and the worst input. Every lane is also checked against its own
+//! acceptance interval from the error-bound twin ([`crate::bound`]): bounds
+//! derived from the WGSL accuracy rules of the operations the function uses,
+//! per input, not a fixed epsilon.
+//!
+//! ```no_run
+//! use lighting_core::{gpu::GpuContext, light_model, parity};
+//!
+//! #[light_model]
+//! mod falloff {
+//!     pub fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32 { 1.0 / (q * d * d + l * d + c) }
+//! }
+//!
+//! let ctx = GpuContext::new()?;
+//! let args: Vec<_> = (0..100).map(|i| (i as f32, 1.0, 0.09, 0.032)).collect();
+//! let report = parity::check(&ctx, falloff::kernels::attenuation, &args)?;
+//! println!("{report}");
+//! assert!(report.within_bounds(), "{}", report.failure_message());
+//! # Ok::<(), lighting_core::gpu::GpuError>(())
+//! ```
+
+use std::fmt;
+
+use crate::bound::{self, B};
+use crate::gpu::{GpuContext, GpuError, KernelRef};
+use crate::value::{GpuArgs, GpuValue, Lane};
+
+/// Statistics of one pair of evaluations (e.g. CPU against GPU).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PairStats {
+    /// Largest ULP distance (f32 ULPs at the second value; integers: the difference).
+    pub max_ulp: f64,
+    pub p99_ulp: f64,
+    pub mean_ulp: f64,
+    pub max_abs: f64,
+    pub max_rel: f64,
+    /// Index (into the inputs) of the largest ULP distance.
+    pub worst_index: Option<usize>,
+    /// The worst input, as `Debug` prints it.
+    pub worst_input: String,
+    /// Lanes whose difference exceeds the derived bound.
+    pub outside_bound: usize,
+    /// Largest ratio of difference to derived bound (<= 1 means inside).
+    pub worst_bound_ratio: f64,
+}
+
+/// A lane whose difference exceeds its derived bound.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Violation {
+    pub pair: &'static str,
+    pub index: usize,
+    pub lane: usize,
+    pub input: String,
+    pub cpu: f64,
+    pub gpu: f64,
+    pub reference: f64,
+    pub bound: f64,
+}
+
+/// What [`check`] measured.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParityReport {
+    pub kernel: String,
+    pub adapter: String,
+    /// Inputs evaluated.
+    pub inputs: usize,
+    /// Lanes compared (inputs times result lanes).
+    pub lanes: usize,
+    pub cpu_vs_gpu: PairStats,
+    pub cpu_vs_f64: PairStats,
+    pub gpu_vs_f64: PairStats,
+    /// Inputs near a branch or discontinuity, where the CPU and the GPU may
+    /// legitimately differ: measured, but not held to a bound.
+    pub ambiguous: usize,
+    /// Inputs outside an operation's WGSL accuracy domain (f32 overflow,
+    /// division by a tiny or zero value, `pow` of a non-positive base...).
+    pub out_of_domain: usize,
+    /// Lanes where some evaluation is NaN or infinite.
+    pub non_finite: usize,
+    /// The first lanes outside their bound (at most 8).
+    pub violations: Vec<Violation>,
+}
+
+impl ParityReport {
+    /// No bounded lane exceeded its derived bound.
+    pub fn within_bounds(&self) -> bool {
+        self.cpu_vs_gpu.outside_bound == 0
+            && self.cpu_vs_f64.outside_bound == 0
+            && self.gpu_vs_f64.outside_bound == 0
+    }
+
+    /// A message naming the kernel, the adapter, the input and the three values.
+    pub fn failure_message(&self) -> String {
+        let mut s = format!(
+            "parity of `{}` on `{}` failed: {} lane(s) outside their derived bounds\n",
+            self.kernel,
+            self.adapter,
+            self.cpu_vs_gpu.outside_bound + self.cpu_vs_f64.outside_bound + self.gpu_vs_f64.outside_bound
+        );
+        for v in &self.violations {
+            s.push_str(&format!(
+                "  {}: input #{} {} lane {}: cpu {:e}, gpu {:e}, f64 {:e}; allowed difference {:e}\n",
+                v.pair, v.index, v.input, v.lane, v.cpu, v.gpu, v.reference, v.bound
+            ));
+        }
+        s
+    }
+
+    /// Panics with [`ParityReport::failure_message`] unless within bounds.
+    pub fn assert_within_bounds(&self) {
+        assert!(self.within_bounds(), "{}", self.failure_message());
+    }
+}
+
+impl fmt::Display for ParityReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "parity of {} on {}: {} inputs, {} lanes; {} ambiguous, {} out of domain, {} non-finite",
+            self.kernel, self.adapter, self.inputs, self.lanes, self.ambiguous, self.out_of_domain, self.non_finite
+        )?;
+        writeln!(
+            f,
+            "  {:<11} {:>9} {:>9} {:>9} {:>11} {:>11} {:>9} {:>8}  worst input",
+            "pair", "max ULP", "p99 ULP", "mean ULP", "max abs", "max rel", "err/bound", "outside"
+        )?;
+        for (name, s) in [
+            ("cpu vs gpu", &self.cpu_vs_gpu),
+            ("cpu vs f64", &self.cpu_vs_f64),
+            ("gpu vs f64", &self.gpu_vs_f64),
+        ] {
+            writeln!(
+                f,
+                "  {:<11} {:>9.2} {:>9.2} {:>9.3} {:>11.3e} {:>11.3e} {:>9.3} {:>8}  {}",
+                name, s.max_ulp, s.p99_ulp, s.mean_ulp, s.max_abs, s.max_rel, s.worst_bound_ratio, s.outside_bound, s.worst_input
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Distance between two f32 values in ULPs: their positions in the ordered
+/// sequence of f32 values (so +0 and -0 are 0 apart).
+pub fn ulp_distance(a: f32, b: f32) -> u64 {
+    fn ordered(x: f32) -> i64 {
+        let bits = x.to_bits() as i32 as i64;
+        if bits < 0 {
+            i32::MIN as i64 - bits
+        } else {
+            bits
+        }
+    }
+    (ordered(a) - ordered(b)).unsigned_abs()
+}
+
+/// ULPs (of f32, at `reference`) between `x` and an f64 reference.
+pub fn ulps_from_reference(x: f64, reference: f64) -> f64 {
+    (x - reference).abs() / bound::ulp32(reference)
+}
+
+struct Acc {
+    ulps: Vec<f64>,
+    max_abs: f64,
+    max_rel: f64,
+    worst: Option<(usize, f64)>,
+    outside: usize,
+    worst_ratio: f64,
+}
+
+impl Acc {
+    fn new() -> Acc {
+        Acc { ulps: Vec::new(), max_abs: 0.0, max_rel: 0.0, worst: None, outside: 0, worst_ratio: 0.0 }
+    }
+
+    fn add(&mut self, index: usize, ulps: f64, a: f64, b: f64) {
+        let abs = (a - b).abs();
+        self.ulps.push(ulps);
+        self.max_abs = self.max_abs.max(abs);
+        if b != 0.0 {
+            self.max_rel = self.max_rel.max(abs / b.abs());
+        }
+        if self.worst.map(|(_, u)| ulps > u).unwrap_or(true) {
+            self.worst = Some((index, ulps));
+        }
+    }
+
+    fn bound(&mut self, diff: f64, bound: f64) -> bool {
+        let ratio = if bound > 0.0 { diff / bound } else if diff == 0.0 { 0.0 } else { f64::INFINITY };
+        self.worst_ratio = self.worst_ratio.max(ratio);
+        if diff > bound {
+            self.outside += 1;
+            false
+        } else {
+            true
+        }
+    }
+
+    fn finish<A: fmt::Debug>(mut self, args: &[A]) -> PairStats {
+        self.ulps.sort_by(|a, b| a.total_cmp(b));
+        let n = self.ulps.len();
+        let p99 = if n == 0 { 0.0 } else { self.ulps[((n as f64 * 0.99).ceil() as usize).clamp(1, n) - 1] };
+        let mean = if n == 0 { 0.0 } else { self.ulps.iter().sum::<f64>() / n as f64 };
+        PairStats {
+            max_ulp: self.ulps.last().copied().unwrap_or(0.0),
+            p99_ulp: p99,
+            mean_ulp: mean,
+            max_abs: self.max_abs,
+            max_rel: self.max_rel,
+            worst_index: self.worst.map(|w| w.0),
+            worst_input: self.worst.map(|w| format!("{:?}", args[w.0])).unwrap_or_default(),
+            outside_bound: self.outside,
+            worst_bound_ratio: self.worst_ratio,
+        }
+    }
+}
+
+fn lane_f64(l: &Lane) -> f64 {
+    match l {
+        Lane::F32(x) => *x as f64,
+        Lane::Int(i) => *i as f64,
+        Lane::Bool(b) => *b as u8 as f64,
+    }
+}
+
+/// Evaluates `kernel` on the CPU, on the GPU and in f64 over `args`, and
+/// measures every pair against the others and against the derived bounds.
+pub fn check<K: KernelRef>(ctx: &GpuContext, kernel: K, args: &[K::Args]) -> Result<ParityReport, GpuError> {
+    let k = kernel.kernel();
+    let gpu = ctx.eval(k, args)?;
+    let mut report = ParityReport {
+        kernel: format!("{}::{}", k.module, k.name),
+        adapter: ctx.adapter_name().to_string(),
+        inputs: args.len(),
+        lanes: 0,
+        cpu_vs_gpu: PairStats::default(),
+        cpu_vs_f64: PairStats::default(),
+        gpu_vs_f64: PairStats::default(),
+        ambiguous: 0,
+        out_of_domain: 0,
+        non_finite: 0,
+        violations: Vec::new(),
+    };
+    let (mut cg, mut cf, mut gf) = (Acc::new(), Acc::new(), Acc::new());
+    let (mut cl, mut gl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::new(), Vec::<B>::new());
+    for (i, (a, g)) in args.iter().zip(&gpu).enumerate() {
+        cl.clear();
+        gl.clear();
+        fl.clear();
+        bl.clear();
+        let c = (k.cpu)(*a);
+        c.lanes(&mut cl);
+        g.lanes(&mut gl);
+        let wide = (k.reference)(a.widen());
+        K::Out::wide_lanes(&wide, &mut fl);
+        bound::reset_flags();
+        let b = (k.bound)(a.to_bound());
+        let flags = bound::flags();
+        K::Out::bound_lanes(&b, &mut bl);
+        if flags.ambiguous > 0 {
+            report.ambiguous += 1;
+        }
+        if flags.out_of_domain > 0 {
+            report.out_of_domain += 1;
+        }
+        let bounded = flags.ambiguous == 0 && flags.out_of_domain == 0;
+        for lane in 0..cl.len().min(gl.len()).min(fl.len()) {
+            report.lanes += 1;
+            let (cv, gv, fv) = (lane_f64(&cl[lane]), lane_f64(&gl[lane]), fl[lane]);
+            if !(cv.is_finite() && gv.is_finite() && fv.is_finite()) {
+                report.non_finite += 1;
+                continue;
+            }
+            let cg_ulps = match (&cl[lane], &gl[lane]) {
+                (Lane::F32(x), Lane::F32(y)) => ulp_distance(*x, *y) as f64,
+                _ => (cv - gv).abs(),
+            };
+            let is_float = matches!(cl[lane], Lane::F32(_));
+            let (cu, gu) = if is_float {
+                (ulps_from_reference(cv, fv), ulps_from_reference(gv, fv))
+            } else {
+                ((cv - fv).abs(), (gv - fv).abs())
+            };
+            cg.add(i, cg_ulps, cv, gv);
+            cf.add(i, cu, cv, fv);
+            gf.add(i, gu, gv, fv);
+            if !bounded {
+                continue;
+            }
+            let e = bl.get(lane).copied().unwrap_or_default();
+            for (pair, acc, diff, allowed) in [
+                ("cpu vs gpu", &mut cg, (cv - gv).abs(), e.ec + e.eg),
+                ("cpu vs f64", &mut cf, (cv - fv).abs(), e.ec + e.ef),
+                ("gpu vs f64", &mut gf, (gv - fv).abs(), e.eg + e.ef),
+            ] {
+                if !acc.bound(diff, allowed) && report.violations.len() < 8 {
+                    report.violations.push(Violation {
+                        pair,
+                        index: i,
+                        lane,
+                        input: format!("{a:?}"),
+                        cpu: cv,
+                        gpu: gv,
+                        reference: fv,
+                        bound: allowed,
+                    });
+                }
+            }
+        }
+    }
+    report.cpu_vs_gpu = cg.finish(args);
+    report.cpu_vs_f64 = cf.finish(args);
+    report.gpu_vs_f64 = gf.finish(args);
+    Ok(report)
+}
+
+/// The same measurement without a GPU: CPU f32 against the f64 twin only,
+/// with the CPU bounds. Useful where no adapter exists.
+pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[A]) -> PairStats {
+    let mut acc = Acc::new();
+    let (mut cl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::<B>::new());
+    for (i, a) in args.iter().enumerate() {
+        cl.clear();
+        fl.clear();
+        bl.clear();
+        (kernel.cpu)(*a).lanes(&mut cl);
+        O::wide_lanes(&(kernel.reference)(a.widen()), &mut fl);
+        bound::reset_flags();
+        O::bound_lanes(&(kernel.bound)(a.to_bound()), &mut bl);
+        let flags = bound::flags();
+        for lane in 0..cl.len().min(fl.len()) {
+            let (cv, fv) = (lane_f64(&cl[lane]), fl[lane]);
+            if !(cv.is_finite() && fv.is_finite()) {
+                continue;
+            }
+            let u = if matches!(cl[lane], Lane::F32(_)) { ulps_from_reference(cv, fv) } else { (cv - fv).abs() };
+            acc.add(i, u, cv, fv);
+            if flags.ambiguous == 0 && flags.out_of_domain == 0 {
+                let e = bl.get(lane).copied().unwrap_or_default();
+                acc.bound((cv - fv).abs(), e.ec + e.ef);
+            }
+        }
+    }
+    acc.finish(args)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ulp_distance_counts_representable_values() {
+        assert_eq!(ulp_distance(1.0, 1.0), 0);
+        assert_eq!(ulp_distance(1.0, f32::from_bits(1.0f32.to_bits() + 1)), 1);
+        assert_eq!(ulp_distance(0.0, -0.0), 0);
+        assert_eq!(ulp_distance(f32::from_bits(1), -f32::from_bits(1)), 2);
+    }
+
+    #[test]
+    fn reference_ulps_are_fractional() {
+        let third = 1.0f64 / 3.0;
+        let u = ulps_from_reference((third as f32) as f64, third);
+        assert!(u <= 0.5, "{u}");
+    }
+}
