@@ -364,12 +364,6 @@ impl GpuContext {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("kernel readback"),
-            size: out_bytes,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
         let layout = pipeline.get_bind_group_layout(0);
         let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("kernel bindings"),
@@ -392,11 +386,93 @@ impl GpuContext {
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups((items as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
         }
-        encoder.copy_buffer_to_buffer(&dst, 0, &readback, 0, out_bytes);
-        let index = self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(oom.pop()) {
             return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
         }
+        let words = self.read_back(name, encoder, &dst, out_bytes, scope)?;
+        Ok(words[..items * words_out].to_vec())
+    }
+}
+
+impl GpuContext {
+    /// Proves a struct's GPU layout on the device: writes four values through
+    /// their GPU twins into a uniform buffer (`array<T, 4>`) and into a storage
+    /// buffer (`array<T>`), lets a compute shader copy every field of every
+    /// element to a flat buffer, and returns the words read from the uniform
+    /// copy and from the storage copy. Each must equal the values' own
+    /// [`GpuValue::write_words`] lanes.
+    pub fn round_trip<T: crate::GpuStruct + GpuValue>(
+        &self,
+        values: &[T; 4],
+    ) -> Result<(Vec<u32>, Vec<u32>), GpuError> {
+        self.check_lost()?;
+        let name = format!("round trip of {}", T::WGSL_NAME);
+        let pipeline = self.pipeline(&name, T::ROUND_TRIP_SHADER)?;
+        let mut bytes = Vec::new();
+        for v in values {
+            bytes.extend_from_slice(bytemuck::bytes_of(&v.to_gpu()));
+        }
+        let device = &self.device;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("round trip uniform"),
+            contents: &bytes,
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let storage = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("round trip storage"),
+            contents: &bytes,
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let words = 8 * T::WORDS;
+        let out_bytes = (words.max(1) * 4) as u64;
+        let dst = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("round trip out"),
+            size: out_bytes,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let layout = pipeline.get_bind_group_layout(0);
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("round trip"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: storage.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: dst.as_entire_binding() },
+            ],
+        });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("round trip") });
+        {
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("round trip"),
+                timestamp_writes: None,
+            });
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            pass.dispatch_workgroups(1, 1, 1);
+        }
+        let out = self.read_back(&name, encoder, &dst, out_bytes, scope)?;
+        let half = 4 * T::WORDS;
+        Ok((out[..half].to_vec(), out[half..words].to_vec()))
+    }
+
+    fn read_back(
+        &self,
+        name: &str,
+        mut encoder: wgpu::CommandEncoder,
+        src: &wgpu::Buffer,
+        bytes: u64,
+        scope: wgpu::ErrorScopeGuard,
+    ) -> Result<Vec<u32>, GpuError> {
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: bytes,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        encoder.copy_buffer_to_buffer(src, 0, &readback, 0, bytes);
+        let index = self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(GpuError::Shader { kernel: name.to_string(), message: e.to_string() });
         }
@@ -404,7 +480,7 @@ impl GpuContext {
         readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        device
+        self.device
             .poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None })
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         self.check_lost()?;
@@ -412,13 +488,11 @@ impl GpuContext {
             .map_err(|e| GpuError::Readback(e.to_string()))?
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         let words = {
-            let view = readback
-                .get_mapped_range(..)
-                .map_err(|e| GpuError::Readback(e.to_string()))?;
+            let view = readback.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
             bytemuck::cast_slice::<u8, u32>(&view).to_vec()
         };
         readback.unmap();
-        Ok(words[..items * words_out].to_vec())
+        Ok(words)
     }
 }
 

@@ -41,10 +41,34 @@ pub use items::{select, Item, ItemKind, Kernel, OpCounts, SelectError};
 pub use value::{GpuArgs, GpuValue, Lane};
 
 /// A struct declared in a light model: it has a GPU twin with WGSL's layout.
+///
+/// The twin is `#[repr(C)]` with explicit padding; its size and every field
+/// offset are asserted at compile time against the layout naga computes for
+/// the emitted WGSL struct, which is valid in uniform and storage buffers.
+///
+/// ```
+/// use lighting_core::{light_model, GpuStruct, glam::Vec3};
+/// #[light_model]
+/// mod lights {
+///     use lighting_core::glam::Vec3;
+///     #[derive(Clone, Copy, Debug)]
+///     pub struct Point { pub position: Vec3, pub range: f32 }
+/// }
+/// let p = lights::Point { position: Vec3::new(1.0, 2.0, 3.0), range: 10.0 };
+/// let gpu = p.to_gpu();
+/// assert_eq!(std::mem::size_of_val(&gpu), 16); // vec3 then f32 fills one 16-byte slot
+/// assert_eq!(bytemuck::bytes_of(&gpu).len(), 16);
+/// ```
 pub trait GpuStruct {
     /// The `#[repr(C)]` twin with explicit padding, laid out as WGSL lays out
     /// the struct.
     type Gpu: bytemuck::Pod;
+    /// The struct's name in WGSL.
+    const WGSL_NAME: &'static str;
+    /// A compute shader that copies every field of 4 values read from a
+    /// uniform array and 4 read from a storage array to a flat buffer (see
+    /// [`gpu::GpuContext::round_trip`]).
+    const ROUND_TRIP_SHADER: &'static str;
     fn to_gpu(&self) -> Self::Gpu;
 }
 

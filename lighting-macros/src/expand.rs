@@ -35,6 +35,7 @@ pub struct ItemInfo {
 /// Everything generated from a model, before it becomes tokens.
 pub struct Generated {
     pub model: Model,
+    pub layouts: Vec<crate::layout::StructLayout>,
     pub items: Vec<ItemInfo>,
     pub wgsl: String,
     pub kernels: Vec<KernelInfo>,
@@ -81,11 +82,20 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     if !errors.is_empty() {
         return None;
     }
-    let infos = item_table(&model);
+    let layouts = crate::layout::layout(&model, errors);
+    if !errors.is_empty() {
+        return None;
+    }
+    let infos = item_table(&model, &layouts);
     let (wgsl, spans) = join(module_name, &infos, None);
     if let Err(e) = valid::validate(&wgsl, &spans, Sp::call_site()) {
         errors.push(e);
         return None;
+    }
+    for (si, s) in model.structs.iter().enumerate() {
+        if let Err(e) = valid::validate(&round_trip_shader(&model, &infos, si), &[], s.sp) {
+            errors.push(e);
+        }
     }
     let mut kernels = Vec::new();
     for (fi, f) in model.fns.iter().enumerate() {
@@ -100,10 +110,10 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     if !errors.is_empty() {
         return None;
     }
-    Some(Generated { model, items: infos, wgsl, kernels })
+    Some(Generated { model, layouts, items: infos, wgsl, kernels })
 }
 
-fn item_table(model: &Model) -> Vec<ItemInfo> {
+fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
     let mut helpers: Vec<Helper> = model.fns.iter().flat_map(|f| f.helpers.iter().copied()).collect();
     helpers.sort();
     helpers.dedup();
@@ -117,12 +127,12 @@ fn item_table(model: &Model) -> Vec<ItemInfo> {
             deps: vec![],
         });
     }
-    for s in &model.structs {
+    for (s, l) in model.structs.iter().zip(layouts) {
         infos.push(ItemInfo {
             name: s.name.clone(),
             wgsl_name: s.wgsl_name.clone(),
             kind: "Struct",
-            text: back::write_struct(s, model, &[]),
+            text: back::write_struct(s, model, &l.attrs),
             deps: s.structs.iter().map(|&i| model.structs[i].name.clone()).collect(),
         });
     }
@@ -365,6 +375,10 @@ fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, error
     let compile_errors = errors.into_error().map(|e| e.to_compile_error());
     let mod_name = ident.to_string();
 
+    let structs = match g {
+        Some(g) => struct_tokens(g, items, &mod_name),
+        None => quote!(),
+    };
     let (wgsl, table, kernels) = match g {
         Some(g) => {
             let wgsl = &g.wgsl;
@@ -413,6 +427,8 @@ fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, error
 
             #table
 
+            #structs
+
             /// The f64 twin of every item (`f32 -> f64`, `VecN -> DVecN`): the
             /// reference for accuracy measurements.
             #[allow(dead_code, unused_imports, unused_mut, unused_variables, clippy::all, clippy::pedantic)]
@@ -436,6 +452,223 @@ fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, error
             }
         }
     }
+}
+
+/// GPU twins of the structs (`gpu::Name`), their `GpuStruct` and `GpuValue`
+/// impls, compile-time layout assertions and round-trip shaders.
+fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStream {
+    let model = &g.model;
+    let mut twins = Vec::new();
+    let mut impls = Vec::new();
+    for (si, (s, l)) in model.structs.iter().zip(&g.layouts).enumerate() {
+        let Some(item) = items.iter().find_map(|i| match i {
+            syn::Item::Struct(st) if st.ident == s.name => Some(st),
+            _ => None,
+        }) else {
+            continue;
+        };
+        let name = &item.ident;
+        let fnames: Vec<&syn::Ident> = item.fields.iter().filter_map(|f| f.ident.as_ref()).collect();
+        let ftys: Vec<&syn::Type> = item.fields.iter().map(|f| &f.ty).collect();
+        // The GPU twin: fields at naga's offsets, explicit padding between.
+        let mut twin_fields = Vec::new();
+        let mut conv = Vec::new();
+        let mut asserts = Vec::new();
+        let mut cursor = 0u32;
+        let mut pad = 0usize;
+        for (i, f) in s.fields.iter().enumerate() {
+            let off = l.offsets.get(i).copied().unwrap_or(cursor);
+            if off > cursor {
+                let p = format_ident!("_pad{}", pad);
+                let words = ((off - cursor) / 4) as usize;
+                twin_fields.push(quote!(pub #p: [u32; #words]));
+                conv.push(quote!(#p: [0; #words]));
+                pad += 1;
+            }
+            let fname = fnames[i];
+            let (ty, size, value) = gpu_field(&f.ty, model, &g.layouts, quote!(self.#fname));
+            twin_fields.push(quote!(pub #fname: #ty));
+            conv.push(quote!(#fname: #value));
+            let off_usize = off as usize;
+            let sp = f.sp.start;
+            let msg = format!("GPU twin of `{}::{}`: field `{}` is not at naga's offset {off}", module, s.name, f.name);
+            asserts.push(quote_spanned! {sp=>
+                ::core::assert!(::core::mem::offset_of!(gpu::#name, #fname) == #off_usize, #msg);
+            });
+            cursor = off + size;
+        }
+        if l.size > cursor {
+            let p = format_ident!("_pad{}", pad);
+            let words = ((l.size - cursor) / 4) as usize;
+            twin_fields.push(quote!(pub #p: [u32; #words]));
+            conv.push(quote!(#p: [0; #words]));
+        }
+        let size = l.size as usize;
+        let size_msg = format!("GPU twin of `{}::{}` is not naga's {size} bytes", module, s.name);
+        let doc = format!(
+            "GPU twin of [`super::{0}`]: `#[repr(C)]`, {size} bytes, every field at the offset naga computes for the WGSL struct `{1}` (valid in uniform and storage buffers).",
+            s.name, s.wgsl_name
+        );
+        twins.push(quote! {
+            #[doc = #doc]
+            #[repr(C)]
+            #[derive(Clone, Copy, Debug, PartialEq, ::lighting_core::__private::bytemuck::Pod, ::lighting_core::__private::bytemuck::Zeroable)]
+            #[bytemuck(crate = "::lighting_core::__private::bytemuck")]
+            pub struct #name { #(#twin_fields),* }
+        });
+        let shader = round_trip_shader(model, &g.items, si);
+        let wgsl_name = &s.wgsl_name;
+        let locals: Vec<syn::Ident> = fnames.iter().map(|f| format_ident!("__field_{}", f)).collect();
+        impls.push(quote! {
+            const _: () = {
+                ::core::assert!(::core::mem::size_of::<gpu::#name>() == #size, #size_msg);
+                #(#asserts)*
+            };
+            impl ::lighting_core::GpuStruct for #name {
+                type Gpu = gpu::#name;
+                const WGSL_NAME: &'static str = #wgsl_name;
+                const ROUND_TRIP_SHADER: &'static str = #shader;
+                fn to_gpu(&self) -> gpu::#name {
+                    gpu::#name { #(#conv),* }
+                }
+            }
+            impl ::lighting_core::GpuValue for #name {
+                type Wide = f64::#name;
+                const WORDS: usize = 0 #(+ <#ftys as ::lighting_core::GpuValue>::WORDS)*;
+                fn write_words(&self, out: &mut ::std::vec::Vec<u32>) {
+                    #(::lighting_core::GpuValue::write_words(&self.#fnames, out);)*
+                }
+                fn read_words(words: &[u32]) -> Self {
+                    let mut __offset = 0usize;
+                    #(
+                        let #locals = <#ftys as ::lighting_core::GpuValue>::read_words(&words[__offset..]);
+                        __offset += <#ftys as ::lighting_core::GpuValue>::WORDS;
+                    )*
+                    let _ = __offset;
+                    #name { #(#fnames: #locals),* }
+                }
+                fn widen(&self) -> f64::#name {
+                    f64::#name { #(#fnames: ::lighting_core::GpuValue::widen(&self.#fnames)),* }
+                }
+                fn lanes(&self, out: &mut ::std::vec::Vec<::lighting_core::Lane>) {
+                    #(::lighting_core::GpuValue::lanes(&self.#fnames, out);)*
+                }
+                fn wide_lanes(w: &f64::#name, out: &mut ::std::vec::Vec<::core::primitive::f64>) {
+                    #(<#ftys as ::lighting_core::GpuValue>::wide_lanes(&w.#fnames, out);)*
+                }
+                type Bound = __bound::#name;
+                fn to_bound(&self) -> __bound::#name {
+                    __bound::#name { #(#fnames: ::lighting_core::GpuValue::to_bound(&self.#fnames)),* }
+                }
+                fn bound_lanes(b: &__bound::#name, out: &mut ::std::vec::Vec<::lighting_core::bound::B>) {
+                    #(<#ftys as ::lighting_core::GpuValue>::bound_lanes(&b.#fnames, out);)*
+                }
+            }
+        });
+    }
+    if twins.is_empty() {
+        return quote!();
+    }
+    quote! {
+        /// GPU twins of this model's structs, laid out as naga lays out their WGSL.
+        pub mod gpu {
+            #(#twins)*
+        }
+        #(#impls)*
+    }
+}
+
+/// The twin field type, its size in bytes and the conversion from `value`.
+fn gpu_field(t: &Ty, model: &Model, layouts: &[crate::layout::StructLayout], value: TokenStream) -> (TokenStream, u32, TokenStream) {
+    match t {
+        Ty::F32 => (quote!(f32), 4, value),
+        Ty::I32 | Ty::IntVar(_) => (quote!(i32), 4, value),
+        Ty::U32 => (quote!(u32), 4, value),
+        Ty::Vec(n) => {
+            let n = *n as usize;
+            (quote!([f32; #n]), 4 * n as u32, quote!(#value.to_array()))
+        }
+        Ty::Struct(i) => {
+            let name = format_ident!("{}", model.structs[*i].name);
+            let size = layouts.get(*i).map(|l| l.size).unwrap_or(0);
+            (quote!(#name), size, quote!(::lighting_core::GpuStruct::to_gpu(&#value)))
+        }
+        Ty::Array(elem, n) => {
+            let n = *n as usize;
+            match &**elem {
+                Ty::Vec(3) => (
+                    quote!([[f32; 4]; #n]),
+                    16 * n as u32,
+                    quote!(::core::array::from_fn(|i| { let v = #value[i]; [v.x, v.y, v.z, 0.0] })),
+                ),
+                Ty::Vec(4) => (quote!([[f32; 4]; #n]), 16 * n as u32, quote!(::core::array::from_fn(|i| #value[i].to_array()))),
+                Ty::Struct(j) => {
+                    let name = format_ident!("{}", model.structs[*j].name);
+                    let size = layouts.get(*j).map(|l| l.size).unwrap_or(0);
+                    (quote!([#name; #n]), size * n as u32, quote!(::core::array::from_fn(|i| ::lighting_core::GpuStruct::to_gpu(&#value[i]))))
+                }
+                _ => (quote!(()), 0, quote!(())),
+            }
+        }
+        Ty::Bool | Ty::Unit | Ty::Never | Ty::Error => (quote!(()), 0, quote!(())),
+    }
+}
+
+/// Number of elements the round-trip shader reads from each buffer.
+pub const ROUND_TRIP_ELEMENTS: u32 = 4;
+
+/// A compute shader that reads `ROUND_TRIP_ELEMENTS` values of struct `si`
+/// from a uniform array (binding 0) and a storage array (binding 1), and
+/// writes every lane, flat, to binding 2: what comes back must equal what
+/// the CPU wrote, field by field.
+fn round_trip_shader(model: &Model, items: &[ItemInfo], si: usize) -> String {
+    let s = &model.structs[si];
+    let keep = closure(items, &s.name);
+    let (mut text, _) = join(&format!("round trip of {}", s.name), items, Some(&keep));
+    let taken: Vec<String> = items.iter().map(|i| i.wgsl_name.clone()).collect();
+    let mut fresh = Fresh::with_taken(&taken);
+    let (u, st, out, main, i, b, v) = (
+        fresh.name("round_trip_uniform"),
+        fresh.name("round_trip_storage"),
+        fresh.name("round_trip_out"),
+        fresh.name("round_trip_main"),
+        fresh.name("i"),
+        fresh.name("base"),
+        fresh.name("value"),
+    );
+    let n = ROUND_TRIP_ELEMENTS;
+    let ty = Ty::Struct(si);
+    let w = words(&ty, model);
+    text.push_str(&format!(
+        "
+@group(0) @binding(0) var<uniform> {u}: array<{name}, {n}>;
+         @group(0) @binding(1) var<storage, read> {st}: array<{name}>;
+         @group(0) @binding(2) var<storage, read_write> {out}: array<u32>;
+
+         @compute @workgroup_size(1)
+fn {main}() {{
+",
+        name = s.wgsl_name
+    ));
+    for (src, first) in [(&u, 0u32), (&st, n)] {
+        text.push_str(&format!(
+            "    for (var {i}: u32 = 0u; {i} < {n}u; {i} = {i} + 1u) {{
+        let {v} = {src}[{i}];
+        let {b} = ({i} + {first}u) * {w}u;
+"
+        ));
+        let mut body = String::new();
+        let mut off = 0;
+        store(&ty, model, &v, &out, &b, &mut off, &mut body);
+        for line in body.lines() {
+            text.push_str("    ");
+            text.push_str(line);
+            text.push('\n');
+        }
+        text.push_str("    }\n");
+    }
+    text.push_str("}\n");
+    text
 }
 
 fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {

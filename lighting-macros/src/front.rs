@@ -15,7 +15,7 @@ use crate::names::{self, Fresh, Helper};
 use crate::span::{Errors, Sp};
 
 /// Names the attribute adds to the module; user items may not take them.
-pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "GPU_STRUCTS"];
+pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
 
 const SUPPORTED_TYPES: &str =
     "f32, i32, u32, bool, Vec2, Vec3, Vec4, a struct of this module, or an array `[T; N]` of them";
@@ -571,6 +571,7 @@ fn lower_const(c: &syn::ItemConst, ty: Ty, cx: &ModuleCx, errors: &mut Errors) -
     let mut f = FnCx::new(cx, Ty::Unit, errors, true);
     let value = f.expr(&c.expr, Some(&ty));
     let consts = f.deps_consts.iter().copied().collect();
+    collect_struct_refs(&ty, &mut f.deps_structs);
     let structs = f.deps_structs.iter().copied().collect();
     let mut value = value;
     f.zonk_expr(&mut value);
@@ -663,9 +664,16 @@ fn lower_fn(
     }
     fx.zonk_block(&mut body);
     for l in 0..fx.locals.len() {
-        let t = fx.resolve(&fx.locals[l].ty.clone());
+        let mut t = fx.locals[l].ty.clone();
+        fx.zonk_ty(&mut t);
         fx.locals[l].ty = t;
     }
+    let mut used_structs = BTreeSet::new();
+    collect_struct_refs(&s.ret, &mut used_structs);
+    for l in &fx.locals {
+        collect_struct_refs(&l.ty, &mut used_structs);
+    }
+    fx.deps_structs.extend(used_structs);
     let name = sig.ident.to_string();
     let func = Function {
         wgsl_name: names::wgsl_ident(&name),

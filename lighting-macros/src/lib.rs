@@ -25,6 +25,7 @@ mod back;
 mod expand;
 mod front;
 mod ir;
+mod layout;
 mod names;
 mod span;
 mod twin;

@@ -1,0 +1,160 @@
+//! GPU layout of light-model structs, read back from naga.
+//!
+//! Every struct is emitted so that one declaration is valid both in the
+//! uniform and in the storage address space, and as the element of an array
+//! in either: its first member gets `@align(16)` (so the struct's alignment,
+//! and an array's stride, is a multiple of 16), members of struct type get
+//! `@align(16) @size(roundUp(16, size))`, array members `@align(16)`. Arrays
+//! whose element stride is not a multiple of 16 (`[f32; N]`, `[Vec2; N]`)
+//! cannot be laid out for uniform buffers and are rejected. The offsets and
+//! sizes are then taken from naga's own parse of the emitted WGSL, and the
+//! module is validated with a uniform and a storage binding of every struct.
+
+use crate::back;
+use crate::ir::*;
+use crate::span::{Errors, Sp};
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StructLayout {
+    pub size: u32,
+    /// Byte offset of every field, in declaration order.
+    pub offsets: Vec<u32>,
+    /// `@align/@size` attributes written before every field.
+    pub attrs: Vec<String>,
+}
+
+fn round_up(align: u32, x: u32) -> u32 {
+    x.div_ceil(align) * align
+}
+
+/// Lays out every struct of `model`. Errors go under the offending field.
+pub fn layout(model: &Model, errors: &mut Errors) -> Vec<StructLayout> {
+    let n = model.structs.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let mut fatal = false;
+    for s in &model.structs {
+        for f in &s.fields {
+            if let Err(msg) = check_array(&f.ty, model) {
+                errors.at(f.sp, msg);
+                fatal = true;
+            }
+        }
+    }
+    if fatal {
+        return vec![StructLayout::default(); n];
+    }
+    let mut layouts: Vec<StructLayout> = vec![StructLayout::default(); n];
+    // Sizes of nested structs feed `@size` attributes: iterate to a fixed point
+    // (nesting depth is at most the number of structs).
+    for _ in 0..=n {
+        let attrs: Vec<Vec<String>> = model
+            .structs
+            .iter()
+            .map(|s| {
+                s.fields
+                    .iter()
+                    .enumerate()
+                    .map(|(i, f)| attr_for(i, &f.ty, &layouts))
+                    .collect()
+            })
+            .collect();
+        let mut text = String::new();
+        for (s, a) in model.structs.iter().zip(&attrs) {
+            text.push_str(&back::write_struct(s, model, a).text);
+        }
+        let module = match naga::front::wgsl::parse_str(&text) {
+            Ok(m) => m,
+            Err(e) => {
+                errors.at(model.structs[0].sp, format!("the struct layout could not be parsed by naga: {}", e.message()));
+                return layouts;
+            }
+        };
+        let mut next = Vec::new();
+        for (s, a) in model.structs.iter().zip(attrs) {
+            let found = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(s.wgsl_name.as_str()));
+            match found.map(|(_, t)| &t.inner) {
+                Some(naga::TypeInner::Struct { members, span }) => next.push(StructLayout {
+                    size: *span,
+                    offsets: members.iter().map(|m| m.offset).collect(),
+                    attrs: a,
+                }),
+                _ => next.push(StructLayout::default()),
+            }
+        }
+        let stable = next == layouts;
+        layouts = next;
+        if stable {
+            break;
+        }
+    }
+    validate_bindings(model, &layouts, errors);
+    layouts
+}
+
+fn attr_for(index: usize, ty: &Ty, layouts: &[StructLayout]) -> String {
+    let mut a = String::new();
+    let needs_align = index == 0 || matches!(ty, Ty::Struct(_) | Ty::Array(..));
+    if needs_align {
+        a.push_str("@align(16) ");
+    }
+    if let Ty::Struct(i) = ty {
+        let size = layouts.get(*i).map(|l| l.size).unwrap_or(0);
+        if size > 0 {
+            a.push_str(&format!("@size({}) ", round_up(16, size)));
+        }
+    }
+    a
+}
+
+/// Arrays in a uniform buffer need an element stride that is a multiple of 16.
+fn check_array(ty: &Ty, model: &Model) -> Result<(), String> {
+    if let Ty::Array(elem, _) = ty {
+        match &**elem {
+            Ty::Vec(3) | Ty::Vec(4) | Ty::Struct(_) => Ok(()),
+            other => Err(format!(
+                "this struct cannot be laid out for a uniform buffer: an array of `{}` has an element \
+                 stride of {} bytes, and WGSL's uniform rules need a multiple of 16; use an array of \
+                 Vec4 (pack four values per element) or of a struct",
+                back::wgsl_ty(other, model),
+                match other {
+                    Ty::Vec(2) => 8,
+                    Ty::Array(..) => 0,
+                    _ => 4,
+                }
+            )),
+        }
+    } else {
+        Ok(())
+    }
+}
+
+/// Validates a uniform and a storage binding of every struct (and of an
+/// array of it), so a layout that WGSL rejects is a compile error.
+fn validate_bindings(model: &Model, layouts: &[StructLayout], errors: &mut Errors) {
+    let mut text = String::new();
+    for (s, l) in model.structs.iter().zip(layouts) {
+        text.push_str(&back::write_struct(s, model, &l.attrs).text);
+    }
+    let mut binding = 0;
+    for s in &model.structs {
+        let n = &s.wgsl_name;
+        text.push_str(&format!(
+            "@group(0) @binding({b0}) var<uniform> layout_check_u{b0}: {n};\n\
+             @group(0) @binding({b1}) var<uniform> layout_check_u{b1}: array<{n}, 2>;\n\
+             @group(0) @binding({b2}) var<storage, read> layout_check_s{b2}: array<{n}>;\n",
+            b0 = binding,
+            b1 = binding + 1,
+            b2 = binding + 2
+        ));
+        binding += 3;
+    }
+    let fallback = model.structs.first().map(|s| s.sp).unwrap_or_else(Sp::call_site);
+    if let Err(e) = crate::valid::validate(&text, &[], fallback) {
+        errors.push(syn::Error::new(
+            e.span(),
+            format!("a light-model struct cannot be laid out for GPU buffers: {e}"),
+        ));
+    }
+}

@@ -1,0 +1,138 @@
+//! Struct layout: the GPU twin of every struct, proven by a GPU round trip
+//! through a uniform and a storage buffer.
+
+use lighting_core::glam::{Vec2, Vec3, Vec4};
+use lighting_core::{light_model, GpuStruct, GpuValue};
+
+#[light_model]
+pub mod shapes {
+    use lighting_core::glam::{Vec2, Vec3, Vec4};
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Vec3ThenF32 {
+        pub v: Vec3,
+        pub s: f32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct F32ThenVec3 {
+        pub s: f32,
+        pub v: Vec3,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Vec2ThenVec3 {
+        pub a: Vec2,
+        pub b: Vec3,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Inner {
+        pub v: Vec3,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Nested {
+        pub head: f32,
+        pub inner: Inner,
+        pub tail: f32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct ArrayOfVec3 {
+        pub points: [Vec3; 3],
+        pub count: u32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Mixed {
+        pub a: u32,
+        pub b: f32,
+        pub c: i32,
+        pub d: Vec4,
+        pub e: u32,
+        pub f: Vec2,
+    }
+
+    /// Functions take and return structs, read fields, index arrays and build values.
+    pub fn shift(n: Nested, by: f32) -> Nested {
+        let inner = Inner { v: n.inner.v + Vec3::splat(by) };
+        Nested { head: n.head + by, inner, tail: n.tail }
+    }
+
+    pub fn pick(a: ArrayOfVec3, i: u32) -> Vec3 {
+        let mut sum = a.points[0];
+        for k in 1..3usize {
+            if k as u32 <= i {
+                sum += a.points[k];
+            }
+        }
+        sum
+    }
+}
+
+fn sample<T>(f: impl Fn(f32) -> T) -> [T; 4] {
+    std::array::from_fn(|i| f(i as f32 + 1.0))
+}
+
+fn words<T: GpuValue>(values: &[T; 4]) -> Vec<u32> {
+    let mut w = Vec::new();
+    for v in values {
+        v.write_words(&mut w);
+    }
+    w
+}
+
+#[test]
+fn layouts_match_wgsl_rules() {
+    use std::mem::size_of;
+    // vec3 (12 bytes, align 16) then f32 shares the 16-byte slot.
+    assert_eq!(size_of::<shapes::gpu::Vec3ThenF32>(), 16);
+    // f32 then vec3: the vec3 starts at 16.
+    assert_eq!(std::mem::offset_of!(shapes::gpu::F32ThenVec3, v), 16);
+    assert_eq!(size_of::<shapes::gpu::F32ThenVec3>(), 32);
+    assert_eq!(std::mem::offset_of!(shapes::gpu::Vec2ThenVec3, b), 16);
+    assert_eq!(std::mem::offset_of!(shapes::gpu::Nested, inner), 16);
+    assert_eq!(std::mem::offset_of!(shapes::gpu::Nested, tail), 32);
+    assert_eq!(std::mem::offset_of!(shapes::gpu::ArrayOfVec3, count), 48);
+    assert!(shapes::WGSL.contains("@align(16) @size(16) inner: Inner"), "{}", shapes::WGSL);
+}
+
+macro_rules! round_trip {
+    ($name:ident, $ty:ty, $make:expr) => {
+        #[test]
+        fn $name() {
+            let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else { return };
+            let values: [$ty; 4] = sample($make);
+            let (uniform, storage) = ctx.round_trip(&values).expect("round trip");
+            let expected = words(&values);
+            assert_eq!(uniform, expected, "uniform layout of {} on {}", <$ty as GpuStruct>::WGSL_NAME, ctx.adapter_name());
+            assert_eq!(storage, expected, "storage layout of {} on {}", <$ty as GpuStruct>::WGSL_NAME, ctx.adapter_name());
+        }
+    };
+}
+
+round_trip!(vec3_then_f32, shapes::Vec3ThenF32, |x| shapes::Vec3ThenF32 { v: Vec3::new(x, x + 0.5, x + 0.25), s: -x });
+round_trip!(f32_then_vec3, shapes::F32ThenVec3, |x| shapes::F32ThenVec3 { s: x * 3.0, v: Vec3::new(-x, x, 7.0) });
+round_trip!(vec2_then_vec3, shapes::Vec2ThenVec3, |x| shapes::Vec2ThenVec3 { a: Vec2::new(x, 2.0 * x), b: Vec3::splat(x + 9.0) });
+round_trip!(nested, shapes::Nested, |x| shapes::Nested { head: x, inner: shapes::Inner { v: Vec3::new(1.0, x, 3.0) }, tail: 100.0 + x });
+round_trip!(array_of_vec3, shapes::ArrayOfVec3, |x| shapes::ArrayOfVec3 { points: [Vec3::splat(x), Vec3::new(x, 0.0, -x), Vec3::X * x], count: x as u32 });
+round_trip!(mixed, shapes::Mixed, |x| shapes::Mixed { a: x as u32, b: x / 3.0, c: -(x as i32), d: Vec4::new(x, 1.0, 2.0, 3.0), e: 0xdead_0000 + x as u32, f: Vec2::new(-x, x) });
+
+#[test]
+fn struct_kernels_agree_with_the_cpu() {
+    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else { return };
+    let args: Vec<(shapes::Nested, f32)> = (0..64)
+        .map(|i| (shapes::Nested { head: i as f32, inner: shapes::Inner { v: Vec3::new(i as f32, 1.0, -2.0) }, tail: 0.5 }, 0.25 * i as f32))
+        .collect();
+    let report = lighting_core::parity::check(&ctx, shapes::kernels::shift, &args).expect("parity");
+    println!("{report}");
+    report.assert_within_bounds();
+    let arrays: Vec<(shapes::ArrayOfVec3, u32)> = (0..16)
+        .map(|i| (shapes::ArrayOfVec3 { points: [Vec3::splat(i as f32), Vec3::X, Vec3::Y * 3.0], count: 3 }, i % 3))
+        .collect();
+    let gpu = ctx.eval(shapes::kernels::pick, &arrays).expect("eval");
+    for (a, g) in arrays.iter().zip(gpu) {
+        assert_eq!(shapes::pick(a.0, a.1), g, "pick{a:?}");
+    }
+}
