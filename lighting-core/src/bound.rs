@@ -26,7 +26,9 @@
 //! is flagged and reported instead of asserted.
 
 use std::cell::Cell;
-use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
+use std::ops::{
+    Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
+};
 
 thread_local! {
     static AMBIGUOUS: Cell<u32> = const { Cell::new(0) };
@@ -117,7 +119,11 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     }
     let u = ulp32(r);
     // Any result may be flushed to zero on the GPU if it is subnormal.
-    let flush = if r.abs() < F32_MIN_NORMAL { r.abs().max(F32_MIN_NORMAL) } else { 0.0 };
+    let flush = if r.abs() < F32_MIN_NORMAL {
+        r.abs().max(F32_MIN_NORMAL)
+    } else {
+        0.0
+    };
     B {
         v: r,
         ec: prop[0] + cpu_ulps * u,
@@ -130,15 +136,29 @@ impl B {
     /// An exact input (a kernel argument). A subnormal input may be flushed on the GPU.
     pub fn input(x: f32) -> B {
         let v = x as f64;
-        let eg = if v != 0.0 && v.abs() < F32_MIN_NORMAL { v.abs() } else { 0.0 };
-        B { v, ec: 0.0, eg, ef: 0.0 }
+        let eg = if v != 0.0 && v.abs() < F32_MIN_NORMAL {
+            v.abs()
+        } else {
+            0.0
+        };
+        B {
+            v,
+            ec: 0.0,
+            eg,
+            ef: 0.0,
+        }
     }
 
     /// A literal: `exact` as the f64 twin reads it, `rounded` as f32 code reads it.
     pub const fn lit(exact: f64, rounded: f32) -> B {
         let d = exact - rounded as f64;
         let d = if d < 0.0 { -d } else { d };
-        B { v: exact, ec: d, eg: d, ef: 0.0 }
+        B {
+            v: exact,
+            ec: d,
+            eg: d,
+            ef: 0.0,
+        }
     }
 
     /// A constant of the model: its f32 value and its f64 twin's value.
@@ -148,17 +168,18 @@ impl B {
 
     /// An exactly known value.
     pub const fn exact(v: f64) -> B {
-        B { v, ec: 0.0, eg: 0.0, ef: 0.0 }
+        B {
+            v,
+            ec: 0.0,
+            eg: 0.0,
+            ef: 0.0,
+        }
     }
 
     pub const MAX: B = B::exact(f32::MAX as f64);
     pub const MIN: B = B::exact(f32::MIN as f64);
     pub const EPSILON: B = B::exact(f32::EPSILON as f64);
     pub const MIN_POSITIVE: B = B::exact(f32::MIN_POSITIVE as f64);
-
-    fn errs(self) -> [f64; 3] {
-        [self.ec, self.eg, self.ef]
-    }
 
     fn map(self, f: impl Fn(f64) -> f64) -> [f64; 3] {
         [f(self.ec), f(self.eg), f(self.ef)]
@@ -178,11 +199,19 @@ impl B {
 
     fn piecewise(self, f: impl Fn(f64) -> f64) -> B {
         self.discontinuity(&f);
-        B { v: f(self.v), ec: 0.0, eg: 0.0, ef: 0.0 }
+        B {
+            v: f(self.v),
+            ec: 0.0,
+            eg: 0.0,
+            ef: 0.0,
+        }
     }
 
     pub fn abs(self) -> B {
-        B { v: self.v.abs(), ..self }
+        B {
+            v: self.v.abs(),
+            ..self
+        }
     }
     pub fn sqrt(self) -> B {
         if self.v < 0.0 {
@@ -218,10 +247,21 @@ impl B {
     fn log_with(self, scale: f64, f: impl Fn(f64) -> f64) -> B {
         if self.v <= 0.0 {
             flag_domain();
-            return B { v: f(self.v), ec: f64::INFINITY, eg: f64::INFINITY, ef: f64::INFINITY };
+            return B {
+                v: f(self.v),
+                ec: f64::INFINITY,
+                eg: f64::INFINITY,
+                ef: f64::INFINITY,
+            };
         }
         let r = f(self.v);
-        let prop = self.map(|e| if self.v > e { scale * (self.v / (self.v - e)).ln() } else { f64::INFINITY });
+        let prop = self.map(|e| {
+            if self.v > e {
+                scale * (self.v / (self.v - e)).ln()
+            } else {
+                f64::INFINITY
+            }
+        });
         let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
         if (0.5..=2.0).contains(&self.v) {
             out.eg += 2f64.powi(-21);
@@ -243,7 +283,11 @@ impl B {
         }
         let r = self.v.powf(y.v);
         let x = self.v;
-        let dx = if x != 0.0 { (y.v * r / x).abs() } else { f64::INFINITY };
+        let dx = if x != 0.0 {
+            (y.v * r / x).abs()
+        } else {
+            f64::INFINITY
+        };
         let dy = if x > 0.0 { (r * x.ln()).abs() } else { 0.0 };
         let prop = [dx * self.ec + dy * y.ec, 0.0, dx * self.ef + dy * y.ef];
         let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
@@ -327,7 +371,13 @@ impl B {
         }
         let r = f(self.v);
         let s = (1.0 - self.v * self.v).max(0.0).sqrt();
-        let prop = self.map(|e| if s > e { e / (s - e) } else { std::f64::consts::PI });
+        let prop = self.map(|e| {
+            if s > e {
+                e / (s - e)
+            } else {
+                std::f64::consts::PI
+            }
+        });
         let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
         out.eg = gpu(self).eg;
         out
@@ -375,15 +425,28 @@ impl B {
     }
     pub fn fract(self) -> B {
         self.discontinuity(f64::trunc);
-        B { v: self.v - self.v.trunc(), ..self }
+        B {
+            v: self.v - self.v.trunc(),
+            ..self
+        }
     }
     pub fn min(self, o: B) -> B {
         let v = if self.v < o.v { self.v } else { o.v };
-        B { v, ec: self.ec.max(o.ec), eg: self.eg.max(o.eg), ef: self.ef.max(o.ef) }
+        B {
+            v,
+            ec: self.ec.max(o.ec),
+            eg: self.eg.max(o.eg),
+            ef: self.ef.max(o.ef),
+        }
     }
     pub fn max(self, o: B) -> B {
         let v = if self.v > o.v { self.v } else { o.v };
-        B { v, ec: self.ec.max(o.ec), eg: self.eg.max(o.eg), ef: self.ef.max(o.ef) }
+        B {
+            v,
+            ec: self.ec.max(o.ec),
+            eg: self.eg.max(o.eg),
+            ef: self.ef.max(o.ef),
+        }
     }
     pub fn clamp(self, lo: B, hi: B) -> B {
         self.max(lo).min(hi)
@@ -409,7 +472,9 @@ impl B {
         if e > 0.0 && (self.v - o.v).abs() <= e {
             flag_ambiguous();
         }
-        self.v.partial_cmp(&o.v).unwrap_or(std::cmp::Ordering::Equal)
+        self.v
+            .partial_cmp(&o.v)
+            .unwrap_or(std::cmp::Ordering::Equal)
     }
 }
 
@@ -433,7 +498,13 @@ impl Add for B {
     type Output = B;
     fn add(self, o: B) -> B {
         let r = self.v + o.v;
-        rounded(r, [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef], 0.5, 0.5, 0.5)
+        rounded(
+            r,
+            [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef],
+            0.5,
+            0.5,
+            0.5,
+        )
     }
 }
 
@@ -441,7 +512,13 @@ impl Sub for B {
     type Output = B;
     fn sub(self, o: B) -> B {
         let r = self.v - o.v;
-        rounded(r, [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef], 0.5, 0.5, 0.5)
+        rounded(
+            r,
+            [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef],
+            0.5,
+            0.5,
+            0.5,
+        )
     }
 }
 
@@ -450,7 +527,13 @@ impl Mul for B {
     fn mul(self, o: B) -> B {
         let r = self.v * o.v;
         let p = |a: f64, b: f64| self.v.abs() * b + o.v.abs() * a + a * b;
-        rounded(r, [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)], 0.5, 0.5, 0.5)
+        rounded(
+            r,
+            [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)],
+            0.5,
+            0.5,
+            0.5,
+        )
     }
 }
 
@@ -471,7 +554,13 @@ impl Div for B {
         if !in_range {
             flag_domain();
         }
-        let mut out = rounded(r, [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)], 0.5, 2.5, 0.5);
+        let mut out = rounded(
+            r,
+            [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)],
+            0.5,
+            2.5,
+            0.5,
+        );
         if !in_range {
             out.eg = f64::INFINITY;
         }
@@ -521,8 +610,27 @@ pub mod consts {
             $(pub const $n: B = B::lit(std::f64::consts::$n, std::f32::consts::$n);)*
         };
     }
-    c!(PI, TAU, E, FRAC_PI_2, FRAC_PI_3, FRAC_PI_4, FRAC_PI_6, FRAC_PI_8, FRAC_1_PI, FRAC_2_PI,
-       FRAC_2_SQRT_PI, SQRT_2, FRAC_1_SQRT_2, LN_2, LN_10, LOG2_E, LOG10_E, LOG2_10, LOG10_2);
+    c!(
+        PI,
+        TAU,
+        E,
+        FRAC_PI_2,
+        FRAC_PI_3,
+        FRAC_PI_4,
+        FRAC_PI_6,
+        FRAC_PI_8,
+        FRAC_1_PI,
+        FRAC_2_PI,
+        FRAC_2_SQRT_PI,
+        SQRT_2,
+        FRAC_1_SQRT_2,
+        LN_2,
+        LN_10,
+        LOG2_E,
+        LOG10_E,
+        LOG2_10,
+        LOG10_2
+    );
 }
 
 /// `as` casts in the bound twin.

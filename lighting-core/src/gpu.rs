@@ -24,13 +24,20 @@ pub const WORKGROUP_SIZE: u32 = 64;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum GpuError {
     /// No adapter matched; lists the adapters that exist.
-    NoAdapter { wanted: Option<String>, available: Vec<String> },
+    NoAdapter {
+        wanted: Option<String>,
+        available: Vec<String>,
+    },
     /// The adapter refused to open a device.
     RequestDevice(String),
     /// wgpu rejected a kernel's shader or pipeline.
     Shader { kernel: String, message: String },
     /// One argument tuple or one result is larger than a storage binding.
-    BatchTooLarge { kernel: String, words_per_item: usize, max_words: u64 },
+    BatchTooLarge {
+        kernel: String,
+        words_per_item: usize,
+        max_words: u64,
+    },
     /// More argument tuples than a `u32` count can address.
     TooManyItems { kernel: String, items: usize },
     /// The device was lost.
@@ -38,7 +45,11 @@ pub enum GpuError {
     /// Submitting, waiting or reading back failed.
     Readback(String),
     /// A kernel returned a different number of words than it declares.
-    ShapeMismatch { kernel: String, expected: usize, got: usize },
+    ShapeMismatch {
+        kernel: String,
+        expected: usize,
+        got: usize,
+    },
 }
 
 impl std::fmt::Display for GpuError {
@@ -61,9 +72,16 @@ impl std::fmt::Display for GpuError {
             }
             GpuError::RequestDevice(m) => write!(f, "the adapter could not open a device: {m}"),
             GpuError::Shader { kernel, message } => {
-                write!(f, "the GPU rejected the shader of kernel `{kernel}`: {message}")
+                write!(
+                    f,
+                    "the GPU rejected the shader of kernel `{kernel}`: {message}"
+                )
             }
-            GpuError::BatchTooLarge { kernel, words_per_item, max_words } => write!(
+            GpuError::BatchTooLarge {
+                kernel,
+                words_per_item,
+                max_words,
+            } => write!(
                 f,
                 "kernel `{kernel}` needs {words_per_item} words per item, more than a storage \
                  binding holds on this device ({max_words} words)"
@@ -75,7 +93,11 @@ impl std::fmt::Display for GpuError {
             ),
             GpuError::DeviceLost(m) => write!(f, "the GPU device was lost: {m}"),
             GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
-            GpuError::ShapeMismatch { kernel, expected, got } => write!(
+            GpuError::ShapeMismatch {
+                kernel,
+                expected,
+                got,
+            } => write!(
                 f,
                 "kernel `{kernel}` returned {got} words, expected {expected}"
             ),
@@ -111,7 +133,9 @@ pub struct GpuContext {
 
 impl std::fmt::Debug for GpuContext {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("GpuContext").field("adapter", &self.adapter_name()).finish()
+        f.debug_struct("GpuContext")
+            .field("adapter", &self.adapter_name())
+            .finish()
     }
 }
 
@@ -160,7 +184,9 @@ impl GpuContext {
                 format!("{} ({:?})", i.name, i.backend)
             })
             .collect();
-        let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().filter(|s| !s.is_empty());
+        let wanted = std::env::var("WGPU_ADAPTER_NAME")
+            .ok()
+            .filter(|s| !s.is_empty());
         let adapter = match &wanted {
             Some(w) => {
                 let w = w.to_lowercase();
@@ -178,7 +204,10 @@ impl GpuContext {
                 .ok(),
         };
         let Some(adapter) = adapter else {
-            return Err(GpuError::NoAdapter { wanted, available: names });
+            return Err(GpuError::NoAdapter {
+                wanted,
+                available: names,
+            });
         };
         let info = adapter.get_info();
         let limits = adapter.limits();
@@ -240,27 +269,38 @@ impl GpuContext {
         }
     }
 
-    fn pipeline(&self, name: &str, shader: &'static str) -> Result<wgpu::ComputePipeline, GpuError> {
+    fn pipeline(
+        &self,
+        name: &str,
+        shader: &'static str,
+    ) -> Result<wgpu::ComputePipeline, GpuError> {
         let key = (shader.as_ptr() as usize, shader.len());
         if let Some(p) = lock(&self.pipelines).get(&key) {
             return Ok(p.clone());
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(name),
-            source: wgpu::ShaderSource::Wgsl(shader.into()),
-        });
+        let module = self
+            .device
+            .create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(name),
+                source: wgpu::ShaderSource::Wgsl(shader.into()),
+            });
         let entry = entry_point(shader);
-        let pipeline = self.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some(name),
-            layout: None,
-            module: &module,
-            entry_point: Some(&entry),
-            compilation_options: Default::default(),
-            cache: None,
-        });
+        let pipeline = self
+            .device
+            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(name),
+                layout: None,
+                module: &module,
+                entry_point: Some(&entry),
+                compilation_options: Default::default(),
+                cache: None,
+            });
         if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Shader { kernel: name.to_string(), message: e.to_string() });
+            return Err(GpuError::Shader {
+                kernel: name.to_string(),
+                message: e.to_string(),
+            });
         }
         lock(&self.pipelines).insert(key, pipeline.clone());
         Ok(pipeline)
@@ -275,7 +315,10 @@ impl GpuContext {
             a.write_words(&mut words);
         }
         let out = self.run_words(&name, k.shader, &words, args.len(), k.words_in, k.words_out)?;
-        Ok(out.chunks_exact(k.words_out.max(1)).map(K::Out::read_words).collect())
+        Ok(out
+            .chunks_exact(k.words_out.max(1))
+            .map(K::Out::read_words)
+            .collect())
     }
 
     /// Runs a kernel shader over `items` items of `words_in` input words each
@@ -295,7 +338,10 @@ impl GpuContext {
             return Ok(Vec::new());
         }
         if items > u32::MAX as usize {
-            return Err(GpuError::TooManyItems { kernel: name.to_string(), items });
+            return Err(GpuError::TooManyItems {
+                kernel: name.to_string(),
+                items,
+            });
         }
         let max_words = self.limits.max_storage_buffer_binding_size / 4;
         let widest = words_in.max(words_out).max(1);
@@ -369,9 +415,18 @@ impl GpuContext {
             label: Some("kernel bindings"),
             layout: &layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: src.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: dst.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: count.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: src.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: dst.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: count.as_entire_binding(),
+                },
             ],
         });
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -437,12 +492,23 @@ impl GpuContext {
             label: Some("round trip"),
             layout: &layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: storage.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: dst.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniform.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: storage.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: dst.as_entire_binding(),
+                },
             ],
         });
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("round trip") });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("round trip"),
+        });
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("round trip"),
@@ -474,21 +540,29 @@ impl GpuContext {
         encoder.copy_buffer_to_buffer(src, 0, &readback, 0, bytes);
         let index = self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Shader { kernel: name.to_string(), message: e.to_string() });
+            return Err(GpuError::Shader {
+                kernel: name.to_string(),
+                message: e.to_string(),
+            });
         }
         let (tx, rx) = std::sync::mpsc::channel();
         readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
         self.device
-            .poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: None })
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(index),
+                timeout: None,
+            })
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         self.check_lost()?;
         rx.recv()
             .map_err(|e| GpuError::Readback(e.to_string()))?
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         let words = {
-            let view = readback.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
+            let view = readback
+                .get_mapped_range(..)
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
             bytemuck::cast_slice::<u8, u32>(&view).to_vec()
         };
         readback.unmap();
@@ -519,7 +593,10 @@ pub fn test_context() -> Result<Option<GpuContext>, GpuError> {
     match GpuContext::new() {
         Ok(ctx) => Ok(Some(ctx)),
         Err(e) => {
-            if std::env::var("LIGHTING_REQUIRE_GPU").map(|v| v == "1").unwrap_or(false) {
+            if std::env::var("LIGHTING_REQUIRE_GPU")
+                .map(|v| v == "1")
+                .unwrap_or(false)
+            {
                 Err(e)
             } else {
                 eprintln!(

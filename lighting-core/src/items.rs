@@ -61,7 +61,9 @@ pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
     let mut stack: Vec<&str> = Vec::new();
     for r in roots {
         if !items.iter().any(|i| i.name == *r) {
-            return Err(SelectError { name: r.to_string() });
+            return Err(SelectError {
+                name: r.to_string(),
+            });
         }
         stack.push(r);
     }

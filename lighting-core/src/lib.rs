@@ -33,9 +33,17 @@ pub use lighting_macros::light_model;
 
 pub mod bound;
 pub mod gpu;
-pub mod parity;
 mod items;
+mod lights;
+mod model;
+pub mod parity;
 mod value;
+
+pub use lights::{
+    ogre, ogre_preset_for_range, shade, Attenuation, Fragment, LightError, Lights, OgrePreset,
+    SmoothCone, SpotCone, OGRE_PRESETS,
+};
+pub use model::light;
 
 pub use items::{select, Item, ItemKind, Kernel, OpCounts, SelectError};
 pub use value::{GpuArgs, GpuValue, Lane};

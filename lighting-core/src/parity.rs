@@ -100,7 +100,9 @@ impl ParityReport {
             "parity of `{}` on `{}` failed: {} lane(s) outside their derived bounds\n",
             self.kernel,
             self.adapter,
-            self.cpu_vs_gpu.outside_bound + self.cpu_vs_f64.outside_bound + self.gpu_vs_f64.outside_bound
+            self.cpu_vs_gpu.outside_bound
+                + self.cpu_vs_f64.outside_bound
+                + self.gpu_vs_f64.outside_bound
         );
         for v in &self.violations {
             s.push_str(&format!(
@@ -137,7 +139,15 @@ impl fmt::Display for ParityReport {
             writeln!(
                 f,
                 "  {:<11} {:>9.2} {:>9.2} {:>9.3} {:>11.3e} {:>11.3e} {:>9.3} {:>8}  {}",
-                name, s.max_ulp, s.p99_ulp, s.mean_ulp, s.max_abs, s.max_rel, s.worst_bound_ratio, s.outside_bound, s.worst_input
+                name,
+                s.max_ulp,
+                s.p99_ulp,
+                s.mean_ulp,
+                s.max_abs,
+                s.max_rel,
+                s.worst_bound_ratio,
+                s.outside_bound,
+                s.worst_input
             )?;
         }
         Ok(())
@@ -174,7 +184,14 @@ struct Acc {
 
 impl Acc {
     fn new() -> Acc {
-        Acc { ulps: Vec::new(), max_abs: 0.0, max_rel: 0.0, worst: None, outside: 0, worst_ratio: 0.0 }
+        Acc {
+            ulps: Vec::new(),
+            max_abs: 0.0,
+            max_rel: 0.0,
+            worst: None,
+            outside: 0,
+            worst_ratio: 0.0,
+        }
     }
 
     fn add(&mut self, index: usize, ulps: f64, a: f64, b: f64) {
@@ -190,7 +207,13 @@ impl Acc {
     }
 
     fn bound(&mut self, diff: f64, bound: f64) -> bool {
-        let ratio = if bound > 0.0 { diff / bound } else if diff == 0.0 { 0.0 } else { f64::INFINITY };
+        let ratio = if bound > 0.0 {
+            diff / bound
+        } else if diff == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        };
         self.worst_ratio = self.worst_ratio.max(ratio);
         if diff > bound {
             self.outside += 1;
@@ -203,8 +226,16 @@ impl Acc {
     fn finish<A: fmt::Debug>(mut self, args: &[A]) -> PairStats {
         self.ulps.sort_by(|a, b| a.total_cmp(b));
         let n = self.ulps.len();
-        let p99 = if n == 0 { 0.0 } else { self.ulps[((n as f64 * 0.99).ceil() as usize).clamp(1, n) - 1] };
-        let mean = if n == 0 { 0.0 } else { self.ulps.iter().sum::<f64>() / n as f64 };
+        let p99 = if n == 0 {
+            0.0
+        } else {
+            self.ulps[((n as f64 * 0.99).ceil() as usize).clamp(1, n) - 1]
+        };
+        let mean = if n == 0 {
+            0.0
+        } else {
+            self.ulps.iter().sum::<f64>() / n as f64
+        };
         PairStats {
             max_ulp: self.ulps.last().copied().unwrap_or(0.0),
             p99_ulp: p99,
@@ -212,7 +243,10 @@ impl Acc {
             max_abs: self.max_abs,
             max_rel: self.max_rel,
             worst_index: self.worst.map(|w| w.0),
-            worst_input: self.worst.map(|w| format!("{:?}", args[w.0])).unwrap_or_default(),
+            worst_input: self
+                .worst
+                .map(|w| format!("{:?}", args[w.0]))
+                .unwrap_or_default(),
             outside_bound: self.outside,
             worst_bound_ratio: self.worst_ratio,
         }
@@ -229,7 +263,11 @@ fn lane_f64(l: &Lane) -> f64 {
 
 /// Evaluates `kernel` on the CPU, on the GPU and in f64 over `args`, and
 /// measures every pair against the others and against the derived bounds.
-pub fn check<K: KernelRef>(ctx: &GpuContext, kernel: K, args: &[K::Args]) -> Result<ParityReport, GpuError> {
+pub fn check<K: KernelRef>(
+    ctx: &GpuContext,
+    kernel: K,
+    args: &[K::Args],
+) -> Result<ParityReport, GpuError> {
     let k = kernel.kernel();
     let gpu = ctx.eval(k, args)?;
     let mut report = ParityReport {
@@ -337,7 +375,11 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[
             if !(cv.is_finite() && fv.is_finite()) {
                 continue;
             }
-            let u = if matches!(cl[lane], Lane::F32(_)) { ulps_from_reference(cv, fv) } else { (cv - fv).abs() };
+            let u = if matches!(cl[lane], Lane::F32(_)) {
+                ulps_from_reference(cv, fv)
+            } else {
+                (cv - fv).abs()
+            };
             acc.add(i, u, cv, fv);
             if flags.ambiguous == 0 && flags.out_of_domain == 0 {
                 let e = bl.get(lane).copied().unwrap_or_default();

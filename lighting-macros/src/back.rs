@@ -22,8 +22,12 @@ impl Frag {
     fn append(&mut self, other: Frag) {
         let base = self.text.len();
         self.text.push_str(&other.text);
-        self.spans
-            .extend(other.spans.into_iter().map(|(a, b, sp)| (a + base, b + base, sp)));
+        self.spans.extend(
+            other
+                .spans
+                .into_iter()
+                .map(|(a, b, sp)| (a + base, b + base, sp)),
+        );
     }
     fn mark(&mut self, start: usize, sp: Sp) {
         self.spans.push((start, self.text.len(), sp));
@@ -80,7 +84,11 @@ pub fn write_struct(s: &Struct, model: &Model, attrs: &[String]) -> Frag {
     for (i, f) in s.fields.iter().enumerate() {
         let start = out.text.len();
         let a = attrs.get(i).map(|a| a.as_str()).unwrap_or("");
-        out.push(&format!("    {a}{}: {},\n", f.wgsl_name, wgsl_ty(&f.ty, model)));
+        out.push(&format!(
+            "    {a}{}: {},\n",
+            f.wgsl_name,
+            wgsl_ty(&f.ty, model)
+        ));
         out.mark(start, f.sp);
     }
     out.push("}\n");
@@ -92,7 +100,11 @@ pub fn write_const(c: &Const, model: &Model) -> Frag {
     let mut out = Frag::default();
     doc_comment(&c.doc, &mut out);
     let start = out.text.len();
-    out.push(&format!("const {}: {} = ", c.wgsl_name, wgsl_ty(&c.ty, model)));
+    out.push(&format!(
+        "const {}: {} = ",
+        c.wgsl_name,
+        wgsl_ty(&c.ty, model)
+    ));
     let v = w.expr(&c.value, true);
     out.append(v);
     out.push(";\n");
@@ -123,8 +135,11 @@ pub fn write_fn(f: &Function, model: &Model) -> Frag {
     } else {
         format!(" -> {}", wgsl_ty(&f.ret, model))
     };
-    w.out
-        .push(&format!("fn {}({}){ret} {{\n", f.wgsl_name, params.join(", ")));
+    w.out.push(&format!(
+        "fn {}({}){ret} {{\n",
+        f.wgsl_name,
+        params.join(", ")
+    ));
     w.out.mark(start, f.name_sp);
     w.indent = 1;
     for p in &f.params {
@@ -370,7 +385,9 @@ impl<'m> Writer<'m> {
                 head.push(&format!("for (var {name}: {ty} = "));
                 let sf = self.expr(start, true);
                 head.append(sf);
-                head.push(&format!("; {name} < {end_name}; {name} = {name} + {one}) {{"));
+                head.push(&format!(
+                    "; {name} < {end_name}; {name} = {name} + {one}) {{"
+                ));
                 self.stmt("", head, "", sp);
                 self.indent += 1;
                 self.block_body(body, &Target::Discard);

@@ -56,15 +56,14 @@ fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
             "#[light_model] takes no arguments",
         ));
     }
-    let module: syn::ItemMod = match syn::parse2(item.clone()) {
-        Ok(m) => m,
-        Err(_) => {
-            return Err(syn::Error::new_spanned(
+    let module: syn::ItemMod =
+        match syn::parse2(item.clone()) {
+            Ok(m) => m,
+            Err(_) => return Err(syn::Error::new_spanned(
                 item,
                 "#[light_model] goes on an inline module: `#[light_model] pub mod name { ... }`",
-            ))
-        }
-    };
+            )),
+        };
     let Some((_, items)) = &module.content else {
         return Err(syn::Error::new_spanned(
             &module,
@@ -110,11 +109,21 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     if !errors.is_empty() {
         return None;
     }
-    Some(Generated { model, layouts, items: infos, wgsl, kernels })
+    Some(Generated {
+        model,
+        layouts,
+        items: infos,
+        wgsl,
+        kernels,
+    })
 }
 
 fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
-    let mut helpers: Vec<Helper> = model.fns.iter().flat_map(|f| f.helpers.iter().copied()).collect();
+    let mut helpers: Vec<Helper> = model
+        .fns
+        .iter()
+        .flat_map(|f| f.helpers.iter().copied())
+        .collect();
     helpers.sort();
     helpers.dedup();
     let mut infos = Vec::new();
@@ -123,7 +132,10 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
             name: h.wgsl_name(),
             wgsl_name: h.wgsl_name(),
             kind: "Helper",
-            text: Frag { text: h.wgsl(), spans: vec![] },
+            text: Frag {
+                text: h.wgsl(),
+                spans: vec![],
+            },
             deps: vec![],
         });
     }
@@ -133,7 +145,11 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
             wgsl_name: s.wgsl_name.clone(),
             kind: "Struct",
             text: back::write_struct(s, model, &l.attrs),
-            deps: s.structs.iter().map(|&i| model.structs[i].name.clone()).collect(),
+            deps: s
+                .structs
+                .iter()
+                .map(|&i| model.structs[i].name.clone())
+                .collect(),
         });
     }
     for c in &model.consts {
@@ -170,7 +186,11 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
 }
 
 /// The items (all, or those marked in `only`) as one WGSL text, in table order.
-fn join(module_name: &str, infos: &[ItemInfo], only: Option<&[bool]>) -> (String, Vec<(usize, usize, Sp)>) {
+fn join(
+    module_name: &str,
+    infos: &[ItemInfo],
+    only: Option<&[bool]>,
+) -> (String, Vec<(usize, usize, Sp)>) {
     let mut out = Frag::default();
     out.text.push_str(&format!(
         "// WGSL of light model `{module_name}`, generated from its Rust source by #[light_model].\n"
@@ -182,8 +202,12 @@ fn join(module_name: &str, infos: &[ItemInfo], only: Option<&[bool]>) -> (String
         out.text.push('\n');
         let base = out.text.len();
         out.text.push_str(&info.text.text);
-        out.spans
-            .extend(info.text.spans.iter().map(|(a, b, sp)| (a + base, b + base, *sp)));
+        out.spans.extend(
+            info.text
+                .spans
+                .iter()
+                .map(|(a, b, sp)| (a + base, b + base, *sp)),
+        );
     }
     (out.text, out.spans)
 }
@@ -208,7 +232,11 @@ pub fn words(t: &Ty, model: &Model) -> usize {
     match t {
         Ty::Bool | Ty::I32 | Ty::U32 | Ty::F32 | Ty::IntVar(_) => 1,
         Ty::Vec(n) => *n as usize,
-        Ty::Struct(i) => model.structs[*i].fields.iter().map(|f| words(&f.ty, model)).sum(),
+        Ty::Struct(i) => model.structs[*i]
+            .fields
+            .iter()
+            .map(|f| words(&f.ty, model))
+            .sum(),
         Ty::Array(e, n) => words(e, model) * *n as usize,
         Ty::Unit | Ty::Never | Ty::Error => 0,
     }
@@ -227,12 +255,18 @@ fn load(t: &Ty, model: &Model, buf: &str, base: &str, off: &mut usize) -> String
         Ty::U32 => word(off),
         Ty::Bool => format!("({} != 0u)", word(off)),
         Ty::Vec(n) => {
-            let lanes: Vec<String> = (0..*n).map(|_| format!("bitcast<f32>({})", word(off))).collect();
+            let lanes: Vec<String> = (0..*n)
+                .map(|_| format!("bitcast<f32>({})", word(off)))
+                .collect();
             format!("vec{n}<f32>({})", lanes.join(", "))
         }
         Ty::Struct(i) => {
             let s = &model.structs[*i];
-            let fields: Vec<String> = s.fields.iter().map(|f| load(&f.ty, model, buf, base, off)).collect();
+            let fields: Vec<String> = s
+                .fields
+                .iter()
+                .map(|f| load(&f.ty, model, buf, base, off))
+                .collect();
             format!("{}({})", s.wgsl_name, fields.join(", "))
         }
         Ty::Array(e, n) => {
@@ -244,7 +278,15 @@ fn load(t: &Ty, model: &Model, buf: &str, base: &str, off: &mut usize) -> String
 }
 
 /// WGSL statements that write `value` of type `t` to `buf` from word `base + off`.
-fn store(t: &Ty, model: &Model, value: &str, buf: &str, base: &str, off: &mut usize, out: &mut String) {
+fn store(
+    t: &Ty,
+    model: &Model,
+    value: &str,
+    buf: &str,
+    base: &str,
+    off: &mut usize,
+    out: &mut String,
+) {
     match t {
         Ty::F32 | Ty::I32 | Ty::IntVar(_) | Ty::U32 | Ty::Bool => {
             let v = match t {
@@ -257,12 +299,28 @@ fn store(t: &Ty, model: &Model, value: &str, buf: &str, base: &str, off: &mut us
         }
         Ty::Vec(n) => {
             for c in ["x", "y", "z", "w"].iter().take(*n as usize) {
-                store(&Ty::F32, model, &format!("{value}.{c}"), buf, base, off, out);
+                store(
+                    &Ty::F32,
+                    model,
+                    &format!("{value}.{c}"),
+                    buf,
+                    base,
+                    off,
+                    out,
+                );
             }
         }
         Ty::Struct(i) => {
             for f in &model.structs[*i].fields {
-                store(&f.ty, model, &format!("{value}.{}", f.wgsl_name), buf, base, off, out);
+                store(
+                    &f.ty,
+                    model,
+                    &format!("{value}.{}", f.wgsl_name),
+                    buf,
+                    base,
+                    off,
+                    out,
+                );
             }
         }
         Ty::Array(e, n) => {
@@ -327,7 +385,10 @@ fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
     for p in &f.params {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
         let l = load(&p.ty, model, &input, &base_in, &mut off);
-        shader.push_str(&format!("    let {a}: {} = {l};\n", back::wgsl_ty(&p.ty, model)));
+        shader.push_str(&format!(
+            "    let {a}: {} = {l};\n",
+            back::wgsl_ty(&p.ty, model)
+        ));
         args.push(a);
     }
     shader.push_str(&format!(
@@ -337,9 +398,23 @@ fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
         args.join(", ")
     ));
     let mut off = 0;
-    store(&f.ret, model, &result, &output, &base_out, &mut off, &mut shader);
+    store(
+        &f.ret,
+        model,
+        &result,
+        &output,
+        &base_out,
+        &mut off,
+        &mut shader,
+    );
     shader.push_str("}\n");
-    Some(KernelInfo { func: fi, shader, words_in, words_out, ops: total_ops(model, fi) })
+    Some(KernelInfo {
+        func: fi,
+        shader,
+        words_in,
+        words_out,
+        ops: total_ops(model, fi),
+    })
 }
 
 /// The Rust type of a model type, by full path.
@@ -365,7 +440,12 @@ fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
     }
 }
 
-fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, errors: Errors) -> TokenStream {
+fn emit(
+    module: &syn::ItemMod,
+    items: &[syn::Item],
+    g: Option<&Generated>,
+    errors: Errors,
+) -> TokenStream {
     let attrs = &module.attrs;
     let vis = &module.vis;
     let ident = &module.ident;
@@ -402,7 +482,10 @@ fn emit(module: &syn::ItemMod, items: &[syn::Item], g: Option<&Generated>, error
                 /// The item table: every item's WGSL and what it depends on.
                 pub const ITEMS: &[::lighting_core::Item] = &[#(#entries),*];
             };
-            let kernels = g.kernels.iter().map(|k| kernel_tokens(&g.model, k, &mod_name));
+            let kernels = g
+                .kernels
+                .iter()
+                .map(|k| kernel_tokens(&g.model, k, &mod_name));
             (quote!(#wgsl), table, quote!(#(#kernels)*))
         }
         None => (
@@ -468,7 +551,11 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             continue;
         };
         let name = &item.ident;
-        let fnames: Vec<&syn::Ident> = item.fields.iter().filter_map(|f| f.ident.as_ref()).collect();
+        let fnames: Vec<&syn::Ident> = item
+            .fields
+            .iter()
+            .filter_map(|f| f.ident.as_ref())
+            .collect();
         let ftys: Vec<&syn::Type> = item.fields.iter().map(|f| &f.ty).collect();
         // The GPU twin: fields at naga's offsets, explicit padding between.
         let mut twin_fields = Vec::new();
@@ -491,7 +578,10 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             conv.push(quote!(#fname: #value));
             let off_usize = off as usize;
             let sp = f.sp.start;
-            let msg = format!("GPU twin of `{}::{}`: field `{}` is not at naga's offset {off}", module, s.name, f.name);
+            let msg = format!(
+                "GPU twin of `{}::{}`: field `{}` is not at naga's offset {off}",
+                module, s.name, f.name
+            );
             asserts.push(quote_spanned! {sp=>
                 ::core::assert!(::core::mem::offset_of!(gpu::#name, #fname) == #off_usize, #msg);
             });
@@ -504,7 +594,10 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             conv.push(quote!(#p: [0; #words]));
         }
         let size = l.size as usize;
-        let size_msg = format!("GPU twin of `{}::{}` is not naga's {size} bytes", module, s.name);
+        let size_msg = format!(
+            "GPU twin of `{}::{}` is not naga's {size} bytes",
+            module, s.name
+        );
         let doc = format!(
             "GPU twin of [`super::{0}`]: `#[repr(C)]`, {size} bytes, every field at the offset naga computes for the WGSL struct `{1}` (valid in uniform and storage buffers).",
             s.name, s.wgsl_name
@@ -518,7 +611,10 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
         });
         let shader = round_trip_shader(model, &g.items, si);
         let wgsl_name = &s.wgsl_name;
-        let locals: Vec<syn::Ident> = fnames.iter().map(|f| format_ident!("__field_{}", f)).collect();
+        let locals: Vec<syn::Ident> = fnames
+            .iter()
+            .map(|f| format_ident!("__field_{}", f))
+            .collect();
         impls.push(quote! {
             const _: () = {
                 ::core::assert!(::core::mem::size_of::<gpu::#name>() == #size, #size_msg);
@@ -579,7 +675,12 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
 }
 
 /// The twin field type, its size in bytes and the conversion from `value`.
-fn gpu_field(t: &Ty, model: &Model, layouts: &[crate::layout::StructLayout], value: TokenStream) -> (TokenStream, u32, TokenStream) {
+fn gpu_field(
+    t: &Ty,
+    model: &Model,
+    layouts: &[crate::layout::StructLayout],
+    value: TokenStream,
+) -> (TokenStream, u32, TokenStream) {
     match t {
         Ty::F32 => (quote!(f32), 4, value),
         Ty::I32 | Ty::IntVar(_) => (quote!(i32), 4, value),
@@ -591,7 +692,11 @@ fn gpu_field(t: &Ty, model: &Model, layouts: &[crate::layout::StructLayout], val
         Ty::Struct(i) => {
             let name = format_ident!("{}", model.structs[*i].name);
             let size = layouts.get(*i).map(|l| l.size).unwrap_or(0);
-            (quote!(#name), size, quote!(::lighting_core::GpuStruct::to_gpu(&#value)))
+            (
+                quote!(#name),
+                size,
+                quote!(::lighting_core::GpuStruct::to_gpu(&#value)),
+            )
         }
         Ty::Array(elem, n) => {
             let n = *n as usize;
@@ -601,11 +706,19 @@ fn gpu_field(t: &Ty, model: &Model, layouts: &[crate::layout::StructLayout], val
                     16 * n as u32,
                     quote!(::core::array::from_fn(|i| { let v = #value[i]; [v.x, v.y, v.z, 0.0] })),
                 ),
-                Ty::Vec(4) => (quote!([[f32; 4]; #n]), 16 * n as u32, quote!(::core::array::from_fn(|i| #value[i].to_array()))),
+                Ty::Vec(4) => (
+                    quote!([[f32; 4]; #n]),
+                    16 * n as u32,
+                    quote!(::core::array::from_fn(|i| #value[i].to_array())),
+                ),
                 Ty::Struct(j) => {
                     let name = format_ident!("{}", model.structs[*j].name);
                     let size = layouts.get(*j).map(|l| l.size).unwrap_or(0);
-                    (quote!([#name; #n]), size * n as u32, quote!(::core::array::from_fn(|i| ::lighting_core::GpuStruct::to_gpu(&#value[i]))))
+                    (
+                        quote!([#name; #n]),
+                        size * n as u32,
+                        quote!(::core::array::from_fn(|i| ::lighting_core::GpuStruct::to_gpu(&#value[i]))),
+                    )
                 }
                 _ => (quote!(()), 0, quote!(())),
             }
@@ -685,7 +798,13 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
     let fname = &f.name;
     let wgsl_name = &f.wgsl_name;
     let (wi, wo) = (k.words_in, k.words_out);
-    let OpCounts { arith, div, sqrt, exp_log, trig } = k.ops;
+    let OpCounts {
+        arith,
+        div,
+        sqrt,
+        exp_log,
+        trig,
+    } = k.ops;
     let doc = format!("Kernel descriptor of `{module}::{fname}`.");
     let sp = f.name_sp.start;
     quote_spanned! {sp=>
@@ -728,7 +847,11 @@ mod tests {
         let mut errors = Errors::default();
         let g = generate("m", &items, &mut errors);
         match errors.into_error() {
-            Some(e) => Err(e.into_iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n")),
+            Some(e) => Err(e
+                .into_iter()
+                .map(|e| e.to_string())
+                .collect::<Vec<_>>()
+                .join("\n")),
             None => g.ok_or_else(|| "no output".to_string()),
         }
     }
@@ -742,7 +865,12 @@ mod tests {
             }
         })
         .expect("translates");
-        assert!(g.wgsl.contains("fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32"), "{}", g.wgsl);
+        assert!(
+            g.wgsl
+                .contains("fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32"),
+            "{}",
+            g.wgsl
+        );
         assert!(g.wgsl.contains("const EPS: f32 = 0.0001f;"), "{}", g.wgsl);
         assert_eq!(g.kernels.len(), 1);
         assert_eq!(g.kernels[0].words_in, 4);

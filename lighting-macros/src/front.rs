@@ -81,7 +81,10 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             );
         }
         if let Some(_prev) = taken.get(&s) {
-            errors.at(Sp::of(name), format!("`{s}` is defined more than once in this light model"));
+            errors.at(
+                Sp::of(name),
+                format!("`{s}` is defined more than once in this light model"),
+            );
         }
         taken.insert(s, Sp::of(name));
     };
@@ -122,7 +125,12 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             model
                 .structs
                 .last()
-                .map(|st| st.fields.iter().map(|f| (f.name.clone(), f.ty.clone())).collect())
+                .map(|st| {
+                    st.fields
+                        .iter()
+                        .map(|f| (f.name.clone(), f.ty.clone()))
+                        .collect()
+                })
                 .unwrap_or_default(),
         );
     }
@@ -161,13 +169,23 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         .structs
         .iter()
         .map(|s| s.wgsl_name.clone())
-        .chain(const_items.iter().map(|c| names::wgsl_ident(&c.ident.to_string())))
-        .chain(fn_items.iter().map(|f| names::wgsl_ident(&f.sig.ident.to_string())))
+        .chain(
+            const_items
+                .iter()
+                .map(|c| names::wgsl_ident(&c.ident.to_string())),
+        )
+        .chain(
+            fn_items
+                .iter()
+                .map(|f| names::wgsl_ident(&f.sig.ident.to_string())),
+        )
         .collect();
 
     // Pass 2: values and bodies.
     for (i, c) in const_items.iter().enumerate() {
-        model.consts.push(lower_const(c, cx.const_tys[i].clone(), &cx, errors));
+        model
+            .consts
+            .push(lower_const(c, cx.const_tys[i].clone(), &cx, errors));
     }
     let mut call_sites = Vec::new();
     for (i, f) in fn_items.iter().enumerate() {
@@ -205,7 +223,10 @@ fn reject_item(item: &syn::Item, errors: &mut Errors) {
             "extern items",
             "a light model can call only its own functions",
         ),
-        _ => ("this item", "a light model holds `use` of glam, `const`, `struct` and `fn` items"),
+        _ => (
+            "this item",
+            "a light model holds `use` of glam, `const`, `struct` and `fn` items",
+        ),
     };
     errors.at(
         Sp::of(item),
@@ -249,7 +270,12 @@ fn docs(attrs: &[syn::Attribute]) -> Vec<String> {
                 }) = &nv.value
                 {
                     for line in s.value().lines() {
-                        out.push(line.strip_prefix(' ').unwrap_or(line).trim_end().to_string());
+                        out.push(
+                            line.strip_prefix(' ')
+                                .unwrap_or(line)
+                                .trim_end()
+                                .to_string(),
+                        );
                     }
                 }
             }
@@ -284,7 +310,12 @@ fn f32_const(name: &str) -> Option<f32> {
     })
 }
 
-fn collect_use(tree: &syn::UseTree, prefix: &mut Vec<String>, cx: &mut ModuleCx, errors: &mut Errors) {
+fn collect_use(
+    tree: &syn::UseTree,
+    prefix: &mut Vec<String>,
+    cx: &mut ModuleCx,
+    errors: &mut Errors,
+) {
     match tree {
         syn::UseTree::Path(p) => {
             prefix.push(p.ident.to_string());
@@ -345,7 +376,10 @@ fn use_leaf(
             Some(v) => {
                 cx.std_consts.insert(alias.to_string(), v);
             }
-            None => errors.at(Sp::of(ident), format!("`f32::consts::{name}` is not a known constant")),
+            None => errors.at(
+                Sp::of(ident),
+                format!("`f32::consts::{name}` is not a known constant"),
+            ),
         }
     } else {
         errors.at(
@@ -353,7 +387,12 @@ fn use_leaf(
             format!(
                 "`use` of `{}` is not supported in a light model; only glam's Vec2, Vec3, Vec4, \
                  vec2, vec3, vec4 and `std::f32::consts` items can be imported",
-                prefix.iter().cloned().chain([name.clone()]).collect::<Vec<_>>().join("::")
+                prefix
+                    .iter()
+                    .cloned()
+                    .chain([name.clone()])
+                    .collect::<Vec<_>>()
+                    .join("::")
             ),
         )
     }
@@ -375,7 +414,10 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
         syn::Type::Group(g) => lower_type(&g.elem, cx, errors, usage),
         syn::Type::Tuple(t) if t.elems.is_empty() => Ty::Unit,
         syn::Type::Tuple(_) => {
-            errors.at(sp, "tuples are not supported in a light model; use a struct of this module");
+            errors.at(
+                sp,
+                "tuples are not supported in a light model; use a struct of this module",
+            );
             Ty::Error
         }
         syn::Type::Reference(_) | syn::Type::Ptr(_) => {
@@ -407,7 +449,12 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
             }
         }
         syn::Type::Path(p) if p.qself.is_none() => {
-            let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+            let segs: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| s.ident.to_string())
+                .collect();
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
                 errors.at(sp, "generic types are not supported in a light model");
                 return Ty::Error;
@@ -446,7 +493,10 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                         return Ty::Error;
                     }
                     if last == "usize" {
-                        errors.at(sp, "write `u32` here; `usize` is allowed only for array indices");
+                        errors.at(
+                            sp,
+                            "write `u32` here; `usize` is allowed only for array indices",
+                        );
                         return Ty::Error;
                     }
                     if usage == TypeUse::Field && t == Ty::Bool {
@@ -501,7 +551,10 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
 fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Struct {
     check_attrs(&s.attrs, errors);
     if !s.generics.params.is_empty() {
-        errors.at(Sp::of(&s.generics), "generic structs are not supported in a light model");
+        errors.at(
+            Sp::of(&s.generics),
+            "generic structs are not supported in a light model",
+        );
     }
     let mut fields = Vec::new();
     let mut structs = BTreeSet::new();
@@ -520,7 +573,10 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
                 });
             }
             if fields.is_empty() {
-                errors.at(Sp::of(&s.ident), "a light-model struct needs at least one field (WGSL has no empty structs)");
+                errors.at(
+                    Sp::of(&s.ident),
+                    "a light-model struct needs at least one field (WGSL has no empty structs)",
+                );
             }
         }
         _ => errors.at(
@@ -555,13 +611,22 @@ fn check_struct_cycles(model: &Model, errors: &mut Errors) {
             return true;
         }
         stack.push(i);
-        let cyc = model.structs[i].structs.iter().any(|&j| visit(j, model, stack));
+        let cyc = model.structs[i]
+            .structs
+            .iter()
+            .any(|&j| visit(j, model, stack));
         stack.pop();
         cyc
     }
     for (i, s) in model.structs.iter().enumerate() {
         if visit(i, model, &mut Vec::new()) {
-            errors.at(s.sp, format!("struct `{}` contains itself; WGSL structs cannot be recursive", s.name));
+            errors.at(
+                s.sp,
+                format!(
+                    "struct `{}` contains itself; WGSL structs cannot be recursive",
+                    s.name
+                ),
+            );
         }
     }
 }
@@ -599,10 +664,16 @@ fn lower_fn(
         errors.at(Sp::of(u), "`unsafe` is not supported in a light model");
     }
     if let Some(a) = &sig.asyncness {
-        errors.at(Sp::of(a), "`async` functions are not supported in a light model");
+        errors.at(
+            Sp::of(a),
+            "`async` functions are not supported in a light model",
+        );
     }
     if let Some(a) = &sig.abi {
-        errors.at(Sp::of(a), "`extern` functions are not supported in a light model");
+        errors.at(
+            Sp::of(a),
+            "`extern` functions are not supported in a light model",
+        );
     }
     if !sig.generics.params.is_empty() {
         errors.at(
@@ -612,7 +683,10 @@ fn lower_fn(
         );
     }
     if let Some(v) = &sig.variadic {
-        errors.at(Sp::of(v), "variadic functions are not supported in a light model");
+        errors.at(
+            Sp::of(v),
+            "variadic functions are not supported in a light model",
+        );
     }
     let s = &cx.sigs[index];
     let mut fx = FnCx::new(cx, s.ret.clone(), errors, false);
@@ -620,9 +694,11 @@ fn lower_fn(
     for (arg, ty) in sig.inputs.iter().zip(&s.params) {
         if let syn::FnArg::Typed(pt) = arg {
             let (name, mutable, name_sp) = match &*pt.pat {
-                syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => {
-                    (pi.ident.to_string(), pi.mutability.is_some(), Sp::of(&pi.ident))
-                }
+                syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => (
+                    pi.ident.to_string(),
+                    pi.mutability.is_some(),
+                    Sp::of(&pi.ident),
+                ),
                 syn::Pat::Wild(w) => ("_".to_string(), false, Sp::of(w)),
                 other => {
                     fx.errors.at(
@@ -652,7 +728,6 @@ fn lower_fn(
                 local,
                 wgsl_name: param_wgsl,
                 ty: ty.clone(),
-                ty_sp: Sp::of(&pt.ty),
             });
         }
     }
@@ -731,7 +806,10 @@ pub fn block_ty(b: &Block) -> Ty {
     if let Some(t) = &b.tail {
         return t.ty.clone();
     }
-    if b.stmts.iter().any(|s| matches!(s, Stmt::Expr(e) if e.ty == Ty::Never)) {
+    if b.stmts
+        .iter()
+        .any(|s| matches!(s, Stmt::Expr(e) if e.ty == Ty::Never))
+    {
         return Ty::Never;
     }
     Ty::Unit
@@ -876,8 +954,10 @@ impl<'a> FnCx<'a> {
                     _ => "",
                 };
                 let (an, bn) = (self.tyname(&a), self.tyname(&b));
-                self.errors
-                    .at(sp, format!("mismatched types: expected `{bn}`, found `{an}`{hint}"));
+                self.errors.at(
+                    sp,
+                    format!("mismatched types: expected `{bn}`, found `{an}`{hint}"),
+                );
                 Ty::Error
             }
         }
@@ -921,9 +1001,12 @@ impl<'a> FnCx<'a> {
                         tail = Some(e);
                     } else {
                         let e = self.expr(e, None);
-                        if semi.is_none() && !matches!(self.resolve(&e.ty), Ty::Unit | Ty::Never | Ty::Error) {
+                        if semi.is_none()
+                            && !matches!(self.resolve(&e.ty), Ty::Unit | Ty::Never | Ty::Error)
+                        {
                             let t = self.tyname(&e.ty);
-                            self.errors.at(e.sp, format!("expected `()`, found `{t}`; add a `;`"));
+                            self.errors
+                                .at(e.sp, format!("expected `()`, found `{t}`; add a `;`"));
                         }
                         stmts.push(Stmt::Expr(e));
                     }
@@ -957,7 +1040,10 @@ impl<'a> FnCx<'a> {
         let init = match &l.init {
             Some(init) => {
                 if let Some((_, d)) = &init.diverge {
-                    self.errors.at(Sp::of(d), "`let ... else` is not supported in a light model; use `if`");
+                    self.errors.at(
+                        Sp::of(d),
+                        "`let ... else` is not supported in a light model; use `if`",
+                    );
                 }
                 let e = self.expr(&init.expr, declared.as_ref());
                 Some(e)
@@ -968,12 +1054,14 @@ impl<'a> FnCx<'a> {
             (Some(t), _) => t.clone(),
             (None, Some(e)) => {
                 if self.resolve(&e.ty) == Ty::Unit {
-                    self.errors.at(sp, "a `let` of type `()` has no WGSL counterpart");
+                    self.errors
+                        .at(sp, "a `let` of type `()` has no WGSL counterpart");
                 }
                 e.ty.clone()
             }
             (None, None) => {
-                self.errors.at(sp, "a `let` without a value needs a type: `let x: f32;`");
+                self.errors
+                    .at(sp, "a `let` without a value needs a type: `let x: f32;`");
                 Ty::Error
             }
         };
@@ -1306,25 +1394,42 @@ impl<'a> FnCx<'a> {
     }
 
     fn float(&self, v: f32, sp: Sp) -> Expr {
-        Expr { kind: ExprKind::Lit(Lit::Float(v)), ty: Ty::F32, sp }
+        Expr {
+            kind: ExprKind::Lit(Lit::Float(v)),
+            ty: Ty::F32,
+            sp,
+        }
     }
 
     fn path_expr(&mut self, p: &syn::ExprPath, sp: Sp) -> Expr {
         if p.qself.is_some() {
             return self.err(sp, "qualified paths are not supported in a light model");
         }
-        let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+        let segs: Vec<String> = p
+            .path
+            .segments
+            .iter()
+            .map(|s| s.ident.to_string())
+            .collect();
         if segs.len() == 1 {
             let name = &segs[0];
             if let Some(l) = self.lookup(name) {
                 if self.const_mode {
                     return self.err(sp, "a constant cannot use local variables");
                 }
-                return Expr { kind: ExprKind::Local(l), ty: self.locals[l].ty.clone(), sp };
+                return Expr {
+                    kind: ExprKind::Local(l),
+                    ty: self.locals[l].ty.clone(),
+                    sp,
+                };
             }
             if let Some(&c) = self.cx.consts.get(name) {
                 self.deps_consts.insert(c);
-                return Expr { kind: ExprKind::Const(c), ty: self.cx.const_tys[c].clone(), sp };
+                return Expr {
+                    kind: ExprKind::Const(c),
+                    ty: self.cx.const_tys[c].clone(),
+                    sp,
+                };
             }
             if let Some(&v) = self.cx.std_consts.get(name) {
                 return self.float(v, sp);
@@ -1468,7 +1573,12 @@ impl<'a> FnCx<'a> {
                      out-of-range shift amounts); multiply or divide by a power of two",
                 )
             }
-            _ => return self.err(Sp::of(&b.op), "this operator is not supported in a light model"),
+            _ => {
+                return self.err(
+                    Sp::of(&b.op),
+                    "this operator is not supported in a light model",
+                )
+            }
         };
         if assign {
             let place = self.place(&b.left);
@@ -1489,7 +1599,11 @@ impl<'a> FnCx<'a> {
         };
         let rhs = self.operand(&b.right, hint.as_ref());
         let ty = self.binary_ty(op, &lhs.ty.clone(), &rhs.ty.clone(), sp);
-        Expr { kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), ty, sp }
+        Expr {
+            kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
+            ty,
+            sp,
+        }
     }
 
     fn binary_ty(&mut self, op: BinOp, l: &Ty, r: &Ty, sp: Sp) -> Ty {
@@ -1504,7 +1618,13 @@ impl<'a> FnCx<'a> {
             } else {
                 ""
             };
-            s.errors.at(sp, format!("operator `{}` is not defined for `{a}` and `{b}` in a light model{hint}", op.wgsl()));
+            s.errors.at(
+                sp,
+                format!(
+                    "operator `{}` is not defined for `{a}` and `{b}` in a light model{hint}",
+                    op.wgsl()
+                ),
+            );
             Ty::Error
         };
         match op {
@@ -1601,14 +1721,25 @@ impl<'a> FnCx<'a> {
             Ty::Vec(n) => {
                 let idx = ["x", "y", "z", "w"].iter().position(|c| *c == name);
                 match idx {
-                    Some(i) if i < n as usize => Expr { kind: ExprKind::Field(Box::new(base), name), ty: Ty::F32, sp },
+                    Some(i) if i < n as usize => Expr {
+                        kind: ExprKind::Field(Box::new(base), name),
+                        ty: Ty::F32,
+                        sp,
+                    },
                     _ => self.err(sp, format!("`Vec{n}` has no field `{name}`")),
                 }
             }
             Ty::Struct(s) => {
-                let found = self.cx.struct_fields[s].iter().find(|(f, _)| *f == name).cloned();
+                let found = self.cx.struct_fields[s]
+                    .iter()
+                    .find(|(f, _)| *f == name)
+                    .cloned();
                 match found {
-                    Some((f, t)) => Expr { kind: ExprKind::Field(Box::new(base), names::wgsl_ident(&f)), ty: t, sp },
+                    Some((f, t)) => Expr {
+                        kind: ExprKind::Field(Box::new(base), names::wgsl_ident(&f)),
+                        ty: t,
+                        sp,
+                    },
                     None => {
                         let sn = self.tyname(&Ty::Struct(s));
                         self.err(sp, format!("struct `{sn}` has no field `{name}`"))
@@ -1625,11 +1756,22 @@ impl<'a> FnCx<'a> {
 
     fn struct_lit(&mut self, s: &syn::ExprStruct, sp: Sp) -> Expr {
         if let Some(r) = &s.rest {
-            return self.err(Sp::of(r), "`..base` is not supported in a light-model struct literal; list every field");
+            return self.err(
+                Sp::of(r),
+                "`..base` is not supported in a light-model struct literal; list every field",
+            );
         }
-        let name = s.path.segments.last().map(|s| s.ident.to_string()).unwrap_or_default();
+        let name = s
+            .path
+            .segments
+            .last()
+            .map(|s| s.ident.to_string())
+            .unwrap_or_default();
         let Some(&si) = self.cx.structs.get(&name) else {
-            return self.err(Sp::of(&s.path), format!("`{name}` is not a struct of this light model"));
+            return self.err(
+                Sp::of(&s.path),
+                format!("`{name}` is not a struct of this light model"),
+            );
         };
         self.deps_structs.insert(si);
         let fields = self.cx.struct_fields[si].clone();
@@ -1638,7 +1780,10 @@ impl<'a> FnCx<'a> {
             let fname = match &fv.member {
                 syn::Member::Named(n) => n.to_string(),
                 syn::Member::Unnamed(_) => {
-                    self.errors.at(Sp::of(fv), "tuple fields are not supported in a light model");
+                    self.errors.at(
+                        Sp::of(fv),
+                        "tuple fields are not supported in a light model",
+                    );
                     continue;
                 }
             };
@@ -1648,7 +1793,10 @@ impl<'a> FnCx<'a> {
                     let v = self.operand(&fv.expr, Some(&t));
                     values[i] = Some(v);
                 }
-                None => self.errors.at(Sp::of(&fv.member), format!("struct `{name}` has no field `{fname}`")),
+                None => self.errors.at(
+                    Sp::of(&fv.member),
+                    format!("struct `{name}` has no field `{fname}`"),
+                ),
             }
         }
         let mut args = Vec::new();
@@ -1660,7 +1808,11 @@ impl<'a> FnCx<'a> {
                 }
             }
         }
-        Expr { kind: ExprKind::Construct(Ty::Struct(si), args), ty: Ty::Struct(si), sp }
+        Expr {
+            kind: ExprKind::Construct(Ty::Struct(si), args),
+            ty: Ty::Struct(si),
+            sp,
+        }
     }
 
     fn if_expr(&mut self, i: &syn::ExprIf, sp: Sp, expected: Option<&Ty>) -> Expr {
@@ -1676,7 +1828,11 @@ impl<'a> FnCx<'a> {
         let then_ty = block_ty(&then);
         let (els, ty) = match &i.else_branch {
             Some((_, e)) => {
-                let exp = if then_ty == Ty::Never { expected.cloned() } else { Some(then_ty.clone()) };
+                let exp = if then_ty == Ty::Never {
+                    expected.cloned()
+                } else {
+                    Some(then_ty.clone())
+                };
                 let els = match &**e {
                     syn::Expr::If(_) | syn::Expr::Block(_) => self.expr(e, exp.as_ref()),
                     other => self.expr(other, exp.as_ref()),
@@ -1686,12 +1842,19 @@ impl<'a> FnCx<'a> {
             }
             None => {
                 if !matches!(self.resolve(&then_ty), Ty::Unit | Ty::Never | Ty::Error) {
-                    self.errors.at(sp, "an `if` without `else` has type `()`; add an `else` branch");
+                    self.errors.at(
+                        sp,
+                        "an `if` without `else` has type `()`; add an `else` branch",
+                    );
                 }
                 (None, Ty::Unit)
             }
         };
-        Expr { kind: ExprKind::If(Box::new(cond), Box::new(then), els), ty, sp }
+        Expr {
+            kind: ExprKind::If(Box::new(cond), Box::new(then), els),
+            ty,
+            sp,
+        }
     }
 
     fn for_loop(&mut self, f: &syn::ExprForLoop, sp: Sp) -> Expr {
@@ -1699,38 +1862,73 @@ impl<'a> FnCx<'a> {
             return self.err(Sp::of(l), "loop labels are not supported in a light model");
         }
         let (name, pat_sp) = match &*f.pat {
-            syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() && pi.mutability.is_none() => {
+            syn::Pat::Ident(pi)
+                if pi.by_ref.is_none() && pi.subpat.is_none() && pi.mutability.is_none() =>
+            {
                 (pi.ident.to_string(), Sp::of(pi))
             }
             syn::Pat::Wild(w) => ("_".to_string(), Sp::of(w)),
-            other => return self.err(Sp::of(other), "a `for` loop in a light model binds one plain name"),
+            other => {
+                return self.err(
+                    Sp::of(other),
+                    "a `for` loop in a light model binds one plain name",
+                )
+            }
         };
         let _ = pat_sp;
         let range = match &*f.expr {
             syn::Expr::Range(r) => r,
             syn::Expr::Paren(p) => match &*p.expr {
                 syn::Expr::Range(r) => r,
-                other => return self.err(Sp::of(other), "a `for` loop in a light model runs over an integer range `a..b`"),
+                other => {
+                    return self.err(
+                        Sp::of(other),
+                        "a `for` loop in a light model runs over an integer range `a..b`",
+                    )
+                }
             },
-            other => return self.err(Sp::of(other), "a `for` loop in a light model runs over an integer range `a..b`"),
+            other => {
+                return self.err(
+                    Sp::of(other),
+                    "a `for` loop in a light model runs over an integer range `a..b`",
+                )
+            }
         };
         let (Some(start), Some(end)) = (&range.start, &range.end) else {
-            return self.err(Sp::of(range), "a `for` range in a light model needs both ends: `a..b`");
+            return self.err(
+                Sp::of(range),
+                "a `for` range in a light model needs both ends: `a..b`",
+            );
         };
         if let syn::RangeLimits::Closed(c) = range.limits {
-            return self.err(Sp::of(&c), "inclusive ranges are not supported in a light model; write `a..b + 1`");
+            return self.err(
+                Sp::of(&c),
+                "inclusive ranges are not supported in a light model; write `a..b + 1`",
+            );
         }
         let start = self.operand(start, None);
         let end = self.operand(end, None);
         let t = self.unify(&start.ty.clone(), &end.ty.clone(), Sp::of(range));
-        if !matches!(self.resolve(&t), Ty::I32 | Ty::U32 | Ty::IntVar(_) | Ty::Error) {
+        if !matches!(
+            self.resolve(&t),
+            Ty::I32 | Ty::U32 | Ty::IntVar(_) | Ty::Error
+        ) {
             let n = self.tyname(&t);
-            return self.err(Sp::of(range), format!("a `for` range in a light model is over `i32` or `u32`, not `{n}`"));
+            return self.err(
+                Sp::of(range),
+                format!("a `for` range in a light model is over `i32` or `u32`, not `{n}`"),
+            );
         }
         self.scopes.push(Vec::new());
-        let wgsl_name = self.fresh.name(&names::wgsl_ident(if name == "_" { "i" } else { &name }));
+        let wgsl_name = self
+            .fresh
+            .name(&names::wgsl_ident(if name == "_" { "i" } else { &name }));
         let var = self.locals.len();
-        self.locals.push(Local { wgsl_name, ty: t, mutable: true });
+        self.locals.push(Local {
+            wgsl_name,
+            ty: t,
+            mutable: true,
+        });
         if name != "_" {
             self.bind(&name, var);
         }
@@ -1738,14 +1936,28 @@ impl<'a> FnCx<'a> {
         let body = self.block(&f.body, Some(&Ty::Unit));
         self.loops.pop();
         self.scopes.pop();
-        Expr { kind: ExprKind::Loop(Box::new(Loop::For { var, start, end, body })), ty: Ty::Unit, sp }
+        Expr {
+            kind: ExprKind::Loop(Box::new(Loop::For {
+                var,
+                start,
+                end,
+                body,
+            })),
+            ty: Ty::Unit,
+            sp,
+        }
     }
 
     fn call(&mut self, c: &syn::ExprCall, sp: Sp) -> Expr {
         let syn::Expr::Path(p) = &*c.func else {
             return self.err(Sp::of(&c.func), "only functions of this module and glam constructors can be called in a light model");
         };
-        let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+        let segs: Vec<String> = p
+            .path
+            .segments
+            .iter()
+            .map(|s| s.ident.to_string())
+            .collect();
         if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
             return self.err(sp, "generic arguments are not supported in a light model");
         }
@@ -1760,12 +1972,28 @@ impl<'a> FnCx<'a> {
                 }
                 let sig = self.cx.sigs[fi].clone();
                 if sig.params.len() != c.args.len() {
-                    return self.err(sp, format!("`{name}` takes {} argument(s) but {} were given", sig.params.len(), c.args.len()));
+                    return self.err(
+                        sp,
+                        format!(
+                            "`{name}` takes {} argument(s) but {} were given",
+                            sig.params.len(),
+                            c.args.len()
+                        ),
+                    );
                 }
-                let args = c.args.iter().zip(&sig.params).map(|(a, t)| self.operand(a, Some(t))).collect();
+                let args = c
+                    .args
+                    .iter()
+                    .zip(&sig.params)
+                    .map(|(a, t)| self.operand(a, Some(t)))
+                    .collect();
                 self.deps_fns.insert(fi);
                 self.call_sites.push((fi, sp));
-                return Expr { kind: ExprKind::Call(fi, args), ty: sig.ret, sp };
+                return Expr {
+                    kind: ExprKind::Call(fi, args),
+                    ty: sig.ret,
+                    sp,
+                };
             }
             if let Some(Glam::VecFn(n)) = self.cx.glam.get(name) {
                 return self.vec_ctor(*n, &c.args, sp);
@@ -1783,12 +2011,19 @@ impl<'a> FnCx<'a> {
                         return self.err(sp, "`splat` takes one argument");
                     }
                     let v = self.operand(&c.args[0], Some(&Ty::F32));
-                    return Expr { kind: ExprKind::Construct(Ty::Vec(n), vec![v]), ty: Ty::Vec(n), sp };
+                    return Expr {
+                        kind: ExprKind::Construct(Ty::Vec(n), vec![v]),
+                        ty: Ty::Vec(n),
+                        sp,
+                    };
                 }
                 _ => {
                     let mut args = c.args.iter();
                     let Some(recv) = args.next() else {
-                        return self.err(sp, format!("`Vec{n}::{last}` needs the vector as its first argument"));
+                        return self.err(
+                            sp,
+                            format!("`Vec{n}::{last}` needs the vector as its first argument"),
+                        );
                     };
                     let recv = self.operand(recv, Some(&Ty::Vec(n)));
                     let rest: Vec<&syn::Expr> = args.collect();
@@ -1807,7 +2042,10 @@ impl<'a> FnCx<'a> {
             if let Some(t) = ty {
                 let mut args = c.args.iter();
                 let Some(recv) = args.next() else {
-                    return self.err(sp, format!("`{owner}::{last}` needs its value as the first argument"));
+                    return self.err(
+                        sp,
+                        format!("`{owner}::{last}` needs its value as the first argument"),
+                    );
                 };
                 let recv = self.operand(recv, Some(&t));
                 let rest: Vec<&syn::Expr> = args.collect();
@@ -1817,17 +2055,38 @@ impl<'a> FnCx<'a> {
         self.err(sp, format!("`{}` cannot be called in a light model; a light model can call its own functions, glam constructors, and the supported methods", segs.join("::")))
     }
 
-    fn vec_ctor(&mut self, n: u8, args: &syn::punctuated::Punctuated<syn::Expr, syn::token::Comma>, sp: Sp) -> Expr {
+    fn vec_ctor(
+        &mut self,
+        n: u8,
+        args: &syn::punctuated::Punctuated<syn::Expr, syn::token::Comma>,
+        sp: Sp,
+    ) -> Expr {
         if args.len() != n as usize {
-            return self.err(sp, format!("`Vec{n}::new` takes {n} f32 arguments, {} given", args.len()));
+            return self.err(
+                sp,
+                format!(
+                    "`Vec{n}::new` takes {n} f32 arguments, {} given",
+                    args.len()
+                ),
+            );
         }
-        let args = args.iter().map(|a| self.operand(a, Some(&Ty::F32))).collect();
-        Expr { kind: ExprKind::Construct(Ty::Vec(n), args), ty: Ty::Vec(n), sp }
+        let args = args
+            .iter()
+            .map(|a| self.operand(a, Some(&Ty::F32)))
+            .collect();
+        Expr {
+            kind: ExprKind::Construct(Ty::Vec(n), args),
+            ty: Ty::Vec(n),
+            sp,
+        }
     }
 
     fn method_call(&mut self, m: &syn::ExprMethodCall, sp: Sp) -> Expr {
         if let Some(t) = &m.turbofish {
-            return self.err(Sp::of(t), "generic arguments are not supported in a light model");
+            return self.err(
+                Sp::of(t),
+                "generic arguments are not supported in a light model",
+            );
         }
         let recv = self.operand(&m.receiver, None);
         let args: Vec<&syn::Expr> = m.args.iter().collect();
@@ -1841,37 +2100,67 @@ impl<'a> FnCx<'a> {
         let rt = self.resolve(&recv.ty);
         let arity = |s: &mut Self, n: usize| -> bool {
             if args.len() != n {
-                s.errors.at(sp, format!("`{name}` takes {n} argument(s) besides the receiver, {} given", args.len()));
+                s.errors.at(
+                    sp,
+                    format!(
+                        "`{name}` takes {n} argument(s) besides the receiver, {} given",
+                        args.len()
+                    ),
+                );
                 false
             } else {
                 true
             }
         };
         let argv = |s: &mut Self, tys: &[Ty]| -> Vec<Expr> {
-            args.iter().zip(tys).map(|(a, t)| s.operand(a, Some(t))).collect()
+            args.iter()
+                .zip(tys)
+                .map(|(a, t)| s.operand(a, Some(t)))
+                .collect()
         };
         let builtin = |f: &'static str, mut a: Vec<Expr>, ty: Ty| {
             a.insert(0, recv.clone());
-            Expr { kind: ExprKind::Builtin(f, a), ty, sp }
+            Expr {
+                kind: ExprKind::Builtin(f, a),
+                ty,
+                sp,
+            }
         };
         match rt {
             Ty::Error => recv,
             Ty::F32 => {
                 let f = |s: &str| -> Option<&'static str> {
                     Some(match s {
-                        "abs" => "abs", "sqrt" => "sqrt", "exp" => "exp", "exp2" => "exp2", "ln" => "log",
-                        "log2" => "log2", "sin" => "sin", "cos" => "cos", "tan" => "tan", "asin" => "asin",
-                        "acos" => "acos", "atan" => "atan", "sinh" => "sinh", "cosh" => "cosh", "tanh" => "tanh",
-                        "floor" => "floor", "ceil" => "ceil", "trunc" => "trunc",
+                        "abs" => "abs",
+                        "sqrt" => "sqrt",
+                        "exp" => "exp",
+                        "exp2" => "exp2",
+                        "ln" => "log",
+                        "log2" => "log2",
+                        "sin" => "sin",
+                        "cos" => "cos",
+                        "tan" => "tan",
+                        "asin" => "asin",
+                        "acos" => "acos",
+                        "atan" => "atan",
+                        "sinh" => "sinh",
+                        "cosh" => "cosh",
+                        "tanh" => "tanh",
+                        "floor" => "floor",
+                        "ceil" => "ceil",
+                        "trunc" => "trunc",
                         _ => return None,
                     })
                 };
                 if let Some(w) = f(name) {
-                    if !arity(self, 0) { return self.err(sp, "wrong number of arguments"); }
+                    if !arity(self, 0) {
+                        return self.err(sp, "wrong number of arguments");
+                    }
                     match name {
                         "sqrt" => self.ops.sqrt += 1,
                         "exp" | "exp2" | "ln" | "log2" => self.ops.exp_log += 1,
-                        "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "sinh" | "cosh" | "tanh" => self.ops.trig += 1,
+                        "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "sinh" | "cosh"
+                        | "tanh" => self.ops.trig += 1,
                         _ => {}
                     }
                     return builtin(w, vec![], Ty::F32);
@@ -1928,17 +2217,23 @@ impl<'a> FnCx<'a> {
             }
             Ty::I32 | Ty::U32 | Ty::IntVar(_) => match name {
                 "min" | "max" => {
-                    if !arity(self, 1) { return self.err(sp, "wrong number of arguments"); }
+                    if !arity(self, 1) {
+                        return self.err(sp, "wrong number of arguments");
+                    }
                     let a = argv(self, &[rt.clone()]);
                     builtin(if name == "min" { "min" } else { "max" }, a, rt)
                 }
                 "clamp" => {
-                    if !arity(self, 2) { return self.err(sp, "wrong number of arguments"); }
+                    if !arity(self, 2) {
+                        return self.err(sp, "wrong number of arguments");
+                    }
                     let a = argv(self, &[rt.clone(), rt.clone()]);
                     builtin("clamp", a, rt)
                 }
                 "abs" if rt != Ty::U32 => {
-                    if !arity(self, 0) { return self.err(sp, "wrong number of arguments"); }
+                    if !arity(self, 0) {
+                        return self.err(sp, "wrong number of arguments");
+                    }
                     builtin("abs", vec![], rt)
                 }
                 _ => {
@@ -1951,7 +2246,11 @@ impl<'a> FnCx<'a> {
                 let helper = |s: &mut Self, h: Helper, mut a: Vec<Expr>, ty: Ty| {
                     s.deps_helpers.insert(h);
                     a.insert(0, recv.clone());
-                    Expr { kind: ExprKind::Helper(h, a), ty, sp }
+                    Expr {
+                        kind: ExprKind::Helper(h, a),
+                        ty,
+                        sp,
+                    }
                 };
                 match name {
                     "dot" | "distance" | "distance_squared" | "reflect" | "min" | "max" | "cross" => {
@@ -2013,7 +2312,10 @@ impl<'a> FnCx<'a> {
             }
             other => {
                 let n = self.tyname(&other);
-                self.err(name_sp, format!("method `{name}` is not supported on `{n}` in a light model"))
+                self.err(
+                    name_sp,
+                    format!("method `{name}` is not supported on `{n}` in a light model"),
+                )
             }
         }
     }
@@ -2035,7 +2337,11 @@ impl<'a> FnCx<'a> {
     fn zonk_expr(&self, e: &mut Expr) {
         self.zonk_ty(&mut e.ty);
         match &mut e.kind {
-            ExprKind::Lit(_) | ExprKind::Local(_) | ExprKind::Const(_) | ExprKind::Break | ExprKind::Continue => {}
+            ExprKind::Lit(_)
+            | ExprKind::Local(_)
+            | ExprKind::Const(_)
+            | ExprKind::Break
+            | ExprKind::Continue => {}
             ExprKind::Unary(_, a) | ExprKind::Field(a, _) => self.zonk_expr(a),
             ExprKind::Cast(a, t) => {
                 self.zonk_expr(a);
@@ -2061,7 +2367,9 @@ impl<'a> FnCx<'a> {
             }
             ExprKind::Block(b) => self.zonk_block(b),
             ExprKind::Loop(l) => match &mut **l {
-                Loop::For { start, end, body, .. } => {
+                Loop::For {
+                    start, end, body, ..
+                } => {
                     self.zonk_expr(start);
                     self.zonk_expr(end);
                     self.zonk_block(body);
@@ -2102,7 +2410,12 @@ fn is_usize(t: &syn::Type) -> bool {
 }
 
 fn macro_msg(m: &syn::Macro) -> String {
-    let name = m.path.segments.last().map(|s| s.ident.to_string()).unwrap_or_default();
+    let name = m
+        .path
+        .segments
+        .last()
+        .map(|s| s.ident.to_string())
+        .unwrap_or_default();
     format!(
         "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
          code out with the supported subset"
@@ -2119,8 +2432,14 @@ impl<'ast> syn::visit::Visit<'ast> for AssignFinder {
         use syn::BinOp as B;
         if matches!(
             b.op,
-            B::AddAssign(_) | B::SubAssign(_) | B::MulAssign(_) | B::DivAssign(_) | B::RemAssign(_)
-                | B::BitAndAssign(_) | B::BitOrAssign(_) | B::BitXorAssign(_)
+            B::AddAssign(_)
+                | B::SubAssign(_)
+                | B::MulAssign(_)
+                | B::DivAssign(_)
+                | B::RemAssign(_)
+                | B::BitAndAssign(_)
+                | B::BitOrAssign(_)
+                | B::BitXorAssign(_)
         ) {
             self.0 = true;
         }

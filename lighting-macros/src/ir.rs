@@ -35,9 +35,6 @@ impl Ty {
     pub fn is_int(&self) -> bool {
         matches!(self, Ty::I32 | Ty::U32 | Ty::IntVar(_))
     }
-    pub fn is_numeric_scalar(&self) -> bool {
-        matches!(self, Ty::F32 | Ty::I32 | Ty::U32 | Ty::IntVar(_))
-    }
 }
 
 /// Operations whose GPU accuracy differs from a correctly rounded CPU result;
@@ -107,12 +104,6 @@ impl BinOp {
             BinOp::Gt => ">",
             BinOp::Ge => ">=",
         }
-    }
-    pub fn is_comparison(self) -> bool {
-        matches!(
-            self,
-            BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge
-        )
     }
 }
 
@@ -198,7 +189,11 @@ pub struct Block {
 
 #[derive(Clone, Debug)]
 pub enum Stmt {
-    Let { local: usize, init: Option<Expr>, sp: Sp },
+    Let {
+        local: usize,
+        init: Option<Expr>,
+        sp: Sp,
+    },
     Expr(Expr),
 }
 
@@ -218,7 +213,6 @@ pub struct Param {
     /// parameter is `mut` and the body works on a copy).
     pub wgsl_name: String,
     pub ty: Ty,
-    pub ty_sp: Sp,
 }
 
 #[derive(Clone, Debug)]

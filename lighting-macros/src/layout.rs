@@ -67,13 +67,22 @@ pub fn layout(model: &Model, errors: &mut Errors) -> Vec<StructLayout> {
         let module = match naga::front::wgsl::parse_str(&text) {
             Ok(m) => m,
             Err(e) => {
-                errors.at(model.structs[0].sp, format!("the struct layout could not be parsed by naga: {}", e.message()));
+                errors.at(
+                    model.structs[0].sp,
+                    format!(
+                        "the struct layout could not be parsed by naga: {}",
+                        e.message()
+                    ),
+                );
                 return layouts;
             }
         };
         let mut next = Vec::new();
         for (s, a) in model.structs.iter().zip(attrs) {
-            let found = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(s.wgsl_name.as_str()));
+            let found = module
+                .types
+                .iter()
+                .find(|(_, t)| t.name.as_deref() == Some(s.wgsl_name.as_str()));
             match found.map(|(_, t)| &t.inner) {
                 Some(naga::TypeInner::Struct { members, span }) => next.push(StructLayout {
                     size: *span,
@@ -150,7 +159,11 @@ fn validate_bindings(model: &Model, layouts: &[StructLayout], errors: &mut Error
         ));
         binding += 3;
     }
-    let fallback = model.structs.first().map(|s| s.sp).unwrap_or_else(Sp::call_site);
+    let fallback = model
+        .structs
+        .first()
+        .map(|s| s.sp)
+        .unwrap_or_else(Sp::call_site);
     if let Err(e) = crate::valid::validate(&text, &[], fallback) {
         errors.push(syn::Error::new(
             e.span(),

@@ -29,7 +29,10 @@ impl Sp {
     }
 
     pub fn single(span: Span) -> Sp {
-        Sp { start: span, end: span }
+        Sp {
+            start: span,
+            end: span,
+        }
     }
 
     pub fn call_site() -> Sp {

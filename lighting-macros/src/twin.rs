@@ -64,7 +64,9 @@ impl VisitMut for ToF64 {
             } else if p.ident == "super" {
                 let inner = std::mem::replace(
                     &mut u.tree,
-                    syn::UseTree::Name(syn::UseName { ident: syn::Ident::new("super", Span::call_site()) }),
+                    syn::UseTree::Name(syn::UseName {
+                        ident: syn::Ident::new("super", Span::call_site()),
+                    }),
                 );
                 u.tree = syn::UseTree::Path(syn::UsePath {
                     ident: syn::Ident::new("super", Span::call_site()),
@@ -116,7 +118,10 @@ mod tests {
             syn::parse2(quote! { use lighting_core::glam::{Vec3, vec3, Vec2 as V2}; }).unwrap();
         let out = twin(&[item]);
         let s = quote!(#(#out)*).to_string();
-        assert!(s.contains("DVec3") && s.contains("dvec3") && s.contains("DVec2 as V2"), "{s}");
+        assert!(
+            s.contains("DVec3") && s.contains("dvec3") && s.contains("DVec2 as V2"),
+            "{s}"
+        );
     }
 }
 
@@ -133,15 +138,26 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
             for (prefix, ident, alias) in leaves {
                 let target = match ident.as_str() {
                     "Vec2" | "Vec3" | "Vec4" | "vec2" | "vec3" | "vec4" => {
-                        let b = format!("{}{}", if ident.starts_with('V') { "BVec" } else { "bvec" }, &ident[ident.len() - 1..]);
+                        let b = format!(
+                            "{}{}",
+                            if ident.starts_with('V') {
+                                "BVec"
+                            } else {
+                                "bvec"
+                            },
+                            &ident[ident.len() - 1..]
+                        );
                         aliases.insert(alias.clone(), ident.clone());
                         format!("::lighting_core::bound::{b}")
                     }
-                    _ if prefix.iter().any(|s| s == "consts") => format!("::lighting_core::bound::consts::{ident}"),
+                    _ if prefix.iter().any(|s| s == "consts") => {
+                        format!("::lighting_core::bound::consts::{ident}")
+                    }
                     _ => continue,
                 };
-                let tokens: proc_macro2::TokenStream =
-                    format!("use {target} as {alias};").parse().unwrap_or_default();
+                let tokens: proc_macro2::TokenStream = format!("use {target} as {alias};")
+                    .parse()
+                    .unwrap_or_default();
                 if let Ok(item) = syn::parse2::<syn::Item>(tokens) {
                     out.push(item);
                 }
@@ -174,7 +190,8 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
             syn::Item::Struct(s) => {
                 let mut s = s.clone();
                 s.attrs.retain(|a| !a.path().is_ident("derive"));
-                s.attrs.push(syn::parse_quote!(#[derive(Clone, Copy, Debug, Default, PartialEq)]));
+                s.attrs
+                    .push(syn::parse_quote!(#[derive(Clone, Copy, Debug, Default, PartialEq)]));
                 ToBound.visit_item_struct_mut(&mut s);
                 out.push(syn::Item::Struct(s));
             }
@@ -188,7 +205,11 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
     out
 }
 
-fn use_leaves(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut Vec<(Vec<String>, String, String)>) {
+fn use_leaves(
+    tree: &syn::UseTree,
+    prefix: &mut Vec<String>,
+    out: &mut Vec<(Vec<String>, String, String)>,
+) {
     match tree {
         syn::UseTree::Path(p) => {
             prefix.push(p.ident.to_string());
@@ -196,14 +217,21 @@ fn use_leaves(tree: &syn::UseTree, prefix: &mut Vec<String>, out: &mut Vec<(Vec<
             prefix.pop();
         }
         syn::UseTree::Group(g) => g.items.iter().for_each(|t| use_leaves(t, prefix, out)),
-        syn::UseTree::Name(n) => out.push((prefix.clone(), n.ident.to_string(), n.ident.to_string())),
-        syn::UseTree::Rename(r) => out.push((prefix.clone(), r.ident.to_string(), r.rename.to_string())),
+        syn::UseTree::Name(n) => {
+            out.push((prefix.clone(), n.ident.to_string(), n.ident.to_string()))
+        }
+        syn::UseTree::Rename(r) => {
+            out.push((prefix.clone(), r.ident.to_string(), r.rename.to_string()))
+        }
         syn::UseTree::Glob(_) => {}
     }
 }
 
 /// `Some(bound type)` for f32 and glam vector constants.
-fn const_kind(ty: &syn::Type, aliases: &std::collections::HashMap<String, String>) -> Option<String> {
+fn const_kind(
+    ty: &syn::Type,
+    aliases: &std::collections::HashMap<String, String>,
+) -> Option<String> {
     let syn::Type::Path(p) = ty else { return None };
     let last = p.path.segments.last()?.ident.to_string();
     let glam = p.path.segments.iter().any(|s| s.ident == "glam");
@@ -243,7 +271,10 @@ fn rewrite_path(path: &mut syn::Path) {
         return;
     }
     // std::f32::consts::PI
-    if let Some(i) = segs.windows(2).position(|w| w[0] == "f32" && w[1] == "consts") {
+    if let Some(i) = segs
+        .windows(2)
+        .position(|w| w[0] == "f32" && w[1] == "consts")
+    {
         if let Some(name) = segs.get(i + 2) {
             *path = bound_path(&format!("::lighting_core::bound::consts::{name}"));
             return;
@@ -286,7 +317,9 @@ impl VisitMut for ToBound {
         match e {
             syn::Expr::Lit(l) => {
                 let digits = match &l.lit {
-                    syn::Lit::Float(f) if f.suffix() == "" || f.suffix() == "f32" => Some(f.base10_digits().to_string()),
+                    syn::Lit::Float(f) if f.suffix() == "" || f.suffix() == "f32" => {
+                        Some(f.base10_digits().to_string())
+                    }
                     syn::Lit::Int(i) if i.suffix() == "f32" => Some(i.base10_digits().to_string()),
                     _ => None,
                 };
@@ -336,10 +369,22 @@ mod bound_tests {
         .unwrap();
         let out = bound_twin(&items.items);
         let s = quote!(#(#out)*).to_string();
-        assert!(s.contains("use :: lighting_core :: bound :: BVec3 as Vec3"), "{s}");
-        assert!(s.contains("use :: lighting_core :: bound :: bvec3 as vec3"), "{s}");
-        assert!(s.contains("use :: lighting_core :: bound :: consts :: PI as PI"), "{s}");
-        assert!(s.contains("B :: from_pair (super :: EPS , super :: f64 :: EPS)"), "{s}");
+        assert!(
+            s.contains("use :: lighting_core :: bound :: BVec3 as Vec3"),
+            "{s}"
+        );
+        assert!(
+            s.contains("use :: lighting_core :: bound :: bvec3 as vec3"),
+            "{s}"
+        );
+        assert!(
+            s.contains("use :: lighting_core :: bound :: consts :: PI as PI"),
+            "{s}"
+        );
+        assert!(
+            s.contains("B :: from_pair (super :: EPS , super :: f64 :: EPS)"),
+            "{s}"
+        );
         assert!(s.contains("BVec3 :: from_pair (super :: UP"), "{s}");
         assert!(s.contains("B :: lit (2.0f64 , 2.0f32)"), "{s}");
         assert!(s.contains("Cast :: to_b (n)"), "{s}");

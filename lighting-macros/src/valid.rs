@@ -5,7 +5,11 @@ use crate::span::Sp;
 /// Parses and validates `text` against the WebGPU baseline (no capabilities).
 /// On failure, returns an error under the Rust tokens that produced the
 /// offending WGSL (the innermost recorded range containing naga's span).
-pub fn validate(text: &str, spans: &[(usize, usize, Sp)], fallback: Sp) -> Result<naga::Module, syn::Error> {
+pub fn validate(
+    text: &str,
+    spans: &[(usize, usize, Sp)],
+    fallback: Sp,
+) -> Result<naga::Module, syn::Error> {
     let module = match naga::front::wgsl::parse_str(text) {
         Ok(m) => m,
         Err(e) => {
@@ -47,18 +51,27 @@ fn report(
     let (sp, detail) = match ranges.first() {
         Some((r, label)) => {
             let sp = innermost(spans, r.start, r.end.max(r.start)).unwrap_or(fallback);
-            let line_start = text[..r.start.min(text.len())].rfind('\n').map(|i| i + 1).unwrap_or(0);
+            let line_start = text[..r.start.min(text.len())]
+                .rfind('\n')
+                .map(|i| i + 1)
+                .unwrap_or(0);
             let line_end = text[r.start.min(text.len())..]
                 .find('\n')
                 .map(|i| i + r.start)
                 .unwrap_or(text.len());
             let line = text[line_start..line_end].trim();
-            let label = if label.is_empty() { String::new() } else { format!(" ({label})") };
+            let label = if label.is_empty() {
+                String::new()
+            } else {
+                format!(" ({label})")
+            };
             (sp, format!("{label}\n  in the generated WGSL: `{line}`"))
         }
         None => (fallback, String::new()),
     };
-    sp.error(format!("the WGSL generated for this code does not validate: {message}{detail}"))
+    sp.error(format!(
+        "the WGSL generated for this code does not validate: {message}{detail}"
+    ))
 }
 
 /// The smallest recorded range that contains `start..end`.
@@ -76,11 +89,20 @@ mod tests {
 
     #[test]
     fn valid_wgsl_passes_and_invalid_reports_naga_message() {
-        assert!(validate("fn f(x: f32) -> f32 { return x * 2.0; }", &[], Sp::call_site()).is_ok());
-        let err = validate("fn f(x: f32) -> f32 { return x * true; }", &[], Sp::call_site())
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default();
+        assert!(validate(
+            "fn f(x: f32) -> f32 { return x * 2.0; }",
+            &[],
+            Sp::call_site()
+        )
+        .is_ok());
+        let err = validate(
+            "fn f(x: f32) -> f32 { return x * true; }",
+            &[],
+            Sp::call_site(),
+        )
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
         assert!(err.contains("does not validate"), "{err}");
     }
 

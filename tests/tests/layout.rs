@@ -56,8 +56,14 @@ pub mod shapes {
 
     /// Functions take and return structs, read fields, index arrays and build values.
     pub fn shift(n: Nested, by: f32) -> Nested {
-        let inner = Inner { v: n.inner.v + Vec3::splat(by) };
-        Nested { head: n.head + by, inner, tail: n.tail }
+        let inner = Inner {
+            v: n.inner.v + Vec3::splat(by),
+        };
+        Nested {
+            head: n.head + by,
+            inner,
+            tail: n.tail,
+        }
     }
 
     pub fn pick(a: ArrayOfVec3, i: u32) -> Vec3 {
@@ -95,41 +101,113 @@ fn layouts_match_wgsl_rules() {
     assert_eq!(std::mem::offset_of!(shapes::gpu::Nested, inner), 16);
     assert_eq!(std::mem::offset_of!(shapes::gpu::Nested, tail), 32);
     assert_eq!(std::mem::offset_of!(shapes::gpu::ArrayOfVec3, count), 48);
-    assert!(shapes::WGSL.contains("@align(16) @size(16) inner: Inner"), "{}", shapes::WGSL);
+    assert!(
+        shapes::WGSL.contains("@align(16) @size(16) inner: Inner"),
+        "{}",
+        shapes::WGSL
+    );
 }
 
 macro_rules! round_trip {
     ($name:ident, $ty:ty, $make:expr) => {
         #[test]
         fn $name() {
-            let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else { return };
+            let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
+                return;
+            };
             let values: [$ty; 4] = sample($make);
             let (uniform, storage) = ctx.round_trip(&values).expect("round trip");
             let expected = words(&values);
-            assert_eq!(uniform, expected, "uniform layout of {} on {}", <$ty as GpuStruct>::WGSL_NAME, ctx.adapter_name());
-            assert_eq!(storage, expected, "storage layout of {} on {}", <$ty as GpuStruct>::WGSL_NAME, ctx.adapter_name());
+            assert_eq!(
+                uniform,
+                expected,
+                "uniform layout of {} on {}",
+                <$ty as GpuStruct>::WGSL_NAME,
+                ctx.adapter_name()
+            );
+            assert_eq!(
+                storage,
+                expected,
+                "storage layout of {} on {}",
+                <$ty as GpuStruct>::WGSL_NAME,
+                ctx.adapter_name()
+            );
         }
     };
 }
 
-round_trip!(vec3_then_f32, shapes::Vec3ThenF32, |x| shapes::Vec3ThenF32 { v: Vec3::new(x, x + 0.5, x + 0.25), s: -x });
-round_trip!(f32_then_vec3, shapes::F32ThenVec3, |x| shapes::F32ThenVec3 { s: x * 3.0, v: Vec3::new(-x, x, 7.0) });
-round_trip!(vec2_then_vec3, shapes::Vec2ThenVec3, |x| shapes::Vec2ThenVec3 { a: Vec2::new(x, 2.0 * x), b: Vec3::splat(x + 9.0) });
-round_trip!(nested, shapes::Nested, |x| shapes::Nested { head: x, inner: shapes::Inner { v: Vec3::new(1.0, x, 3.0) }, tail: 100.0 + x });
-round_trip!(array_of_vec3, shapes::ArrayOfVec3, |x| shapes::ArrayOfVec3 { points: [Vec3::splat(x), Vec3::new(x, 0.0, -x), Vec3::X * x], count: x as u32 });
-round_trip!(mixed, shapes::Mixed, |x| shapes::Mixed { a: x as u32, b: x / 3.0, c: -(x as i32), d: Vec4::new(x, 1.0, 2.0, 3.0), e: 0xdead_0000 + x as u32, f: Vec2::new(-x, x) });
+round_trip!(vec3_then_f32, shapes::Vec3ThenF32, |x| {
+    shapes::Vec3ThenF32 {
+        v: Vec3::new(x, x + 0.5, x + 0.25),
+        s: -x,
+    }
+});
+round_trip!(f32_then_vec3, shapes::F32ThenVec3, |x| {
+    shapes::F32ThenVec3 {
+        s: x * 3.0,
+        v: Vec3::new(-x, x, 7.0),
+    }
+});
+round_trip!(vec2_then_vec3, shapes::Vec2ThenVec3, |x| {
+    shapes::Vec2ThenVec3 {
+        a: Vec2::new(x, 2.0 * x),
+        b: Vec3::splat(x + 9.0),
+    }
+});
+round_trip!(nested, shapes::Nested, |x| shapes::Nested {
+    head: x,
+    inner: shapes::Inner {
+        v: Vec3::new(1.0, x, 3.0)
+    },
+    tail: 100.0 + x
+});
+round_trip!(array_of_vec3, shapes::ArrayOfVec3, |x| {
+    shapes::ArrayOfVec3 {
+        points: [Vec3::splat(x), Vec3::new(x, 0.0, -x), Vec3::X * x],
+        count: x as u32,
+    }
+});
+round_trip!(mixed, shapes::Mixed, |x| shapes::Mixed {
+    a: x as u32,
+    b: x / 3.0,
+    c: -(x as i32),
+    d: Vec4::new(x, 1.0, 2.0, 3.0),
+    e: 0xdead_0000 + x as u32,
+    f: Vec2::new(-x, x)
+});
 
 #[test]
 fn struct_kernels_agree_with_the_cpu() {
-    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else { return };
+    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
+        return;
+    };
     let args: Vec<(shapes::Nested, f32)> = (0..64)
-        .map(|i| (shapes::Nested { head: i as f32, inner: shapes::Inner { v: Vec3::new(i as f32, 1.0, -2.0) }, tail: 0.5 }, 0.25 * i as f32))
+        .map(|i| {
+            (
+                shapes::Nested {
+                    head: i as f32,
+                    inner: shapes::Inner {
+                        v: Vec3::new(i as f32, 1.0, -2.0),
+                    },
+                    tail: 0.5,
+                },
+                0.25 * i as f32,
+            )
+        })
         .collect();
     let report = lighting_core::parity::check(&ctx, shapes::kernels::shift, &args).expect("parity");
     println!("{report}");
     report.assert_within_bounds();
     let arrays: Vec<(shapes::ArrayOfVec3, u32)> = (0..16)
-        .map(|i| (shapes::ArrayOfVec3 { points: [Vec3::splat(i as f32), Vec3::X, Vec3::Y * 3.0], count: 3 }, i % 3))
+        .map(|i| {
+            (
+                shapes::ArrayOfVec3 {
+                    points: [Vec3::splat(i as f32), Vec3::X, Vec3::Y * 3.0],
+                    count: 3,
+                },
+                i % 3,
+            )
+        })
         .collect();
     let gpu = ctx.eval(shapes::kernels::pick, &arrays).expect("eval");
     for (a, g) in arrays.iter().zip(gpu) {

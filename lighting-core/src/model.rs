@@ -1,0 +1,420 @@
+//! The light model: every formula of the point-and-spot-light lecture, written
+//! once, and beside it the stable and physically based variants engines use.
+//!
+//! Everything in [`light`] is translated by `#[light_model]`: each function is
+//! an ordinary CPU function on glam, its WGSL is in [`light::WGSL`] (validated
+//! by naga at compile time), its f64 twin is in `light::f64`, and
+//! `light::kernels` runs it on a GPU. Take part of it with
+//! [`crate::select`]`(light::ITEMS, &["spot_light"])`: you get that function
+//! and exactly what it depends on.
+//!
+//! Conventions: directions are unit vectors; `to_light` points from the
+//! fragment to the light; `light_to_fragment` points from the light to the
+//! fragment; colours are linear RGB.
+
+use crate::light_model;
+
+#[light_model]
+pub mod light {
+    use lighting_core::glam::Vec3;
+
+    /// Smallest squared distance the physically based falloffs divide by
+    /// (Frostbite 2014, Filament, Bevy: a light is at least 1 cm away).
+    pub const MIN_DISTANCE_SQUARED: f32 = 1.0e-4;
+
+    /// Capacity of the light arrays in one shading call.
+    pub const MAX_POINT_LIGHTS: u32 = 4;
+    pub const MAX_SPOT_LIGHTS: u32 = 4;
+
+    /// A directional light: colour, ambient and diffuse intensity, direction
+    /// (the way the light travels).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct DirectionalLight {
+        pub colour: Vec3,
+        pub ambient_intensity: f32,
+        pub direction: Vec3,
+        pub diffuse_intensity: f32,
+    }
+
+    /// A point light with the lecture's attenuation coefficients.
+    /// `clamp_to_one` != 0 clamps the attenuation to at most 1 (see
+    /// [`crate::Attenuation::amplification`]).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct PointLight {
+        pub colour: Vec3,
+        pub ambient_intensity: f32,
+        pub position: Vec3,
+        pub diffuse_intensity: f32,
+        pub constant: f32,
+        pub linear: f32,
+        pub quadratic: f32,
+        pub clamp_to_one: u32,
+    }
+
+    /// A spot light: a point light with a direction and a cut-off angle.
+    /// `cos_cutoff` and `one_minus_cos_cutoff` are computed on the CPU in f64
+    /// ([`crate::SpotCone`]); the shader never evaluates `cos` of the angle.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct SpotLight {
+        pub point: PointLight,
+        pub direction: Vec3,
+        pub cos_cutoff: f32,
+        /// `1 - cos(cutoff)`, as `2 sin^2(cutoff / 2)`.
+        pub one_minus_cos_cutoff: f32,
+        /// `1 / (1 - cos(cutoff))`.
+        pub fade_scale: f32,
+    }
+
+    /// Specular intensity and shininess of a surface.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Material {
+        pub specular_intensity: f32,
+        pub shininess: f32,
+    }
+
+    // ---- The lecture, exactly ----
+
+    /// Ambient term: `colour * ambient_intensity`.
+    pub fn ambient(colour: Vec3, ambient_intensity: f32) -> Vec3 {
+        colour * ambient_intensity
+    }
+
+    /// Diffuse factor (Lambert): `max(dot(normal, to_light), 0)`.
+    pub fn diffuse_factor(normal: Vec3, to_light: Vec3) -> f32 {
+        normal.dot(to_light).max(0.0)
+    }
+
+    /// Phong specular factor: the light reflected about the normal,
+    /// `r = reflect(-to_light, normal)`, then `max(dot(r, to_eye), 0)^shininess`;
+    /// zero where the surface faces away from the light.
+    pub fn specular_factor(normal: Vec3, to_light: Vec3, to_eye: Vec3, shininess: f32) -> f32 {
+        if normal.dot(to_light) <= 0.0 {
+            return 0.0;
+        }
+        let reflected = (-to_light).reflect(normal);
+        let s = reflected.dot(to_eye).max(0.0);
+        if s <= 0.0 {
+            0.0
+        } else {
+            s.powf(shininess)
+        }
+    }
+
+    /// The directional-light maths for a light arriving along `to_light`:
+    /// `ambient + colour * diffuse_intensity * diffuse + colour * specular_intensity * specular`.
+    pub fn phong(
+        colour: Vec3,
+        ambient_intensity: f32,
+        diffuse_intensity: f32,
+        to_light: Vec3,
+        material: Material,
+        normal: Vec3,
+        to_eye: Vec3,
+    ) -> Vec3 {
+        let a = ambient(colour, ambient_intensity);
+        let d = colour * (diffuse_intensity * diffuse_factor(normal, to_light));
+        let s = colour
+            * (material.specular_intensity
+                * specular_factor(normal, to_light, to_eye, material.shininess));
+        a + d + s
+    }
+
+    /// A directional light: the Phong terms for the light's direction.
+    pub fn directional_light(
+        light: DirectionalLight,
+        material: Material,
+        normal: Vec3,
+        to_eye: Vec3,
+    ) -> Vec3 {
+        phong(
+            light.colour,
+            light.ambient_intensity,
+            light.diffuse_intensity,
+            -light.direction,
+            material,
+            normal,
+            to_eye,
+        )
+    }
+
+    /// The lecture's linear drop-off: power falls in direct proportion to the
+    /// distance, `max(1 - distance / range, 0)`.
+    pub fn linear_falloff(distance: f32, range: f32) -> f32 {
+        (1.0 - distance / range).max(0.0)
+    }
+
+    /// The lecture's attenuation factor:
+    /// `1 / (quadratic * distance^2 + linear * distance + constant)`.
+    pub fn attenuation(distance: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+        1.0 / (quadratic * distance * distance + linear * distance + constant)
+    }
+
+    /// The attenuation clamped to at most 1, so a denominator below 1 near the
+    /// light cannot make the light brighter than its colour.
+    pub fn attenuation_clamped(distance: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+        attenuation(distance, constant, linear, quadratic).min(1.0)
+    }
+
+    /// A point light (lecture): the direction from the difference between the
+    /// light's and the fragment's positions, the directional maths applied to
+    /// it, and the attenuation applied to ambient, diffuse and specular.
+    pub fn point_light(
+        light: PointLight,
+        material: Material,
+        frag_pos: Vec3,
+        normal: Vec3,
+        eye_pos: Vec3,
+    ) -> Vec3 {
+        let to_light_v = light.position - frag_pos;
+        let distance = to_light_v.length();
+        let to_light = to_light_v.normalize();
+        let to_eye = (eye_pos - frag_pos).normalize();
+        let colour = phong(
+            light.colour,
+            light.ambient_intensity,
+            light.diffuse_intensity,
+            to_light,
+            material,
+            normal,
+            to_eye,
+        );
+        let mut a = attenuation(distance, light.constant, light.linear, light.quadratic);
+        if light.clamp_to_one != 0 {
+            a = a.min(1.0);
+        }
+        colour * a
+    }
+
+    /// `angleToFragment = lightVector . lightDirection` (lecture): the cosine
+    /// of the angle between the spot's axis and the way to the fragment.
+    pub fn angle_to_fragment(light_to_fragment: Vec3, spot_direction: Vec3) -> f32 {
+        light_to_fragment.dot(spot_direction)
+    }
+
+    /// The hard cut-off (lecture): 1 inside the spot (`angleToFragment >
+    /// cos(cutOff)`), 0 outside.
+    pub fn hard_cutoff(angle_to_fragment: f32, cos_cutoff: f32) -> f32 {
+        if angle_to_fragment > cos_cutoff {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    /// The soft edge (lecture):
+    /// `spotLightFade = 1 - (1 - angleToFragment) / (1 - cos(cutOff))`.
+    pub fn spot_fade(angle_to_fragment: f32, cos_cutoff: f32) -> f32 {
+        1.0 - (1.0 - angle_to_fragment) / (1.0 - cos_cutoff)
+    }
+
+    /// A spot light (lecture): the point-light colour inside the cut-off,
+    /// times the soft-edge fade; black outside.
+    pub fn spot_light(
+        light: SpotLight,
+        material: Material,
+        frag_pos: Vec3,
+        normal: Vec3,
+        eye_pos: Vec3,
+    ) -> Vec3 {
+        let ray = (frag_pos - light.point.position).normalize();
+        let a = angle_to_fragment(ray, light.direction);
+        if a > light.cos_cutoff {
+            let colour = point_light(light.point, material, frag_pos, normal, eye_pos);
+            colour * spot_fade(a, light.cos_cutoff)
+        } else {
+            Vec3::ZERO
+        }
+    }
+
+    /// Several directional, point and spot lights summed in one call (the
+    /// course's light arrays; the first `point_count` / `spot_count` entries
+    /// are used).
+    pub fn shade(
+        directional: DirectionalLight,
+        points: [PointLight; 4],
+        point_count: u32,
+        spots: [SpotLight; 4],
+        spot_count: u32,
+        material: Material,
+        frag_pos: Vec3,
+        normal: Vec3,
+        eye_pos: Vec3,
+    ) -> Vec3 {
+        let to_eye = (eye_pos - frag_pos).normalize();
+        let mut total = directional_light(directional, material, normal, to_eye);
+        for i in 0..4usize {
+            if (i as u32) < point_count.min(MAX_POINT_LIGHTS) {
+                total += point_light(points[i], material, frag_pos, normal, eye_pos);
+            }
+        }
+        for i in 0..4usize {
+            if (i as u32) < spot_count.min(MAX_SPOT_LIGHTS) {
+                total += spot_light(spots[i], material, frag_pos, normal, eye_pos);
+            }
+        }
+        total
+    }
+
+    // ---- Numerically stable variants ----
+
+    /// The attenuation denominator in Horner form, `1 / ((q d + l) d + c)`:
+    /// one multiplication fewer, same value for d >= 0.
+    pub fn attenuation_horner(distance: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+        1.0 / ((quadratic * distance + linear) * distance + constant)
+    }
+
+    /// Horner form with fused multiply-adds: two roundings in the denominator.
+    pub fn attenuation_fma(distance: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+        1.0 / quadratic
+            .mul_add(distance, linear)
+            .mul_add(distance, constant)
+    }
+
+    /// `|v|` without overflow or underflow for huge or tiny components: scale
+    /// by the largest component first (`m * |v / m|`).
+    pub fn stable_length(v: Vec3) -> f32 {
+        let m = v.abs().max_element();
+        if m > 0.0 {
+            m * (v / m).length()
+        } else {
+            0.0
+        }
+    }
+
+    /// A direction that is safe for the light exactly at the fragment: zero
+    /// instead of NaN when the vector has no length.
+    pub fn safe_normalize(v: Vec3) -> Vec3 {
+        let m = v.abs().max_element();
+        if m > 0.0 {
+            (v / m).normalize_or_zero()
+        } else {
+            Vec3::ZERO
+        }
+    }
+
+    /// `1 - dot(a, b)` for unit vectors, as `0.5 * |a - b|^2`: no cancellation
+    /// for nearly parallel vectors (2 % error at 0.02 deg for the naive form,
+    /// about 1e-7 for this one).
+    pub fn one_minus_dot(a: Vec3, b: Vec3) -> f32 {
+        0.5 * a.distance_squared(b)
+    }
+
+    /// The lecture's soft edge without cancellation: the distance from the
+    /// axis as `0.5 |l - d|^2` and the cone's `1 / (1 - cos)` precomputed in
+    /// f64 on the CPU: `1 - one_minus_dot * fade_scale`, clamped to [0, 1].
+    pub fn spot_fade_stable(light_to_fragment: Vec3, spot_direction: Vec3, fade_scale: f32) -> f32 {
+        (1.0 - one_minus_dot(light_to_fragment, spot_direction) * fade_scale).clamp(0.0, 1.0)
+    }
+
+    /// The hard cut-off without cancellation: inside when
+    /// `1 - dot < 1 - cos(cutoff)`, both sides computed without subtracting
+    /// nearly equal numbers.
+    pub fn hard_cutoff_stable(
+        light_to_fragment: Vec3,
+        spot_direction: Vec3,
+        one_minus_cos_cutoff: f32,
+    ) -> f32 {
+        if one_minus_dot(light_to_fragment, spot_direction) < one_minus_cos_cutoff {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    /// A point light that is finite for every finite input: safe direction,
+    /// overflow-free distance, Horner denominator, optional clamp.
+    pub fn point_light_stable(
+        light: PointLight,
+        material: Material,
+        frag_pos: Vec3,
+        normal: Vec3,
+        eye_pos: Vec3,
+    ) -> Vec3 {
+        let to_light_v = light.position - frag_pos;
+        let distance = stable_length(to_light_v);
+        let to_light = safe_normalize(to_light_v);
+        let to_eye = safe_normalize(eye_pos - frag_pos);
+        let colour = phong(
+            light.colour,
+            light.ambient_intensity,
+            light.diffuse_intensity,
+            to_light,
+            material,
+            normal,
+            to_eye,
+        );
+        let mut a = attenuation_horner(distance, light.constant, light.linear, light.quadratic);
+        if light.clamp_to_one != 0 {
+            a = a.min(1.0);
+        }
+        colour * a
+    }
+
+    /// A spot light with the stable cone test and fade.
+    pub fn spot_light_stable(
+        light: SpotLight,
+        material: Material,
+        frag_pos: Vec3,
+        normal: Vec3,
+        eye_pos: Vec3,
+    ) -> Vec3 {
+        let ray = safe_normalize(frag_pos - light.point.position);
+        let inside = hard_cutoff_stable(ray, light.direction, light.one_minus_cos_cutoff);
+        if inside > 0.0 {
+            let colour = point_light_stable(light.point, material, frag_pos, normal, eye_pos);
+            colour * spot_fade_stable(ray, light.direction, light.fade_scale)
+        } else {
+            Vec3::ZERO
+        }
+    }
+
+    /// The distance at which the lecture's attenuation falls to `threshold`:
+    /// the positive root of `q d^2 + l d + (c - 1/threshold) = 0`, written
+    /// `2 k / (l + sqrt(l^2 + 4 q k))` with `k = 1/threshold - c` so that
+    /// nothing cancels and `q = 0` needs no special case. Zero when the light
+    /// never reaches `threshold` (`1/c <= threshold`).
+    pub fn cull_radius(constant: f32, linear: f32, quadratic: f32, threshold: f32) -> f32 {
+        let k = 1.0 / threshold - constant;
+        if k <= 0.0 {
+            return 0.0;
+        }
+        2.0 * k / (linear + (linear * linear + 4.0 * quadratic * k).sqrt())
+    }
+
+    // ---- Physically based variants ----
+
+    /// Frostbite/Filament/Bevy: inverse square times a smooth window,
+    /// `saturate(1 - (d^2/r^2)^2)^2 / max(d^2, 1e-4)`. The ratio is clamped
+    /// to 1 before it is squared, so huge distances cannot overflow.
+    pub fn inverse_square_windowed(distance: f32, range: f32) -> f32 {
+        let x = (distance / range).min(1.0);
+        let x2 = x * x;
+        let w = (1.0 - x2 * x2).clamp(0.0, 1.0);
+        if x >= 1.0 {
+            0.0
+        } else {
+            w * w / (distance * distance).max(MIN_DISTANCE_SQUARED)
+        }
+    }
+
+    /// glTF KHR_lights_punctual: `clamp(1 - (d/r)^4, 0, 1) / d^2`, with the
+    /// same 1 cm guard as the engines (the extension itself leaves d = 0 open).
+    pub fn gltf_range_attenuation(distance: f32, range: f32) -> f32 {
+        let x = (distance / range).min(1.0);
+        let x2 = x * x;
+        (1.0 - x2 * x2).clamp(0.0, 1.0) / (distance * distance).max(MIN_DISTANCE_SQUARED)
+    }
+
+    /// Unreal's inverse square with a 1 unit (cm) offset: `1 / (d^2 + 1)`.
+    pub fn unreal_inverse_square(distance_cm: f32) -> f32 {
+        1.0 / (distance_cm * distance_cm + 1.0)
+    }
+
+    /// glTF/Filament/Bevy inner-outer cone falloff:
+    /// `saturate(cos_angle * scale + offset)^2`, with `scale` and `offset`
+    /// precomputed on the CPU ([`crate::SmoothCone`]).
+    pub fn smooth_cone(cos_angle: f32, scale: f32, offset: f32) -> f32 {
+        let t = (cos_angle * scale + offset).clamp(0.0, 1.0);
+        t * t
+    }
+}
