@@ -1593,11 +1593,7 @@ impl<'a> FnCx<'a> {
             };
         }
         let lhs = self.operand(&b.left, None);
-        let hint = match self.resolve(&lhs.ty) {
-            t @ (Ty::F32 | Ty::I32 | Ty::U32) if !matches!(op, BinOp::And | BinOp::Or) => Some(t),
-            _ => None,
-        };
-        let rhs = self.operand(&b.right, hint.as_ref());
+        let rhs = self.operand(&b.right, None);
         let ty = self.binary_ty(op, &lhs.ty.clone(), &rhs.ty.clone(), sp);
         Expr {
             kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),

@@ -1,1 +1,267 @@
-//! Integration tests live in tests/.
+//! Sample light models shared by the integration tests: a module that uses
+//! every construct of the translatable subset, awkward struct shapes, the
+//! semantic corner cases, and a user module outside lighting-core.
+
+use lighting_core::light_model;
+
+#[light_model]
+pub mod shapes {
+    use lighting_core::glam::{Vec2, Vec3, Vec4};
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Vec3ThenF32 {
+        pub v: Vec3,
+        pub s: f32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct F32ThenVec3 {
+        pub s: f32,
+        pub v: Vec3,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Vec2ThenVec3 {
+        pub a: Vec2,
+        pub b: Vec3,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Inner {
+        pub v: Vec3,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Nested {
+        pub head: f32,
+        pub inner: Inner,
+        pub tail: f32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct ArrayOfVec3 {
+        pub points: [Vec3; 3],
+        pub count: u32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Mixed {
+        pub a: u32,
+        pub b: f32,
+        pub c: i32,
+        pub d: Vec4,
+        pub e: u32,
+        pub f: Vec2,
+    }
+
+    /// Functions take and return structs, read fields, index arrays and build values.
+    pub fn shift(n: Nested, by: f32) -> Nested {
+        let inner = Inner {
+            v: n.inner.v + Vec3::splat(by),
+        };
+        Nested {
+            head: n.head + by,
+            inner,
+            tail: n.tail,
+        }
+    }
+
+    pub fn pick(a: ArrayOfVec3, i: u32) -> Vec3 {
+        let mut sum = a.points[0];
+        for k in 1..3usize {
+            if k as u32 <= i {
+                sum += a.points[k];
+            }
+        }
+        sum
+    }
+}
+
+
+/// Every construct of the subset, once.
+#[light_model]
+pub mod subset {
+    use lighting_core::glam::{vec3, Vec2, Vec3};
+    use std::f32::consts::PI;
+
+    pub const HALF: f32 = 0.5;
+    pub const UP: Vec3 = Vec3::Y;
+    pub const COUNT: u32 = 3;
+    pub const NEG: i32 = -7;
+
+    /// Calls a function defined further down.
+    pub fn calls_later(x: f32) -> f32 {
+        later(x) * 2.0
+    }
+
+    pub fn later(x: f32) -> f32 {
+        x + HALF
+    }
+
+    pub fn full_path_types(v: lighting_core::glam::Vec3, w: Vec2) -> lighting_core::glam::Vec4 {
+        v.extend(w.x + w.y)
+    }
+
+    pub fn lets_and_assignments(a: f32, mut b: f32) -> Vec3 {
+        let c = a * 2.0;
+        let mut d: f32 = c;
+        let e: f32;
+        e = d + 1.0;
+        d += e;
+        d -= 0.25;
+        d *= 2.0;
+        d /= 4.0;
+        b %= 3.0;
+        let mut v = Vec3::new(a, b, c);
+        v += Vec3::ONE;
+        v *= 2.0;
+        v -= Vec3::splat(0.5);
+        v /= Vec3::new(1.0, 2.0, 4.0);
+        v.x = d;
+        v.y += e;
+        v.z *= -1.0;
+        v
+    }
+
+    pub fn control_flow(x: f32, n: i32) -> f32 {
+        if x < 0.0 {
+            return -x;
+        }
+        let mut acc = 0.0;
+        for i in 0..n {
+            if i == 2 {
+                continue;
+            }
+            if i > 5 {
+                break;
+            }
+            acc += i as f32;
+        }
+        let mut k = 0;
+        while k < 3 {
+            k += 1;
+        }
+        let mut j = 10u32;
+        loop {
+            j -= 1;
+            if j < 7 {
+                break;
+            }
+        }
+        let y = if acc > 3.0 { acc } else if acc > 1.0 { acc * 2.0 } else { 0.0 };
+        {
+            let inner = y + k as f32 + j as f32;
+            acc = inner;
+        }
+        acc + if x > 1.0 { 1.0 } else { 2.0 }
+    }
+
+    pub fn operators(a: f32, b: f32, i: i32, u: u32, p: bool) -> f32 {
+        let v = Vec3::new(a, b, 1.0);
+        let w = vec3(b, a, 2.0);
+        let s = (v + w).x + (v - w).y + (v * w).z + (v / w).x + (v % w).y;
+        let t = (v * 2.0).x + (2.0 * v).y + (v / 2.0).z + (2.0 / v).x + (-v).y;
+        let q = (a % b) + (i % 3) as f32 + (u % 4u32) as f32 + (i / 2) as f32 + (u / 2) as f32;
+        let logic = (a < b && p) || !(a >= b) || (a == b) || (a != b && a <= b) || a > b;
+        let bits = (u & 3u32) | (u ^ 1u32);
+        let vector_eq = v == w || v != w;
+        let r = s + t + q + bits as f32 + (-i) as f32 + (!u) as f32 + (logic as i32) as f32;
+        if vector_eq { r } else { -r }
+    }
+
+    pub fn casts(x: f32, i: i32, u: u32, p: bool) -> f32 {
+        (x as i32) as f32 + (x as u32) as f32 + i as f32 + u as f32 + (i as u32) as f32 + (u as i32) as f32 + (p as u32) as f32 + 3i32 as f32 + 2u32 as f32 + 1.5f32 + 2.5_f32
+    }
+
+    pub fn constructors(a: f32) -> Vec3 {
+        Vec3::ZERO + Vec3::ONE + Vec3::X + Vec3::Y + Vec3::Z + Vec3::NEG_X + Vec3::NEG_Y + Vec3::NEG_Z + Vec3::splat(a) + vec3(a, a, a) + UP
+    }
+
+    pub fn float_methods(x: f32, y: f32) -> f32 {
+        let a = x.abs() + x.abs().sqrt() + (x + 2.0).recip() + x.abs().powf(1.5) + x.powi(3) + (x * 0.1).exp() + (x * 0.1).exp2();
+        let b = (x.abs() + 1.0).ln() + (x.abs() + 1.0).log2() + x.sin() + x.cos() + (x * 0.1).tan() + (x * 0.1).asin() + (x * 0.1).acos() + x.atan() + x.atan2(y);
+        let c = (x * 0.1).sinh() + (x * 0.1).cosh() + x.tanh() + x.floor() + x.ceil() + x.round() + x.trunc() + x.fract() + x.signum();
+        let d = x.min(y) + x.max(y) + x.clamp(-1.0, 1.0) + x.mul_add(y, 1.0) + x.to_radians() + x.to_degrees();
+        let e = f32::abs(x) + f32::sqrt(x.abs()) + f32::max(x, y) + f32::mul_add(x, 2.0, y) + PI + std::f32::consts::TAU + f32::EPSILON;
+        a + b + c + d + e
+    }
+
+    pub fn int_methods(a: i32, b: i32, u: u32) -> i32 {
+        a.min(b) + a.max(b) + a.clamp(-5, 5) + a.abs() + i32::max(a, 0) + u.min(7u32) as i32 + u.max(1) as i32 + u.clamp(1, 9) as i32 + NEG + COUNT as i32
+    }
+
+    pub fn vector_methods(a: Vec3, b: Vec3, s: f32) -> Vec3 {
+        let k = a.dot(b) + a.length() + a.length_squared() + a.distance(b) + a.distance_squared(b) + a.min_element() + a.max_element();
+        let v = a.cross(b) + a.normalize() + a.normalize_or_zero() + a.lerp(b, s) + a.reflect(b.normalize()) + a.abs() + a.min(b) + a.max(b) + a.clamp(Vec3::ZERO, Vec3::ONE);
+        let w = Vec3::dot(a, b) + Vec3::length(a);
+        v * k + Vec3::splat(w) + a.extend(1.0).truncate()
+    }
+
+    pub fn unit_function(x: f32) {
+        let _y = x * 2.0;
+    }
+}
+
+/// The semantic corner cases where Rust and WGSL differ; the translation
+/// keeps Rust's meaning.
+#[light_model]
+pub mod semantics {
+    pub fn round(x: f32) -> f32 {
+        x.round()
+    }
+    pub fn fract(x: f32) -> f32 {
+        x.fract()
+    }
+    pub fn signum(x: f32) -> f32 {
+        x.signum()
+    }
+    pub fn rem(a: f32, b: f32) -> f32 {
+        a % b
+    }
+    pub fn to_i32(x: f32) -> i32 {
+        x as i32
+    }
+    pub fn to_u32(x: f32) -> u32 {
+        x as u32
+    }
+    pub fn powi(x: f32, n: i32) -> f32 {
+        x.powi(n)
+    }
+    pub fn int_rem(a: i32, b: i32) -> i32 {
+        a % b
+    }
+    pub fn int_div(a: i32, b: i32) -> i32 {
+        a / b
+    }
+    pub fn wrapping_add(a: i32, b: i32) -> i32 {
+        a + b
+    }
+    pub fn min(a: f32, b: f32) -> f32 {
+        a.min(b)
+    }
+    pub fn clamp(x: f32, lo: f32, hi: f32) -> f32 {
+        x.clamp(lo, hi)
+    }
+    pub fn bits_to_u32(i: i32) -> u32 {
+        i as u32
+    }
+    pub fn min_element(v: lighting_core::glam::Vec3) -> f32 {
+        v.min_element()
+    }
+}
+
+/// A user module outside lighting-core: the harness serves any model.
+#[light_model]
+pub mod falloff {
+    use lighting_core::glam::Vec3;
+    pub const EPS: f32 = 1.0e-4;
+    pub fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32 {
+        1.0 / (q * d * d + l * d + c)
+    }
+    /// A user's own smooth falloff between two radii.
+    pub fn smooth_falloff(p: Vec3, centre: Vec3, inner: f32, outer: f32) -> f32 {
+        let d = p.distance(centre);
+        let t = ((outer - d) / (outer - inner).max(EPS)).clamp(0.0, 1.0);
+        t * t * (3.0 - 2.0 * t)
+    }
+}

@@ -2,80 +2,8 @@
 //! through a uniform and a storage buffer.
 
 use lighting_core::glam::{Vec2, Vec3, Vec4};
-use lighting_core::{light_model, GpuStruct, GpuValue};
-
-#[light_model]
-pub mod shapes {
-    use lighting_core::glam::{Vec2, Vec3, Vec4};
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Vec3ThenF32 {
-        pub v: Vec3,
-        pub s: f32,
-    }
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct F32ThenVec3 {
-        pub s: f32,
-        pub v: Vec3,
-    }
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Vec2ThenVec3 {
-        pub a: Vec2,
-        pub b: Vec3,
-    }
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Inner {
-        pub v: Vec3,
-    }
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Nested {
-        pub head: f32,
-        pub inner: Inner,
-        pub tail: f32,
-    }
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct ArrayOfVec3 {
-        pub points: [Vec3; 3],
-        pub count: u32,
-    }
-
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Mixed {
-        pub a: u32,
-        pub b: f32,
-        pub c: i32,
-        pub d: Vec4,
-        pub e: u32,
-        pub f: Vec2,
-    }
-
-    /// Functions take and return structs, read fields, index arrays and build values.
-    pub fn shift(n: Nested, by: f32) -> Nested {
-        let inner = Inner {
-            v: n.inner.v + Vec3::splat(by),
-        };
-        Nested {
-            head: n.head + by,
-            inner,
-            tail: n.tail,
-        }
-    }
-
-    pub fn pick(a: ArrayOfVec3, i: u32) -> Vec3 {
-        let mut sum = a.points[0];
-        for k in 1..3usize {
-            if k as u32 <= i {
-                sum += a.points[k];
-            }
-        }
-        sum
-    }
-}
+use lighting_core::{GpuStruct, GpuValue};
+use lighting_tests::shapes;
 
 fn sample<T>(f: impl Fn(f32) -> T) -> [T; 4] {
     std::array::from_fn(|i| f(i as f32 + 1.0))

@@ -1,0 +1,138 @@
+// WGSL of light model `kernel spot_light`, generated from its Rust source by #[light_model].
+
+// A point light with the lecture's attenuation coefficients.
+// `clamp_to_one` != 0 clamps the attenuation to at most 1 (see
+// [`crate::Attenuation::amplification`]).
+struct PointLight {
+    @align(16) colour: vec3<f32>,
+    ambient_intensity: f32,
+    position: vec3<f32>,
+    diffuse_intensity: f32,
+    constant: f32,
+    linear: f32,
+    quadratic: f32,
+    clamp_to_one: u32,
+}
+
+// A spot light: a point light with a direction and a cut-off angle.
+// `cos_cutoff` and `one_minus_cos_cutoff` are computed on the CPU in f64
+// ([`crate::SpotCone`]); the shader never evaluates `cos` of the angle.
+struct SpotLight {
+    @align(16) @size(48) point: PointLight,
+    direction: vec3<f32>,
+    cos_cutoff: f32,
+    one_minus_cos_cutoff: f32,
+    fade_scale: f32,
+}
+
+// Specular intensity and shininess of a surface.
+struct Material {
+    @align(16) specular_intensity: f32,
+    shininess: f32,
+}
+
+// Ambient term: `colour * ambient_intensity`.
+fn ambient(colour: vec3<f32>, ambient_intensity: f32) -> vec3<f32> {
+    return colour * ambient_intensity;
+}
+
+// Diffuse factor (Lambert): `max(dot(normal, to_light), 0)`.
+fn diffuse_factor(normal: vec3<f32>, to_light: vec3<f32>) -> f32 {
+    return max(dot(normal, to_light), 0.0f);
+}
+
+// Phong specular factor: the light reflected about the normal,
+// `r = reflect(-to_light, normal)`, then `max(dot(r, to_eye), 0)^shininess`;
+// zero where the surface faces away from the light.
+fn specular_factor(normal: vec3<f32>, to_light: vec3<f32>, to_eye: vec3<f32>, shininess: f32) -> f32 {
+    if dot(normal, to_light) <= 0.0f {
+        return 0.0f;
+    }
+    let reflected: vec3<f32> = reflect(-to_light, normal);
+    let s: f32 = max(dot(reflected, to_eye), 0.0f);
+    if s <= 0.0f {
+        return 0.0f;
+    } else {
+        return pow(s, shininess);
+    }
+}
+
+// The directional-light maths for a light arriving along `to_light`:
+// `ambient + colour * diffuse_intensity * diffuse + colour * specular_intensity * specular`.
+fn phong(colour: vec3<f32>, ambient_intensity: f32, diffuse_intensity: f32, to_light: vec3<f32>, material: Material, normal: vec3<f32>, to_eye: vec3<f32>) -> vec3<f32> {
+    let a: vec3<f32> = ambient(colour, ambient_intensity);
+    let d: vec3<f32> = colour * (diffuse_intensity * diffuse_factor(normal, to_light));
+    let s: vec3<f32> = colour * (material.specular_intensity * specular_factor(normal, to_light, to_eye, material.shininess));
+    return (a + d) + s;
+}
+
+// The lecture's attenuation factor:
+// `1 / (quadratic * distance^2 + linear * distance + constant)`.
+fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+    return 1.0f / ((((quadratic * distance_) * distance_) + (linear * distance_)) + constant);
+}
+
+// A point light (lecture): the direction from the difference between the
+// light's and the fragment's positions, the directional maths applied to
+// it, and the attenuation applied to ambient, diffuse and specular.
+fn point_light(light: PointLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let to_light_v: vec3<f32> = light.position - frag_pos;
+    let distance_: f32 = length(to_light_v);
+    let to_light: vec3<f32> = normalize(to_light_v);
+    let to_eye: vec3<f32> = normalize(eye_pos - frag_pos);
+    let colour: vec3<f32> = phong(light.colour, light.ambient_intensity, light.diffuse_intensity, to_light, material, normal, to_eye);
+    var a: f32 = attenuation(distance_, light.constant, light.linear, light.quadratic);
+    if light.clamp_to_one != 0u {
+        a = min(a, 1.0f);
+    }
+    return colour * a;
+}
+
+// `angleToFragment = lightVector . lightDirection` (lecture): the cosine
+// of the angle between the spot's axis and the way to the fragment.
+fn angle_to_fragment(light_to_fragment: vec3<f32>, spot_direction: vec3<f32>) -> f32 {
+    return dot(light_to_fragment, spot_direction);
+}
+
+// The soft edge (lecture):
+// `spotLightFade = 1 - (1 - angleToFragment) / (1 - cos(cutOff))`.
+fn spot_fade(angle_to_fragment_1: f32, cos_cutoff: f32) -> f32 {
+    return 1.0f - ((1.0f - angle_to_fragment_1) / (1.0f - cos_cutoff));
+}
+
+// A spot light (lecture): the point-light colour inside the cut-off,
+// times the soft-edge fade; black outside.
+fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let ray: vec3<f32> = normalize(frag_pos - light.point.position);
+    let a: f32 = angle_to_fragment(ray, light.direction);
+    if a > light.cos_cutoff {
+        let colour: vec3<f32> = point_light(light.point, material, frag_pos, normal, eye_pos);
+        return colour * spot_fade(a, light.cos_cutoff);
+    } else {
+        return vec3<f32>(0.0f, 0.0f, 0.0f);
+    }
+}
+
+// Evaluates `spot_light` once per invocation: 29 argument word(s) in, 3 result word(s) out.
+@group(0) @binding(0) var<storage, read> kernel_in: array<u32>;
+@group(0) @binding(1) var<storage, read_write> kernel_out: array<u32>;
+@group(0) @binding(2) var<uniform> kernel_count: vec4<u32>;
+
+@compute @workgroup_size(64)
+fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= kernel_count.x {
+        return;
+    }
+    let base_in = i * 29u;
+    let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]));
+    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 18u]), bitcast<f32>(kernel_in[base_in + 19u]));
+    let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]), bitcast<f32>(kernel_in[base_in + 22u]));
+    let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 23u]), bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]));
+    let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 26u]), bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]));
+    let result: vec3<f32> = spot_light(arg_light, arg_material, arg_frag_pos, arg_normal, arg_eye_pos);
+    let base_out = i * 3u;
+    kernel_out[base_out + 0u] = bitcast<u32>(result.x);
+    kernel_out[base_out + 1u] = bitcast<u32>(result.y);
+    kernel_out[base_out + 2u] = bitcast<u32>(result.z);
+}

@@ -1,0 +1,337 @@
+// WGSL of light model `light`, generated from its Rust source by #[light_model].
+
+// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
+fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
+    let r = 1.0f / length(v);
+    return select(vec3<f32>(0.0f), v * r, r > 0.0f && r <= 3.40282347e38f);
+}
+
+// glam `distance_squared`: |a - b|^2.
+fn rs_distance_squared_vec3(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    let d = a - b;
+    return dot(d, d);
+}
+
+// glam `max_element`: `if a > b { a } else { b }`, folded from the last lane.
+fn rs_max_element_vec3(v: vec3<f32>) -> f32 {
+    var m = v.z;
+    m = select(m, v.y, v.y > m);
+    m = select(m, v.x, v.x > m);
+    return m;
+}
+
+// A directional light: colour, ambient and diffuse intensity, direction
+// (the way the light travels).
+struct DirectionalLight {
+    @align(16) colour: vec3<f32>,
+    ambient_intensity: f32,
+    direction: vec3<f32>,
+    diffuse_intensity: f32,
+}
+
+// A point light with the lecture's attenuation coefficients.
+// `clamp_to_one` != 0 clamps the attenuation to at most 1 (see
+// [`crate::Attenuation::amplification`]).
+struct PointLight {
+    @align(16) colour: vec3<f32>,
+    ambient_intensity: f32,
+    position: vec3<f32>,
+    diffuse_intensity: f32,
+    constant: f32,
+    linear: f32,
+    quadratic: f32,
+    clamp_to_one: u32,
+}
+
+// A spot light: a point light with a direction and a cut-off angle.
+// `cos_cutoff` and `one_minus_cos_cutoff` are computed on the CPU in f64
+// ([`crate::SpotCone`]); the shader never evaluates `cos` of the angle.
+struct SpotLight {
+    @align(16) @size(48) point: PointLight,
+    direction: vec3<f32>,
+    cos_cutoff: f32,
+    one_minus_cos_cutoff: f32,
+    fade_scale: f32,
+}
+
+// Specular intensity and shininess of a surface.
+struct Material {
+    @align(16) specular_intensity: f32,
+    shininess: f32,
+}
+
+// Smallest squared distance the physically based falloffs divide by
+// (Frostbite 2014, Filament, Bevy: a light is at least 1 cm away).
+const MIN_DISTANCE_SQUARED: f32 = 0.0001f;
+
+// Capacity of the light arrays in one shading call.
+const MAX_POINT_LIGHTS: u32 = 4u;
+
+const MAX_SPOT_LIGHTS: u32 = 4u;
+
+// Ambient term: `colour * ambient_intensity`.
+fn ambient(colour: vec3<f32>, ambient_intensity: f32) -> vec3<f32> {
+    return colour * ambient_intensity;
+}
+
+// Diffuse factor (Lambert): `max(dot(normal, to_light), 0)`.
+fn diffuse_factor(normal: vec3<f32>, to_light: vec3<f32>) -> f32 {
+    return max(dot(normal, to_light), 0.0f);
+}
+
+// Phong specular factor: the light reflected about the normal,
+// `r = reflect(-to_light, normal)`, then `max(dot(r, to_eye), 0)^shininess`;
+// zero where the surface faces away from the light.
+fn specular_factor(normal: vec3<f32>, to_light: vec3<f32>, to_eye: vec3<f32>, shininess: f32) -> f32 {
+    if dot(normal, to_light) <= 0.0f {
+        return 0.0f;
+    }
+    let reflected: vec3<f32> = reflect(-to_light, normal);
+    let s: f32 = max(dot(reflected, to_eye), 0.0f);
+    if s <= 0.0f {
+        return 0.0f;
+    } else {
+        return pow(s, shininess);
+    }
+}
+
+// The directional-light maths for a light arriving along `to_light`:
+// `ambient + colour * diffuse_intensity * diffuse + colour * specular_intensity * specular`.
+fn phong(colour: vec3<f32>, ambient_intensity: f32, diffuse_intensity: f32, to_light: vec3<f32>, material: Material, normal: vec3<f32>, to_eye: vec3<f32>) -> vec3<f32> {
+    let a: vec3<f32> = ambient(colour, ambient_intensity);
+    let d: vec3<f32> = colour * (diffuse_intensity * diffuse_factor(normal, to_light));
+    let s: vec3<f32> = colour * (material.specular_intensity * specular_factor(normal, to_light, to_eye, material.shininess));
+    return (a + d) + s;
+}
+
+// A directional light: the Phong terms for the light's direction.
+fn directional_light(light: DirectionalLight, material: Material, normal: vec3<f32>, to_eye: vec3<f32>) -> vec3<f32> {
+    return phong(light.colour, light.ambient_intensity, light.diffuse_intensity, -light.direction, material, normal, to_eye);
+}
+
+// The lecture's linear drop-off: power falls in direct proportion to the
+// distance, `max(1 - distance / range, 0)`.
+fn linear_falloff(distance_: f32, range: f32) -> f32 {
+    return max(1.0f - (distance_ / range), 0.0f);
+}
+
+// The lecture's attenuation factor:
+// `1 / (quadratic * distance^2 + linear * distance + constant)`.
+fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+    return 1.0f / ((((quadratic * distance_) * distance_) + (linear * distance_)) + constant);
+}
+
+// The attenuation clamped to at most 1, so a denominator below 1 near the
+// light cannot make the light brighter than its colour.
+fn attenuation_clamped(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+    return min(attenuation(distance_, constant, linear, quadratic), 1.0f);
+}
+
+// A point light (lecture): the direction from the difference between the
+// light's and the fragment's positions, the directional maths applied to
+// it, and the attenuation applied to ambient, diffuse and specular.
+fn point_light(light: PointLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let to_light_v: vec3<f32> = light.position - frag_pos;
+    let distance_: f32 = length(to_light_v);
+    let to_light: vec3<f32> = normalize(to_light_v);
+    let to_eye: vec3<f32> = normalize(eye_pos - frag_pos);
+    let colour: vec3<f32> = phong(light.colour, light.ambient_intensity, light.diffuse_intensity, to_light, material, normal, to_eye);
+    var a: f32 = attenuation(distance_, light.constant, light.linear, light.quadratic);
+    if light.clamp_to_one != 0u {
+        a = min(a, 1.0f);
+    }
+    return colour * a;
+}
+
+// `angleToFragment = lightVector . lightDirection` (lecture): the cosine
+// of the angle between the spot's axis and the way to the fragment.
+fn angle_to_fragment(light_to_fragment: vec3<f32>, spot_direction: vec3<f32>) -> f32 {
+    return dot(light_to_fragment, spot_direction);
+}
+
+// The hard cut-off (lecture): 1 inside the spot (`angleToFragment >
+// cos(cutOff)`), 0 outside.
+fn hard_cutoff(angle_to_fragment_1: f32, cos_cutoff: f32) -> f32 {
+    if angle_to_fragment_1 > cos_cutoff {
+        return 1.0f;
+    } else {
+        return 0.0f;
+    }
+}
+
+// The soft edge (lecture):
+// `spotLightFade = 1 - (1 - angleToFragment) / (1 - cos(cutOff))`.
+fn spot_fade(angle_to_fragment_1: f32, cos_cutoff: f32) -> f32 {
+    return 1.0f - ((1.0f - angle_to_fragment_1) / (1.0f - cos_cutoff));
+}
+
+// A spot light (lecture): the point-light colour inside the cut-off,
+// times the soft-edge fade; black outside.
+fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let ray: vec3<f32> = normalize(frag_pos - light.point.position);
+    let a: f32 = angle_to_fragment(ray, light.direction);
+    if a > light.cos_cutoff {
+        let colour: vec3<f32> = point_light(light.point, material, frag_pos, normal, eye_pos);
+        return colour * spot_fade(a, light.cos_cutoff);
+    } else {
+        return vec3<f32>(0.0f, 0.0f, 0.0f);
+    }
+}
+
+// Several directional, point and spot lights summed in one call (the
+// course's light arrays; the first `point_count` / `spot_count` entries
+// are used).
+fn shade(directional: DirectionalLight, points: array<PointLight, 4>, point_count: u32, spots: array<SpotLight, 4>, spot_count: u32, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let to_eye: vec3<f32> = normalize(eye_pos - frag_pos);
+    var total: vec3<f32> = directional_light(directional, material, normal, to_eye);
+    {
+        let i_end: u32 = 4u;
+        for (var i: u32 = 0u; i < i_end; i = i + 1u) {
+            if (i) < min(point_count, MAX_POINT_LIGHTS) {
+                total += point_light(points[i], material, frag_pos, normal, eye_pos);
+            }
+        }
+    }
+    {
+        let i_1_end: u32 = 4u;
+        for (var i_1: u32 = 0u; i_1 < i_1_end; i_1 = i_1 + 1u) {
+            if (i_1) < min(spot_count, MAX_SPOT_LIGHTS) {
+                total += spot_light(spots[i_1], material, frag_pos, normal, eye_pos);
+            }
+        }
+    }
+    return total;
+}
+
+// The attenuation denominator in Horner form, `1 / ((q d + l) d + c)`:
+// one multiplication fewer, same value for d >= 0.
+fn attenuation_horner(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+    return 1.0f / ((((quadratic * distance_) + linear) * distance_) + constant);
+}
+
+// Horner form with fused multiply-adds: two roundings in the denominator.
+fn attenuation_fma(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
+    return 1.0f / fma(fma(quadratic, distance_, linear), distance_, constant);
+}
+
+// `|v|` without overflow or underflow for huge or tiny components: scale
+// by the largest component first (`m * |v / m|`).
+fn stable_length(v: vec3<f32>) -> f32 {
+    let m: f32 = rs_max_element_vec3(abs(v));
+    if m > 0.0f {
+        return m * length(v / m);
+    } else {
+        return 0.0f;
+    }
+}
+
+// A direction that is safe for the light exactly at the fragment: zero
+// instead of NaN when the vector has no length.
+fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
+    let m: f32 = rs_max_element_vec3(abs(v));
+    if m > 0.0f {
+        return rs_normalize_or_zero_vec3(v / m);
+    } else {
+        return vec3<f32>(0.0f, 0.0f, 0.0f);
+    }
+}
+
+// `1 - dot(a, b)` for unit vectors, as `0.5 * |a - b|^2`: no cancellation
+// for nearly parallel vectors (2 % error at 0.02 deg for the naive form,
+// about 1e-7 for this one).
+fn one_minus_dot(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return 0.5f * rs_distance_squared_vec3(a, b);
+}
+
+// The lecture's soft edge without cancellation: the distance from the
+// axis as `0.5 |l - d|^2` and the cone's `1 / (1 - cos)` precomputed in
+// f64 on the CPU: `1 - one_minus_dot * fade_scale`, clamped to [0, 1].
+fn spot_fade_stable(light_to_fragment: vec3<f32>, spot_direction: vec3<f32>, fade_scale: f32) -> f32 {
+    return clamp(1.0f - (one_minus_dot(light_to_fragment, spot_direction) * fade_scale), 0.0f, 1.0f);
+}
+
+// The hard cut-off without cancellation: inside when
+// `1 - dot < 1 - cos(cutoff)`, both sides computed without subtracting
+// nearly equal numbers.
+fn hard_cutoff_stable(light_to_fragment: vec3<f32>, spot_direction: vec3<f32>, one_minus_cos_cutoff: f32) -> f32 {
+    if one_minus_dot(light_to_fragment, spot_direction) < one_minus_cos_cutoff {
+        return 1.0f;
+    } else {
+        return 0.0f;
+    }
+}
+
+// A point light that is finite for every finite input: safe direction,
+// overflow-free distance, Horner denominator, optional clamp.
+fn point_light_stable(light: PointLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let to_light_v: vec3<f32> = light.position - frag_pos;
+    let distance_: f32 = stable_length(to_light_v);
+    let to_light: vec3<f32> = safe_normalize(to_light_v);
+    let to_eye: vec3<f32> = safe_normalize(eye_pos - frag_pos);
+    let colour: vec3<f32> = phong(light.colour, light.ambient_intensity, light.diffuse_intensity, to_light, material, normal, to_eye);
+    var a: f32 = attenuation_horner(distance_, light.constant, light.linear, light.quadratic);
+    if light.clamp_to_one != 0u {
+        a = min(a, 1.0f);
+    }
+    return colour * a;
+}
+
+// A spot light with the stable cone test and fade.
+fn spot_light_stable(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+    let ray: vec3<f32> = safe_normalize(frag_pos - light.point.position);
+    let inside: f32 = hard_cutoff_stable(ray, light.direction, light.one_minus_cos_cutoff);
+    if inside > 0.0f {
+        let colour: vec3<f32> = point_light_stable(light.point, material, frag_pos, normal, eye_pos);
+        return colour * spot_fade_stable(ray, light.direction, light.fade_scale);
+    } else {
+        return vec3<f32>(0.0f, 0.0f, 0.0f);
+    }
+}
+
+// The distance at which the lecture's attenuation falls to `threshold`:
+// the positive root of `q d^2 + l d + (c - 1/threshold) = 0`, written
+// `2 k / (l + sqrt(l^2 + 4 q k))` with `k = 1/threshold - c` so that
+// nothing cancels and `q = 0` needs no special case. Zero when the light
+// never reaches `threshold` (`1/c <= threshold`).
+fn cull_radius(constant: f32, linear: f32, quadratic: f32, threshold: f32) -> f32 {
+    let k: f32 = (1.0f / threshold) - constant;
+    if k <= 0.0f {
+        return 0.0f;
+    }
+    return (2.0f * k) / (linear + sqrt((linear * linear) + ((4.0f * quadratic) * k)));
+}
+
+// Frostbite/Filament/Bevy: inverse square times a smooth window,
+// `saturate(1 - (d^2/r^2)^2)^2 / max(d^2, 1e-4)`. The ratio is clamped
+// to 1 before it is squared, so huge distances cannot overflow.
+fn inverse_square_windowed(distance_: f32, range: f32) -> f32 {
+    let x: f32 = min(distance_ / range, 1.0f);
+    let x2: f32 = x * x;
+    let w: f32 = clamp(1.0f - (x2 * x2), 0.0f, 1.0f);
+    if x >= 1.0f {
+        return 0.0f;
+    } else {
+        return (w * w) / max(distance_ * distance_, MIN_DISTANCE_SQUARED);
+    }
+}
+
+// glTF KHR_lights_punctual: `clamp(1 - (d/r)^4, 0, 1) / d^2`, with the
+// same 1 cm guard as the engines (the extension itself leaves d = 0 open).
+fn gltf_range_attenuation(distance_: f32, range: f32) -> f32 {
+    let x: f32 = min(distance_ / range, 1.0f);
+    let x2: f32 = x * x;
+    return clamp(1.0f - (x2 * x2), 0.0f, 1.0f) / max(distance_ * distance_, MIN_DISTANCE_SQUARED);
+}
+
+// Unreal's inverse square with a 1 unit (cm) offset: `1 / (d^2 + 1)`.
+fn unreal_inverse_square(distance_cm: f32) -> f32 {
+    return 1.0f / ((distance_cm * distance_cm) + 1.0f);
+}
+
+// glTF/Filament/Bevy inner-outer cone falloff:
+// `saturate(cos_angle * scale + offset)^2`, with `scale` and `offset`
+// precomputed on the CPU ([`crate::SmoothCone`]).
+fn smooth_cone(cos_angle: f32, scale: f32, offset: f32) -> f32 {
+    let t: f32 = clamp((cos_angle * scale) + offset, 0.0f, 1.0f);
+    return t * t;
+}

@@ -1,0 +1,37 @@
+// WGSL of light model `round trip of Nested`, generated from its Rust source by #[light_model].
+
+struct Inner {
+    @align(16) v: vec3<f32>,
+}
+
+struct Nested {
+    @align(16) head: f32,
+    @align(16) @size(16) inner: Inner,
+    tail: f32,
+}
+
+@group(0) @binding(0) var<uniform> round_trip_uniform: array<Nested, 4>;
+         @group(0) @binding(1) var<storage, read> round_trip_storage: array<Nested>;
+         @group(0) @binding(2) var<storage, read_write> round_trip_out: array<u32>;
+
+         @compute @workgroup_size(1)
+fn round_trip_main() {
+    for (var i: u32 = 0u; i < 4u; i = i + 1u) {
+        let value = round_trip_uniform[i];
+        let base = (i + 0u) * 5u;
+        round_trip_out[base + 0u] = bitcast<u32>(value.head);
+        round_trip_out[base + 1u] = bitcast<u32>(value.inner.v.x);
+        round_trip_out[base + 2u] = bitcast<u32>(value.inner.v.y);
+        round_trip_out[base + 3u] = bitcast<u32>(value.inner.v.z);
+        round_trip_out[base + 4u] = bitcast<u32>(value.tail);
+    }
+    for (var i: u32 = 0u; i < 4u; i = i + 1u) {
+        let value = round_trip_storage[i];
+        let base = (i + 4u) * 5u;
+        round_trip_out[base + 0u] = bitcast<u32>(value.head);
+        round_trip_out[base + 1u] = bitcast<u32>(value.inner.v.x);
+        round_trip_out[base + 2u] = bitcast<u32>(value.inner.v.y);
+        round_trip_out[base + 3u] = bitcast<u32>(value.inner.v.z);
+        round_trip_out[base + 4u] = bitcast<u32>(value.tail);
+    }
+}

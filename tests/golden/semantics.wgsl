@@ -1,0 +1,109 @@
+// WGSL of light model `semantics`, generated from its Rust source by #[light_model].
+
+// Rust `f32::round`: halfway cases away from zero.
+fn rs_round(x: f32) -> f32 {
+    let t = trunc(x);
+    return select(t, t + sign(x), abs(x - t) >= 0.5f);
+}
+
+// Rust `f32::fract`: x - trunc(x).
+fn rs_fract(x: f32) -> f32 {
+    return x - trunc(x);
+}
+
+// Rust `f32::signum`: the sign bit decides, so +0 gives 1 and -0 gives -1.
+fn rs_signum(x: f32) -> f32 {
+    return select(1.0f, -1.0f, (bitcast<u32>(x) & 0x80000000u) != 0u);
+}
+
+// Rust `f32::powi`: the square-and-multiply loop of compiler-rt's __powisf2.
+fn rs_powi(x: f32, n: i32) -> f32 {
+    var a = x;
+    var b = n;
+    var r = 1.0f;
+    loop {
+        if (b & 1) != 0 {
+            r = r * a;
+        }
+        b = b / 2;
+        if b == 0 {
+            break;
+        }
+        a = a * a;
+    }
+    return select(r, 1.0f / r, n < 0);
+}
+
+// Rust `f32 as i32`: saturating (2147483520 is the largest f32 below 2^31).
+fn rs_f32_to_i32(x: f32) -> i32 {
+    return select(i32(clamp(x, -2147483648.0f, 2147483520.0f)), 2147483647i, x >= 2147483648.0f);
+}
+
+// Rust `f32 as u32`: saturating (4294967040 is the largest f32 below 2^32).
+fn rs_f32_to_u32(x: f32) -> u32 {
+    return select(u32(clamp(x, 0.0f, 4294967040.0f)), 4294967295u, x >= 4294967296.0f);
+}
+
+// glam `min_element`: `if a < b { a } else { b }`, folded from the last lane.
+fn rs_min_element_vec3(v: vec3<f32>) -> f32 {
+    var m = v.z;
+    m = select(m, v.y, v.y < m);
+    m = select(m, v.x, v.x < m);
+    return m;
+}
+
+fn round_(x: f32) -> f32 {
+    return rs_round(x);
+}
+
+fn fract_(x: f32) -> f32 {
+    return rs_fract(x);
+}
+
+fn signum(x: f32) -> f32 {
+    return rs_signum(x);
+}
+
+fn rem(a: f32, b: f32) -> f32 {
+    return a % b;
+}
+
+fn to_i32(x: f32) -> i32 {
+    return rs_f32_to_i32(x);
+}
+
+fn to_u32(x: f32) -> u32 {
+    return rs_f32_to_u32(x);
+}
+
+fn powi(x: f32, n: i32) -> f32 {
+    return rs_powi(x, n);
+}
+
+fn int_rem(a: i32, b: i32) -> i32 {
+    return a % b;
+}
+
+fn int_div(a: i32, b: i32) -> i32 {
+    return a / b;
+}
+
+fn wrapping_add(a: i32, b: i32) -> i32 {
+    return a + b;
+}
+
+fn min_(a: f32, b: f32) -> f32 {
+    return min(a, b);
+}
+
+fn clamp_(x: f32, lo: f32, hi: f32) -> f32 {
+    return clamp(x, lo, hi);
+}
+
+fn bits_to_u32(i: i32) -> u32 {
+    return bitcast<u32>(i);
+}
+
+fn min_element(v: vec3<f32>) -> f32 {
+    return rs_min_element_vec3(v);
+}

@@ -1,0 +1,77 @@
+//! Golden WGSL: the generated text of every sample model, committed under
+//! tests/golden/ and compared here, so any change to the translation shows up
+//! as a diff in review. Bless new output with
+//! `BLESS=1 cargo test -p lighting-tests --test golden`.
+
+use lighting_core::GpuStruct;
+use lighting_tests::{falloff, semantics, shapes, subset};
+use std::path::PathBuf;
+
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("golden")
+}
+
+fn cases() -> Vec<(&'static str, &'static str)> {
+    vec![
+        ("light", lighting_core::light::WGSL),
+        ("subset", subset::WGSL),
+        ("semantics", semantics::WGSL),
+        ("shapes", shapes::WGSL),
+        ("falloff", falloff::WGSL),
+        ("kernel-attenuation", lighting_core::light::kernels::attenuation.shader),
+        ("kernel-spot-light", lighting_core::light::kernels::spot_light.shader),
+        ("round-trip-nested", <shapes::Nested as GpuStruct>::ROUND_TRIP_SHADER),
+    ]
+}
+
+#[test]
+fn generated_wgsl_matches_the_golden_files() {
+    let bless = std::env::var("BLESS").map(|v| v == "1").unwrap_or(false);
+    let mut stale = Vec::new();
+    for (name, text) in cases() {
+        let path = golden_dir().join(format!("{name}.wgsl"));
+        if bless {
+            std::fs::write(&path, text).expect("write golden file");
+            continue;
+        }
+        match std::fs::read_to_string(&path) {
+            Ok(golden) if golden == text => {}
+            Ok(golden) => {
+                let line = golden
+                    .lines()
+                    .zip(text.lines())
+                    .position(|(a, b)| a != b)
+                    .map(|i| i + 1)
+                    .unwrap_or(golden.lines().count().min(text.lines().count()) + 1);
+                stale.push(format!("{name}.wgsl differs from the generated WGSL from line {line}"));
+            }
+            Err(e) => stale.push(format!("{name}.wgsl: {e}")),
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "golden WGSL is out of date (review the change, then bless with BLESS=1):\n  {}",
+        stale.join("\n  ")
+    );
+}
+
+/// Every committed golden file parses and validates with naga against the
+/// WebGPU baseline, independently of the macro.
+#[test]
+fn every_golden_file_validates_with_naga() {
+    let mut count = 0;
+    for entry in std::fs::read_dir(golden_dir()).expect("golden dir") {
+        let path = entry.expect("entry").path();
+        if path.extension().map(|e| e != "wgsl").unwrap_or(true) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("read");
+        let module = naga::front::wgsl::parse_str(&text)
+            .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&text)));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&text)));
+        count += 1;
+    }
+    assert!(count >= cases().len(), "expected at least {} golden files, found {count}", cases().len());
+}

@@ -1,0 +1,11 @@
+use lighting_core::light_model;
+
+#[light_model]
+mod m {
+    #[derive(Clone, Copy)]
+    pub struct Light {
+        pub intensity: f64,
+    }
+}
+
+fn main() {}

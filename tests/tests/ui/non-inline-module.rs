@@ -1,0 +1,6 @@
+use lighting_core::light_model;
+
+#[light_model]
+mod m;
+
+fn main() {}

@@ -1,0 +1,11 @@
+use lighting_core::light_model;
+
+#[light_model]
+mod m {
+    #[derive(Clone, Copy)]
+    pub struct Range {
+        pub bounds: (f32, f32),
+    }
+}
+
+fn main() {}

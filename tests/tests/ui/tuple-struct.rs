@@ -1,0 +1,9 @@
+use lighting_core::light_model;
+
+#[light_model]
+mod m {
+    #[derive(Clone, Copy)]
+    pub struct Meters(pub f32);
+}
+
+fn main() {}
