@@ -1,0 +1,196 @@
+//! Where Rust and WGSL disagree, the translation keeps Rust's meaning: the CPU
+//! function is the reference. Each choice is checked on the CPU (the Rust
+//! meaning itself) and on the GPU (bit for bit where WGSL allows it).
+
+use lighting_core::glam::Vec3;
+use lighting_core::gpu::{test_context, GpuContext};
+use lighting_core::parity;
+use lighting_tests::{semantics as s, subset};
+
+fn gpu() -> Option<GpuContext> {
+    test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
+}
+
+fn bits(v: &[f32]) -> Vec<u32> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn round_is_half_away_from_zero() {
+    let x = [0.5f32, 1.5, 2.5, -0.5, -2.5, 0.49999997, 1e8, -3.7];
+    let cpu: Vec<f32> = x.iter().map(|&v| s::round(v)).collect();
+    assert_eq!(cpu, vec![1.0, 2.0, 3.0, -1.0, -3.0, 0.0, 1e8, -4.0]);
+    if let Some(ctx) = gpu() {
+        let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
+        let g = ctx.eval(s::kernels::round, &args).unwrap();
+        assert_eq!(bits(&g), bits(&cpu), "round on {}", ctx.adapter_name());
+    }
+}
+
+#[test]
+fn fract_is_x_minus_trunc() {
+    let x = [1.25f32, -1.25, 0.0, -0.75, 3.0];
+    let cpu: Vec<f32> = x.iter().map(|&v| s::fract(v)).collect();
+    assert_eq!(cpu, vec![0.25, -0.25, 0.0, -0.75, 0.0]);
+    if let Some(ctx) = gpu() {
+        let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
+        assert_eq!(bits(&ctx.eval(s::kernels::fract, &args).unwrap()), bits(&cpu));
+    }
+}
+
+#[test]
+fn signum_follows_the_sign_bit() {
+    let x = [0.0f32, -0.0, 2.0, -3.0, f32::MIN_POSITIVE];
+    let cpu: Vec<f32> = x.iter().map(|&v| s::signum(v)).collect();
+    assert_eq!(cpu, vec![1.0, -1.0, 1.0, -1.0, 1.0]);
+    if let Some(ctx) = gpu() {
+        let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
+        assert_eq!(bits(&ctx.eval(s::kernels::signum, &args).unwrap()), bits(&cpu));
+    }
+}
+
+#[test]
+fn float_remainder_takes_the_sign_of_the_dividend() {
+    let cases = [(7.5f32, 2.0f32), (-7.5, 2.0), (7.5, -2.0), (1.0, 3.0), (-0.25, 1.0)];
+    let cpu: Vec<f32> = cases.iter().map(|&(a, b)| s::rem(a, b)).collect();
+    assert_eq!(cpu, vec![1.5, -1.5, 1.5, 1.0, -0.25]);
+    if let Some(ctx) = gpu() {
+        // WGSL's % is x - y * trunc(x / y): within the derived bound of that formula.
+        let r = parity::check(&ctx, s::kernels::rem, &cases).unwrap();
+        r.assert_within_bounds();
+    }
+}
+
+#[test]
+fn float_to_int_saturates() {
+    let x = [3.9f32, -3.9, 3e9, -3e9, 2147483520.0, 2147483648.0, -2147483648.0];
+    let cpu_i: Vec<i32> = x.iter().map(|&v| s::to_i32(v)).collect();
+    assert_eq!(cpu_i, vec![3, -3, i32::MAX, i32::MIN, 2147483520, i32::MAX, i32::MIN]);
+    let y = [3.9f32, -1.5, 5e9, 4294967040.0, 4294967296.0];
+    let cpu_u: Vec<u32> = y.iter().map(|&v| s::to_u32(v)).collect();
+    assert_eq!(cpu_u, vec![3, 0, u32::MAX, 4294967040, u32::MAX]);
+    if let Some(ctx) = gpu() {
+        let a: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
+        assert_eq!(ctx.eval(s::kernels::to_i32, &a).unwrap(), cpu_i);
+        let b: Vec<(f32,)> = y.iter().map(|&v| (v,)).collect();
+        assert_eq!(ctx.eval(s::kernels::to_u32, &b).unwrap(), cpu_u);
+    }
+}
+
+#[test]
+fn powi_is_square_and_multiply() {
+    let cases = [(2.0f32, 10), (2.0, -3), (-1.5, 3), (1.1, 7), (0.9, -5), (3.0, 0)];
+    let cpu: Vec<f32> = cases.iter().map(|&(x, n)| s::powi(x, n)).collect();
+    assert_eq!(cpu[0], 1024.0);
+    assert_eq!(cpu[1], 0.125);
+    assert_eq!(cpu[2], -3.375);
+    assert_eq!(cpu[5], 1.0);
+    if let Some(ctx) = gpu() {
+        // The WGSL helper repeats compiler-rt's loop, multiplication by
+        // multiplication (each correctly rounded): the results agree exactly.
+        assert_eq!(bits(&ctx.eval(s::kernels::powi, &cases).unwrap()), bits(&cpu));
+    }
+}
+
+#[test]
+fn integer_division_and_remainder_truncate() {
+    let cases = [(7, 2), (-7, 2), (7, -2), (-7, -2)];
+    let rem: Vec<i32> = cases.iter().map(|&(a, b)| s::int_rem(a, b)).collect();
+    let div: Vec<i32> = cases.iter().map(|&(a, b)| s::int_div(a, b)).collect();
+    assert_eq!(rem, vec![1, -1, 1, -1]);
+    assert_eq!(div, vec![3, -3, -3, 3]);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(s::kernels::int_rem, &cases).unwrap(), rem);
+        assert_eq!(ctx.eval(s::kernels::int_div, &cases).unwrap(), div);
+        // Division by zero panics in Rust; WGSL defines it (e1 / 0 = e1, e1 % 0 = 0).
+        let by_zero = ctx.eval(s::kernels::int_div, &[(5, 0)]).unwrap();
+        assert_eq!(by_zero, vec![5], "WGSL: e1 / 0 is e1");
+        let rem_zero = ctx.eval(s::kernels::int_rem, &[(5, 0)]).unwrap();
+        assert_eq!(rem_zero, vec![0], "WGSL: e1 % 0 is 0");
+    }
+}
+
+#[test]
+fn integer_overflow_wraps_on_the_gpu() {
+    // Rust panics here in debug builds and wraps in release builds; WGSL
+    // always wraps. The GPU result is Rust's `wrapping_add`.
+    if let Some(ctx) = gpu() {
+        let g = ctx.eval(s::kernels::wrapping_add, &[(i32::MAX, 1), (i32::MIN, -1)]).unwrap();
+        assert_eq!(g, vec![i32::MAX.wrapping_add(1), i32::MIN.wrapping_add(-1)]);
+    }
+    assert_eq!(s::wrapping_add(2, 3), 5);
+}
+
+#[test]
+fn int_to_uint_keeps_the_bits() {
+    assert_eq!(s::bits_to_u32(-1), u32::MAX);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(s::kernels::bits_to_u32, &[(-1,), (5,)]).unwrap(), vec![u32::MAX, 5]);
+    }
+}
+
+#[test]
+fn min_and_clamp_agree_for_ordered_inputs() {
+    let mins = [(1.0f32, 2.0f32), (-0.5, -0.25), (3.0, 3.0)];
+    let clamps = [(5.0f32, 0.0f32, 1.0f32), (-5.0, 0.0, 1.0), (0.5, 0.0, 1.0)];
+    assert_eq!(s::clamp(5.0, 0.0, 1.0), 1.0);
+    assert_eq!(s::min_element(Vec3::new(3.0, -1.0, 2.0)), -1.0);
+    if let Some(ctx) = gpu() {
+        let m: Vec<f32> = mins.iter().map(|&(a, b)| s::min(a, b)).collect();
+        assert_eq!(ctx.eval(s::kernels::min, &mins).unwrap(), m);
+        let c: Vec<f32> = clamps.iter().map(|&(a, b, c)| s::clamp(a, b, c)).collect();
+        assert_eq!(ctx.eval(s::kernels::clamp, &clamps).unwrap(), c);
+    }
+}
+
+#[test]
+fn f64_twins_compute_the_same_algorithm_in_f64() {
+    assert_eq!(s::f64::round(2.5), 3.0);
+    assert_eq!(subset::f64::later(1.0), 1.5);
+    let v = subset::f64::lets_and_assignments(1.0, 5.0);
+    let w = subset::lets_and_assignments(1.0, 5.0);
+    assert!((v.x - w.x as f64).abs() < 1e-6 && (v.y - w.y as f64).abs() < 1e-6 && (v.z - w.z as f64).abs() < 1e-6);
+    assert_eq!(lighting_tests::falloff::f64::EPS, 1.0e-4);
+}
+
+/// A deterministic spread of inputs for the subset's functions.
+fn spread(n: usize, seed: u32) -> Vec<f32> {
+    let mut x = seed.wrapping_mul(2654435761).max(1);
+    (0..n)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            (x as f32 / u32::MAX as f32) * 8.0 - 4.0
+        })
+        .collect()
+}
+
+/// Every construct of the subset runs on the GPU and agrees with the CPU
+/// within the bounds derived for it.
+#[test]
+fn the_whole_subset_agrees_on_the_gpu() {
+    let Some(ctx) = gpu() else { return };
+    let a = spread(256, 1);
+    let b = spread(256, 2);
+    let c = spread(256, 3);
+    let n = 256;
+    let v = |k: usize, o: &[f32]| Vec3::new(o[k], o[(k + 1) % n], o[(k + 2) % n]);
+    let mut reports = Vec::new();
+    reports.push(parity::check(&ctx, subset::kernels::calls_later, &a.iter().map(|&x| (x,)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::lets_and_assignments, &(0..n).map(|k| (a[k], b[k].abs() + 0.5)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::control_flow, &(0..n).map(|k| (a[k], (k % 9) as i32)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::operators, &(0..n).map(|k| (a[k], b[k] + 4.5, k as i32 - 100, k as u32, k % 2 == 0)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::casts, &(0..n).map(|k| (a[k] * 100.0, k as i32 - 50, k as u32, k % 3 == 0)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::constructors, &a.iter().map(|&x| (x,)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::float_methods, &(0..n).map(|k| (a[k] * 0.7, b[k])).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::int_methods, &(0..n).map(|k| (k as i32 - 128, 64 - k as i32, k as u32)).collect::<Vec<_>>()).unwrap());
+    reports.push(parity::check(&ctx, subset::kernels::vector_methods, &(0..n).map(|k| (v(k, &a), v(k, &b) + Vec3::splat(5.0), c[k] * 0.25)).collect::<Vec<_>>()).unwrap());
+    for r in &reports {
+        println!("{r}");
+    }
+    for r in &reports {
+        r.assert_within_bounds();
+        assert!(r.lanes > 0);
+    }
+}
