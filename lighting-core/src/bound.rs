@@ -117,6 +117,13 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     if !r.is_finite() || r.abs() > f32::MAX as f64 {
         flag_domain();
     }
+    // An error bound that is no longer finite (or NaN, from 0 * inf) means the
+    // first-order analysis no longer holds: the input is outside the domain
+    // where a bound can be given.
+    let prop = prop.map(|p| if p.is_finite() { p } else { f64::INFINITY });
+    if prop.iter().any(|p| p.is_infinite()) {
+        flag_domain();
+    }
     let u = ulp32(r);
     // Any result may be flushed to zero on the GPU if it is subnormal.
     let flush = if r.abs() < F32_MIN_NORMAL {
@@ -430,23 +437,34 @@ impl B {
             ..self
         }
     }
-    pub fn min(self, o: B) -> B {
-        let v = if self.v < o.v { self.v } else { o.v };
+    /// `min`/`max` are continuous: no flag. Where one operand wins by more
+    /// than both bounds, the result carries only the winner's bound.
+    fn pick(self, o: B, take_self: bool) -> B {
+        let v = if take_self { self.v } else { o.v };
+        let d = (self.v - o.v).abs();
+        let ch = |a: f64, b: f64| {
+            if d > a + b {
+                if take_self {
+                    a
+                } else {
+                    b
+                }
+            } else {
+                a.max(b)
+            }
+        };
         B {
             v,
-            ec: self.ec.max(o.ec),
-            eg: self.eg.max(o.eg),
-            ef: self.ef.max(o.ef),
+            ec: ch(self.ec, o.ec),
+            eg: ch(self.eg, o.eg),
+            ef: ch(self.ef, o.ef),
         }
     }
+    pub fn min(self, o: B) -> B {
+        self.pick(o, self.v < o.v)
+    }
     pub fn max(self, o: B) -> B {
-        let v = if self.v > o.v { self.v } else { o.v };
-        B {
-            v,
-            ec: self.ec.max(o.ec),
-            eg: self.eg.max(o.eg),
-            ef: self.ef.max(o.ef),
-        }
+        self.pick(o, self.v > o.v)
     }
     pub fn clamp(self, lo: B, hi: B) -> B {
         self.max(lo).min(hi)

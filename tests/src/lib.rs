@@ -77,7 +77,6 @@ pub mod shapes {
     }
 }
 
-
 /// Every construct of the subset, once.
 #[light_model]
 pub mod subset {
@@ -148,7 +147,13 @@ pub mod subset {
                 break;
             }
         }
-        let y = if acc > 3.0 { acc } else if acc > 1.0 { acc * 2.0 } else { 0.0 };
+        let y = if acc > 3.0 {
+            acc
+        } else if acc > 1.0 {
+            acc * 2.0
+        } else {
+            0.0
+        };
         {
             let inner = y + k as f32 + j as f32;
             acc = inner;
@@ -166,33 +171,113 @@ pub mod subset {
         let bits = (u & 3u32) | (u ^ 1u32);
         let vector_eq = v == w || v != w;
         let r = s + t + q + bits as f32 + (-i) as f32 + (!u) as f32 + (logic as i32) as f32;
-        if vector_eq { r } else { -r }
+        if vector_eq {
+            r
+        } else {
+            -r
+        }
     }
 
     pub fn casts(x: f32, i: i32, u: u32, p: bool) -> f32 {
-        (x as i32) as f32 + (x as u32) as f32 + i as f32 + u as f32 + (i as u32) as f32 + (u as i32) as f32 + (p as u32) as f32 + 3i32 as f32 + 2u32 as f32 + 1.5f32 + 2.5_f32
+        (x as i32) as f32
+            + (x as u32) as f32
+            + i as f32
+            + u as f32
+            + (i as u32) as f32
+            + (u as i32) as f32
+            + (p as u32) as f32
+            + 3i32 as f32
+            + 2u32 as f32
+            + 1.5f32
+            + 2.5_f32
     }
 
     pub fn constructors(a: f32) -> Vec3 {
-        Vec3::ZERO + Vec3::ONE + Vec3::X + Vec3::Y + Vec3::Z + Vec3::NEG_X + Vec3::NEG_Y + Vec3::NEG_Z + Vec3::splat(a) + vec3(a, a, a) + UP
+        Vec3::ZERO
+            + Vec3::ONE
+            + Vec3::X
+            + Vec3::Y
+            + Vec3::Z
+            + Vec3::NEG_X
+            + Vec3::NEG_Y
+            + Vec3::NEG_Z
+            + Vec3::splat(a)
+            + vec3(a, a, a)
+            + UP
     }
 
     pub fn float_methods(x: f32, y: f32) -> f32 {
-        let a = x.abs() + x.abs().sqrt() + (x + 2.0).recip() + x.abs().powf(1.5) + x.powi(3) + (x * 0.1).exp() + (x * 0.1).exp2();
-        let b = (x.abs() + 1.0).ln() + (x.abs() + 1.0).log2() + x.sin() + x.cos() + (x * 0.1).tan() + (x * 0.1).asin() + (x * 0.1).acos() + x.atan() + x.atan2(y);
-        let c = (x * 0.1).sinh() + (x * 0.1).cosh() + x.tanh() + x.floor() + x.ceil() + x.round() + x.trunc() + x.fract() + x.signum();
-        let d = x.min(y) + x.max(y) + x.clamp(-1.0, 1.0) + x.mul_add(y, 1.0) + x.to_radians() + x.to_degrees();
-        let e = f32::abs(x) + f32::sqrt(x.abs()) + f32::max(x, y) + f32::mul_add(x, 2.0, y) + PI + std::f32::consts::TAU + f32::EPSILON;
+        let a = x.abs()
+            + x.abs().sqrt()
+            + (x + 2.0).recip()
+            + x.abs().powf(1.5)
+            + x.powi(3)
+            + (x * 0.1).exp()
+            + (x * 0.1).exp2();
+        let b = (x.abs() + 1.0).ln()
+            + (x.abs() + 1.0).log2()
+            + x.sin()
+            + x.cos()
+            + (x * 0.1).tan()
+            + (x * 0.1).asin()
+            + (x * 0.1).acos()
+            + x.atan()
+            + x.atan2(y);
+        let c = (x * 0.1).sinh()
+            + (x * 0.1).cosh()
+            + x.tanh()
+            + x.floor()
+            + x.ceil()
+            + x.round()
+            + x.trunc()
+            + x.fract()
+            + x.signum();
+        let d = x.min(y)
+            + x.max(y)
+            + x.clamp(-1.0, 1.0)
+            + x.mul_add(y, 1.0)
+            + x.to_radians()
+            + x.to_degrees();
+        let e = f32::abs(x)
+            + f32::sqrt(x.abs())
+            + f32::max(x, y)
+            + f32::mul_add(x, 2.0, y)
+            + PI
+            + std::f32::consts::TAU
+            + f32::EPSILON;
         a + b + c + d + e
     }
 
     pub fn int_methods(a: i32, b: i32, u: u32) -> i32 {
-        a.min(b) + a.max(b) + a.clamp(-5, 5) + a.abs() + i32::max(a, 0) + u.min(7u32) as i32 + u.max(1) as i32 + u.clamp(1, 9) as i32 + NEG + COUNT as i32
+        a.min(b)
+            + a.max(b)
+            + a.clamp(-5, 5)
+            + a.abs()
+            + i32::max(a, 0)
+            + u.min(7u32) as i32
+            + u.max(1) as i32
+            + u.clamp(1, 9) as i32
+            + NEG
+            + COUNT as i32
     }
 
     pub fn vector_methods(a: Vec3, b: Vec3, s: f32) -> Vec3 {
-        let k = a.dot(b) + a.length() + a.length_squared() + a.distance(b) + a.distance_squared(b) + a.min_element() + a.max_element();
-        let v = a.cross(b) + a.normalize() + a.normalize_or_zero() + a.lerp(b, s) + a.reflect(b.normalize()) + a.abs() + a.min(b) + a.max(b) + a.clamp(Vec3::ZERO, Vec3::ONE);
+        let k = a.dot(b)
+            + a.length()
+            + a.length_squared()
+            + a.distance(b)
+            + a.distance_squared(b)
+            + a.min_element()
+            + a.max_element();
+        let v = a.cross(b)
+            + a.normalize()
+            + a.normalize_or_zero()
+            + a.lerp(b, s)
+            + a.reflect(b.normalize())
+            + a.abs()
+            + a.min(b)
+            + a.max(b)
+            + a.clamp(Vec3::ZERO, Vec3::ONE);
         let w = Vec3::dot(a, b) + Vec3::length(a);
         v * k + Vec3::splat(w) + a.extend(1.0).truncate()
     }

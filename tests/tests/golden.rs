@@ -18,9 +18,18 @@ fn cases() -> Vec<(&'static str, &'static str)> {
         ("semantics", semantics::WGSL),
         ("shapes", shapes::WGSL),
         ("falloff", falloff::WGSL),
-        ("kernel-attenuation", lighting_core::light::kernels::attenuation.shader),
-        ("kernel-spot-light", lighting_core::light::kernels::spot_light.shader),
-        ("round-trip-nested", <shapes::Nested as GpuStruct>::ROUND_TRIP_SHADER),
+        (
+            "kernel-attenuation",
+            lighting_core::light::kernels::attenuation.shader,
+        ),
+        (
+            "kernel-spot-light",
+            lighting_core::light::kernels::spot_light.shader,
+        ),
+        (
+            "round-trip-nested",
+            <shapes::Nested as GpuStruct>::ROUND_TRIP_SHADER,
+        ),
     ]
 }
 
@@ -43,7 +52,9 @@ fn generated_wgsl_matches_the_golden_files() {
                     .position(|(a, b)| a != b)
                     .map(|i| i + 1)
                     .unwrap_or(golden.lines().count().min(text.lines().count()) + 1);
-                stale.push(format!("{name}.wgsl differs from the generated WGSL from line {line}"));
+                stale.push(format!(
+                    "{name}.wgsl differs from the generated WGSL from line {line}"
+                ));
             }
             Err(e) => stale.push(format!("{name}.wgsl: {e}")),
         }
@@ -68,10 +79,17 @@ fn every_golden_file_validates_with_naga() {
         let text = std::fs::read_to_string(&path).expect("read");
         let module = naga::front::wgsl::parse_str(&text)
             .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&text)));
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&text)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&text)));
         count += 1;
     }
-    assert!(count >= cases().len(), "expected at least {} golden files, found {count}", cases().len());
+    assert!(
+        count >= cases().len(),
+        "expected at least {} golden files, found {count}",
+        cases().len()
+    );
 }

@@ -34,7 +34,10 @@ fn fract_is_x_minus_trunc() {
     assert_eq!(cpu, vec![0.25, -0.25, 0.0, -0.75, 0.0]);
     if let Some(ctx) = gpu() {
         let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
-        assert_eq!(bits(&ctx.eval(s::kernels::fract, &args).unwrap()), bits(&cpu));
+        assert_eq!(
+            bits(&ctx.eval(s::kernels::fract, &args).unwrap()),
+            bits(&cpu)
+        );
     }
 }
 
@@ -45,13 +48,22 @@ fn signum_follows_the_sign_bit() {
     assert_eq!(cpu, vec![1.0, -1.0, 1.0, -1.0, 1.0]);
     if let Some(ctx) = gpu() {
         let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
-        assert_eq!(bits(&ctx.eval(s::kernels::signum, &args).unwrap()), bits(&cpu));
+        assert_eq!(
+            bits(&ctx.eval(s::kernels::signum, &args).unwrap()),
+            bits(&cpu)
+        );
     }
 }
 
 #[test]
 fn float_remainder_takes_the_sign_of_the_dividend() {
-    let cases = [(7.5f32, 2.0f32), (-7.5, 2.0), (7.5, -2.0), (1.0, 3.0), (-0.25, 1.0)];
+    let cases = [
+        (7.5f32, 2.0f32),
+        (-7.5, 2.0),
+        (7.5, -2.0),
+        (1.0, 3.0),
+        (-0.25, 1.0),
+    ];
     let cpu: Vec<f32> = cases.iter().map(|&(a, b)| s::rem(a, b)).collect();
     assert_eq!(cpu, vec![1.5, -1.5, 1.5, 1.0, -0.25]);
     if let Some(ctx) = gpu() {
@@ -63,9 +75,20 @@ fn float_remainder_takes_the_sign_of_the_dividend() {
 
 #[test]
 fn float_to_int_saturates() {
-    let x = [3.9f32, -3.9, 3e9, -3e9, 2147483520.0, 2147483648.0, -2147483648.0];
+    let x = [
+        3.9f32,
+        -3.9,
+        3e9,
+        -3e9,
+        2147483520.0,
+        2147483648.0,
+        -2147483648.0,
+    ];
     let cpu_i: Vec<i32> = x.iter().map(|&v| s::to_i32(v)).collect();
-    assert_eq!(cpu_i, vec![3, -3, i32::MAX, i32::MIN, 2147483520, i32::MAX, i32::MIN]);
+    assert_eq!(
+        cpu_i,
+        vec![3, -3, i32::MAX, i32::MIN, 2147483520, i32::MAX, i32::MIN]
+    );
     let y = [3.9f32, -1.5, 5e9, 4294967040.0, 4294967296.0];
     let cpu_u: Vec<u32> = y.iter().map(|&v| s::to_u32(v)).collect();
     assert_eq!(cpu_u, vec![3, 0, u32::MAX, 4294967040, u32::MAX]);
@@ -79,7 +102,14 @@ fn float_to_int_saturates() {
 
 #[test]
 fn powi_is_square_and_multiply() {
-    let cases = [(2.0f32, 10), (2.0, -3), (-1.5, 3), (1.1, 7), (0.9, -5), (3.0, 0)];
+    let cases = [
+        (2.0f32, 10),
+        (2.0, -3),
+        (-1.5, 3),
+        (1.1, 7),
+        (0.9, -5),
+        (3.0, 0),
+    ];
     let cpu: Vec<f32> = cases.iter().map(|&(x, n)| s::powi(x, n)).collect();
     assert_eq!(cpu[0], 1024.0);
     assert_eq!(cpu[1], 0.125);
@@ -88,7 +118,10 @@ fn powi_is_square_and_multiply() {
     if let Some(ctx) = gpu() {
         // The WGSL helper repeats compiler-rt's loop, multiplication by
         // multiplication (each correctly rounded): the results agree exactly.
-        assert_eq!(bits(&ctx.eval(s::kernels::powi, &cases).unwrap()), bits(&cpu));
+        assert_eq!(
+            bits(&ctx.eval(s::kernels::powi, &cases).unwrap()),
+            bits(&cpu)
+        );
     }
 }
 
@@ -115,7 +148,9 @@ fn integer_overflow_wraps_on_the_gpu() {
     // Rust panics here in debug builds and wraps in release builds; WGSL
     // always wraps. The GPU result is Rust's `wrapping_add`.
     if let Some(ctx) = gpu() {
-        let g = ctx.eval(s::kernels::wrapping_add, &[(i32::MAX, 1), (i32::MIN, -1)]).unwrap();
+        let g = ctx
+            .eval(s::kernels::wrapping_add, &[(i32::MAX, 1), (i32::MIN, -1)])
+            .unwrap();
         assert_eq!(g, vec![i32::MAX.wrapping_add(1), i32::MIN.wrapping_add(-1)]);
     }
     assert_eq!(s::wrapping_add(2, 3), 5);
@@ -125,7 +160,10 @@ fn integer_overflow_wraps_on_the_gpu() {
 fn int_to_uint_keeps_the_bits() {
     assert_eq!(s::bits_to_u32(-1), u32::MAX);
     if let Some(ctx) = gpu() {
-        assert_eq!(ctx.eval(s::kernels::bits_to_u32, &[(-1,), (5,)]).unwrap(), vec![u32::MAX, 5]);
+        assert_eq!(
+            ctx.eval(s::kernels::bits_to_u32, &[(-1,), (5,)]).unwrap(),
+            vec![u32::MAX, 5]
+        );
     }
 }
 
@@ -149,7 +187,11 @@ fn f64_twins_compute_the_same_algorithm_in_f64() {
     assert_eq!(subset::f64::later(1.0), 1.5);
     let v = subset::f64::lets_and_assignments(1.0, 5.0);
     let w = subset::lets_and_assignments(1.0, 5.0);
-    assert!((v.x - w.x as f64).abs() < 1e-6 && (v.y - w.y as f64).abs() < 1e-6 && (v.z - w.z as f64).abs() < 1e-6);
+    assert!(
+        (v.x - w.x as f64).abs() < 1e-6
+            && (v.y - w.y as f64).abs() < 1e-6
+            && (v.z - w.z as f64).abs() < 1e-6
+    );
     assert_eq!(lighting_tests::falloff::f64::EPS, 1.0e-4);
 }
 
@@ -177,15 +219,86 @@ fn the_whole_subset_agrees_on_the_gpu() {
     let n = 256;
     let v = |k: usize, o: &[f32]| Vec3::new(o[k], o[(k + 1) % n], o[(k + 2) % n]);
     let mut reports = Vec::new();
-    reports.push(parity::check(&ctx, subset::kernels::calls_later, &a.iter().map(|&x| (x,)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::lets_and_assignments, &(0..n).map(|k| (a[k], b[k].abs() + 0.5)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::control_flow, &(0..n).map(|k| (a[k], (k % 9) as i32)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::operators, &(0..n).map(|k| (a[k], b[k] + 4.5, k as i32 - 100, k as u32, k % 2 == 0)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::casts, &(0..n).map(|k| (a[k] * 100.0, k as i32 - 50, k as u32, k % 3 == 0)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::constructors, &a.iter().map(|&x| (x,)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::float_methods, &(0..n).map(|k| (a[k] * 0.7, b[k])).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::int_methods, &(0..n).map(|k| (k as i32 - 128, 64 - k as i32, k as u32)).collect::<Vec<_>>()).unwrap());
-    reports.push(parity::check(&ctx, subset::kernels::vector_methods, &(0..n).map(|k| (v(k, &a), v(k, &b) + Vec3::splat(5.0), c[k] * 0.25)).collect::<Vec<_>>()).unwrap());
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::calls_later,
+            &a.iter().map(|&x| (x,)).collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::lets_and_assignments,
+            &(0..n).map(|k| (a[k], b[k].abs() + 0.5)).collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::control_flow,
+            &(0..n).map(|k| (a[k], (k % 9) as i32)).collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::operators,
+            &(0..n)
+                .map(|k| (a[k], b[k] + 4.5, k as i32 - 100, k as u32, k % 2 == 0))
+                .collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::casts,
+            &(0..n)
+                .map(|k| (a[k] * 100.0, k as i32 - 50, k as u32, k % 3 == 0))
+                .collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::constructors,
+            &a.iter().map(|&x| (x,)).collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::float_methods,
+            &(0..n).map(|k| (a[k] * 0.7, b[k])).collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::int_methods,
+            &(0..n)
+                .map(|k| (k as i32 - 128, 64 - k as i32, k as u32))
+                .collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
+            subset::kernels::vector_methods,
+            &(0..n)
+                .map(|k| (v(k, &a), v(k, &b) + Vec3::splat(5.0), c[k] * 0.25))
+                .collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
     for r in &reports {
         println!("{r}");
     }

@@ -1,0 +1,145 @@
+//! CPU-vs-GPU parity of every lighting-core function on all three input
+//! domains, on the adapter present, against bounds derived from the WGSL
+//! accuracy rules (see `lighting_core::bound`). Prints the table of measured
+//! errors; the README shows it.
+
+use lighting_core::domains::{self, Domain};
+use lighting_core::gpu::test_context;
+use lighting_core::light::kernels as k;
+use lighting_core::parity::{self, ParityReport};
+
+const N: usize = 400;
+
+fn row(domain: Domain, r: &ParityReport) -> String {
+    format!(
+        "| `{}` | {} | {} | {:.0} | {:.0} | {:.1} | {:.1} | {:.3} | {} | {} |",
+        r.kernel.trim_start_matches("light::"),
+        domain.name(),
+        r.lanes,
+        r.cpu_vs_gpu.max_ulp,
+        r.cpu_vs_gpu.p99_ulp,
+        r.gpu_vs_f64.max_ulp,
+        r.cpu_vs_f64.max_ulp,
+        r.cpu_vs_gpu
+            .worst_bound_ratio
+            .max(r.gpu_vs_f64.worst_bound_ratio)
+            .max(r.cpu_vs_f64.worst_bound_ratio),
+        r.ambiguous,
+        r.out_of_domain,
+    )
+}
+
+macro_rules! suite {
+    ($ctx:expr, $reports:expr, $( $kernel:ident => $gen:path ),* $(,)?) => {
+        $(
+            for d in Domain::ALL {
+                let args = $gen(d, N);
+                let r = parity::check(&$ctx, k::$kernel, &args).expect(stringify!($kernel));
+                $reports.push((d, r));
+            }
+        )*
+    };
+}
+
+#[test]
+fn every_light_model_function_agrees_with_the_cpu_on_every_domain() {
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    let mut reports: Vec<(Domain, ParityReport)> = Vec::new();
+    suite!(ctx, reports,
+        ambient => domains::ambient,
+        diffuse_factor => domains::diffuse_factor,
+        specular_factor => domains::specular_factor,
+        phong => domains::phong,
+        directional_light => domains::directional_light,
+        linear_falloff => domains::linear_falloff,
+        attenuation => domains::attenuation,
+        attenuation_clamped => domains::attenuation,
+        attenuation_horner => domains::attenuation,
+        attenuation_fma => domains::attenuation,
+        point_light => domains::point_light_args,
+        point_light_stable => domains::point_light_args,
+        angle_to_fragment => domains::rays,
+        hard_cutoff => domains::angle_and_cutoff,
+        spot_fade => domains::angle_and_cutoff,
+        spot_light => domains::spot_light_args,
+        spot_light_stable => domains::spot_light_args,
+        shade => domains::shade,
+        stable_length => domains::vectors,
+        safe_normalize => domains::vectors,
+        one_minus_dot => domains::rays,
+        spot_fade_stable => domains::rays_with_cone,
+        hard_cutoff_stable => domains::rays_with_one_minus_cos,
+        cull_radius => domains::cull_radius,
+        inverse_square_windowed => domains::distance_and_range,
+        gltf_range_attenuation => domains::distance_and_range,
+        unreal_inverse_square => domains::distances,
+        smooth_cone => domains::smooth_cone,
+    );
+    let mut table = format!(
+        "Adapter: {}\n\n| function | domain | lanes | cpu-gpu max ULP | cpu-gpu p99 | gpu-f64 max ULP | cpu-f64 max ULP | worst err/bound | ambiguous | out of domain |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        ctx.describe()
+    );
+    for (d, r) in &reports {
+        table.push_str(&row(*d, r));
+        table.push('\n');
+    }
+    println!("{table}");
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/parity");
+    if std::fs::create_dir_all(&dir).is_ok() {
+        let _ = std::fs::write(dir.join("table.md"), &table);
+    }
+    let failures: Vec<String> = reports
+        .iter()
+        .filter(|(_, r)| !r.within_bounds())
+        .map(|(d, r)| format!("[{}] {}", d.name(), r.failure_message()))
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    for (d, r) in &reports {
+        assert_eq!(r.inputs, N, "{} on {}", r.kernel, d.name());
+        assert!(
+            r.lanes >= N,
+            "{} on {} compared no lanes",
+            r.kernel,
+            d.name()
+        );
+    }
+    // The typical domain is what scenes use: nothing there may be out of domain.
+    for (d, r) in reports.iter().filter(|(d, _)| *d == Domain::Typical) {
+        assert_eq!(
+            r.non_finite,
+            0,
+            "{} on {}: non-finite results",
+            r.kernel,
+            d.name()
+        );
+    }
+}
+
+/// A user module defined outside lighting-core goes through the same harness.
+#[test]
+fn a_user_module_outside_lighting_core_is_checked_the_same_way() {
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    use lighting_core::glam::Vec3;
+    use lighting_tests::falloff;
+    let args: Vec<(Vec3, Vec3, f32, f32)> = (0..500)
+        .map(|i| {
+            let t = i as f32 * 0.05;
+            (Vec3::new(t.sin() * t, 1.0, t.cos()), Vec3::ZERO, 2.0, 10.0)
+        })
+        .collect();
+    let r = parity::check(&ctx, falloff::kernels::smooth_falloff, &args).expect("parity");
+    println!("{r}");
+    r.assert_within_bounds();
+    let r2 = parity::check(
+        &ctx,
+        &falloff::kernels::attenuation,
+        &domains::attenuation(Domain::Stiff, 300),
+    )
+    .expect("parity");
+    println!("{r2}");
+    r2.assert_within_bounds();
+}
