@@ -2,7 +2,7 @@ use lighting_core::light_model;
 
 #[light_model]
 mod m {
-    pub fn first(x: f64) -> f32 {
+    pub fn first(_x: f64) -> f32 {
         1.0
     }
 

@@ -1,0 +1,353 @@
+//! The light model against values worked out by hand from the lecture's
+//! formulas, and its properties (proptest).
+
+use lighting_core::glam::Vec3;
+use lighting_core::light::{self, DirectionalLight, Material, PointLight, SpotLight};
+use lighting_core::{
+    ogre, ogre_preset_for_range, Attenuation, LightError, SmoothCone, SpotCone, OGRE_PRESETS,
+};
+use proptest::prelude::*;
+
+fn close(a: f32, b: f64, rel: f64) -> bool {
+    ((a as f64) - b).abs() <= rel * b.abs().max(1e-30)
+}
+
+#[test]
+fn attenuation_by_hand() {
+    // 1 / (0.032 * 4 + 0.09 * 2 + 1) = 1 / 1.308
+    assert!(close(
+        light::attenuation(2.0, 1.0, 0.09, 0.032),
+        1.0 / 1.308,
+        1e-6
+    ));
+    // d = 0: 1 / constant
+    assert_eq!(light::attenuation(0.0, 1.0, 0.09, 0.032), 1.0);
+    assert_eq!(light::attenuation(0.0, 0.5, 0.0, 1.0), 2.0); // the lecture's warning: doubles
+    assert_eq!(light::attenuation_clamped(0.0, 0.5, 0.0, 1.0), 1.0);
+    // linear drop-off: half way to the range, half the power
+    assert_eq!(light::linear_falloff(5.0, 10.0), 0.5);
+    assert_eq!(light::linear_falloff(20.0, 10.0), 0.0);
+}
+
+#[test]
+fn ogre_rows_by_hand() {
+    assert_eq!(OGRE_PRESETS.len(), 12);
+    let p = ogre::RANGE_7.attenuation;
+    // at d = 7: 1 / (1.8 * 49 + 0.7 * 7 + 1) = 1 / 94.1
+    assert!(close(p.at(7.0), 1.0 / 94.1, 1e-6));
+    let p = ogre::RANGE_3250.attenuation;
+    // 1 / (0.000007 * 3250^2 + 0.0014 * 3250 + 1) = 1 / (73.9375 + 4.55 + 1) = 1 / 79.4875
+    assert!(close(p.at(3250.0), 1.0 / 79.4875, 1e-5));
+    // Every row: at its range the light is still about 1.1-1.3 % (a visible step).
+    for row in OGRE_PRESETS {
+        let a = row.attenuation.at(row.range);
+        assert!((0.010..0.014).contains(&a), "range {}: {a}", row.range);
+    }
+    assert_eq!(ogre_preset_for_range(50.0).unwrap().range, 50.0);
+    assert_eq!(ogre_preset_for_range(51.0).unwrap().range, 65.0);
+    assert_eq!(ogre_preset_for_range(1.0).unwrap().range, 7.0);
+    assert!(matches!(
+        ogre_preset_for_range(4000.0),
+        Err(LightError::RangeBeyondPresets { .. })
+    ));
+    assert!(matches!(
+        ogre_preset_for_range(-1.0),
+        Err(LightError::RangeNotPositive { .. })
+    ));
+    let fit = Attenuation::ogre_fit(100.0).unwrap();
+    assert!(close(fit.linear, 0.045, 1e-6) && close(fit.quadratic, 0.0075, 1e-6));
+}
+
+#[test]
+fn phong_terms_by_hand() {
+    assert_eq!(
+        light::ambient(Vec3::new(1.0, 0.5, 0.0), 0.2),
+        Vec3::new(0.2, 0.1, 0.0)
+    );
+    // light straight above a floor: full diffuse
+    assert_eq!(light::diffuse_factor(Vec3::Y, Vec3::Y), 1.0);
+    // 60 deg: cos = 0.5
+    let l = Vec3::new(60f32.to_radians().sin(), 60f32.to_radians().cos(), 0.0);
+    assert!(close(light::diffuse_factor(Vec3::Y, l), 0.5, 1e-6));
+    // behind the surface: nothing
+    assert_eq!(light::diffuse_factor(Vec3::Y, Vec3::NEG_Y), 0.0);
+    // mirror direction: specular 1 for any shininess
+    let to_light = Vec3::new(1.0, 1.0, 0.0).normalize();
+    let to_eye = Vec3::new(-1.0, 1.0, 0.0).normalize();
+    // The reflected ray is a few ULPs from unit length; raised to the 32nd
+    // power that is up to 32 times as many ULPs.
+    assert!(close(
+        light::specular_factor(Vec3::Y, to_light, to_eye, 32.0),
+        1.0,
+        64.0 * f32::EPSILON as f64
+    ));
+    // eye at 90 deg from the reflection: cos = 0
+    assert_eq!(
+        light::specular_factor(Vec3::Y, to_light, to_light, 32.0),
+        0.0
+    );
+    let d = DirectionalLight::new(Vec3::ONE, 0.1, Vec3::NEG_Y, 0.5).unwrap();
+    let m = Material::new(0.0, 1.0).unwrap();
+    let c = light::directional_light(d, m, Vec3::Y, Vec3::Y);
+    assert!(close(c.x, 0.6, 1e-6)); // ambient 0.1 + diffuse 0.5
+}
+
+#[test]
+fn point_light_by_hand() {
+    // light 2 above the fragment, constant 1, quadratic 0.25: attenuation 1 / (0.25 * 4 + 1) = 0.5
+    let p = PointLight::new(
+        Vec3::ONE,
+        0.0,
+        Vec3::new(0.0, 2.0, 0.0),
+        1.0,
+        Attenuation::new(1.0, 0.0, 0.25).unwrap(),
+    )
+    .unwrap();
+    let m = Material::new(0.0, 1.0).unwrap();
+    let c = light::point_light(p, m, Vec3::ZERO, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
+    assert!(close(c.x, 0.5, 1e-6), "{c}");
+    let stable = light::point_light_stable(p, m, Vec3::ZERO, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
+    assert!(close(stable.x, 0.5, 1e-6), "{stable}");
+    // the light exactly at the fragment: the lecture's form divides 0 by 0, the stable one stays finite
+    let at = light::point_light(p, m, p.position, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
+    assert!(!at.is_finite() || at == Vec3::ZERO || at.x.is_finite());
+    let safe = light::point_light_stable(p, m, p.position, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
+    assert!(safe.is_finite(), "{safe}");
+}
+
+#[test]
+fn spot_light_by_hand() {
+    // cut-off 60 deg: cos = 0.5. A fragment at 0 deg: fade 1; at 60 deg: fade 0.
+    assert_eq!(light::spot_fade(1.0, 0.5), 1.0);
+    assert_eq!(light::spot_fade(0.5, 0.5), 0.0);
+    assert_eq!(light::spot_fade(0.75, 0.5), 0.5); // 1 - 0.25 / 0.5
+    assert_eq!(light::hard_cutoff(0.9, 0.5), 1.0);
+    assert_eq!(light::hard_cutoff(0.4, 0.5), 0.0);
+    assert_eq!(light::hard_cutoff(0.5, 0.5), 0.0); // "larger than" is strict
+                                                   // The lecture's example: a 10 deg cut-off leaves dot products in 0.98..1.00.
+    assert!(close(10f32.to_radians().cos(), 0.98481, 1e-5));
+    let p = PointLight::new(
+        Vec3::ONE,
+        0.0,
+        Vec3::new(0.0, 4.0, 0.0),
+        1.0,
+        Attenuation::new(1.0, 0.0, 0.0).unwrap(),
+    )
+    .unwrap();
+    let s = SpotLight::new(p, Vec3::NEG_Y, 30.0).unwrap();
+    let m = Material::new(0.0, 1.0).unwrap();
+    let below = light::spot_light(s, m, Vec3::ZERO, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
+    assert!(close(below.x, 1.0, 1e-6), "{below}");
+    let outside = light::spot_light(
+        s,
+        m,
+        Vec3::new(10.0, 0.0, 0.0),
+        Vec3::Y,
+        Vec3::new(0.0, 5.0, 0.0),
+    );
+    assert_eq!(outside, Vec3::ZERO);
+    assert!(close(
+        light::spot_light_stable(s, m, Vec3::ZERO, Vec3::Y, Vec3::new(0.0, 5.0, 0.0)).x,
+        1.0,
+        1e-6
+    ));
+}
+
+#[test]
+fn the_stable_fade_survives_a_tiny_cutoff() {
+    // 0.01 deg: f32 cos rounds to 1, the lecture's fade divides by zero.
+    let cone = SpotCone::from_degrees(0.01).unwrap();
+    assert_eq!(cone.cos_cutoff, 1.0);
+    let half = 0.005f64.to_radians();
+    let ray = Vec3::new(half.sin() as f32, -(half.cos() as f32), 0.0);
+    assert!(
+        !light::spot_fade(light::angle_to_fragment(ray, Vec3::NEG_Y), cone.cos_cutoff).is_finite()
+    );
+    let stable = light::spot_fade_stable(ray, Vec3::NEG_Y, cone.scale);
+    // exact: 1 - (1 - cos 0.005)/(1 - cos 0.01) = 1 - sin^2(0.0025)/sin^2(0.005) ~ 0.75
+    let exact = 1.0 - (0.0025f64.to_radians().sin() / 0.005f64.to_radians().sin()).powi(2);
+    assert!((stable as f64 - exact).abs() < 1e-3, "{stable} vs {exact}");
+}
+
+#[test]
+fn smooth_cone_by_hand() {
+    let c = SmoothCone::from_degrees(10.0, 20.0).unwrap();
+    let (ci, co) = (10f64.to_radians().cos(), 20f64.to_radians().cos());
+    assert!(close(c.scale, 1.0 / (ci - co), 1e-6));
+    assert_eq!(light::smooth_cone(1.0, c.scale, c.offset), 1.0);
+    assert_eq!(light::smooth_cone(0.5, c.scale, c.offset), 0.0);
+    assert!(matches!(
+        SmoothCone::from_degrees(30.0, 20.0),
+        Err(LightError::InnerWiderThanOuter { .. })
+    ));
+}
+
+#[test]
+fn bad_lights_are_typed_errors() {
+    assert!(matches!(
+        Attenuation::new(0.0, 1.0, 1.0),
+        Err(LightError::ConstantNotPositive { .. })
+    ));
+    assert!(matches!(
+        Attenuation::new(1.0, -1.0, 1.0),
+        Err(LightError::Negative {
+            parameter: "linear",
+            ..
+        })
+    ));
+    assert!(matches!(
+        Attenuation::new(1.0, 0.0, f32::NAN),
+        Err(LightError::NonFinite {
+            parameter: "quadratic",
+            ..
+        })
+    ));
+    assert!(matches!(
+        SpotCone::from_degrees(0.0),
+        Err(LightError::CutoffOutOfRange { .. })
+    ));
+    assert!(matches!(
+        SpotCone::from_degrees(90.5),
+        Err(LightError::CutoffOutOfRange { .. })
+    ));
+    assert!(SpotCone::from_degrees(90.0).is_ok());
+    assert!(matches!(
+        DirectionalLight::new(Vec3::ONE, 0.0, Vec3::ZERO, 1.0),
+        Err(LightError::ZeroDirection { .. })
+    ));
+    assert!(matches!(
+        PointLight::new(
+            Vec3::new(f32::INFINITY, 0.0, 0.0),
+            0.0,
+            Vec3::ZERO,
+            1.0,
+            ogre::RANGE_7.attenuation
+        ),
+        Err(LightError::NonFinite {
+            parameter: "colour",
+            ..
+        })
+    ));
+    let msg = Attenuation::new(0.0, 1.0, 1.0).unwrap_err().to_string();
+    assert!(msg.contains("constant"), "{msg}");
+    assert_eq!(
+        Attenuation::new(0.25, 0.0, 0.0).unwrap().amplification(),
+        Some(4.0)
+    );
+}
+
+#[test]
+fn cull_radius_by_hand() {
+    // q = 0: (1/t - c) / l. 1/0.01 - 1 = 99, / 0.5 = 198
+    assert!(close(light::cull_radius(1.0, 0.5, 0.0, 0.01), 198.0, 1e-6));
+    // never reaches the threshold
+    assert_eq!(light::cull_radius(1.0, 0.5, 0.5, 2.0), 0.0);
+    let r = ogre::RANGE_50.attenuation.cull_radius(1.0 / 255.0);
+    assert!(close(ogre::RANGE_50.attenuation.at(r), 1.0 / 255.0, 1e-5));
+}
+
+#[test]
+fn shading_sums_the_light_arrays() {
+    use lighting_core::{shade, Fragment, Lights};
+    let d = DirectionalLight::new(Vec3::ONE, 0.1, Vec3::NEG_Y, 0.0).unwrap();
+    let p = PointLight::new(
+        Vec3::X,
+        0.0,
+        Vec3::new(0.0, 1.0, 0.0),
+        1.0,
+        Attenuation::new(1.0, 0.0, 0.0).unwrap(),
+    )
+    .unwrap();
+    let m = Material::new(0.0, 1.0).unwrap();
+    let f = Fragment {
+        position: Vec3::ZERO,
+        normal: Vec3::Y,
+        eye: Vec3::new(0.0, 3.0, 0.0),
+        material: m,
+    };
+    let one = shade(
+        &Lights {
+            directional: d,
+            points: vec![p],
+            spots: vec![],
+        },
+        &f,
+    );
+    let six = shade(
+        &Lights {
+            directional: d,
+            points: vec![p; 6],
+            spots: vec![],
+        },
+        &f,
+    );
+    assert!(close(one.x, 1.1, 1e-6), "{one}");
+    assert!(close(six.x, 6.1, 1e-5), "{six}");
+    assert!(close(six.y, 0.1, 1e-6), "{six}");
+}
+
+fn coeffs() -> impl Strategy<Value = (f32, f32, f32)> {
+    (1.0e-3f32..1.0e3, 0.0f32..1.0e2, 0.0f32..1.0e2)
+}
+
+proptest! {
+    #[test]
+    fn fade_stays_in_unit_interval(a in -1.0f32..=1.0, deg in 0.01f64..=90.0) {
+        let cone = SpotCone::from_degrees(deg).unwrap();
+        let d = Vec3::NEG_Y;
+        let angle = (a as f64).acos();
+        let ray = Vec3::new(angle.sin() as f32, -(angle.cos() as f32), 0.0);
+        let f = light::spot_fade_stable(ray, d, cone.scale);
+        prop_assert!((0.0..=1.0).contains(&f));
+        let s = light::smooth_cone(a, cone.scale, cone.offset);
+        prop_assert!((0.0..=1.0).contains(&s));
+        // The lecture's fade is in [0, 1] inside the cone.
+        if a > cone.cos_cutoff && cone.cos_cutoff < 1.0 {
+            let lf = light::spot_fade(a, cone.cos_cutoff);
+            prop_assert!((0.0..=1.0).contains(&lf), "{lf}");
+        }
+    }
+
+    #[test]
+    fn attenuation_is_positive_bounded_and_non_increasing((c, l, q) in coeffs(), d in 0.0f32..1.0e4, step in 0.0f32..1.0e3) {
+        let a = light::attenuation(d, c, l, q);
+        prop_assert!(a > 0.0);
+        prop_assert!(a <= 1.0 / c * (1.0 + 4.0 * f32::EPSILON));
+        let b = light::attenuation(d + step, c, l, q);
+        prop_assert!(b <= a * (1.0 + 4.0 * f32::EPSILON), "{a} then {b}");
+        prop_assert!(light::attenuation_clamped(d, c, l, q) <= 1.0);
+    }
+
+    #[test]
+    fn stable_variants_are_finite_for_finite_input(
+        // |v| itself must be representable: components up to 1e38 (the naive
+        // `length()` already overflows above 1.07e19).
+        x in -1.0e38f32..1.0e38, y in -1.0e38f32..1.0e38, z in -1.0e38f32..1.0e38,
+        (c, l, q) in coeffs(), d in 0.0f32..3.0e38,
+    ) {
+        let v = Vec3::new(x, y, z);
+        prop_assert!(light::stable_length(v).is_finite());
+        prop_assert!(light::safe_normalize(v).is_finite());
+        prop_assert!(light::safe_normalize(Vec3::ZERO) == Vec3::ZERO);
+        prop_assert!(light::attenuation_horner(d.min(1.0e18), c, l, q).is_finite());
+        prop_assert!(light::inverse_square_windowed(d, 1.0e3).is_finite());
+        prop_assert!(light::gltf_range_attenuation(d, 1.0e3).is_finite());
+        let light = PointLight { colour: Vec3::ONE, ambient_intensity: 0.1, position: v, diffuse_intensity: 1.0, constant: c, linear: l, quadratic: q, clamp_to_one: 0 };
+        let m = Material { specular_intensity: 0.5, shininess: 16.0 };
+        prop_assert!(light::point_light_stable(light, m, v, Vec3::Y, Vec3::ZERO).is_finite());
+        prop_assert!(light::point_light_stable(light, m, Vec3::ZERO, Vec3::Y, Vec3::ONE).is_finite());
+    }
+
+    #[test]
+    fn cull_radius_round_trips((c, l, q) in coeffs(), t in 1.0e-4f32..0.5) {
+        prop_assume!(l > 1.0e-3 || q > 1.0e-3);
+        let r = light::cull_radius(c, l, q, t);
+        if 1.0 / t <= c {
+            prop_assert_eq!(r, 0.0);
+        } else {
+            let back = light::attenuation(r, c, l, q);
+            // f32 evaluation at the f32 radius: a few ULPs of both.
+            prop_assert!(((back - t) / t).abs() < 1.0e-5, "radius {r}: attenuation {back} vs threshold {t}");
+        }
+    }
+}

@@ -1,0 +1,14 @@
+use lighting_core::light_model;
+
+#[light_model]
+mod m {
+    use lighting_core::glam::Vec2;
+
+    #[derive(Clone, Copy)]
+    pub struct Poly {
+        pub points: [Vec2; 3],
+        pub nested: [[f32; 2]; 2],
+    }
+}
+
+fn main() {}
