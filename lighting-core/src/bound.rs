@@ -313,13 +313,13 @@ impl B {
         let mut r = B::exact(1.0);
         loop {
             if b & 1 != 0 {
-                r = r * a;
+                r *= a;
             }
             b /= 2;
             if b == 0 {
                 break;
             }
-            a = a * a;
+            a *= a;
         }
         if n < 0 {
             B::exact(1.0) / r
@@ -540,6 +540,7 @@ impl Sub for B {
     }
 }
 
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl Mul for B {
     type Output = B;
     fn mul(self, o: B) -> B {
@@ -555,6 +556,7 @@ impl Mul for B {
     }
 }
 
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl Div for B {
     type Output = B;
     fn div(self, o: B) -> B {
@@ -586,6 +588,7 @@ impl Div for B {
     }
 }
 
+#[allow(clippy::suspicious_arithmetic_impl)]
 impl Rem for B {
     type Output = B;
     fn rem(self, o: B) -> B {

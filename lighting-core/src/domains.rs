@@ -124,7 +124,7 @@ fn coefficients(rng: &mut Rng, d: Domain) -> (f32, f32, f32) {
 fn cutoff_degrees(rng: &mut Rng, d: Domain) -> f64 {
     match d {
         Domain::Typical => rng.range(5.0, 60.0) as f64,
-        Domain::Stiff => rng.decades(-2.0, 0.30103) as f64,
+        Domain::Stiff => rng.decades(-2.0, std::f64::consts::LOG10_2) as f64,
         Domain::Extreme => rng.pick(&[1.0e-4, 1.0e-3, 0.014, 89.999, 90.0]),
     }
 }

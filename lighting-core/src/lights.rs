@@ -294,7 +294,7 @@ impl SmoothCone {
 
     pub fn from_degrees(inner_degrees: f64, outer_degrees: f64) -> Result<SmoothCone, LightError> {
         for (p, v) in [("inner", inner_degrees), ("outer", outer_degrees)] {
-            if !v.is_finite() || v < 0.0 || v > 90.0 || (p == "outer" && v == 0.0) {
+            if !v.is_finite() || !(0.0..=90.0).contains(&v) || (p == "outer" && v == 0.0) {
                 return Err(LightError::CutoffOutOfRange {
                     parameter: p,
                     degrees: v,

@@ -16,6 +16,8 @@ use crate::light_model;
 
 #[light_model]
 pub mod light {
+    // Light models index fixed arrays in loops: WGSL has no iterators.
+    #![allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     use lighting_core::glam::Vec3;
 
     /// Smallest squared distance the physically based falloffs divide by

@@ -221,9 +221,8 @@ impl<'m> Writer<'m> {
         for s in &b.stmts {
             self.stmt_ir(s);
         }
-        match &b.tail {
-            Some(t) => self.value(t, target),
-            None => {}
+        if let Some(t) = &b.tail {
+            self.value(t, target);
         }
     }
 
@@ -404,7 +403,7 @@ impl<'m> Writer<'m> {
                 self.indent -= 1;
                 self.line("}");
             }
-            Loop::Loop { body } => {
+            Loop::Forever { body } => {
                 self.stmt("loop {", Frag::default(), "", sp);
                 self.indent += 1;
                 self.block_body(body, &Target::Discard);

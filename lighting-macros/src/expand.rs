@@ -446,7 +446,16 @@ fn emit(
     g: Option<&Generated>,
     errors: Errors,
 ) -> TokenStream {
-    let attrs = &module.attrs;
+    let attrs: Vec<&syn::Attribute> = module
+        .attrs
+        .iter()
+        .filter(|a| matches!(a.style, syn::AttrStyle::Outer))
+        .collect();
+    let inner_attrs: Vec<&syn::Attribute> = module
+        .attrs
+        .iter()
+        .filter(|a| !matches!(a.style, syn::AttrStyle::Outer))
+        .collect();
     let vis = &module.vis;
     let ident = &module.ident;
     let unsafety = &module.unsafety;
@@ -501,6 +510,7 @@ fn emit(
     quote! {
         #(#attrs)*
         #vis #unsafety mod #ident {
+            #(#inner_attrs)*
             #(#items)*
 
             #compile_errors

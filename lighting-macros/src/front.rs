@@ -859,9 +859,7 @@ fn ty_name(t: &Ty, cx: &ModuleCx) -> String {
 impl<'a> FnCx<'a> {
     fn new(cx: &'a ModuleCx, ret: Ty, errors: &'a mut Errors, const_mode: bool) -> FnCx<'a> {
         let mut fresh = Fresh::with_taken(&cx.module_names);
-        for h in ["unused"] {
-            fresh.reserve(h);
-        }
+        fresh.reserve("unused");
         FnCx {
             cx,
             errors,
@@ -1234,7 +1232,7 @@ impl<'a> FnCx<'a> {
                 let body = self.block(&l.body, Some(&Ty::Unit));
                 let has_break = self.loops.pop().unwrap_or(false);
                 let ty = if has_break { Ty::Unit } else { Ty::Never };
-                mk(ExprKind::Loop(Box::new(Loop::Loop { body })), ty)
+                mk(ExprKind::Loop(Box::new(Loop::Forever { body })), ty)
             }
             syn::Expr::Break(b) => {
                 if b.label.is_some() || b.expr.is_some() {
@@ -2216,7 +2214,7 @@ impl<'a> FnCx<'a> {
                     if !arity(self, 1) {
                         return self.err(sp, "wrong number of arguments");
                     }
-                    let a = argv(self, &[rt.clone()]);
+                    let a = argv(self, std::slice::from_ref(&rt));
                     builtin(if name == "min" { "min" } else { "max" }, a, rt)
                 }
                 "clamp" => {
@@ -2251,7 +2249,7 @@ impl<'a> FnCx<'a> {
                 match name {
                     "dot" | "distance" | "distance_squared" | "reflect" | "min" | "max" | "cross" => {
                         if !arity(self, 1) { return self.err(sp, "wrong number of arguments"); }
-                        let a = argv(self, &[v.clone()]);
+                        let a = argv(self, std::slice::from_ref(&v));
                         match name {
                             "dot" => { self.ops.arith += 2 * n as u32 - 1; builtin("dot", a, Ty::F32) }
                             "distance" => { self.ops.arith += 3 * n as u32 - 1; self.ops.sqrt += 1; builtin("distance", a, Ty::F32) }
@@ -2374,7 +2372,7 @@ impl<'a> FnCx<'a> {
                     self.zonk_expr(cond);
                     self.zonk_block(body);
                 }
-                Loop::Loop { body } => self.zonk_block(body),
+                Loop::Forever { body } => self.zonk_block(body),
             },
             ExprKind::Return(v) => {
                 if let Some(v) = v {

@@ -175,7 +175,8 @@ pub enum Loop {
         cond: Expr,
         body: Block,
     },
-    Loop {
+    /// `loop { body }`
+    Forever {
         body: Block,
     },
 }

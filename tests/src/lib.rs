@@ -80,6 +80,15 @@ pub mod shapes {
 /// Every construct of the subset, once.
 #[light_model]
 pub mod subset {
+    // This module exercises every construct, including ones clippy would rewrite.
+    #![allow(
+        clippy::needless_late_init,
+        clippy::neg_cmp_op_on_partial_ord,
+        clippy::double_comparisons,
+        clippy::unnecessary_cast,
+        clippy::nonminimal_bool,
+        clippy::overly_complex_bool_expr
+    )]
     use lighting_core::glam::{vec3, Vec2, Vec3};
     use std::f32::consts::PI;
 

@@ -211,6 +211,7 @@ fn spread(n: usize, seed: u32) -> Vec<f32> {
 /// Every construct of the subset runs on the GPU and agrees with the CPU
 /// within the bounds derived for it.
 #[test]
+#[allow(clippy::vec_init_then_push)]
 fn the_whole_subset_agrees_on_the_gpu() {
     let Some(ctx) = gpu() else { return };
     let a = spread(256, 1);
