@@ -173,10 +173,25 @@ impl GpuContext {
     }
 
     async fn new_async() -> Result<GpuContext, GpuError> {
-        let desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
-        let backends = desc.backends;
-        let instance = wgpu::Instance::new(desc);
-        let adapters = instance.enumerate_adapters(backends).await;
+        // Without WGPU_BACKEND, try the primary backends (Vulkan, Metal, DX12)
+        // first and fall back to every backend (GL) only if none has an adapter.
+        let explicit = std::env::var("WGPU_BACKEND")
+            .map(|v| !v.is_empty())
+            .unwrap_or(false);
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        if !explicit {
+            desc.backends = wgpu::Backends::PRIMARY;
+        }
+        let mut backends = desc.backends;
+        let mut instance = wgpu::Instance::new(desc);
+        let mut adapters = instance.enumerate_adapters(backends).await;
+        if adapters.is_empty() && !explicit {
+            let mut all = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+            all.backends = wgpu::Backends::all();
+            backends = all.backends;
+            instance = wgpu::Instance::new(all);
+            adapters = instance.enumerate_adapters(backends).await;
+        }
         let names: Vec<String> = adapters
             .iter()
             .map(|a| {

@@ -459,8 +459,12 @@ fn emit(
     let vis = &module.vis;
     let ident = &module.ident;
     let unsafety = &module.unsafety;
-    let twin_items = twin::twin(items);
-    let bound_items = twin::bound_twin(items);
+    // The twins are derived from code that translated; after an error they
+    // would only add misleading errors about types the user never wrote.
+    let (twin_items, bound_items) = match g {
+        Some(_) => (twin::twin(items), twin::bound_twin(items)),
+        None => (Vec::new(), Vec::new()),
+    };
     let compile_errors = errors.into_error().map(|e| e.to_compile_error());
     let mod_name = ident.to_string();
 

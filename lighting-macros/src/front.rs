@@ -455,11 +455,20 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                 .iter()
                 .map(|s| s.ident.to_string())
                 .collect();
+            let last = segs.last().cloned().unwrap_or_default();
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
-                errors.at(sp, "generic types are not supported in a light model");
+                let msg = match last.as_str() {
+                    "Vec" | "Box" | "Rc" | "Arc" | "HashMap" | "VecDeque" | "BTreeMap" => format!(
+                        "`{last}` is a heap type and cannot go to the GPU; use a fixed array `[T; N]`"
+                    ),
+                    "Option" | "Result" => format!(
+                        "`{last}` is not supported in a light model (WGSL has no sum types); return a value and a `bool` or `u32` flag in a struct"
+                    ),
+                    _ => format!("generic types are not supported in a light model (WGSL has no generics); use {SUPPORTED_TYPES}"),
+                };
+                errors.at(sp, msg);
                 return Ty::Error;
             }
-            let last = segs.last().cloned().unwrap_or_default();
             let t = if segs.len() == 1 {
                 match last.as_str() {
                     "f32" => Some(Ty::F32),
@@ -488,14 +497,7 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                         errors.at(
                             sp,
                             "`usize` has no GPU counterpart of the same width; use `u32` here \
-                             (usize is allowed for locals and array indices)",
-                        );
-                        return Ty::Error;
-                    }
-                    if last == "usize" {
-                        errors.at(
-                            sp,
-                            "write `u32` here; `usize` is allowed only for array indices",
+                             (`usize` is allowed for locals, casts and array indices)",
                         );
                         return Ty::Error;
                     }
@@ -528,6 +530,9 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                         "i8" | "i16" | "i64" | "i128" | "u8" | "u16" | "u64" | "u128" | "isize" => {
                             format!("`{last}` has no WGSL counterpart; use `i32` or `u32`")
                         }
+                        "Vec2" | "Vec3" | "Vec4" => format!(
+                            "`{last}` is not imported in this light model: add `use lighting_core::glam::{last};` (glob imports are not supported)"
+                        ),
                         _ => format!(
                             "type `{}` is not supported in a light model; use {SUPPORTED_TYPES}",
                             ty.to_token_stream().to_string().replace(' ', "")
@@ -550,6 +555,36 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
 
 fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Struct {
     check_attrs(&s.attrs, errors);
+    // Kernel arguments are copied and printed in reports: every light-model
+    // value is `Clone + Copy + Debug`.
+    let mut derived = Vec::new();
+    for a in &s.attrs {
+        if a.path().is_ident("derive") {
+            if let Ok(paths) = a.parse_args_with(
+                syn::punctuated::Punctuated::<syn::Path, syn::Token![,]>::parse_terminated,
+            ) {
+                derived.extend(
+                    paths
+                        .iter()
+                        .filter_map(|p| p.segments.last().map(|s| s.ident.to_string())),
+                );
+            }
+        }
+    }
+    let missing: Vec<&str> = ["Clone", "Copy", "Debug"]
+        .into_iter()
+        .filter(|d| !derived.iter().any(|x| x == d))
+        .collect();
+    if !missing.is_empty() {
+        errors.at(
+            Sp::of(&s.ident),
+            format!(
+                "a light-model struct must derive Clone, Copy and Debug (missing: {}); add \
+                 `#[derive(Clone, Copy, Debug)]`",
+                missing.join(", ")
+            ),
+        );
+    }
     if !s.generics.params.is_empty() {
         errors.at(
             Sp::of(&s.generics),
@@ -1031,6 +1066,22 @@ impl<'a> FnCx<'a> {
                     Sp::of(other),
                     "patterns are not supported in a light model; bind one plain name per `let`",
                 );
+                // Still check the value, and bind the names so later uses do
+                // not add "cannot find" errors.
+                if let Some(init) = &l.init {
+                    let _ = self.expr(&init.expr, None);
+                }
+                let mut names = Vec::new();
+                pattern_idents(other, &mut names);
+                for n in names {
+                    let local = self.locals.len();
+                    self.locals.push(Local {
+                        wgsl_name: n.clone(),
+                        ty: Ty::Error,
+                        mutable: true,
+                    });
+                    self.bind(&n, local);
+                }
                 return None;
             }
         };
@@ -1705,6 +1756,9 @@ impl<'a> FnCx<'a> {
     }
 
     fn field(&mut self, base: Expr, member: &syn::Member, sp: Sp) -> Expr {
+        if self.resolve(&base.ty) == Ty::Error {
+            return base;
+        }
         let name = match member {
             syn::Member::Named(n) => n.to_string(),
             syn::Member::Unnamed(_) => {
@@ -1957,7 +2011,14 @@ impl<'a> FnCx<'a> {
         }
         if segs.len() == 1 {
             let name = &segs[0];
-            if self.lookup(name).is_some() {
+            if let Some(l) = self.lookup(name) {
+                if self.locals[l].ty == Ty::Error {
+                    return Expr {
+                        kind: ExprKind::Lit(Lit::Bool(false)),
+                        ty: Ty::Error,
+                        sp,
+                    };
+                }
                 return self.err(sp, format!("`{name}` is a variable, not a function"));
             }
             if let Some(&fi) = self.cx.fns.get(name) {
@@ -2396,6 +2457,20 @@ impl<'a> FnCx<'a> {
         if let Some(t) = &mut b.tail {
             self.zonk_expr(t);
         }
+    }
+}
+
+fn pattern_idents(p: &syn::Pat, out: &mut Vec<String>) {
+    match p {
+        syn::Pat::Ident(i) => out.push(i.ident.to_string()),
+        syn::Pat::Tuple(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
+        syn::Pat::TupleStruct(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
+        syn::Pat::Struct(s) => s.fields.iter().for_each(|f| pattern_idents(&f.pat, out)),
+        syn::Pat::Slice(s) => s.elems.iter().for_each(|e| pattern_idents(e, out)),
+        syn::Pat::Type(t) => pattern_idents(&t.pat, out),
+        syn::Pat::Reference(r) => pattern_idents(&r.pat, out),
+        syn::Pat::Paren(p) => pattern_idents(&p.pat, out),
+        _ => {}
     }
 }
 

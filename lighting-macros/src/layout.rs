@@ -122,6 +122,7 @@ fn check_array(ty: &Ty, model: &Model) -> Result<(), String> {
     if let Ty::Array(elem, _) = ty {
         match &**elem {
             Ty::Vec(3) | Ty::Vec(4) | Ty::Struct(_) => Ok(()),
+            Ty::Array(..) => Err("arrays of arrays are not supported in a light-model struct; use an array of a struct that holds the inner array".to_string()),
             other => Err(format!(
                 "this struct cannot be laid out for a uniform buffer: an array of `{}` has an element \
                  stride of {} bytes, and WGSL's uniform rules need a multiple of 16; use an array of \

@@ -60,7 +60,7 @@ fn report(
                 .map(|i| i + r.start)
                 .unwrap_or(text.len());
             let line = text[line_start..line_end].trim();
-            let label = if label.is_empty() {
+            let label = if label.is_empty() || label == "see msg" {
                 String::new()
             } else {
                 format!(" ({label})")

@@ -4,8 +4,8 @@ use lighting_core::light_model;
 mod m {
     use lighting_core::glam::*;
 
-    pub fn len(v: Vec3) -> f32 {
-        v.length()
+    pub fn one() -> f32 {
+        1.0
     }
 }
 

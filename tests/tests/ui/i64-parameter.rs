@@ -2,8 +2,8 @@ use lighting_core::light_model;
 
 #[light_model]
 mod m {
-    pub fn wide(x: i64) -> i32 {
-        x as i32
+    pub fn double(x: i64) -> i64 {
+        x * 2
     }
 }
 

@@ -2,10 +2,6 @@ use lighting_core::light_model;
 
 #[light_model]
 mod m {
-    pub fn hypotenuse(a: f32, b: f32) -> f32 {
-        f32::hypot(a, b)
-    }
-
     pub fn smooth(x: f32) -> f32 {
         smoothstep(0.0, 1.0, x)
     }

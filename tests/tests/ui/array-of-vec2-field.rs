@@ -4,9 +4,9 @@ use lighting_core::light_model;
 mod m {
     use lighting_core::glam::Vec2;
 
-    pub fn sum(v: Vec2) -> f32 {
-        let (a, b) = (v.x, v.y);
-        a + b
+    #[derive(Clone, Copy)]
+    pub struct Polygon {
+        pub points: [Vec2; 3],
     }
 }
 

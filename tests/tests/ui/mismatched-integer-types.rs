@@ -2,8 +2,8 @@ use lighting_core::light_model;
 
 #[light_model]
 mod m {
-    pub fn f(b: bool) -> u32 {
-        b.then_some(1).unwrap_or(0)
+    pub fn to_unsigned(a: i32) -> u32 {
+        a
     }
 }
 

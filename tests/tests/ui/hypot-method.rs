@@ -2,8 +2,8 @@ use lighting_core::light_model;
 
 #[light_model]
 mod m {
-    pub fn maybe(x: f32) -> Option<f32> {
-        None
+    pub fn hypotenuse(a: f32, b: f32) -> f32 {
+        a.hypot(b)
     }
 }
 
