@@ -478,15 +478,14 @@ impl GpuContext {
         self.check_lost()?;
         let name = format!("round trip of {}", T::WGSL_NAME);
         let pipeline = self.pipeline(&name, T::ROUND_TRIP_SHADER)?;
-        let mut bytes = Vec::new();
-        for v in values {
-            bytes.extend_from_slice(bytemuck::bytes_of(&v.to_gpu()));
-        }
+        let uniform_bytes = crate::buffers::uniform_array_bytes(values, 4)
+            .map_err(|e| GpuError::Readback(format!("{name}: {e}")))?;
+        let bytes = crate::buffers::storage_array_bytes(values);
         let device = &self.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("round trip uniform"),
-            contents: &bytes,
+            contents: &uniform_bytes,
             usage: wgpu::BufferUsages::UNIFORM,
         });
         let storage = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

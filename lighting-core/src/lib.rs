@@ -32,6 +32,7 @@ pub use glam;
 pub use lighting_macros::light_model;
 
 pub mod bound;
+pub mod buffers;
 pub mod domains;
 pub mod gpu;
 mod items;

@@ -142,3 +142,89 @@ fn struct_kernels_agree_with_the_cpu() {
         assert_eq!(shapes::pick(a.0, a.1), g, "pick{a:?}");
     }
 }
+
+#[test]
+fn array_declarations_validate_with_the_struct() {
+    use lighting_core::buffers;
+    use lighting_core::light::{self, PointLight, SpotLight};
+    let wgsl = format!(
+        "{}\n{}\n{}\n@compute @workgroup_size(1) fn main() {{ let a = points[0].position; let b = spots[1].direction; _ = a + b; }}\n",
+        lighting_core::select(light::ITEMS, &["PointLight", "SpotLight"]).unwrap(),
+        buffers::uniform_array_wgsl::<PointLight>(0, 0, "points", 8),
+        buffers::storage_array_wgsl::<SpotLight>(0, 1, "spots"),
+    );
+    let module = naga::front::wgsl::parse_str(&wgsl)
+        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&wgsl)));
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&wgsl)));
+    let p = lighting_core::domains::point_light_args(lighting_core::domains::Domain::Typical, 3)
+        .into_iter()
+        .map(|a| a.0)
+        .collect::<Vec<_>>();
+    let bytes = buffers::uniform_array_bytes(&p, 8).unwrap();
+    assert_eq!(bytes.len(), 8 * buffers::stride::<PointLight>());
+    assert_eq!(
+        buffers::storage_array_bytes(&p).len(),
+        3 * buffers::stride::<PointLight>()
+    );
+    assert_eq!(buffers::stride::<PointLight>() % 16, 0);
+    assert!(matches!(
+        buffers::uniform_array_bytes(&p, 2),
+        Err(buffers::ArrayError::TooMany { .. })
+    ));
+    assert!(matches!(
+        buffers::uniform_array_bytes(&p, 100_000),
+        Err(buffers::ArrayError::TooLarge { .. })
+    ));
+}
+
+round_trip!(point_light, lighting_core::light::PointLight, |x| {
+    lighting_core::light::PointLight {
+        colour: Vec3::new(x, 0.5, 0.25),
+        ambient_intensity: 0.1 * x,
+        position: Vec3::new(-x, x, 2.0 * x),
+        diffuse_intensity: x,
+        constant: 1.0,
+        linear: 0.09 * x,
+        quadratic: 0.032,
+        clamp_to_one: x as u32 % 2,
+    }
+});
+round_trip!(spot_light, lighting_core::light::SpotLight, |x| {
+    lighting_core::light::SpotLight {
+        point: lighting_core::light::PointLight {
+            colour: Vec3::splat(x),
+            ambient_intensity: 0.0,
+            position: Vec3::new(x, 1.0, -x),
+            diffuse_intensity: 1.0,
+            constant: 1.0,
+            linear: 0.0,
+            quadratic: x,
+            clamp_to_one: 1,
+        },
+        direction: Vec3::NEG_Y,
+        cos_cutoff: 0.9,
+        one_minus_cos_cutoff: 0.1 * x,
+        fade_scale: 10.0 / x,
+    }
+});
+round_trip!(
+    directional_light,
+    lighting_core::light::DirectionalLight,
+    |x| lighting_core::light::DirectionalLight {
+        colour: Vec3::new(x, 2.0 * x, 3.0 * x),
+        ambient_intensity: x,
+        direction: Vec3::new(0.0, -1.0, x),
+        diffuse_intensity: -x,
+    }
+);
+round_trip!(material, lighting_core::light::Material, |x| {
+    lighting_core::light::Material {
+        specular_intensity: x,
+        shininess: 32.0 * x,
+    }
+});

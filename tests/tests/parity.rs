@@ -10,16 +10,27 @@ use lighting_core::parity::{self, ParityReport};
 
 const N: usize = 400;
 
+/// ULP figures: plain up to a million, scientific beyond.
+fn ulps(x: f64) -> String {
+    if x >= 1.0e6 {
+        format!("{x:.1e}")
+    } else if x >= 100.0 || x == x.round() {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.1}")
+    }
+}
+
 fn row(domain: Domain, r: &ParityReport) -> String {
     format!(
-        "| `{}` | {} | {} | {:.0} | {:.0} | {:.1} | {:.1} | {:.3} | {} | {} |",
+        "| `{}` | {} | {} | {} | {} | {} | {} | {:.3} | {} | {} |",
         r.kernel.trim_start_matches("light::"),
         domain.name(),
         r.lanes,
-        r.cpu_vs_gpu.max_ulp,
-        r.cpu_vs_gpu.p99_ulp,
-        r.gpu_vs_f64.max_ulp,
-        r.cpu_vs_f64.max_ulp,
+        ulps(r.cpu_vs_gpu.max_ulp),
+        ulps(r.cpu_vs_gpu.p99_ulp),
+        ulps(r.gpu_vs_f64.max_ulp),
+        ulps(r.cpu_vs_f64.max_ulp),
         r.cpu_vs_gpu
             .worst_bound_ratio
             .max(r.gpu_vs_f64.worst_bound_ratio)
