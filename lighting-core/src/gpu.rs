@@ -44,6 +44,13 @@ pub enum GpuError {
     DeviceLost(String),
     /// Submitting, waiting or reading back failed.
     Readback(String),
+    /// [`GpuContext::run_words`] was given a different number of input
+    /// words than `items * words_in`.
+    InputMismatch {
+        kernel: String,
+        expected: usize,
+        got: usize,
+    },
     /// A kernel returned a different number of words than it declares.
     ShapeMismatch {
         kernel: String,
@@ -93,6 +100,15 @@ impl std::fmt::Display for GpuError {
             ),
             GpuError::DeviceLost(m) => write!(f, "the GPU device was lost: {m}"),
             GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
+            GpuError::InputMismatch {
+                kernel,
+                expected,
+                got,
+            } => write!(
+                f,
+                "kernel `{kernel}` was given {got} input words, expected {expected} \
+                 (items times words per item)"
+            ),
             GpuError::ShapeMismatch {
                 kernel,
                 expected,
@@ -166,13 +182,64 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// Limits a context keeps below what the adapter offers: to share a device
+/// with other work, or to exercise batch splitting. `None` takes the
+/// adapter's own limit.
+///
+/// ```no_run
+/// use lighting_core::gpu::{GpuContext, GpuOptions};
+/// // Storage bindings of at most 64 KiB: large batches go in several dispatches.
+/// let ctx = GpuContext::with_options(GpuOptions {
+///     max_storage_binding_bytes: Some(64 * 1024),
+///     ..GpuOptions::default()
+/// })?;
+/// assert_eq!(ctx.max_storage_binding_bytes(), 64 * 1024);
+/// # Ok::<(), lighting_core::gpu::GpuError>(())
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct GpuOptions {
+    /// Bytes one storage binding may hold (arguments or results of one dispatch).
+    pub max_storage_binding_bytes: Option<u64>,
+    /// Workgroups one dispatch may launch along x.
+    pub max_workgroups_per_dimension: Option<u32>,
+}
+
 impl GpuContext {
     /// Opens a device on the adapter the environment selects (blocking).
     pub fn new() -> Result<GpuContext, GpuError> {
-        pollster::block_on(Self::new_async())
+        Self::with_options(GpuOptions::default())
     }
 
-    async fn new_async() -> Result<GpuContext, GpuError> {
+    /// Opens a device as [`GpuContext::new`] does, with the device limits
+    /// lowered to `options` (never raised above the adapter's). A batch
+    /// that does not fit one dispatch goes in several; an argument tuple
+    /// wider than one binding is [`GpuError::BatchTooLarge`].
+    pub fn with_options(options: GpuOptions) -> Result<GpuContext, GpuError> {
+        pollster::block_on(Self::new_async(options))
+    }
+
+    /// The largest storage binding this context uses, in bytes.
+    pub fn max_storage_binding_bytes(&self) -> u64 {
+        self.limits.max_storage_buffer_binding_size
+    }
+
+    /// The most argument tuples of `kernel` one dispatch takes on this
+    /// context; larger batches are split.
+    pub fn max_items_per_dispatch<K: KernelRef>(&self, kernel: K) -> usize {
+        let k = kernel.kernel();
+        self.chunk_items(k.words_in, k.words_out)
+    }
+
+    fn chunk_items(&self, words_in: usize, words_out: usize) -> usize {
+        let max_words = self.limits.max_storage_buffer_binding_size / 4;
+        let widest = words_in.max(words_out).max(1) as u64;
+        let max_groups = self.limits.max_compute_workgroups_per_dimension as u64;
+        (max_words / widest)
+            .min(max_groups * WORKGROUP_SIZE as u64)
+            .min(u32::MAX as u64) as usize
+    }
+
+    async fn new_async(options: GpuOptions) -> Result<GpuContext, GpuError> {
         // Without WGPU_BACKEND, try the primary backends (Vulkan, Metal, DX12)
         // first and fall back to every backend (GL) only if none has an adapter.
         let explicit = std::env::var("WGPU_BACKEND")
@@ -226,14 +293,26 @@ impl GpuContext {
         };
         let info = adapter.get_info();
         let limits = adapter.limits();
+        let base = wgpu::Limits::downlevel_defaults();
+        let storage = options
+            .max_storage_binding_bytes
+            .map_or(limits.max_storage_buffer_binding_size, |b| {
+                b.min(limits.max_storage_buffer_binding_size)
+            });
+        let groups = options
+            .max_workgroups_per_dimension
+            .map_or(base.max_compute_workgroups_per_dimension, |g| {
+                g.min(limits.max_compute_workgroups_per_dimension)
+            });
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("lighting-core"),
                 required_features: wgpu::Features::empty(),
                 required_limits: wgpu::Limits {
-                    max_storage_buffer_binding_size: limits.max_storage_buffer_binding_size,
+                    max_storage_buffer_binding_size: storage,
                     max_buffer_size: limits.max_buffer_size,
-                    ..wgpu::Limits::downlevel_defaults()
+                    max_compute_workgroups_per_dimension: groups,
+                    ..base
                 },
                 ..Default::default()
             })
@@ -360,17 +439,21 @@ impl GpuContext {
         }
         let max_words = self.limits.max_storage_buffer_binding_size / 4;
         let widest = words_in.max(words_out).max(1);
-        if widest as u64 > max_words {
+        let chunk = self.chunk_items(words_in, words_out);
+        if chunk == 0 {
             return Err(GpuError::BatchTooLarge {
                 kernel: name.to_string(),
                 words_per_item: widest,
                 max_words,
             });
         }
-        let max_groups = self.limits.max_compute_workgroups_per_dimension as u64;
-        let chunk = (max_words / widest as u64)
-            .min(max_groups * WORKGROUP_SIZE as u64)
-            .max(1) as usize;
+        if input.len() != items * words_in {
+            return Err(GpuError::InputMismatch {
+                kernel: name.to_string(),
+                expected: items * words_in,
+                got: input.len(),
+            });
+        }
         let pipeline = self.pipeline(name, shader)?;
         let mut out = Vec::with_capacity(items * words_out);
         let mut start = 0;
@@ -604,7 +687,12 @@ fn entry_point(shader: &str) -> String {
 /// }
 /// ```
 pub fn test_context() -> Result<Option<GpuContext>, GpuError> {
-    match GpuContext::new() {
+    test_context_with(GpuOptions::default())
+}
+
+/// [`test_context`] with lowered limits (see [`GpuOptions`]).
+pub fn test_context_with(options: GpuOptions) -> Result<Option<GpuContext>, GpuError> {
+    match GpuContext::with_options(options) {
         Ok(ctx) => Ok(Some(ctx)),
         Err(e) => {
             if std::env::var("LIGHTING_REQUIRE_GPU")

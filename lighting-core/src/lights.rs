@@ -30,6 +30,9 @@ pub enum LightError {
     RangeBeyondPresets { range: f32, largest: f32 },
     /// A range must be positive.
     RangeNotPositive { value: f32 },
+    /// The attenuation exceeds 1 near the light (constant below 1): the
+    /// light would be up to `gain` times brighter than its colour.
+    Amplifies { constant: f32, gain: f32 },
 }
 
 impl std::fmt::Display for LightError {
@@ -56,6 +59,11 @@ impl std::fmt::Display for LightError {
                 "no Ogre3D preset covers range {range}; the largest is {largest} (use Attenuation::ogre_fit for any range)"
             ),
             LightError::RangeNotPositive { value } => write!(f, "`range` is {value}; it must be > 0"),
+            LightError::Amplifies { constant, gain } => write!(
+                f,
+                "`constant` is {constant}: below 1 the denominator drops under 1 near the light, which then shines up to \
+                 {gain} times brighter than its colour (use constant >= 1, or PointLight::clamped to cap the attenuation at 1)"
+            ),
         }
     }
 }
@@ -129,6 +137,30 @@ impl Attenuation {
             linear,
             quadratic,
         })
+    }
+
+    /// As [`Attenuation::new`], and refuses the amplification the lecture
+    /// warns about: a constant below 1 is [`LightError::Amplifies`], so the
+    /// attenuation of the result never exceeds 1 at any distance.
+    ///
+    /// ```
+    /// use lighting_core::{Attenuation, LightError};
+    /// assert!(Attenuation::non_amplifying(1.0, 0.09, 0.032).is_ok());
+    /// assert_eq!(
+    ///     Attenuation::non_amplifying(0.25, 0.0, 1.0),
+    ///     Err(LightError::Amplifies { constant: 0.25, gain: 4.0 })
+    /// );
+    /// ```
+    pub fn non_amplifying(
+        constant: f32,
+        linear: f32,
+        quadratic: f32,
+    ) -> Result<Attenuation, LightError> {
+        let a = Attenuation::new(constant, linear, quadratic)?;
+        match a.amplification() {
+            Some(gain) => Err(LightError::Amplifies { constant, gain }),
+            None => Ok(a),
+        }
     }
 
     /// The lecture's warning, detected: with `constant < 1` the attenuation

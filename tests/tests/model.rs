@@ -234,6 +234,22 @@ fn bad_lights_are_typed_errors() {
         Attenuation::new(0.25, 0.0, 0.0).unwrap().amplification(),
         Some(4.0)
     );
+    // The lecture's amplification, refused at construction when asked.
+    let err = Attenuation::non_amplifying(0.25, 0.0, 0.0).unwrap_err();
+    assert_eq!(
+        err,
+        LightError::Amplifies {
+            constant: 0.25,
+            gain: 4.0
+        }
+    );
+    assert!(err.to_string().contains("4 times brighter"), "{err}");
+    assert!(Attenuation::non_amplifying(1.0, 0.0, 0.0).is_ok());
+    // Every Ogre row has constant 1: none amplifies.
+    for row in lighting_core::OGRE_PRESETS {
+        let a = row.attenuation;
+        assert!(Attenuation::non_amplifying(a.constant, a.linear, a.quadratic).is_ok());
+    }
 }
 
 #[test]
