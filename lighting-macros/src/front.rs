@@ -143,12 +143,31 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     }
     for (i, f) in fn_items.iter().enumerate() {
         cx.fns.insert(f.sig.ident.to_string(), i);
+        // A type parameter `T` is reported once, at the generics, not again
+        // at every use.
+        let generic: Vec<String> = f
+            .sig
+            .generics
+            .type_params()
+            .map(|p| p.ident.to_string())
+            .collect();
+        let sig_type = |t: &syn::Type, errors: &mut Errors| -> Ty {
+            if let syn::Type::Path(p) = t {
+                if p.qself.is_none()
+                    && p.path.segments.len() == 1
+                    && generic.contains(&p.path.segments[0].ident.to_string())
+                {
+                    return Ty::Error;
+                }
+            }
+            lower_type(t, &cx, errors, TypeUse::Param)
+        };
         let params = f
             .sig
             .inputs
             .iter()
             .map(|arg| match arg {
-                syn::FnArg::Typed(pt) => lower_type(&pt.ty, &cx, errors, TypeUse::Param),
+                syn::FnArg::Typed(pt) => sig_type(&pt.ty, errors),
                 syn::FnArg::Receiver(r) => {
                     errors.at(
                         Sp::of(r),
@@ -161,7 +180,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             .collect();
         let ret = match &f.sig.output {
             syn::ReturnType::Default => Ty::Unit,
-            syn::ReturnType::Type(_, t) => lower_type(t, &cx, errors, TypeUse::Param),
+            syn::ReturnType::Type(_, t) => sig_type(t, errors),
         };
         cx.sigs.push(Sig { params, ret });
     }
@@ -588,7 +607,7 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
     if !s.generics.params.is_empty() {
         errors.at(
             Sp::of(&s.generics),
-            "generic structs are not supported in a light model",
+            "generic structs are not supported in a light model (WGSL has no generics); write one struct per field type",
         );
     }
     let mut fields = Vec::new();
@@ -614,9 +633,13 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
                 );
             }
         }
-        _ => errors.at(
-            Sp::of(s),
-            "tuple and unit structs are not supported in a light model; give the fields names",
+        syn::Fields::Unnamed(f) => errors.at(
+            Sp::of(f),
+            "tuple structs are not supported in a light model; give the fields names",
+        ),
+        syn::Fields::Unit => errors.at(
+            Sp::of(&s.ident),
+            "unit structs are not supported in a light model (WGSL has no empty structs); give it a named field",
         ),
     }
     let name = s.ident.to_string();
@@ -696,18 +719,21 @@ fn lower_fn(
     check_attrs(&f.attrs, errors);
     let sig = &f.sig;
     if let Some(u) = &sig.unsafety {
-        errors.at(Sp::of(u), "`unsafe` is not supported in a light model");
+        errors.at(
+            Sp::of(u),
+            "`unsafe` is not supported in a light model; the subset is safe Rust: remove `unsafe`",
+        );
     }
     if let Some(a) = &sig.asyncness {
         errors.at(
             Sp::of(a),
-            "`async` functions are not supported in a light model",
+            "`async` functions are not supported in a light model (a shader function runs to completion); write a plain `fn`",
         );
     }
     if let Some(a) = &sig.abi {
         errors.at(
             Sp::of(a),
-            "`extern` functions are not supported in a light model",
+            "`extern` functions are not supported in a light model; write a plain `fn` with Rust's ABI",
         );
     }
     if !sig.generics.params.is_empty() {
@@ -720,7 +746,7 @@ fn lower_fn(
     if let Some(v) = &sig.variadic {
         errors.at(
             Sp::of(v),
-            "variadic functions are not supported in a light model",
+            "variadic functions are not supported in a light model; give every parameter a name and a type",
         );
     }
     let s = &cx.sigs[index];
@@ -1180,7 +1206,7 @@ impl<'a> FnCx<'a> {
                         sp,
                         "dereferencing is not supported in a light model (there are no references)",
                     ),
-                    _ => self.err(sp, "this unary operator is not supported in a light model"),
+                    _ => self.err(sp, "this unary operator is not supported in a light model; supported: `-` and `!`"),
                 }
             }
             syn::Expr::Binary(b) => self.binary(b, sp),
@@ -1254,7 +1280,7 @@ impl<'a> FnCx<'a> {
             syn::Expr::If(i) => self.if_expr(i, sp, expected),
             syn::Expr::Block(b) => {
                 if let Some(l) = &b.label {
-                    return self.err(Sp::of(l), "labels are not supported in a light model");
+                    return self.err(Sp::of(l), "labels are not supported in a light model; WGSL has none: use a `bool` flag, or move the inner loop into a function and `return`");
                 }
                 self.check_hoistable(sp, &b.block);
                 let block = self.block(&b.block, expected);
@@ -1264,7 +1290,7 @@ impl<'a> FnCx<'a> {
             syn::Expr::ForLoop(f) => self.for_loop(f, sp),
             syn::Expr::While(w) => {
                 if let Some(l) = &w.label {
-                    return self.err(Sp::of(l), "loop labels are not supported in a light model");
+                    return self.err(Sp::of(l), "loop labels are not supported in a light model; WGSL has none: use a `bool` flag, or move the inner loop into a function and `return`");
                 }
                 if self.const_mode {
                     return self.err(sp, "loops are not allowed in a constant");
@@ -1277,7 +1303,7 @@ impl<'a> FnCx<'a> {
             }
             syn::Expr::Loop(l) => {
                 if let Some(l) = &l.label {
-                    return self.err(Sp::of(l), "loop labels are not supported in a light model");
+                    return self.err(Sp::of(l), "loop labels are not supported in a light model; WGSL has none: use a `bool` flag, or move the inner loop into a function and `return`");
                 }
                 self.loops.push(false);
                 let body = self.block(&l.body, Some(&Ty::Unit));
@@ -1365,11 +1391,11 @@ impl<'a> FnCx<'a> {
             syn::Expr::Match(_) => self.err(sp, "`match` is not supported in a light model; use `if` / `else if`"),
             syn::Expr::Range(_) => self.err(sp, "ranges are supported only as `for i in a..b`"),
             syn::Expr::Try(_) => self.err(sp, "`?` is not supported in a light model (there are no `Result`s on the GPU)"),
-            syn::Expr::Unsafe(_) => self.err(sp, "`unsafe` is not supported in a light model"),
+            syn::Expr::Unsafe(_) => self.err(sp, "`unsafe` is not supported in a light model; the subset is safe Rust: remove the `unsafe` block"),
             syn::Expr::Let(_) => self.err(sp, "`if let` / `while let` are not supported in a light model; compare with `==`"),
-            syn::Expr::Async(_) | syn::Expr::Await(_) => self.err(sp, "`async` is not supported in a light model"),
+            syn::Expr::Async(_) | syn::Expr::Await(_) => self.err(sp, "`async` / `.await` are not supported in a light model; a shader function runs to completion"),
             syn::Expr::Const(_) => self.err(sp, "`const` blocks are not supported in a light model; use a module `const`"),
-            _ => self.err(sp, "this expression is not supported in a light model"),
+            _ => self.err(sp, "this expression is not supported in a light model; see SEMANTICS.md in lighting-core for the subset (operators, calls, glam constructors and methods, `if`, loops, blocks, struct literals, fields, indexing)"),
         }
     }
 
@@ -1438,7 +1464,7 @@ impl<'a> FnCx<'a> {
             syn::Lit::Char(_) | syn::Lit::Byte(_) => {
                 self.err(sp, "characters are not supported in a light model; use `u32`")
             }
-            _ => self.err(sp, "this literal is not supported in a light model"),
+            _ => self.err(sp, "this literal is not supported in a light model; use a float, integer or `bool` literal"),
         }
     }
 
@@ -1452,7 +1478,7 @@ impl<'a> FnCx<'a> {
 
     fn path_expr(&mut self, p: &syn::ExprPath, sp: Sp) -> Expr {
         if p.qself.is_some() {
-            return self.err(sp, "qualified paths are not supported in a light model");
+            return self.err(sp, "qualified paths (`<T as Trait>::...`) are not supported in a light model; call the method on the value, e.g. `x.sqrt()`");
         }
         let segs: Vec<String> = p
             .path
@@ -1907,7 +1933,7 @@ impl<'a> FnCx<'a> {
 
     fn for_loop(&mut self, f: &syn::ExprForLoop, sp: Sp) -> Expr {
         if let Some(l) = &f.label {
-            return self.err(Sp::of(l), "loop labels are not supported in a light model");
+            return self.err(Sp::of(l), "loop labels are not supported in a light model; WGSL has none: use a `bool` flag, or move the inner loop into a function and `return`");
         }
         let (name, pat_sp) = match &*f.pat {
             syn::Pat::Ident(pi)
@@ -2367,9 +2393,27 @@ impl<'a> FnCx<'a> {
             }
             other => {
                 let n = self.tyname(&other);
+                let hint = match (&other, &*name) {
+                    (Ty::Array(_, len), "len") => {
+                        format!("; the length is fixed: write `{len}` (or a module `const`)")
+                    }
+                    (Ty::Array(..), _) => {
+                        "; arrays support indexing `a[i]` only: loop with `for i in 0..N`"
+                            .to_string()
+                    }
+                    (Ty::Bool, _) => {
+                        "; `bool` has no methods here: use `if`, `&&`, `||` and `!`".to_string()
+                    }
+                    (Ty::Struct(_), _) => {
+                        "; there are no `impl` blocks in a light model: call a free function of \
+                         the module with the struct as a parameter"
+                            .to_string()
+                    }
+                    _ => String::new(),
+                };
                 self.err(
                     name_sp,
-                    format!("method `{name}` is not supported on `{n}` in a light model"),
+                    format!("method `{name}` is not supported on `{n}` in a light model{hint}"),
                 )
             }
         }
