@@ -296,6 +296,21 @@ impl<'m> Writer<'m> {
                             self.line("}");
                             break;
                         }
+                        Some(
+                            inner @ Expr {
+                                kind: ExprKind::If(c2, ..),
+                                ..
+                            },
+                        ) if hoists(c2) => {
+                            // The condition needs statements of its own: they
+                            // must run only when the earlier conditions failed.
+                            self.line("} else {");
+                            self.indent += 1;
+                            self.compound(inner, target);
+                            self.indent -= 1;
+                            self.line("}");
+                            break;
+                        }
                         Some(Expr {
                             kind: ExprKind::If(c2, t2, e2),
                             ..
@@ -395,6 +410,17 @@ impl<'m> Writer<'m> {
                 self.indent -= 1;
                 self.line("}");
             }
+            Loop::While { cond, body } if hoists(cond) => {
+                // Rust evaluates the condition before every iteration: its
+                // statements go inside the loop, ahead of the test.
+                self.stmt("loop {", Frag::default(), "", sp);
+                self.indent += 1;
+                let c = self.expr(cond, true);
+                self.stmt("if !(", c, ") { break; }", cond.sp);
+                self.block_body(body, &Target::Discard);
+                self.indent -= 1;
+                self.line("}");
+            }
             Loop::While { cond, body } => {
                 let c = self.expr(cond, true);
                 self.stmt("while ", c, " {", sp);
@@ -446,6 +472,27 @@ impl<'m> Writer<'m> {
                 if !top {
                     f.push(")");
                 }
+            }
+            ExprKind::Binary(op @ (BinOp::And | BinOp::Or), a, b) if hoists(b) => {
+                // `b` needs statements of its own: they run only when `a`
+                // does not decide the result, as in Rust.
+                let tmp = self
+                    .fresh
+                    .name(if *op == BinOp::And { "and" } else { "or" });
+                let af = self.expr(a, true);
+                self.stmt(&format!("var {tmp}: bool = "), af, ";", a.sp);
+                let test = if *op == BinOp::And {
+                    format!("if {tmp} {{")
+                } else {
+                    format!("if !{tmp} {{")
+                };
+                self.line(&test);
+                self.indent += 1;
+                let bf = self.expr(b, true);
+                self.stmt(&format!("{tmp} = "), bf, ";", b.sp);
+                self.indent -= 1;
+                self.line("}");
+                f.push(&tmp);
             }
             ExprKind::Binary(op, a, b) => {
                 let vec_cmp = matches!(a.ty, Ty::Vec(_)) && matches!(op, BinOp::Eq | BinOp::Ne);
@@ -564,6 +611,28 @@ impl<'m> Writer<'m> {
             f.append(a);
         }
         f.push(")");
+    }
+}
+
+/// Whether writing `e` as an expression emits statements in front of it
+/// (a value-producing `if` or block, or a diverging expression somewhere in
+/// it).
+fn hoists(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Lit(_) | ExprKind::Local(_) | ExprKind::Const(_) => false,
+        ExprKind::Unary(_, a) | ExprKind::Field(a, _) | ExprKind::Cast(a, _) => hoists(a),
+        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => hoists(a) || hoists(b),
+        ExprKind::Call(_, args)
+        | ExprKind::Builtin(_, args)
+        | ExprKind::Helper(_, args)
+        | ExprKind::Construct(_, args) => args.iter().any(hoists),
+        ExprKind::If(..)
+        | ExprKind::Block(_)
+        | ExprKind::Loop(_)
+        | ExprKind::Return(_)
+        | ExprKind::Break
+        | ExprKind::Continue
+        | ExprKind::Assign(..) => true,
     }
 }
 

@@ -107,3 +107,83 @@ fn bits_to_u32(i: i32) -> u32 {
 fn min_element(v: vec3<f32>) -> f32 {
     return rs_min_element_vec3(v);
 }
+
+// Rust evaluates the whole `while` condition before every iteration,
+// including a value-producing `if` inside it.
+fn while_condition(n: u32) -> u32 {
+    var i: u32 = 0u;
+    var steps: u32 = 0u;
+    loop {
+        var tmp: u32;
+        if (i % 2u) == 0u {
+            tmp = i + 1u;
+        } else {
+            tmp = i + 2u;
+        }
+        if !(tmp < n) { break; }
+        i += 1u;
+        steps += 1u;
+    }
+    return steps;
+}
+
+// An `else if` condition runs only when the conditions before it fail.
+fn else_if_condition(x: f32) -> f32 {
+    if x < 0.0f {
+        return -1.0f;
+    } else {
+        var tmp: f32;
+        if x > 10.0f {
+            tmp = x * 0.5f;
+        } else {
+            tmp = x;
+        }
+        if tmp > 6.0f {
+            return 1.0f;
+        } else {
+            return 0.0f;
+        }
+    }
+}
+
+// `&&` evaluates its right side only when the left is true.
+fn and_short_circuit(a: u32, x: f32) -> f32 {
+    var and: bool = a > 0u;
+    if and {
+        var tmp: bool;
+        {
+            if x > 1.0f {
+                return 2.0f;
+            }
+            tmp = x > 0.0f;
+        }
+        and = tmp;
+    }
+    let lit: bool = and;
+    if lit {
+        return 1.0f;
+    } else {
+        return 0.0f;
+    }
+}
+
+// `||` evaluates its right side only when the left is false.
+fn or_short_circuit(a: u32, x: f32) -> f32 {
+    var or: bool = a > 0u;
+    if !or {
+        var tmp: bool;
+        {
+            if x > 1.0f {
+                return 2.0f;
+            }
+            tmp = x > 0.0f;
+        }
+        or = tmp;
+    }
+    let lit: bool = or;
+    if lit {
+        return 1.0f;
+    } else {
+        return 0.0f;
+    }
+}

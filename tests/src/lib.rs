@@ -342,6 +342,55 @@ pub mod semantics {
     pub fn min_element(v: lighting_core::glam::Vec3) -> f32 {
         v.min_element()
     }
+    /// Rust evaluates the whole `while` condition before every iteration,
+    /// including a value-producing `if` inside it.
+    pub fn while_condition(n: u32) -> u32 {
+        let mut i = 0u32;
+        let mut steps = 0u32;
+        while (if i % 2 == 0 { i + 1 } else { i + 2 }) < n {
+            i += 1;
+            steps += 1;
+        }
+        steps
+    }
+    /// An `else if` condition runs only when the conditions before it fail.
+    pub fn else_if_condition(x: f32) -> f32 {
+        if x < 0.0 {
+            -1.0
+        } else if (if x > 10.0 { x * 0.5 } else { x }) > 6.0 {
+            1.0
+        } else {
+            0.0
+        }
+    }
+    /// `&&` evaluates its right side only when the left is true.
+    pub fn and_short_circuit(a: u32, x: f32) -> f32 {
+        let lit = a > 0 && {
+            if x > 1.0 {
+                return 2.0;
+            }
+            x > 0.0
+        };
+        if lit {
+            1.0
+        } else {
+            0.0
+        }
+    }
+    /// `||` evaluates its right side only when the left is false.
+    pub fn or_short_circuit(a: u32, x: f32) -> f32 {
+        let lit = a > 0 || {
+            if x > 1.0 {
+                return 2.0;
+            }
+            x > 0.0
+        };
+        if lit {
+            1.0
+        } else {
+            0.0
+        }
+    }
 }
 
 /// A user module outside lighting-core: the harness serves any model.

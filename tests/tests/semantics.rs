@@ -308,3 +308,55 @@ fn the_whole_subset_agrees_on_the_gpu() {
         assert!(r.lanes > 0);
     }
 }
+
+#[test]
+fn while_conditions_are_evaluated_before_every_iteration() {
+    let n = [0u32, 1, 2, 4, 10, 11];
+    let cpu: Vec<u32> = n.iter().map(|&v| s::while_condition(v)).collect();
+    assert_eq!(cpu, vec![0, 0, 1, 3, 9, 9]);
+    if let Some(ctx) = gpu() {
+        let args: Vec<(u32,)> = n.iter().map(|&v| (v,)).collect();
+        assert_eq!(ctx.eval(s::kernels::while_condition, &args).unwrap(), cpu);
+    }
+}
+
+#[test]
+fn else_if_conditions_run_only_after_the_earlier_ones_fail() {
+    let x = [-1.0f32, 3.0, 8.0, 11.0, 13.0];
+    let cpu: Vec<f32> = x.iter().map(|&v| s::else_if_condition(v)).collect();
+    assert_eq!(cpu, vec![-1.0, 0.0, 1.0, 0.0, 1.0]);
+    if let Some(ctx) = gpu() {
+        let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
+        let g = ctx.eval(s::kernels::else_if_condition, &args).unwrap();
+        assert_eq!(bits(&g), bits(&cpu));
+    }
+}
+
+#[test]
+fn and_and_or_evaluate_their_right_side_only_when_needed() {
+    let cases = [
+        (0u32, 5.0f32),
+        (1, 5.0),
+        (1, 0.5),
+        (1, -1.0),
+        (0, 0.5),
+        (0, -1.0),
+    ];
+    let and: Vec<f32> = cases
+        .iter()
+        .map(|&(a, x)| s::and_short_circuit(a, x))
+        .collect();
+    let or: Vec<f32> = cases
+        .iter()
+        .map(|&(a, x)| s::or_short_circuit(a, x))
+        .collect();
+    // The early `return 2.0` on the right happens only where Rust reaches it.
+    assert_eq!(and, vec![0.0, 2.0, 1.0, 0.0, 0.0, 0.0]);
+    assert_eq!(or, vec![2.0, 1.0, 1.0, 1.0, 1.0, 0.0]);
+    if let Some(ctx) = gpu() {
+        let g = ctx.eval(s::kernels::and_short_circuit, &cases).unwrap();
+        assert_eq!(bits(&g), bits(&and), "&& on {}", ctx.adapter_name());
+        let g = ctx.eval(s::kernels::or_short_circuit, &cases).unwrap();
+        assert_eq!(bits(&g), bits(&or), "|| on {}", ctx.adapter_name());
+    }
+}
