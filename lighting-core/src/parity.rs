@@ -80,6 +80,9 @@ pub struct ParityReport {
     /// Inputs outside an operation's WGSL accuracy domain (f32 overflow,
     /// division by a tiny or zero value, `pow` of a non-positive base...).
     pub out_of_domain: usize,
+    /// Inputs held to their derived bounds (neither ambiguous nor out of
+    /// domain).
+    pub bounded: usize,
     /// Lanes where some evaluation is NaN or infinite.
     pub non_finite: usize,
     /// The first lanes outside their bound (at most 8).
@@ -123,8 +126,8 @@ impl fmt::Display for ParityReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "parity of {} on {}: {} inputs, {} lanes; {} ambiguous, {} out of domain, {} non-finite",
-            self.kernel, self.adapter, self.inputs, self.lanes, self.ambiguous, self.out_of_domain, self.non_finite
+            "parity of {} on {}: {} inputs ({} held to bounds), {} lanes; {} ambiguous, {} out of domain, {} non-finite",
+            self.kernel, self.adapter, self.inputs, self.bounded, self.lanes, self.ambiguous, self.out_of_domain, self.non_finite
         )?;
         writeln!(
             f,
@@ -280,6 +283,7 @@ pub fn check<K: KernelRef>(
         gpu_vs_f64: PairStats::default(),
         ambiguous: 0,
         out_of_domain: 0,
+        bounded: 0,
         non_finite: 0,
         violations: Vec::new(),
     };
@@ -306,11 +310,47 @@ pub fn check<K: KernelRef>(
             report.out_of_domain += 1;
         }
         let bounded = flags.ambiguous == 0 && flags.out_of_domain == 0;
+        if bounded {
+            report.bounded += 1;
+        }
         for lane in 0..cl.len().min(gl.len()).min(fl.len()) {
             report.lanes += 1;
             let (cv, gv, fv) = (lane_f64(&cl[lane]), lane_f64(&gl[lane]), fl[lane]);
             if !(cv.is_finite() && gv.is_finite() && fv.is_finite()) {
                 report.non_finite += 1;
+                // Where the analysis bounds the result (a finite reference
+                // and finite error bounds), a NaN or infinity on one side is
+                // a violation, not something to skip.
+                let e = bl.get(lane).copied().unwrap_or_default();
+                if bounded && fv.is_finite() {
+                    for (pair, acc, ok, allowed) in [
+                        (
+                            "cpu vs gpu",
+                            &mut cg,
+                            cv.is_finite() && gv.is_finite(),
+                            e.ec + e.eg,
+                        ),
+                        ("cpu vs f64", &mut cf, cv.is_finite(), e.ec + e.ef),
+                        ("gpu vs f64", &mut gf, gv.is_finite(), e.eg + e.ef),
+                    ] {
+                        if !ok
+                            && allowed.is_finite()
+                            && !acc.bound(f64::INFINITY, allowed)
+                            && report.violations.len() < 8
+                        {
+                            report.violations.push(Violation {
+                                pair,
+                                index: i,
+                                lane,
+                                input: format!("{a:?}"),
+                                cpu: cv,
+                                gpu: gv,
+                                reference: fv,
+                                bound: allowed,
+                            });
+                        }
+                    }
+                }
                 continue;
             }
             let cg_ulps = match (&cl[lane], &gl[lane]) {
@@ -373,6 +413,11 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[
         for lane in 0..cl.len().min(fl.len()) {
             let (cv, fv) = (lane_f64(&cl[lane]), fl[lane]);
             if !(cv.is_finite() && fv.is_finite()) {
+                let e = bl.get(lane).copied().unwrap_or_default();
+                if fv.is_finite() && flags.ambiguous == 0 && flags.out_of_domain == 0 {
+                    // A bounded finite reference: a NaN or infinity is a violation.
+                    acc.bound(f64::INFINITY, e.ec + e.ef);
+                }
                 continue;
             }
             let u = if matches!(cl[lane], Lane::F32(_)) {

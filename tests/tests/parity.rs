@@ -23,7 +23,7 @@ fn ulps(x: f64) -> String {
 
 fn row(domain: Domain, r: &ParityReport) -> String {
     format!(
-        "| `{}` | {} | {} | {} | {} | {} | {} | {:.3} | {} | {} |",
+        "| `{}` | {} | {} | {} | {} | {} | {} | {:.3} | {} | {} | {} |",
         r.kernel.trim_start_matches("light::"),
         domain.name(),
         r.lanes,
@@ -35,9 +35,46 @@ fn row(domain: Domain, r: &ParityReport) -> String {
             .worst_bound_ratio
             .max(r.gpu_vs_f64.worst_bound_ratio)
             .max(r.cpu_vs_f64.worst_bound_ratio),
+        r.bounded,
         r.ambiguous,
         r.out_of_domain,
     )
+}
+
+/// Every lighting-core function with the generator of its input domains.
+macro_rules! with_all_kernels {
+    ($mac:ident ! ($($pre:tt)*)) => {
+        $mac!($($pre)*
+            ambient => domains::ambient,
+            diffuse_factor => domains::diffuse_factor,
+            specular_factor => domains::specular_factor,
+            phong => domains::phong,
+            directional_light => domains::directional_light,
+            linear_falloff => domains::linear_falloff,
+            attenuation => domains::attenuation,
+            attenuation_clamped => domains::attenuation,
+            attenuation_horner => domains::attenuation,
+            attenuation_fma => domains::attenuation,
+            point_light => domains::point_light_args,
+            point_light_stable => domains::point_light_args,
+            angle_to_fragment => domains::rays,
+            hard_cutoff => domains::angle_and_cutoff,
+            spot_fade => domains::angle_and_cutoff,
+            spot_light => domains::spot_light_args,
+            spot_light_stable => domains::spot_light_args,
+            shade => domains::shade,
+            stable_length => domains::vectors,
+            safe_normalize => domains::vectors,
+            one_minus_dot => domains::rays,
+            spot_fade_stable => domains::rays_with_cone,
+            hard_cutoff_stable => domains::rays_with_one_minus_cos,
+            cull_radius => domains::cull_radius,
+            inverse_square_windowed => domains::distance_and_range,
+            gltf_range_attenuation => domains::distance_and_range,
+            unreal_inverse_square => domains::distances,
+            smooth_cone => domains::smooth_cone,
+        )
+    };
 }
 
 macro_rules! suite {
@@ -52,44 +89,49 @@ macro_rules! suite {
     };
 }
 
+macro_rules! suite_cpu {
+    ($reports:expr, $( $kernel:ident => $gen:path ),* $(,)?) => {
+        $(
+            for d in Domain::ALL {
+                let args = $gen(d, N);
+                $reports.push((stringify!($kernel), d, parity::check_cpu(&k::$kernel, &args)));
+            }
+        )*
+    };
+}
+
+/// The same bounds, CPU f32 against the f64 twin, with no GPU at all: runs
+/// on every machine.
+#[test]
+fn every_light_model_function_is_within_its_cpu_bound_on_every_domain() {
+    let mut reports: Vec<(&str, Domain, parity::PairStats)> = Vec::new();
+    with_all_kernels!(suite_cpu!(reports,));
+    assert_eq!(reports.len(), 28 * 3);
+    let failures: Vec<String> = reports
+        .iter()
+        .filter(|(_, _, s)| s.outside_bound != 0)
+        .map(|(name, d, s)| {
+            format!(
+                "{name} on {}: {} lane(s) outside the CPU bound (worst err/bound {:.3}, worst input {})",
+                d.name(),
+                s.outside_bound,
+                s.worst_bound_ratio,
+                s.worst_input
+            )
+        })
+        .collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 #[test]
 fn every_light_model_function_agrees_with_the_cpu_on_every_domain() {
     let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
         return;
     };
     let mut reports: Vec<(Domain, ParityReport)> = Vec::new();
-    suite!(ctx, reports,
-        ambient => domains::ambient,
-        diffuse_factor => domains::diffuse_factor,
-        specular_factor => domains::specular_factor,
-        phong => domains::phong,
-        directional_light => domains::directional_light,
-        linear_falloff => domains::linear_falloff,
-        attenuation => domains::attenuation,
-        attenuation_clamped => domains::attenuation,
-        attenuation_horner => domains::attenuation,
-        attenuation_fma => domains::attenuation,
-        point_light => domains::point_light_args,
-        point_light_stable => domains::point_light_args,
-        angle_to_fragment => domains::rays,
-        hard_cutoff => domains::angle_and_cutoff,
-        spot_fade => domains::angle_and_cutoff,
-        spot_light => domains::spot_light_args,
-        spot_light_stable => domains::spot_light_args,
-        shade => domains::shade,
-        stable_length => domains::vectors,
-        safe_normalize => domains::vectors,
-        one_minus_dot => domains::rays,
-        spot_fade_stable => domains::rays_with_cone,
-        hard_cutoff_stable => domains::rays_with_one_minus_cos,
-        cull_radius => domains::cull_radius,
-        inverse_square_windowed => domains::distance_and_range,
-        gltf_range_attenuation => domains::distance_and_range,
-        unreal_inverse_square => domains::distances,
-        smooth_cone => domains::smooth_cone,
-    );
+    with_all_kernels!(suite!(ctx, reports,));
     let mut table = format!(
-        "Adapter: {}\n\n| function | domain | lanes | cpu-gpu max ULP | cpu-gpu p99 | gpu-f64 max ULP | cpu-f64 max ULP | worst err/bound | ambiguous | out of domain |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        "Adapter: {}\n\n| function | domain | lanes | cpu-gpu max ULP | cpu-gpu p99 | gpu-f64 max ULP | cpu-f64 max ULP | worst err/bound | bounded inputs | ambiguous | out of domain |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         ctx.describe()
     );
     for (d, r) in &reports {
@@ -116,8 +158,16 @@ fn every_light_model_function_agrees_with_the_cpu_on_every_domain() {
             d.name()
         );
     }
-    // The typical domain is what scenes use: nothing there may be out of domain.
+    // The typical domain is what scenes use: nothing there may be out of
+    // domain or non-finite.
     for (d, r) in reports.iter().filter(|(d, _)| *d == Domain::Typical) {
+        assert_eq!(
+            r.out_of_domain,
+            0,
+            "{} on {}: out of domain",
+            r.kernel,
+            d.name()
+        );
         assert_eq!(
             r.non_finite,
             0,
