@@ -4,6 +4,12 @@ use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
 
 use crate::bound::{BVec2, BVec3, BVec4, B};
 
+/// Word `i` of `w`, or 0 past its end.
+#[doc(hidden)]
+pub fn word(w: &[u32], i: usize) -> u32 {
+    w.get(i).copied().unwrap_or(0)
+}
+
 /// One lane of a value, for comparing results: floats by ULP, the rest exactly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Lane {
@@ -13,8 +19,10 @@ pub enum Lane {
 }
 
 /// A value a kernel takes or returns. It is written to the kernel's flat
-/// `array<u32>` buffers lane by lane (no padding: the kernel shader rebuilds
-/// the value from its lanes), and has a wide twin for the f64 reference.
+/// `array<u32>` buffers: scalars and vectors lane by lane, structs of a light
+/// model as the bytes of their GPU twin (`GpuStruct::to_gpu`, padding
+/// included: the kernel reads every field at naga's offset). It has a wide
+/// twin for the f64 reference and a bound twin for the error analysis.
 ///
 /// ```
 /// use lighting_core::{GpuValue, glam::Vec3};
@@ -29,7 +37,8 @@ pub trait GpuValue: Copy + std::fmt::Debug + 'static {
     /// Words this value takes in a kernel buffer.
     const WORDS: usize;
     fn write_words(&self, out: &mut Vec<u32>);
-    /// Reads a value from the first `WORDS` words.
+    /// Reads a value from the first `WORDS` words; words past the end of
+    /// `words` read as 0 (never a panic: the evaluator checks the count).
     fn read_words(words: &[u32]) -> Self;
     fn widen(&self) -> Self::Wide;
     fn lanes(&self, out: &mut Vec<Lane>);
@@ -50,7 +59,7 @@ impl GpuValue for f32 {
         out.push(self.to_bits());
     }
     fn read_words(w: &[u32]) -> Self {
-        f32::from_bits(w[0])
+        f32::from_bits(word(w, 0))
     }
     fn widen(&self) -> f64 {
         *self as f64
@@ -77,7 +86,7 @@ impl GpuValue for i32 {
         out.push(*self as u32);
     }
     fn read_words(w: &[u32]) -> Self {
-        w[0] as i32
+        word(w, 0) as i32
     }
     fn widen(&self) -> i32 {
         *self
@@ -104,7 +113,7 @@ impl GpuValue for u32 {
         out.push(*self);
     }
     fn read_words(w: &[u32]) -> Self {
-        w[0]
+        word(w, 0)
     }
     fn widen(&self) -> u32 {
         *self
@@ -131,7 +140,7 @@ impl GpuValue for bool {
         out.push(*self as u32);
     }
     fn read_words(w: &[u32]) -> Self {
-        w[0] != 0
+        word(w, 0) != 0
     }
     fn widen(&self) -> bool {
         *self
@@ -160,7 +169,7 @@ macro_rules! vec_value {
                 $(out.push(self.$c.to_bits());)*
             }
             fn read_words(w: &[u32]) -> Self {
-                let a: [f32; $n] = std::array::from_fn(|i| f32::from_bits(w[i]));
+                let a: [f32; $n] = std::array::from_fn(|i| f32::from_bits(word(w, i)));
                 <$v>::from_array(a)
             }
             fn widen(&self) -> $d {
@@ -215,7 +224,7 @@ impl<T: GpuValue, const N: usize> GpuValue for [T; N] {
         }
     }
     fn read_words(w: &[u32]) -> Self {
-        std::array::from_fn(|i| T::read_words(&w[i * T::WORDS..]))
+        std::array::from_fn(|i| T::read_words(w.get(i * T::WORDS..).unwrap_or(&[])))
     }
     fn widen(&self) -> Self::Wide {
         std::array::from_fn(|i| self[i].widen())

@@ -11,6 +11,7 @@ use quote::{format_ident, quote, quote_spanned};
 use crate::back::{self, Frag};
 use crate::front;
 use crate::ir::*;
+use crate::layout::StructLayout;
 use crate::names::{Fresh, Helper};
 use crate::span::{Errors, Sp};
 use crate::twin;
@@ -92,13 +93,14 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
         return None;
     }
     for (si, s) in model.structs.iter().enumerate() {
-        if let Err(e) = valid::validate(&round_trip_shader(&model, &infos, si), &[], s.sp) {
+        if let Err(e) = valid::validate(&round_trip_shader(&model, &layouts, &infos, si), &[], s.sp)
+        {
             errors.push(e);
         }
     }
     let mut kernels = Vec::new();
     for (fi, f) in model.fns.iter().enumerate() {
-        if let Some(k) = kernel(&model, &infos, fi) {
+        if let Some(k) = kernel(&model, &layouts, &infos, fi) {
             if let Err(e) = valid::validate(&k.shader, &[], f.name_sp) {
                 errors.push(e);
                 continue;
@@ -227,108 +229,149 @@ fn closure(infos: &[ItemInfo], root: &str) -> Vec<bool> {
     keep
 }
 
-/// Words (u32) a value of `t` takes in a kernel's flat buffers.
-pub fn words(t: &Ty, model: &Model) -> usize {
+/// Words (u32) a value of `t` takes in a kernel's flat buffers: scalars and
+/// vectors lane by lane, structs as their GPU twin (naga's size, padding
+/// included), arrays outside structs element after element.
+pub fn words(t: &Ty, model: &Model, layouts: &[StructLayout]) -> usize {
     match t {
         Ty::Bool | Ty::I32 | Ty::U32 | Ty::F32 | Ty::IntVar(_) => 1,
         Ty::Vec(n) => *n as usize,
-        Ty::Struct(i) => model.structs[*i]
-            .fields
-            .iter()
-            .map(|f| words(&f.ty, model))
-            .sum(),
-        Ty::Array(e, n) => words(e, model) * *n as usize,
+        Ty::Struct(i) => layouts.get(*i).map_or(0, |l| l.size as usize / 4),
+        Ty::Array(e, n) => words(e, model, layouts) * *n as usize,
         Ty::Unit | Ty::Never | Ty::Error => 0,
     }
 }
 
-/// WGSL that reads a value of `t` from `buf` starting at word `base + off`.
-fn load(t: &Ty, model: &Model, buf: &str, base: &str, off: &mut usize) -> String {
-    let word = |off: &mut usize| {
-        let s = format!("{buf}[{base} + {}u]", *off);
-        *off += 1;
-        s
-    };
-    match t {
-        Ty::F32 => format!("bitcast<f32>({})", word(off)),
-        Ty::I32 | Ty::IntVar(_) => format!("bitcast<i32>({})", word(off)),
-        Ty::U32 => word(off),
-        Ty::Bool => format!("({} != 0u)", word(off)),
-        Ty::Vec(n) => {
-            let lanes: Vec<String> = (0..*n)
-                .map(|_| format!("bitcast<f32>({})", word(off)))
-                .collect();
-            format!("vec{n}<f32>({})", lanes.join(", "))
-        }
-        Ty::Struct(i) => {
-            let s = &model.structs[*i];
-            let fields: Vec<String> = s
-                .fields
-                .iter()
-                .map(|f| load(&f.ty, model, buf, base, off))
-                .collect();
-            format!("{}({})", s.wgsl_name, fields.join(", "))
-        }
-        Ty::Array(e, n) => {
-            let elems: Vec<String> = (0..*n).map(|_| load(e, model, buf, base, off)).collect();
-            format!("{}({})", back::wgsl_ty(t, model), elems.join(", "))
-        }
-        Ty::Unit | Ty::Never | Ty::Error => String::new(),
+/// Words between elements of an array field inside a struct (the WGSL
+/// stride: 16 bytes for vectors, the struct's size for structs).
+fn stride_in_struct(e: &Ty, layouts: &[StructLayout]) -> usize {
+    match e {
+        Ty::Struct(j) => layouts.get(*j).map_or(0, |l| l.size as usize / 4),
+        _ => 4,
     }
 }
 
-/// WGSL statements that write `value` of type `t` to `buf` from word `base + off`.
-fn store(
-    t: &Ty,
-    model: &Model,
-    value: &str,
-    buf: &str,
-    base: &str,
-    off: &mut usize,
-    out: &mut String,
-) {
-    match t {
-        Ty::F32 | Ty::I32 | Ty::IntVar(_) | Ty::U32 | Ty::Bool => {
-            let v = match t {
-                Ty::F32 | Ty::I32 | Ty::IntVar(_) => format!("bitcast<u32>({value})"),
-                Ty::Bool => format!("select(0u, 1u, {value})"),
-                _ => value.to_string(),
-            };
-            out.push_str(&format!("    {buf}[{base} + {}u] = {v};\n", *off));
+/// Where a value's words lie in a kernel buffer.
+struct Place<'a> {
+    model: &'a Model,
+    layouts: &'a [StructLayout],
+    buf: &'a str,
+    base: &'a str,
+}
+
+impl Place<'_> {
+    fn word(&self, off: usize) -> String {
+        format!("{}[{} + {off}u]", self.buf, self.base)
+    }
+
+    /// WGSL that reads a value of `t` starting at word `*off`, and advances
+    /// `*off` past it. Inside a struct (`in_struct`), array elements are at
+    /// their WGSL stride.
+    fn load(&self, t: &Ty, off: &mut usize, in_struct: bool) -> String {
+        let mut next = || {
+            let w = self.word(*off);
             *off += 1;
-        }
-        Ty::Vec(n) => {
-            for c in ["x", "y", "z", "w"].iter().take(*n as usize) {
-                store(
-                    &Ty::F32,
-                    model,
-                    &format!("{value}.{c}"),
-                    buf,
-                    base,
-                    off,
-                    out,
-                );
+            w
+        };
+        match t {
+            Ty::F32 => format!("bitcast<f32>({})", next()),
+            Ty::I32 | Ty::IntVar(_) => format!("bitcast<i32>({})", next()),
+            Ty::U32 => next(),
+            Ty::Bool => format!("({} != 0u)", next()),
+            Ty::Vec(n) => {
+                let lanes: Vec<String> = (0..*n)
+                    .map(|_| format!("bitcast<f32>({})", next()))
+                    .collect();
+                format!("vec{n}<f32>({})", lanes.join(", "))
             }
-        }
-        Ty::Struct(i) => {
-            for f in &model.structs[*i].fields {
-                store(
-                    &f.ty,
-                    model,
-                    &format!("{value}.{}", f.wgsl_name),
-                    buf,
-                    base,
-                    off,
-                    out,
-                );
+            Ty::Struct(i) => {
+                let s = &self.model.structs[*i];
+                let start = *off;
+                let l = self.layouts.get(*i);
+                let fields: Vec<String> = s
+                    .fields
+                    .iter()
+                    .enumerate()
+                    .map(|(k, f)| {
+                        let mut fo = start
+                            + l.and_then(|l| l.offsets.get(k))
+                                .map_or(0, |o| *o as usize / 4);
+                        self.load(&f.ty, &mut fo, true)
+                    })
+                    .collect();
+                *off = start + l.map_or(0, |l| l.size as usize / 4);
+                format!("{}({})", s.wgsl_name, fields.join(", "))
             }
-        }
-        Ty::Array(e, n) => {
-            for k in 0..*n {
-                store(e, model, &format!("{value}[{k}]"), buf, base, off, out);
+            Ty::Array(e, n) => {
+                let start = *off;
+                let stride = if in_struct {
+                    stride_in_struct(e, self.layouts)
+                } else {
+                    words(e, self.model, self.layouts)
+                };
+                let elems: Vec<String> = (0..*n as usize)
+                    .map(|k| {
+                        let mut eo = start + k * stride;
+                        self.load(e, &mut eo, in_struct)
+                    })
+                    .collect();
+                *off = start + *n as usize * stride;
+                format!("{}({})", back::wgsl_ty(t, self.model), elems.join(", "))
             }
+            Ty::Unit | Ty::Never | Ty::Error => String::new(),
         }
-        Ty::Unit | Ty::Never | Ty::Error => {}
+    }
+
+    /// WGSL statements that write `value` of type `t` from word `*off`, the
+    /// layout [`Place::load`] reads.
+    fn store(&self, t: &Ty, value: &str, off: &mut usize, in_struct: bool, out: &mut String) {
+        match t {
+            Ty::F32 | Ty::I32 | Ty::IntVar(_) | Ty::U32 | Ty::Bool => {
+                let v = match t {
+                    Ty::F32 | Ty::I32 | Ty::IntVar(_) => format!("bitcast<u32>({value})"),
+                    Ty::Bool => format!("select(0u, 1u, {value})"),
+                    _ => value.to_string(),
+                };
+                out.push_str(&format!("    {} = {v};\n", self.word(*off)));
+                *off += 1;
+            }
+            Ty::Vec(n) => {
+                for c in ["x", "y", "z", "w"].iter().take(*n as usize) {
+                    self.store(&Ty::F32, &format!("{value}.{c}"), off, in_struct, out);
+                }
+            }
+            Ty::Struct(i) => {
+                let start = *off;
+                let l = self.layouts.get(*i);
+                for (k, f) in self.model.structs[*i].fields.iter().enumerate() {
+                    let mut fo = start
+                        + l.and_then(|l| l.offsets.get(k))
+                            .map_or(0, |o| *o as usize / 4);
+                    self.store(
+                        &f.ty,
+                        &format!("{value}.{}", f.wgsl_name),
+                        &mut fo,
+                        true,
+                        out,
+                    );
+                }
+                *off = start + l.map_or(0, |l| l.size as usize / 4);
+            }
+            Ty::Array(e, n) => {
+                let start = *off;
+                let stride = if in_struct {
+                    stride_in_struct(e, self.layouts)
+                } else {
+                    words(e, self.model, self.layouts)
+                };
+                for k in 0..*n as usize {
+                    let mut eo = start + k * stride;
+                    self.store(e, &format!("{value}[{k}]"), &mut eo, in_struct, out);
+                }
+                *off = start + *n as usize * stride;
+            }
+            Ty::Unit | Ty::Never | Ty::Error => {}
+        }
     }
 }
 
@@ -349,7 +392,12 @@ fn total_ops(model: &Model, fi: usize) -> OpCounts {
 /// The compute shader that evaluates function `fi` over a batch: arguments
 /// come from a storage buffer (never constants, which naga would fold), one
 /// invocation per argument tuple.
-fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
+fn kernel(
+    model: &Model,
+    layouts: &[StructLayout],
+    infos: &[ItemInfo],
+    fi: usize,
+) -> Option<KernelInfo> {
     let f = &model.fns[fi];
     if matches!(f.ret, Ty::Unit | Ty::Never | Ty::Error) {
         return None;
@@ -367,8 +415,8 @@ fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
     let base_in = fresh.name("base_in");
     let base_out = fresh.name("base_out");
     let result = fresh.name("result");
-    let words_in: usize = f.params.iter().map(|p| words(&p.ty, model)).sum();
-    let words_out = words(&f.ret, model);
+    let words_in: usize = f.params.iter().map(|p| words(&p.ty, model, layouts)).sum();
+    let words_out = words(&f.ret, model, layouts);
     shader.push_str(&format!(
         "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
          @group(0) @binding(0) var<storage, read> {input}: array<u32>;\n\
@@ -382,9 +430,15 @@ fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
     ));
     let mut off = 0;
     let mut args = Vec::new();
+    let src = Place {
+        model,
+        layouts,
+        buf: &input,
+        base: &base_in,
+    };
     for p in &f.params {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
-        let l = load(&p.ty, model, &input, &base_in, &mut off);
+        let l = src.load(&p.ty, &mut off, false);
         shader.push_str(&format!(
             "    let {a}: {} = {l};\n",
             back::wgsl_ty(&p.ty, model)
@@ -398,15 +452,13 @@ fn kernel(model: &Model, infos: &[ItemInfo], fi: usize) -> Option<KernelInfo> {
         args.join(", ")
     ));
     let mut off = 0;
-    store(
-        &f.ret,
+    let dst = Place {
         model,
-        &result,
-        &output,
-        &base_out,
-        &mut off,
-        &mut shader,
-    );
+        layouts,
+        buf: &output,
+        base: &base_out,
+    };
+    dst.store(&f.ret, &result, &mut off, false, &mut shader);
     shader.push_str("}\n");
     Some(KernelInfo {
         func: fi,
@@ -623,12 +675,36 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             #[bytemuck(crate = "::lighting_core::__private::bytemuck")]
             pub struct #name { #(#twin_fields),* }
         });
-        let shader = round_trip_shader(model, &g.items, si);
+        let shader = round_trip_shader(model, &g.layouts, &g.items, si);
         let wgsl_name = &s.wgsl_name;
-        let locals: Vec<syn::Ident> = fnames
+        // Reading a value back from its twin's words: every field at naga's
+        // offset, array elements at their WGSL stride.
+        let reads: Vec<TokenStream> = s
+            .fields
             .iter()
-            .map(|f| format_ident!("__field_{}", f))
+            .zip(&ftys)
+            .enumerate()
+            .map(|(k, (f, fty))| {
+                let o = l.offsets.get(k).copied().unwrap_or(0) as usize / 4;
+                match (&f.ty, fty) {
+                    (Ty::Array(e, _), syn::Type::Array(arr)) => {
+                        let ety = &arr.elem;
+                        let stride = stride_in_struct(e, &g.layouts);
+                        quote! {
+                            ::core::array::from_fn(|__k| {
+                                <#ety as ::lighting_core::GpuValue>::read_words(
+                                    words.get(#o + __k * #stride..).unwrap_or(&[]),
+                                )
+                            })
+                        }
+                    }
+                    _ => quote! {
+                        <#fty as ::lighting_core::GpuValue>::read_words(words.get(#o..).unwrap_or(&[]))
+                    },
+                }
+            })
             .collect();
+        let words_n = size / 4;
         impls.push(quote! {
             const _: () = {
                 ::core::assert!(::core::mem::size_of::<gpu::#name>() == #size, #size_msg);
@@ -644,18 +720,17 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             }
             impl ::lighting_core::GpuValue for #name {
                 type Wide = f64::#name;
-                const WORDS: usize = 0 #(+ <#ftys as ::lighting_core::GpuValue>::WORDS)*;
+                /// The GPU twin's size in words: kernels take this struct as
+                /// its twin's bytes, padding included.
+                const WORDS: usize = #words_n;
                 fn write_words(&self, out: &mut ::std::vec::Vec<u32>) {
-                    #(::lighting_core::GpuValue::write_words(&self.#fnames, out);)*
+                    let twin = ::lighting_core::GpuStruct::to_gpu(self);
+                    for c in ::lighting_core::__private::bytemuck::bytes_of(&twin).chunks_exact(4) {
+                        out.push(u32::from_ne_bytes([c[0], c[1], c[2], c[3]]));
+                    }
                 }
                 fn read_words(words: &[u32]) -> Self {
-                    let mut __offset = 0usize;
-                    #(
-                        let #locals = <#ftys as ::lighting_core::GpuValue>::read_words(&words[__offset..]);
-                        __offset += <#ftys as ::lighting_core::GpuValue>::WORDS;
-                    )*
-                    let _ = __offset;
-                    #name { #(#fnames: #locals),* }
+                    #name { #(#fnames: #reads),* }
                 }
                 fn widen(&self) -> f64::#name {
                     f64::#name { #(#fnames: ::lighting_core::GpuValue::widen(&self.#fnames)),* }
@@ -748,7 +823,12 @@ pub const ROUND_TRIP_ELEMENTS: u32 = 4;
 /// from a uniform array (binding 0) and a storage array (binding 1), and
 /// writes every lane, flat, to binding 2: what comes back must equal what
 /// the CPU wrote, field by field.
-fn round_trip_shader(model: &Model, items: &[ItemInfo], si: usize) -> String {
+fn round_trip_shader(
+    model: &Model,
+    layouts: &[StructLayout],
+    items: &[ItemInfo],
+    si: usize,
+) -> String {
     let s = &model.structs[si];
     let keep = closure(items, &s.name);
     let (mut text, _) = join(&format!("round trip of {}", s.name), items, Some(&keep));
@@ -765,7 +845,7 @@ fn round_trip_shader(model: &Model, items: &[ItemInfo], si: usize) -> String {
     );
     let n = ROUND_TRIP_ELEMENTS;
     let ty = Ty::Struct(si);
-    let w = words(&ty, model);
+    let w = words(&ty, model, layouts);
     text.push_str(&format!(
         "
 @group(0) @binding(0) var<uniform> {u}: array<{name}, {n}>;
@@ -786,7 +866,13 @@ fn {main}() {{
         ));
         let mut body = String::new();
         let mut off = 0;
-        store(&ty, model, &v, &out, &b, &mut off, &mut body);
+        let dst = Place {
+            model,
+            layouts,
+            buf: &out,
+            base: &b,
+        };
+        dst.store(&ty, &v, &mut off, false, &mut body);
         for line in body.lines() {
             text.push_str("    ");
             text.push_str(line);
@@ -835,6 +921,12 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
             reference: #reference,
             bound: #bound,
         };
+        // The shader reads exactly the words the Rust side writes.
+        const _: () = ::core::assert!(
+            <#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
+                && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo,
+            "kernel words differ from the argument and result types' words"
+        );
         #[allow(non_snake_case)]
         fn #cpu(a: #args_ty) -> #ret_ty {
             super::#name(#(a.#idx),*)

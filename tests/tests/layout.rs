@@ -40,10 +40,26 @@ macro_rules! round_trip {
     ($name:ident, $ty:ty, $make:expr) => {
         #[test]
         fn $name() {
+            let values: [$ty; 4] = sample($make);
+            // Kernels take the struct as its GPU twin's bytes, and read it back
+            // from them unchanged.
+            for v in &values {
+                let mut w = Vec::new();
+                lighting_core::GpuValue::write_words(v, &mut w);
+                let twin = GpuStruct::to_gpu(v);
+                let bytes: &[u8] = bytemuck::bytes_of(&twin);
+                let twin_words: Vec<u32> = bytes
+                    .chunks_exact(4)
+                    .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]]))
+                    .collect();
+                assert_eq!(w, twin_words);
+                assert_eq!(w.len(), <$ty as lighting_core::GpuValue>::WORDS);
+                let back = <$ty as lighting_core::GpuValue>::read_words(&w);
+                assert_eq!(format!("{back:?}"), format!("{v:?}"));
+            }
             let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
                 return;
             };
-            let values: [$ty; 4] = sample($make);
             let (uniform, storage) = ctx.round_trip(&values).expect("round trip");
             let expected = words(&values);
             assert_eq!(
@@ -197,16 +213,16 @@ round_trip!(point_light, lighting_core::light::PointLight, |x| {
 round_trip!(spot_light, lighting_core::light::SpotLight, |x| {
     lighting_core::light::SpotLight {
         point: lighting_core::light::PointLight {
-            colour: Vec3::splat(x),
-            ambient_intensity: 0.0,
+            colour: Vec3::new(x, 1.5 * x, 2.5 * x),
+            ambient_intensity: 0.3 * x,
             position: Vec3::new(x, 1.0, -x),
-            diffuse_intensity: 1.0,
-            constant: 1.0,
-            linear: 0.0,
+            diffuse_intensity: 1.25,
+            constant: 1.0 + x,
+            linear: 0.07 * x,
             quadratic: x,
             clamp_to_one: 1,
         },
-        direction: Vec3::NEG_Y,
+        direction: Vec3::new(0.5 * x, -1.0, 0.25),
         cos_cutoff: 0.9,
         one_minus_cos_cutoff: 0.1 * x,
         fade_scale: 10.0 / x,
@@ -218,7 +234,7 @@ round_trip!(
     |x| lighting_core::light::DirectionalLight {
         colour: Vec3::new(x, 2.0 * x, 3.0 * x),
         ambient_intensity: x,
-        direction: Vec3::new(0.0, -1.0, x),
+        direction: Vec3::new(0.75, -1.0, x),
         diffuse_intensity: -x,
     }
 );
