@@ -415,7 +415,8 @@ pub fn shade(
     d: Domain,
     n: usize,
 ) -> Vec<(
-    DirectionalLight,
+    [DirectionalLight; 4],
+    u32,
     [PointLight; 4],
     u32,
     [SpotLight; 4],
@@ -428,7 +429,8 @@ pub fn shade(
     gen(n, 14, |r| {
         let frag = position(r, d);
         (
-            directional(r),
+            std::array::from_fn(|_| directional(r)),
+            (r.next_u64() % 5) as u32,
             std::array::from_fn(|_| point_light(r, d)),
             (r.next_u64() % 5) as u32,
             std::array::from_fn(|_| spot_light(r, d)),

@@ -43,7 +43,7 @@ mod value;
 
 pub use lights::{
     ogre, ogre_preset_for_range, shade, Attenuation, Fragment, LightError, Lights, OgrePreset,
-    SmoothCone, SpotCone, OGRE_PRESETS,
+    ShadeArgs, SmoothCone, SpotCone, OGRE_PRESETS,
 };
 pub use model::light;
 

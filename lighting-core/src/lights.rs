@@ -466,11 +466,11 @@ pub struct Fragment {
     pub material: Material,
 }
 
-/// A set of lights for [`shade`]: one directional light and up to four point
-/// and four spot lights (the capacity of the model's `shade`).
-#[derive(Clone, Debug, PartialEq)]
+/// A set of lights for [`shade`]: any number of directional, point and spot
+/// lights (the model's `shade` takes up to four of each per call).
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Lights {
-    pub directional: DirectionalLight,
+    pub directionals: Vec<DirectionalLight>,
     pub points: Vec<PointLight>,
     pub spots: Vec<SpotLight>,
 }
@@ -488,23 +488,38 @@ fn zero_point() -> PointLight {
     }
 }
 
+/// The capacity of one call of the model's `shade` per light kind.
+const PER_CALL: usize = 4;
+
+/// The arguments of the model's `shade` (also its GPU kernel's).
+pub type ShadeArgs = (
+    [DirectionalLight; 4],
+    u32,
+    [PointLight; 4],
+    u32,
+    [SpotLight; 4],
+    u32,
+    Material,
+    Vec3,
+    Vec3,
+    Vec3,
+);
+
 impl Lights {
-    /// The arguments of the model's `shade` (also the GPU kernel's).
-    #[allow(clippy::type_complexity)]
-    pub fn shade_args(
-        &self,
-        f: &Fragment,
-    ) -> (
-        DirectionalLight,
-        [PointLight; 4],
-        u32,
-        [SpotLight; 4],
-        u32,
-        Material,
-        Vec3,
-        Vec3,
-        Vec3,
-    ) {
+    /// The arguments of the model's `shade` for the first four lights of
+    /// each kind (unused slots hold dark lights and are not counted).
+    pub fn shade_args(&self, f: &Fragment) -> ShadeArgs {
+        self.call_args(0, f)
+    }
+
+    /// The arguments of call `c`: lights `4c .. 4c + 4` of each kind.
+    fn call_args(&self, c: usize, f: &Fragment) -> ShadeArgs {
+        let zd = DirectionalLight {
+            colour: Vec3::ZERO,
+            ambient_intensity: 0.0,
+            direction: Vec3::NEG_Y,
+            diffuse_intensity: 0.0,
+        };
         let zp = zero_point();
         let zs = SpotLight {
             point: zp,
@@ -513,14 +528,15 @@ impl Lights {
             one_minus_cos_cutoff: 0.0,
             fade_scale: 0.0,
         };
-        let points = std::array::from_fn(|i| self.points.get(i).copied().unwrap_or(zp));
-        let spots = std::array::from_fn(|i| self.spots.get(i).copied().unwrap_or(zs));
+        let at = |len: usize| len.saturating_sub(PER_CALL * c).min(PER_CALL) as u32;
+        let k = PER_CALL * c;
         (
-            self.directional,
-            points,
-            self.points.len().min(4) as u32,
-            spots,
-            self.spots.len().min(4) as u32,
+            std::array::from_fn(|i| self.directionals.get(k + i).copied().unwrap_or(zd)),
+            at(self.directionals.len()),
+            std::array::from_fn(|i| self.points.get(k + i).copied().unwrap_or(zp)),
+            at(self.points.len()),
+            std::array::from_fn(|i| self.spots.get(k + i).copied().unwrap_or(zs)),
+            at(self.spots.len()),
             f.material,
             f.position,
             f.normal,
@@ -536,7 +552,7 @@ impl Lights {
 /// ```
 /// use lighting_core::{glam::Vec3, light::*, shade, Fragment, Lights, Attenuation};
 /// let lights = Lights {
-///     directional: DirectionalLight::new(Vec3::ONE, 0.1, Vec3::NEG_Y, 0.5).unwrap(),
+///     directionals: vec![DirectionalLight::new(Vec3::ONE, 0.1, Vec3::NEG_Y, 0.5).unwrap()],
 ///     points: vec![PointLight::new(Vec3::X, 0.0, Vec3::new(0.0, 1.0, 0.0), 1.0, Attenuation::new(1.0, 0.0, 1.0).unwrap()).unwrap()],
 ///     spots: vec![],
 /// };
@@ -545,30 +561,16 @@ impl Lights {
 /// assert!(c.x > c.y); // the red point light adds to the white directional light
 /// ```
 pub fn shade(lights: &Lights, fragment: &Fragment) -> Vec3 {
-    let mut total = Vec3::ZERO;
-    let chunks = lights
-        .points
+    let calls = lights
+        .directionals
         .len()
+        .max(lights.points.len())
         .max(lights.spots.len())
-        .div_ceil(4)
-        .max(1);
-    for c in 0..chunks {
-        let part = Lights {
-            directional: if c == 0 {
-                lights.directional
-            } else {
-                DirectionalLight {
-                    colour: Vec3::ZERO,
-                    ambient_intensity: 0.0,
-                    direction: Vec3::NEG_Y,
-                    diffuse_intensity: 0.0,
-                }
-            },
-            points: lights.points.iter().skip(4 * c).take(4).copied().collect(),
-            spots: lights.spots.iter().skip(4 * c).take(4).copied().collect(),
-        };
-        let a = part.shade_args(fragment);
-        total += light::shade(a.0, a.1, a.2, a.3, a.4, a.5, a.6, a.7, a.8);
+        .div_ceil(PER_CALL);
+    let mut total = Vec3::ZERO;
+    for c in 0..calls {
+        let a = lights.call_args(c, fragment);
+        total += light::shade(a.0, a.1, a.2, a.3, a.4, a.5, a.6, a.7, a.8, a.9);
     }
     total
 }

@@ -25,6 +25,7 @@ pub mod light {
     pub const MIN_DISTANCE_SQUARED: f32 = 1.0e-4;
 
     /// Capacity of the light arrays in one shading call.
+    pub const MAX_DIRECTIONAL_LIGHTS: u32 = 4;
     pub const MAX_POINT_LIGHTS: u32 = 4;
     pub const MAX_SPOT_LIGHTS: u32 = 4;
 
@@ -229,10 +230,11 @@ pub mod light {
     }
 
     /// Several directional, point and spot lights summed in one call (the
-    /// course's light arrays; the first `point_count` / `spot_count` entries
-    /// are used).
+    /// course's light arrays; the first `directional_count` / `point_count` /
+    /// `spot_count` entries are used).
     pub fn shade(
-        directional: DirectionalLight,
+        directionals: [DirectionalLight; 4],
+        directional_count: u32,
         points: [PointLight; 4],
         point_count: u32,
         spots: [SpotLight; 4],
@@ -243,14 +245,19 @@ pub mod light {
         eye_pos: Vec3,
     ) -> Vec3 {
         let to_eye = (eye_pos - frag_pos).normalize();
-        let mut total = directional_light(directional, material, normal, to_eye);
-        for i in 0..4usize {
-            if (i as u32) < point_count.min(MAX_POINT_LIGHTS) {
+        let mut total = Vec3::ZERO;
+        for i in 0..MAX_DIRECTIONAL_LIGHTS as usize {
+            if (i as u32) < directional_count {
+                total += directional_light(directionals[i], material, normal, to_eye);
+            }
+        }
+        for i in 0..MAX_POINT_LIGHTS as usize {
+            if (i as u32) < point_count {
                 total += point_light(points[i], material, frag_pos, normal, eye_pos);
             }
         }
-        for i in 0..4usize {
-            if (i as u32) < spot_count.min(MAX_SPOT_LIGHTS) {
+        for i in 0..MAX_SPOT_LIGHTS as usize {
+            if (i as u32) < spot_count {
                 total += spot_light(spots[i], material, frag_pos, normal, eye_pos);
             }
         }

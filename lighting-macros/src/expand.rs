@@ -232,12 +232,12 @@ fn closure(infos: &[ItemInfo], root: &str) -> Vec<bool> {
 /// Words (u32) a value of `t` takes in a kernel's flat buffers: scalars and
 /// vectors lane by lane, structs as their GPU twin (naga's size, padding
 /// included), arrays outside structs element after element.
-pub fn words(t: &Ty, model: &Model, layouts: &[StructLayout]) -> usize {
+pub fn words(t: &Ty, layouts: &[StructLayout]) -> usize {
     match t {
         Ty::Bool | Ty::I32 | Ty::U32 | Ty::F32 | Ty::IntVar(_) => 1,
         Ty::Vec(n) => *n as usize,
         Ty::Struct(i) => layouts.get(*i).map_or(0, |l| l.size as usize / 4),
-        Ty::Array(e, n) => words(e, model, layouts) * *n as usize,
+        Ty::Array(e, n) => words(e, layouts) * *n as usize,
         Ty::Unit | Ty::Never | Ty::Error => 0,
     }
 }
@@ -307,7 +307,7 @@ impl Place<'_> {
                 let stride = if in_struct {
                     stride_in_struct(e, self.layouts)
                 } else {
-                    words(e, self.model, self.layouts)
+                    words(e, self.layouts)
                 };
                 let elems: Vec<String> = (0..*n as usize)
                     .map(|k| {
@@ -362,7 +362,7 @@ impl Place<'_> {
                 let stride = if in_struct {
                     stride_in_struct(e, self.layouts)
                 } else {
-                    words(e, self.model, self.layouts)
+                    words(e, self.layouts)
                 };
                 for k in 0..*n as usize {
                     let mut eo = start + k * stride;
@@ -415,8 +415,8 @@ fn kernel(
     let base_in = fresh.name("base_in");
     let base_out = fresh.name("base_out");
     let result = fresh.name("result");
-    let words_in: usize = f.params.iter().map(|p| words(&p.ty, model, layouts)).sum();
-    let words_out = words(&f.ret, model, layouts);
+    let words_in: usize = f.params.iter().map(|p| words(&p.ty, layouts)).sum();
+    let words_out = words(&f.ret, layouts);
     shader.push_str(&format!(
         "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
          @group(0) @binding(0) var<storage, read> {input}: array<u32>;\n\
@@ -845,7 +845,7 @@ fn round_trip_shader(
     );
     let n = ROUND_TRIP_ELEMENTS;
     let ty = Ty::Struct(si);
-    let w = words(&ty, model, layouts);
+    let w = words(&ty, layouts);
     text.push_str(&format!(
         "
 @group(0) @binding(0) var<uniform> {u}: array<{name}, {n}>;

@@ -2393,7 +2393,7 @@ impl<'a> FnCx<'a> {
             }
             other => {
                 let n = self.tyname(&other);
-                let hint = match (&other, &*name) {
+                let hint = match (&other, name) {
                     (Ty::Array(_, len), "len") => {
                         format!("; the length is fixed: write `{len}` (or a module `const`)")
                     }

@@ -113,7 +113,7 @@ fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal:
     }
 }
 
-// Evaluates `spot_light` once per invocation: 29 argument word(s) in, 3 result word(s) out.
+// Evaluates `spot_light` once per invocation: 33 argument word(s) in, 3 result word(s) out.
 @group(0) @binding(0) var<storage, read> kernel_in: array<u32>;
 @group(0) @binding(1) var<storage, read_write> kernel_out: array<u32>;
 @group(0) @binding(2) var<uniform> kernel_count: vec4<u32>;
@@ -124,12 +124,12 @@ fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
     if i >= kernel_count.x {
         return;
     }
-    let base_in = i * 29u;
+    let base_in = i * 33u;
     let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]));
-    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 18u]), bitcast<f32>(kernel_in[base_in + 19u]));
-    let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]), bitcast<f32>(kernel_in[base_in + 22u]));
-    let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 23u]), bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]));
-    let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 26u]), bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]));
+    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]));
+    let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]), bitcast<f32>(kernel_in[base_in + 26u]));
+    let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]), bitcast<f32>(kernel_in[base_in + 29u]));
+    let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 30u]), bitcast<f32>(kernel_in[base_in + 31u]), bitcast<f32>(kernel_in[base_in + 32u]));
     let result: vec3<f32> = spot_light(arg_light, arg_material, arg_frag_pos, arg_normal, arg_eye_pos);
     let base_out = i * 3u;
     kernel_out[base_out + 0u] = bitcast<u32>(result.x);

@@ -65,6 +65,8 @@ struct Material {
 const MIN_DISTANCE_SQUARED: f32 = 0.0001f;
 
 // Capacity of the light arrays in one shading call.
+const MAX_DIRECTIONAL_LIGHTS: u32 = 4u;
+
 const MAX_POINT_LIGHTS: u32 = 4u;
 
 const MAX_SPOT_LIGHTS: u32 = 4u;
@@ -179,24 +181,32 @@ fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal:
 }
 
 // Several directional, point and spot lights summed in one call (the
-// course's light arrays; the first `point_count` / `spot_count` entries
-// are used).
-fn shade(directional: DirectionalLight, points: array<PointLight, 4>, point_count: u32, spots: array<SpotLight, 4>, spot_count: u32, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
+// course's light arrays; the first `directional_count` / `point_count` /
+// `spot_count` entries are used).
+fn shade(directionals: array<DirectionalLight, 4>, directional_count: u32, points: array<PointLight, 4>, point_count: u32, spots: array<SpotLight, 4>, spot_count: u32, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
     let to_eye: vec3<f32> = normalize(eye_pos - frag_pos);
-    var total: vec3<f32> = directional_light(directional, material, normal, to_eye);
+    var total: vec3<f32> = vec3<f32>(0.0f, 0.0f, 0.0f);
     {
-        let i_end: u32 = 4u;
+        let i_end: u32 = (MAX_DIRECTIONAL_LIGHTS);
         for (var i: u32 = 0u; i < i_end; i = i + 1u) {
-            if (i) < min(point_count, MAX_POINT_LIGHTS) {
-                total += point_light(points[i], material, frag_pos, normal, eye_pos);
+            if (i) < directional_count {
+                total += directional_light(directionals[i], material, normal, to_eye);
             }
         }
     }
     {
-        let i_1_end: u32 = 4u;
+        let i_1_end: u32 = (MAX_POINT_LIGHTS);
         for (var i_1: u32 = 0u; i_1 < i_1_end; i_1 = i_1 + 1u) {
-            if (i_1) < min(spot_count, MAX_SPOT_LIGHTS) {
-                total += spot_light(spots[i_1], material, frag_pos, normal, eye_pos);
+            if (i_1) < point_count {
+                total += point_light(points[i_1], material, frag_pos, normal, eye_pos);
+            }
+        }
+    }
+    {
+        let i_2_end: u32 = (MAX_SPOT_LIGHTS);
+        for (var i_2: u32 = 0u; i_2 < i_2_end; i_2 = i_2 + 1u) {
+            if (i_2) < spot_count {
+                total += spot_light(spots[i_2], material, frag_pos, normal, eye_pos);
             }
         }
     }

@@ -18,20 +18,20 @@ struct Nested {
 fn round_trip_main() {
     for (var i: u32 = 0u; i < 4u; i = i + 1u) {
         let value = round_trip_uniform[i];
-        let base = (i + 0u) * 5u;
+        let base = (i + 0u) * 12u;
         round_trip_out[base + 0u] = bitcast<u32>(value.head);
-        round_trip_out[base + 1u] = bitcast<u32>(value.inner.v.x);
-        round_trip_out[base + 2u] = bitcast<u32>(value.inner.v.y);
-        round_trip_out[base + 3u] = bitcast<u32>(value.inner.v.z);
-        round_trip_out[base + 4u] = bitcast<u32>(value.tail);
+        round_trip_out[base + 4u] = bitcast<u32>(value.inner.v.x);
+        round_trip_out[base + 5u] = bitcast<u32>(value.inner.v.y);
+        round_trip_out[base + 6u] = bitcast<u32>(value.inner.v.z);
+        round_trip_out[base + 8u] = bitcast<u32>(value.tail);
     }
     for (var i: u32 = 0u; i < 4u; i = i + 1u) {
         let value = round_trip_storage[i];
-        let base = (i + 4u) * 5u;
+        let base = (i + 4u) * 12u;
         round_trip_out[base + 0u] = bitcast<u32>(value.head);
-        round_trip_out[base + 1u] = bitcast<u32>(value.inner.v.x);
-        round_trip_out[base + 2u] = bitcast<u32>(value.inner.v.y);
-        round_trip_out[base + 3u] = bitcast<u32>(value.inner.v.z);
-        round_trip_out[base + 4u] = bitcast<u32>(value.tail);
+        round_trip_out[base + 4u] = bitcast<u32>(value.inner.v.x);
+        round_trip_out[base + 5u] = bitcast<u32>(value.inner.v.y);
+        round_trip_out[base + 6u] = bitcast<u32>(value.inner.v.z);
+        round_trip_out[base + 8u] = bitcast<u32>(value.tail);
     }
 }

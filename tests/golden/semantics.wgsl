@@ -115,7 +115,7 @@ fn while_condition(n: u32) -> u32 {
     var steps: u32 = 0u;
     loop {
         var tmp: u32;
-        if (i % 2u) == 0u {
+        if (i & 1u) == 0u {
             tmp = i + 1u;
         } else {
             tmp = i + 2u;

@@ -347,7 +347,7 @@ pub mod semantics {
     pub fn while_condition(n: u32) -> u32 {
         let mut i = 0u32;
         let mut steps = 0u32;
-        while (if i % 2 == 0 { i + 1 } else { i + 2 }) < n {
+        while (if (i & 1) == 0 { i + 1 } else { i + 2 }) < n {
             i += 1;
             steps += 1;
         }

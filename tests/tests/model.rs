@@ -283,7 +283,7 @@ fn shading_sums_the_light_arrays() {
     };
     let one = shade(
         &Lights {
-            directional: d,
+            directionals: vec![d],
             points: vec![p],
             spots: vec![],
         },
@@ -291,7 +291,7 @@ fn shading_sums_the_light_arrays() {
     );
     let six = shade(
         &Lights {
-            directional: d,
+            directionals: vec![d],
             points: vec![p; 6],
             spots: vec![],
         },
@@ -300,6 +300,19 @@ fn shading_sums_the_light_arrays() {
     assert!(close(one.x, 1.1, 1e-6), "{one}");
     assert!(close(six.x, 6.1, 1e-5), "{six}");
     assert!(close(six.y, 0.1, 1e-6), "{six}");
+    // Several directional lights: five (two calls of the model's `shade`)
+    // give five times the ambient term.
+    let five = shade(
+        &Lights {
+            directionals: vec![d; 5],
+            points: vec![p],
+            spots: vec![],
+        },
+        &f,
+    );
+    assert!(close(five.x, 1.5, 1e-6), "{five}");
+    assert!(close(five.y, 0.5, 1e-6), "{five}");
+    assert_eq!(shade(&Lights::default(), &f), Vec3::ZERO);
 }
 
 fn coeffs() -> impl Strategy<Value = (f32, f32, f32)> {
