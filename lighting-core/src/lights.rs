@@ -30,6 +30,8 @@ pub enum LightError {
     RangeBeyondPresets { range: f32, largest: f32 },
     /// A range must be positive.
     RangeNotPositive { value: f32 },
+    /// A cull threshold must be positive (the attenuation never reaches 0).
+    ThresholdNotPositive { value: f32 },
     /// The attenuation exceeds 1 near the light (constant below 1): the
     /// light would be up to `gain` times brighter than its colour.
     Amplifies { constant: f32, gain: f32 },
@@ -59,6 +61,10 @@ impl std::fmt::Display for LightError {
                 "no Ogre3D preset covers range {range}; the largest is {largest} (use Attenuation::ogre_fit for any range)"
             ),
             LightError::RangeNotPositive { value } => write!(f, "`range` is {value}; it must be > 0"),
+            LightError::ThresholdNotPositive { value } => write!(
+                f,
+                "`threshold` is {value}; it must be > 0 (the attenuation approaches 0 but never reaches it)"
+            ),
             LightError::Amplifies { constant, gain } => write!(
                 f,
                 "`constant` is {constant}: below 1 the denominator drops under 1 near the light, which then shines up to \
@@ -189,10 +195,29 @@ impl Attenuation {
         Attenuation::new(1.0, 4.5 / range, 75.0 / (range * range))
     }
 
-    /// The distance at which the attenuation falls to `threshold` (the model's
-    /// `cull_radius`, free of cancellation).
-    pub fn cull_radius(&self, threshold: f32) -> f32 {
-        light::cull_radius(self.constant, self.linear, self.quadratic, threshold)
+    /// The distance at which the attenuation falls to `threshold`, for
+    /// culling and light ranges: the model's `cull_radius`, evaluated by its
+    /// f64 twin so that no input cancels, rounded once to f32. Zero when the
+    /// light never reaches `threshold`.
+    ///
+    /// ```
+    /// use lighting_core::{ogre, LightError};
+    /// let a = ogre::RANGE_50.attenuation;
+    /// let r = a.cull_radius(1.0 / 255.0).unwrap();
+    /// assert!((a.at(r) - 1.0 / 255.0).abs() < 1e-6);
+    /// assert!(matches!(a.cull_radius(0.0), Err(LightError::ThresholdNotPositive { .. })));
+    /// ```
+    pub fn cull_radius(&self, threshold: f32) -> Result<f32, LightError> {
+        finite("threshold", threshold)?;
+        if threshold <= 0.0 {
+            return Err(LightError::ThresholdNotPositive { value: threshold });
+        }
+        Ok(light::f64::cull_radius(
+            self.constant as f64,
+            self.linear as f64,
+            self.quadratic as f64,
+            threshold as f64,
+        ) as f32)
     }
 }
 

@@ -379,11 +379,14 @@ pub mod light {
 
     /// The distance at which the lecture's attenuation falls to `threshold`:
     /// the positive root of `q d^2 + l d + (c - 1/threshold) = 0`, written
-    /// `2 k / (l + sqrt(l^2 + 4 q k))` with `k = 1/threshold - c` so that
-    /// nothing cancels and `q = 0` needs no special case. Zero when the light
-    /// never reaches `threshold` (`1/c <= threshold`).
+    /// `2 k / (l + sqrt(l^2 + 4 q k))` so that the quadratic formula's
+    /// `-l + sqrt(...)` never cancels and `q = 0` needs no special case, with
+    /// `k = (1 - c t) / t` from one fused multiply-add, exact where `c t` is
+    /// close to 1 (on the CPU always; WGSL allows an unfused `fma`, which the
+    /// bound analysis accounts for). Zero when the light never reaches
+    /// `threshold` (`1/c <= threshold`).
     pub fn cull_radius(constant: f32, linear: f32, quadratic: f32, threshold: f32) -> f32 {
-        let k = 1.0 / threshold - constant;
+        let k = (-constant).mul_add(threshold, 1.0) / threshold;
         if k <= 0.0 {
             return 0.0;
         }

@@ -258,8 +258,33 @@ fn cull_radius_by_hand() {
     assert!(close(light::cull_radius(1.0, 0.5, 0.0, 0.01), 198.0, 1e-6));
     // never reaches the threshold
     assert_eq!(light::cull_radius(1.0, 0.5, 0.5, 2.0), 0.0);
-    let r = ogre::RANGE_50.attenuation.cull_radius(1.0 / 255.0);
+    let r = ogre::RANGE_50.attenuation.cull_radius(1.0 / 255.0).unwrap();
     assert!(close(ogre::RANGE_50.attenuation.at(r), 1.0 / 255.0, 1e-5));
+    // Threshold next to 1/c: `1/t - c` would cancel; the fused form does not.
+    // c = 1, t = 1 - 2^-20: k = 2^-20 / t exactly, so with l = 1, q = 0 the
+    // radius is k itself, to the rounding of the last division.
+    let t = 1.0 - 2f32.powi(-20);
+    let exact = (2f64.powi(-20)) / t as f64;
+    let r = light::cull_radius(1.0, 1.0, 0.0, t);
+    assert!(
+        ((r as f64 - exact) / exact).abs() <= 4.0 * f32::EPSILON as f64,
+        "{r} vs {exact}"
+    );
+    let a = Attenuation::new(1.0, 1.0, 0.0).unwrap();
+    assert_eq!(a.cull_radius(t).unwrap(), exact as f32);
+    for bad in [0.0, -1.0] {
+        assert_eq!(
+            a.cull_radius(bad),
+            Err(LightError::ThresholdNotPositive { value: bad })
+        );
+    }
+    assert!(matches!(
+        a.cull_radius(f32::NAN),
+        Err(LightError::NonFinite {
+            parameter: "threshold",
+            ..
+        })
+    ));
 }
 
 #[test]
@@ -371,12 +396,20 @@ proptest! {
     fn cull_radius_round_trips((c, l, q) in coeffs(), t in 1.0e-4f32..0.5) {
         prop_assume!(l > 1.0e-3 || q > 1.0e-3);
         let r = light::cull_radius(c, l, q, t);
-        if 1.0 / t <= c {
+        let (c64, l64, q64, t64) = (c as f64, l as f64, q as f64, t as f64);
+        if 1.0 / t64 <= c64 {
             prop_assert_eq!(r, 0.0);
         } else {
-            let back = light::attenuation(r, c, l, q);
-            // f32 evaluation at the f32 radius: a few ULPs of both.
-            prop_assert!(((back - t) / t).abs() < 1.0e-5, "radius {r}: attenuation {back} vs threshold {t}");
+            // In f64 the radius gives back the threshold: about 10 roundings
+            // in `cull_radius` and 6 in `attenuation`, each 2^-53 relative,
+            // the attenuation's sensitivity to the radius at most 2:
+            // (2 * 10 + 6) * 2^-53 = 13 EPS < 16 EPS.
+            let r64 = light::f64::cull_radius(c64, l64, q64, t64);
+            let back = light::f64::attenuation(r64, c64, l64, q64);
+            prop_assert!(((back - t64) / t64).abs() <= 16.0 * f64::EPSILON, "{back} vs {t64}");
+            // The f32 radius is within its derived bound of the f64 one.
+            let s = lighting_core::parity::check_cpu(&light::kernels::cull_radius, &[(c, l, q, t)]);
+            prop_assert_eq!(s.outside_bound, 0, "radius {} vs {}: {:?}", r, r64, s);
         }
     }
 }
