@@ -757,8 +757,13 @@ macro_rules! bvec {
                 cpu.zip(gpu, |c, g| B { eg: g.eg, ..c })
             }
             pub fn normalize_or_zero(self) -> $name {
-                let rcp = self.length().recip();
-                if rcp.v.is_finite() && rcp > B::exact(0.0) { self * rcp } else { $name::ZERO }
+                // As the WGSL helper decides: on a normal, finite length.
+                let l = self.length();
+                if l >= B::exact(f32::MIN_POSITIVE as f64) && l <= B::exact(f32::MAX as f64) {
+                    self * l.recip()
+                } else {
+                    $name::ZERO
+                }
             }
             pub fn lerp(self, o: $name, s: B) -> $name { self * (B::exact(1.0) - s) + o * s }
             pub fn reflect(self, n: $name) -> $name { self - B::exact(2.0) * self.dot(n) * n }

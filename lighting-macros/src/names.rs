@@ -442,8 +442,9 @@ impl Helper {
                 let t = vec_ty(n);
                 format!(
                     "// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.\n\
-                     fn {name}(v: {t}) -> {t} {{\n    let r = 1.0f / length(v);\n    \
-                     return select({t}(0.0f), v * r, r > 0.0f && r <= 3.40282347e38f);\n}}\n"
+                     // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.\n\
+                     fn {name}(v: {t}) -> {t} {{\n    let l = length(v);\n    \
+                     return select({t}(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);\n}}\n"
                 )
             }
             Helper::LengthSquared(n) => {

@@ -1,9 +1,10 @@
 // WGSL of light model `light`, generated from its Rust source by #[light_model].
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
+// Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
-    let r = 1.0f / length(v);
-    return select(vec3<f32>(0.0f), v * r, r > 0.0f && r <= 3.40282347e38f);
+    let l = length(v);
+    return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
 }
 
 // glam `distance_squared`: |a - b|^2.
@@ -300,11 +301,14 @@ fn spot_light_stable(light: SpotLight, material: Material, frag_pos: vec3<f32>, 
 
 // The distance at which the lecture's attenuation falls to `threshold`:
 // the positive root of `q d^2 + l d + (c - 1/threshold) = 0`, written
-// `2 k / (l + sqrt(l^2 + 4 q k))` with `k = 1/threshold - c` so that
-// nothing cancels and `q = 0` needs no special case. Zero when the light
-// never reaches `threshold` (`1/c <= threshold`).
+// `2 k / (l + sqrt(l^2 + 4 q k))` so that the quadratic formula's
+// `-l + sqrt(...)` never cancels and `q = 0` needs no special case, with
+// `k = (1 - c t) / t` from one fused multiply-add, exact where `c t` is
+// close to 1 (on the CPU always; WGSL allows an unfused `fma`, which the
+// bound analysis accounts for). Zero when the light never reaches
+// `threshold` (`1/c <= threshold`).
 fn cull_radius(constant: f32, linear: f32, quadratic: f32, threshold: f32) -> f32 {
-    let k: f32 = (1.0f / threshold) - constant;
+    let k: f32 = fma(-constant, threshold, 1.0f) / threshold;
     if k <= 0.0f {
         return 0.0f;
     }

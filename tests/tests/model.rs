@@ -110,7 +110,12 @@ fn point_light_by_hand() {
     assert!(close(stable.x, 0.5, 1e-6), "{stable}");
     // the light exactly at the fragment: the lecture's form divides 0 by 0, the stable one stays finite
     let at = light::point_light(p, m, p.position, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
-    assert!(!at.is_finite() || at == Vec3::ZERO || at.x.is_finite());
+    // normalize(0) is NaN, and Rust's `f32::max(NaN, 0.0)` is 0: on the CPU
+    // the diffuse and specular terms vanish (ambient is 0 here). WGSL leaves
+    // `max(NaN, 0)` indeterminate, so the parity suite counts this input as
+    // out of domain for the lecture's form.
+    assert_eq!(at, Vec3::ZERO);
+    assert!(light::safe_normalize(Vec3::ZERO) == Vec3::ZERO);
     let safe = light::point_light_stable(p, m, p.position, Vec3::Y, Vec3::new(0.0, 5.0, 0.0));
     assert!(safe.is_finite(), "{safe}");
 }

@@ -117,11 +117,19 @@ fn powi_is_square_and_multiply() {
     assert_eq!(cpu[5], 1.0);
     if let Some(ctx) = gpu() {
         // The WGSL helper repeats compiler-rt's loop, multiplication by
-        // multiplication (each correctly rounded): the results agree exactly.
+        // multiplication (each correctly rounded): for n >= 0 the results
+        // agree exactly.
+        let (pos, neg): (Vec<(f32, i32)>, Vec<(f32, i32)>) =
+            cases.iter().partition(|&&(_, n)| n >= 0);
+        let cpu_pos: Vec<f32> = pos.iter().map(|&(x, n)| s::powi(x, n)).collect();
         assert_eq!(
-            bits(&ctx.eval(s::kernels::powi, &cases).unwrap()),
-            bits(&cpu)
+            bits(&ctx.eval(s::kernels::powi, &pos).unwrap()),
+            bits(&cpu_pos)
         );
+        // For n < 0 the last step is WGSL's division: within its 2.5 ULP.
+        parity::check(&ctx, s::kernels::powi, &neg)
+            .unwrap()
+            .assert_within_bounds();
     }
 }
 
@@ -178,6 +186,42 @@ fn min_and_clamp_agree_for_ordered_inputs() {
         assert_eq!(ctx.eval(s::kernels::min, &mins).unwrap(), m);
         let c: Vec<f32> = clamps.iter().map(|&(a, b, c)| s::clamp(a, b, c)).collect();
         assert_eq!(ctx.eval(s::kernels::clamp, &clamps).unwrap(), c);
+    }
+}
+
+#[test]
+fn nan_in_min_max_clamp_follows_rust_on_the_cpu() {
+    // Rust: min/max return the other operand; clamp of NaN is NaN. WGSL leaves
+    // all of these indeterminate (finite math), so only the CPU is asserted.
+    assert_eq!(s::min(f32::NAN, 1.0), 1.0);
+    assert_eq!(s::min(1.0, f32::NAN), 1.0);
+    assert!(s::clamp(f32::NAN, 0.0, 1.0).is_nan());
+    assert!(s::signum(f32::NAN).is_nan());
+    assert_eq!(s::to_i32(f32::NAN), 0);
+    assert_eq!(s::to_u32(f32::NAN), 0);
+}
+
+#[test]
+#[should_panic(expected = "min > max")]
+fn clamp_with_min_above_max_panics_on_the_cpu_as_in_rust() {
+    // Rust has no value here (SEMANTICS.md: impossible to agree).
+    let _ = s::clamp(0.5, 1.0, 0.0);
+}
+
+#[test]
+fn float_remainder_with_a_huge_quotient_is_reported_not_bounded() {
+    let cases = [(1.0e10f32, 3.0f32), (7.5, 2.0)];
+    // Rust's % is exact: 1e10 = 3 * 3333333333 + 1.
+    assert_eq!(s::rem(1.0e10, 3.0), 1.0);
+    assert_eq!(s::rem(7.5, 2.0), 1.5);
+    if let Some(ctx) = gpu() {
+        let r = parity::check(&ctx, s::kernels::rem, &cases).unwrap();
+        println!("{r}");
+        // a / b = 3.3e9 carries 2.5 ULP (about 640): trunc(a / b) is not
+        // determined, so that input is ambiguous; the other is bounded.
+        assert_eq!(r.ambiguous, 1, "{r}");
+        assert_eq!(r.bounded, 1, "{r}");
+        r.assert_within_bounds();
     }
 }
 
