@@ -563,6 +563,59 @@ fn emit(
         "The WGSL of light model `{mod_name}`: every item translated from its Rust source, \
          parsed and validated by naga at compile time."
     );
+    // A user item that takes a generated name has its own error already; the
+    // generated item is left out so rustc adds no duplicate-name error.
+    let user_names: Vec<String> = items.iter().filter_map(item_name).collect();
+    let unless_taken = |name: &str, tokens: TokenStream| {
+        if user_names.iter().any(|n| n == name) {
+            quote!()
+        } else {
+            tokens
+        }
+    };
+    let wgsl_item = unless_taken(
+        "WGSL",
+        quote! {
+            #[doc = #doc_wgsl]
+            pub const WGSL: &str = #wgsl;
+        },
+    );
+    let table = unless_taken("ITEMS", table);
+    let structs = unless_taken("gpu", structs);
+    let f64_item = unless_taken(
+        "f64",
+        quote! {
+            /// The f64 twin of every item (`f32 -> f64`, `VecN -> DVecN`): the
+            /// reference for accuracy measurements.
+            #[allow(dead_code, unused_imports, unused_mut, unused_variables, clippy::all, clippy::pedantic)]
+            pub mod f64 {
+                #(#twin_items)*
+            }
+        },
+    );
+    let bound_item = unless_taken(
+        "__bound",
+        quote! {
+            /// The error-bound twin of every item (see `lighting_core::bound`):
+            /// first-order bounds on the CPU, GPU and f64 errors of each result.
+            #[doc(hidden)]
+            #[allow(dead_code, unused_imports, unused_mut, unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            pub mod __bound {
+                #(#bound_items)*
+            }
+        },
+    );
+    let kernels_item = unless_taken(
+        "kernels",
+        quote! {
+            /// One descriptor per function: its compute-shader wrapper, its CPU
+            /// function and its f64 twin, for evaluation on a GPU.
+            #[allow(non_upper_case_globals, clippy::all)]
+            pub mod kernels {
+                #kernels
+            }
+        },
+    );
     quote! {
         #(#attrs)*
         #vis #unsafety mod #ident {
@@ -571,36 +624,36 @@ fn emit(
 
             #compile_errors
 
-            #[doc = #doc_wgsl]
-            pub const WGSL: &str = #wgsl;
+            #wgsl_item
 
             #table
 
             #structs
 
-            /// The f64 twin of every item (`f32 -> f64`, `VecN -> DVecN`): the
-            /// reference for accuracy measurements.
-            #[allow(dead_code, unused_imports, unused_mut, unused_variables, clippy::all, clippy::pedantic)]
-            pub mod f64 {
-                #(#twin_items)*
-            }
+            #f64_item
 
-            /// The error-bound twin of every item (see `lighting_core::bound`):
-            /// first-order bounds on the CPU, GPU and f64 errors of each result.
-            #[doc(hidden)]
-            #[allow(dead_code, unused_imports, unused_mut, unused_variables, unused_parens, clippy::all, clippy::pedantic)]
-            pub mod __bound {
-                #(#bound_items)*
-            }
+            #bound_item
 
-            /// One descriptor per function: its compute-shader wrapper, its CPU
-            /// function and its f64 twin, for evaluation on a GPU.
-            #[allow(non_upper_case_globals, clippy::all)]
-            pub mod kernels {
-                #kernels
-            }
+            #kernels_item
         }
     }
+}
+
+/// The name an item defines in its module, if it has one.
+fn item_name(i: &syn::Item) -> Option<String> {
+    let id = match i {
+        syn::Item::Const(c) => &c.ident,
+        syn::Item::Fn(f) => &f.sig.ident,
+        syn::Item::Struct(s) => &s.ident,
+        syn::Item::Mod(m) => &m.ident,
+        syn::Item::Static(s) => &s.ident,
+        syn::Item::Enum(e) => &e.ident,
+        syn::Item::Type(t) => &t.ident,
+        syn::Item::Trait(t) => &t.ident,
+        syn::Item::Union(u) => &u.ident,
+        _ => return None,
+    };
+    Some(id.to_string())
 }
 
 /// GPU twins of the structs (`gpu::Name`), their `GpuStruct` and `GpuValue`

@@ -216,6 +216,9 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     model
 }
 
+/// The longest array a light model may declare.
+const MAX_ARRAY_LEN: u32 = 1024;
+
 fn reject_item(item: &syn::Item, errors: &mut Errors) {
     let (what, hint) = match item {
         syn::Item::Static(_) => (
@@ -457,11 +460,15 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                 _ => None,
             };
             match n {
-                Some(n) if n > 0 => Ty::Array(Box::new(elem), n),
+                Some(n) if n > 0 && n <= MAX_ARRAY_LEN => Ty::Array(Box::new(elem), n),
                 _ => {
                     errors.at(
                         Sp::of(&a.len),
-                        "the length of an array in a light model must be a positive integer literal",
+                        format!(
+                            "the length of an array in a light model must be an integer literal \
+                             from 1 to {MAX_ARRAY_LEN} (arrays are passed by value, element by element); \
+                             for more lights use a storage buffer (`lighting_core::buffers`)"
+                        ),
                     );
                     Ty::Error
                 }
@@ -590,20 +597,6 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
             }
         }
     }
-    let missing: Vec<&str> = ["Clone", "Copy", "Debug"]
-        .into_iter()
-        .filter(|d| !derived.iter().any(|x| x == d))
-        .collect();
-    if !missing.is_empty() {
-        errors.at(
-            Sp::of(&s.ident),
-            format!(
-                "a light-model struct must derive Clone, Copy and Debug (missing: {}); add \
-                 `#[derive(Clone, Copy, Debug)]`",
-                missing.join(", ")
-            ),
-        );
-    }
     if !s.generics.params.is_empty() {
         errors.at(
             Sp::of(&s.generics),
@@ -612,11 +605,26 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
     }
     let mut fields = Vec::new();
     let mut structs = BTreeSet::new();
+    let before = errors.count();
     match &s.fields {
         syn::Fields::Named(named) => {
+            // A type parameter is reported once, at the generics.
+            let generic: Vec<String> = s
+                .generics
+                .type_params()
+                .map(|p| p.ident.to_string())
+                .collect();
             for f in &named.named {
                 check_attrs(&f.attrs, errors);
-                let ty = lower_type(&f.ty, cx, errors, TypeUse::Field);
+                let is_param = matches!(&f.ty, syn::Type::Path(p)
+                    if p.qself.is_none()
+                        && p.path.segments.len() == 1
+                        && generic.contains(&p.path.segments[0].ident.to_string()));
+                let ty = if is_param {
+                    Ty::Error
+                } else {
+                    lower_type(&f.ty, cx, errors, TypeUse::Field)
+                };
                 collect_struct_refs(&ty, &mut structs);
                 let name = f.ident.as_ref().map(|i| i.to_string()).unwrap_or_default();
                 fields.push(Field {
@@ -641,6 +649,22 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
             Sp::of(&s.ident),
             "unit structs are not supported in a light model (WGSL has no empty structs); give it a named field",
         ),
+    }
+    let missing: Vec<&str> = ["Clone", "Copy", "Debug"]
+        .into_iter()
+        .filter(|d| !derived.iter().any(|x| x == d))
+        .collect();
+    // A field that cannot go to the GPU has its own error; `Copy` could not be
+    // derived for it anyway.
+    if !missing.is_empty() && errors.count() == before {
+        errors.at(
+            Sp::of(&s.ident),
+            format!(
+                "a light-model struct must derive Clone, Copy and Debug (missing: {}); add \
+                 `#[derive(Clone, Copy, Debug)]`",
+                missing.join(", ")
+            ),
+        );
     }
     let name = s.ident.to_string();
     Struct {
@@ -1366,8 +1390,8 @@ impl<'a> FnCx<'a> {
                     syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) => i.base10_parse::<u32>().ok(),
                     _ => None,
                 };
-                let Some(n) = n.filter(|n| *n > 0 && *n <= 1024) else {
-                    return self.err(Sp::of(&r.len), "the length of `[x; N]` must be an integer literal from 1 to 1024");
+                let Some(n) = n.filter(|n| *n > 0 && *n <= MAX_ARRAY_LEN) else {
+                    return self.err(Sp::of(&r.len), format!("the length of `[x; N]` must be an integer literal from 1 to {MAX_ARRAY_LEN}"));
                 };
                 let elem_ty = match expected.map(|t| self.resolve(t)) {
                     Some(Ty::Array(e, _)) => Some(*e),

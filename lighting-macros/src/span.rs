@@ -76,6 +76,13 @@ impl Errors {
         self.errors.is_none()
     }
 
+    /// How many errors were collected.
+    pub fn count(&self) -> usize {
+        self.errors
+            .as_ref()
+            .map_or(0, |e| e.clone().into_iter().count())
+    }
+
     pub fn into_error(self) -> Option<syn::Error> {
         self.errors
     }

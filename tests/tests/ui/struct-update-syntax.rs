@@ -4,7 +4,7 @@ use lighting_core::light_model;
 mod m {
     use lighting_core::glam::Vec3;
 
-    #[derive(Clone, Copy)]
+    #[derive(Clone, Copy, Debug)]
     pub struct Light {
         pub position: Vec3,
         pub intensity: f32,
