@@ -31,6 +31,9 @@ mod span;
 mod twin;
 mod valid;
 
+#[cfg(test)]
+mod fuzz;
+
 use proc_macro::TokenStream;
 
 /// Translates an inline module of light-model functions to WGSL, validated by
