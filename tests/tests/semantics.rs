@@ -119,8 +119,8 @@ fn powi_is_square_and_multiply() {
         // The WGSL helper repeats compiler-rt's loop, multiplication by
         // multiplication (each correctly rounded): for n >= 0 the results
         // agree exactly.
-        let (pos, neg): (Vec<(f32, i32)>, Vec<(f32, i32)>) =
-            cases.iter().partition(|&&(_, n)| n >= 0);
+        let pos: Vec<(f32, i32)> = cases.iter().copied().filter(|&(_, n)| n >= 0).collect();
+        let neg: Vec<(f32, i32)> = cases.iter().copied().filter(|&(_, n)| n < 0).collect();
         let cpu_pos: Vec<f32> = pos.iter().map(|&(x, n)| s::powi(x, n)).collect();
         assert_eq!(
             bits(&ctx.eval(s::kernels::powi, &pos).unwrap()),
