@@ -84,6 +84,13 @@ pub fn uniform_array_bytes<T: GpuStruct>(
 }
 
 /// The bytes of a runtime-sized `array<T>` for a storage buffer.
+///
+/// ```
+/// use lighting_core::{buffers, glam::Vec3, light::PointLight, ogre};
+/// let p = PointLight::new(Vec3::ONE, 0.1, Vec3::ZERO, 1.0, ogre::RANGE_20.attenuation).unwrap();
+/// let bytes = buffers::storage_array_bytes(&[p; 3]);
+/// assert_eq!(bytes.len(), 3 * buffers::stride::<PointLight>());
+/// ```
 pub fn storage_array_bytes<T: GpuStruct>(lights: &[T]) -> Vec<u8> {
     let mut out = Vec::with_capacity(lights.len() * stride::<T>());
     for l in lights {
@@ -106,6 +113,14 @@ pub fn uniform_array_wgsl<T: GpuStruct>(
 }
 
 /// `@group(g) @binding(b) var<storage, read> name: array<T>;`
+///
+/// ```
+/// use lighting_core::{buffers, light::SpotLight};
+/// assert_eq!(
+///     buffers::storage_array_wgsl::<SpotLight>(1, 0, "spots"),
+///     "@group(1) @binding(0) var<storage, read> spots: array<SpotLight>;"
+/// );
+/// ```
 pub fn storage_array_wgsl<T: GpuStruct>(group: u32, binding: u32, name: &str) -> String {
     format!(
         "@group({group}) @binding({binding}) var<storage, read> {name}: array<{}>;",

@@ -400,7 +400,20 @@ impl GpuContext {
         Ok(pipeline)
     }
 
-    /// Evaluates `kernel` once per argument tuple, on the GPU.
+    /// Evaluates `kernel` once per argument tuple, on the GPU: the arguments
+    /// go to a storage buffer (structs as their GPU twins), the kernel's
+    /// compute shader calls the function once per tuple, the results come
+    /// back in order. Batches larger than one dispatch are split.
+    ///
+    /// ```no_run
+    /// use lighting_core::{gpu::GpuContext, light};
+    /// let ctx = GpuContext::new()?;
+    /// let d: Vec<(f32, f32, f32, f32)> = (0..8).map(|i| (i as f32, 1.0, 0.09, 0.032)).collect();
+    /// let gpu = ctx.eval(light::kernels::attenuation, &d)?;
+    /// assert_eq!(gpu.len(), 8);
+    /// assert_eq!(gpu[0], 1.0);
+    /// # Ok::<(), lighting_core::gpu::GpuError>(())
+    /// ```
     pub fn eval<K: KernelRef>(&self, kernel: K, args: &[K::Args]) -> Result<Vec<K::Out>, GpuError> {
         let k = kernel.kernel();
         let name = format!("{}::{}", k.module, k.name);
@@ -554,6 +567,19 @@ impl GpuContext {
     /// element to a flat buffer, and returns the words read from the uniform
     /// copy and from the storage copy. Each must equal the values' own
     /// [`GpuValue::write_words`] lanes.
+    ///
+    /// ```no_run
+    /// use lighting_core::{glam::Vec3, gpu::GpuContext, light::PointLight, ogre, GpuValue};
+    /// let ctx = GpuContext::new()?;
+    /// let p = PointLight::new(Vec3::ONE, 0.1, Vec3::new(1.0, 2.0, 3.0), 1.0, ogre::RANGE_50.attenuation).unwrap();
+    /// let lights = [p; 4];
+    /// let (uniform, storage) = ctx.round_trip(&lights)?;
+    /// let mut expected = Vec::new();
+    /// for l in &lights { l.write_words(&mut expected); }
+    /// assert_eq!(uniform, expected);
+    /// assert_eq!(storage, expected);
+    /// # Ok::<(), lighting_core::gpu::GpuError>(())
+    /// ```
     pub fn round_trip<T: crate::GpuStruct + GpuValue>(
         &self,
         values: &[T; 4],

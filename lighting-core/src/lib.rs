@@ -86,3 +86,8 @@ pub trait GpuStruct {
 pub mod __private {
     pub use bytemuck;
 }
+
+/// The README's usage example, compiled as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeDoctests;

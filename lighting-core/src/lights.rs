@@ -181,12 +181,27 @@ impl Attenuation {
     }
 
     /// The attenuation at `distance` (the model's own function).
+    ///
+    /// ```
+    /// use lighting_core::Attenuation;
+    /// let a = Attenuation::new(1.0, 0.5, 0.25).unwrap();
+    /// assert_eq!(a.at(2.0), 1.0 / (0.25 * 4.0 + 0.5 * 2.0 + 1.0));
+    /// ```
     pub fn at(&self, distance: f32) -> f32 {
         light::attenuation(distance, self.constant, self.linear, self.quadratic)
     }
 
     /// Ogre3D's fit for any range: `1 / (1 + 4.5 x + 75 x^2)` with
     /// `x = d / range`, which every row of the Ogre table follows.
+    ///
+    /// ```
+    /// use lighting_core::{ogre, Attenuation};
+    /// let fit = Attenuation::ogre_fit(50.0).unwrap();
+    /// // The table's row for range 50 is (1, 0.09, 0.032): the fit gives 0.09 and 0.03.
+    /// assert!((fit.linear - ogre::RANGE_50.attenuation.linear).abs() < 1e-6);
+    /// assert!((fit.quadratic - 0.03).abs() < 1e-6);
+    /// assert!(Attenuation::ogre_fit(-1.0).is_err());
+    /// ```
     pub fn ogre_fit(range: f32) -> Result<Attenuation, LightError> {
         finite("range", range)?;
         if range <= 0.0 {
@@ -349,6 +364,17 @@ impl SmoothCone {
     /// Smallest `cos_inner - cos_outer` the scale divides by (Bevy's 1e-4).
     pub const MIN_DIFFERENCE: f64 = 1.0e-4;
 
+    /// The cone from its inner and outer half-angles in degrees, each in
+    /// (0, 90], inner no wider than outer.
+    ///
+    /// ```
+    /// use lighting_core::{light, SmoothCone};
+    /// let c = SmoothCone::from_degrees(20.0, 30.0).unwrap();
+    /// let cos_outer = 30f32.to_radians().cos();
+    /// assert!(light::smooth_cone(cos_outer, c.scale, c.offset).abs() < 1e-5);
+    /// assert_eq!(light::smooth_cone(1.0, c.scale, c.offset), 1.0);
+    /// assert!(SmoothCone::from_degrees(40.0, 30.0).is_err());
+    /// ```
     pub fn from_degrees(inner_degrees: f64, outer_degrees: f64) -> Result<SmoothCone, LightError> {
         for (p, v) in [("inner", inner_degrees), ("outer", outer_degrees)] {
             if !v.is_finite() || !(0.0..=90.0).contains(&v) || (p == "outer" && v == 0.0) {
@@ -434,7 +460,16 @@ impl PointLight {
         })
     }
 
-    /// The same light with its attenuation clamped to at most 1.
+    /// The same light with its attenuation clamped to at most 1 (the
+    /// lecture's amplification switched off).
+    ///
+    /// ```
+    /// use lighting_core::{glam::Vec3, light::{self, PointLight}, Attenuation};
+    /// let bright = Attenuation::new(0.25, 0.0, 1.0).unwrap(); // up to 4x near the light
+    /// let p = PointLight::new(Vec3::ONE, 0.0, Vec3::ZERO, 1.0, bright).unwrap().clamped();
+    /// assert_eq!(p.clamp_to_one, 1);
+    /// assert_eq!(light::attenuation_clamped(0.1, p.constant, p.linear, p.quadratic), 1.0);
+    /// ```
     pub fn clamped(mut self) -> Self {
         self.clamp_to_one = 1;
         self
@@ -474,6 +509,17 @@ impl SpotLight {
 }
 
 impl Material {
+    /// A Phong material: specular intensity and shininess, both finite and
+    /// not negative.
+    ///
+    /// ```
+    /// use lighting_core::{light::Material, LightError};
+    /// assert!(Material::new(0.5, 32.0).is_ok());
+    /// assert!(matches!(
+    ///     Material::new(0.5, -1.0),
+    ///     Err(LightError::Negative { parameter: "shininess", .. })
+    /// ));
+    /// ```
     pub fn new(specular_intensity: f32, shininess: f32) -> Result<Self, LightError> {
         Ok(Material {
             specular_intensity: non_negative("specular_intensity", specular_intensity)?,

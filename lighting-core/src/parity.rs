@@ -159,6 +159,13 @@ impl fmt::Display for ParityReport {
 
 /// Distance between two f32 values in ULPs: their positions in the ordered
 /// sequence of f32 values (so +0 and -0 are 0 apart).
+///
+/// ```
+/// use lighting_core::parity::ulp_distance;
+/// assert_eq!(ulp_distance(1.0, 1.0 + f32::EPSILON), 1);
+/// assert_eq!(ulp_distance(0.0, -0.0), 0);
+/// assert_eq!(ulp_distance(-f32::MIN_POSITIVE, f32::MIN_POSITIVE), 2 * (1 << 23));
+/// ```
 pub fn ulp_distance(a: f32, b: f32) -> u64 {
     fn ordered(x: f32) -> i64 {
         let bits = x.to_bits() as i32 as i64;
@@ -398,6 +405,14 @@ pub fn check<K: KernelRef>(
 
 /// The same measurement without a GPU: CPU f32 against the f64 twin only,
 /// with the CPU bounds. Useful where no adapter exists.
+///
+/// ```
+/// use lighting_core::{domains::{self, Domain}, light, parity};
+/// let args = domains::attenuation(Domain::Stiff, 200);
+/// let s = parity::check_cpu(&light::kernels::attenuation, &args);
+/// assert_eq!(s.outside_bound, 0, "{s:?}");
+/// assert!(s.max_ulp < 16.0);
+/// ```
 pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[A]) -> PairStats {
     let mut acc = Acc::new();
     let (mut cl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::<B>::new());
