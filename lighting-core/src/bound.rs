@@ -126,8 +126,15 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     }
     let u = ulp32(r);
     // Any result may be flushed to zero on the GPU if it is subnormal.
+    // An exact GPU result is `r` itself: flushing loses at most |r| (nothing
+    // for an exact zero); otherwise the GPU's value may be any subnormal.
+    let gpu_exact = prop[1] == 0.0 && gpu_ulps == 0.0;
     let flush = if r.abs() < F32_MIN_NORMAL {
-        r.abs().max(F32_MIN_NORMAL)
+        if gpu_exact {
+            r.abs()
+        } else {
+            r.abs().max(F32_MIN_NORMAL)
+        }
     } else {
         0.0
     };
@@ -512,17 +519,38 @@ impl PartialOrd for B {
     }
 }
 
+/// Rounding of a correctly rounded operation (half an ULP), or none where it
+/// provably has none: each side whose operands carry no error computes the
+/// same exact result `r`, and when `r` (exact in f64: `exact_f64`) is an f32
+/// value, rounding it to f32 (or f64) changes nothing.
+fn half_ulps(a: B, b: B, r: f64, exact_f64: bool) -> [f64; 3] {
+    let fits_f32 = exact_f64 && (r as f32) as f64 == r;
+    let side = |ea: f64, eb: f64, fits: bool| {
+        if ea == 0.0 && eb == 0.0 && fits {
+            0.0
+        } else {
+            0.5
+        }
+    };
+    [
+        side(a.ec, b.ec, fits_f32),
+        side(a.eg, b.eg, fits_f32),
+        side(a.ef, b.ef, exact_f64),
+    ]
+}
+
+/// Whether `x + y` is exact in f64 (Knuth's two-sum error is zero).
+fn sum_is_exact(x: f64, y: f64, r: f64) -> bool {
+    let bb = r - x;
+    (x - (r - bb)) + (y - bb) == 0.0
+}
+
 impl Add for B {
     type Output = B;
     fn add(self, o: B) -> B {
         let r = self.v + o.v;
-        rounded(
-            r,
-            [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef],
-            0.5,
-            0.5,
-            0.5,
-        )
+        let [c, g, f] = half_ulps(self, o, r, sum_is_exact(self.v, o.v, r));
+        rounded(r, [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef], c, g, f)
     }
 }
 
@@ -530,13 +558,8 @@ impl Sub for B {
     type Output = B;
     fn sub(self, o: B) -> B {
         let r = self.v - o.v;
-        rounded(
-            r,
-            [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef],
-            0.5,
-            0.5,
-            0.5,
-        )
+        let [c, g, f] = half_ulps(self, o, r, sum_is_exact(self.v, -o.v, r));
+        rounded(r, [self.ec + o.ec, self.eg + o.eg, self.ef + o.ef], c, g, f)
     }
 }
 
@@ -546,12 +569,15 @@ impl Mul for B {
     fn mul(self, o: B) -> B {
         let r = self.v * o.v;
         let p = |a: f64, b: f64| self.v.abs() * b + o.v.abs() * a + a * b;
+        // The product of two f32 values is exact in f64 (48 significant bits).
+        let f32_operands = (self.v as f32) as f64 == self.v && (o.v as f32) as f64 == o.v;
+        let [c, g, f] = half_ulps(self, o, r, f32_operands);
         rounded(
             r,
             [p(self.ec, o.ec), p(self.eg, o.eg), p(self.ef, o.ef)],
-            0.5,
-            0.5,
-            0.5,
+            c,
+            g,
+            f,
         )
     }
 }
@@ -858,6 +884,26 @@ impl BVec4 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn exact_operations_add_no_rounding() {
+        let a = B::input(3.0e38);
+        let half = B::lit(0.5, 0.5);
+        let h = a * half;
+        assert_eq!((h.ec, h.eg, h.ef), (0.0, 0.0, 0.0));
+        let z = h - h;
+        assert_eq!((z.v, z.ec, z.eg, z.ef), (0.0, 0.0, 0.0, 0.0));
+        // 0.1 * 0.3 is not an f32 value: half an ULP on every side.
+        let p = B::input(0.1) * B::input(0.3);
+        assert!(p.ec > 0.0 && p.eg > 0.0);
+        assert_eq!(p.ef, 0.0); // exact in f64
+                               // 1 + 2^-60 is not exact in f64 either.
+        let s = B::input(1.0) + B::input(2f32.powi(-60));
+        assert!(s.ec > 0.0 && s.ef > 0.0);
+        // An operand that already carries error keeps the rounding term.
+        let q = p * half;
+        assert!(q.ec >= p.ec * 0.5 && q.ec > 0.0);
+    }
 
     #[test]
     fn ulp_of_one_is_epsilon() {

@@ -377,6 +377,23 @@ pub fn rays(d: Domain, n: usize) -> Vec<(Vec3, Vec3)> {
     })
 }
 
+/// Pairs of positions: a scene's, positions over many orders of magnitude,
+/// and, in the extreme domain, the same point twice and coordinates of
+/// opposite sign near `f32::MAX` (where the naive `a - b` overflows).
+pub fn position_pairs(d: Domain, n: usize) -> Vec<(Vec3, Vec3)> {
+    gen(n, 16, |r| {
+        let a = position(r, d);
+        match (d, r.next_u64() % 3) {
+            (Domain::Extreme, 0) => (a, a),
+            (Domain::Extreme, 1) => {
+                let big = r.pick(&[1.0e38, 3.0e38, f32::MAX]);
+                (r.unit_vec() * big, -r.unit_vec() * big)
+            }
+            _ => (a, position(r, d)),
+        }
+    })
+}
+
 pub fn rays_with_cone(d: Domain, n: usize) -> Vec<(Vec3, Vec3, f32)> {
     gen(n, 12, |r| {
         let light = spot_light(r, d);

@@ -24,6 +24,9 @@ pub mod light {
     /// (Frostbite 2014, Filament, Bevy: a light is at least 1 cm away).
     pub const MIN_DISTANCE_SQUARED: f32 = 1.0e-4;
 
+    /// The largest finite f32.
+    pub const F32_MAX: f32 = 3.402_823_5e38;
+
     /// Capacity of the light arrays in one shading call.
     pub const MAX_DIRECTIONAL_LIGHTS: u32 = 4;
     pub const MAX_POINT_LIGHTS: u32 = 4;
@@ -330,8 +333,17 @@ pub mod light {
         }
     }
 
-    /// A point light that is finite for every finite input: safe direction,
-    /// overflow-free distance, Horner denominator, optional clamp.
+    /// Half the difference `(a - b) / 2`, as `a / 2 - b / 2`: never overflows,
+    /// even for coordinates of opposite sign near `f32::MAX`, and exact
+    /// halving keeps the direction of `a - b` (only subnormal halves round).
+    pub fn half_difference(a: Vec3, b: Vec3) -> Vec3 {
+        a * 0.5 - b * 0.5
+    }
+
+    /// A point light that is finite for every finite position, fragment and
+    /// eye (colours and intensities whose products overflow f32 aside): safe
+    /// direction, a distance that cannot overflow (from the half difference,
+    /// saturated at `f32::MAX`), Horner denominator, optional clamp.
     pub fn point_light_stable(
         light: PointLight,
         material: Material,
@@ -339,10 +351,10 @@ pub mod light {
         normal: Vec3,
         eye_pos: Vec3,
     ) -> Vec3 {
-        let to_light_v = light.position - frag_pos;
-        let distance = stable_length(to_light_v);
-        let to_light = safe_normalize(to_light_v);
-        let to_eye = safe_normalize(eye_pos - frag_pos);
+        let half = half_difference(light.position, frag_pos);
+        let distance = (2.0 * stable_length(half)).min(F32_MAX);
+        let to_light = safe_normalize(half);
+        let to_eye = safe_normalize(half_difference(eye_pos, frag_pos));
         let colour = phong(
             light.colour,
             light.ambient_intensity,
@@ -367,7 +379,7 @@ pub mod light {
         normal: Vec3,
         eye_pos: Vec3,
     ) -> Vec3 {
-        let ray = safe_normalize(frag_pos - light.point.position);
+        let ray = safe_normalize(half_difference(frag_pos, light.point.position));
         let inside = hard_cutoff_stable(ray, light.direction, light.one_minus_cos_cutoff);
         if inside > 0.0 {
             let colour = point_light_stable(light.point, material, frag_pos, normal, eye_pos);

@@ -65,6 +65,9 @@ struct Material {
 // (Frostbite 2014, Filament, Bevy: a light is at least 1 cm away).
 const MIN_DISTANCE_SQUARED: f32 = 0.0001f;
 
+// The largest finite f32.
+const F32_MAX: f32 = 3.4028235e38f;
+
 // Capacity of the light arrays in one shading call.
 const MAX_DIRECTIONAL_LIGHTS: u32 = 4u;
 
@@ -272,13 +275,22 @@ fn hard_cutoff_stable(light_to_fragment: vec3<f32>, spot_direction: vec3<f32>, o
     }
 }
 
-// A point light that is finite for every finite input: safe direction,
-// overflow-free distance, Horner denominator, optional clamp.
+// Half the difference `(a - b) / 2`, as `a / 2 - b / 2`: never overflows,
+// even for coordinates of opposite sign near `f32::MAX`, and exact
+// halving keeps the direction of `a - b` (only subnormal halves round).
+fn half_difference(a: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    return (a * 0.5f) - (b * 0.5f);
+}
+
+// A point light that is finite for every finite position, fragment and
+// eye (colours and intensities whose products overflow f32 aside): safe
+// direction, a distance that cannot overflow (from the half difference,
+// saturated at `f32::MAX`), Horner denominator, optional clamp.
 fn point_light_stable(light: PointLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
-    let to_light_v: vec3<f32> = light.position - frag_pos;
-    let distance_: f32 = stable_length(to_light_v);
-    let to_light: vec3<f32> = safe_normalize(to_light_v);
-    let to_eye: vec3<f32> = safe_normalize(eye_pos - frag_pos);
+    let half: vec3<f32> = half_difference(light.position, frag_pos);
+    let distance_: f32 = min(2.0f * stable_length(half), F32_MAX);
+    let to_light: vec3<f32> = safe_normalize(half);
+    let to_eye: vec3<f32> = safe_normalize(half_difference(eye_pos, frag_pos));
     let colour: vec3<f32> = phong(light.colour, light.ambient_intensity, light.diffuse_intensity, to_light, material, normal, to_eye);
     var a: f32 = attenuation_horner(distance_, light.constant, light.linear, light.quadratic);
     if light.clamp_to_one != 0u {
@@ -289,7 +301,7 @@ fn point_light_stable(light: PointLight, material: Material, frag_pos: vec3<f32>
 
 // A spot light with the stable cone test and fade.
 fn spot_light_stable(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal: vec3<f32>, eye_pos: vec3<f32>) -> vec3<f32> {
-    let ray: vec3<f32> = safe_normalize(frag_pos - light.point.position);
+    let ray: vec3<f32> = safe_normalize(half_difference(frag_pos, light.point.position));
     let inside: f32 = hard_cutoff_stable(ray, light.direction, light.one_minus_cos_cutoff);
     if inside > 0.0f {
         let colour: vec3<f32> = point_light_stable(light.point, material, frag_pos, normal, eye_pos);

@@ -20,12 +20,14 @@ fn attenuation_runs_on_the_gpu() {
         .eval(falloff::kernels::attenuation, &args)
         .expect("eval");
     assert_eq!(gpu.len(), args.len());
-    for (a, g) in args.iter().zip(&gpu) {
-        let c = falloff::attenuation(a.0, a.1, a.2, a.3);
-        assert!(
-            (c - g).abs() <= 4.0 * f32::EPSILON * c.abs(),
-            "{a:?}: cpu {c} gpu {g}"
-        );
+    // What the GPU returns is the attenuation: positive, at most 1 / c = 1,
+    // falling with distance (steps of 0.1 change it by far more than the
+    // WGSL error of a few ULPs). The accuracy itself is `parity`'s job, below.
+    for (i, g) in gpu.iter().enumerate() {
+        assert!(*g > 0.0 && *g <= 1.0 + 2.5 * f32::EPSILON, "#{i}: {g}");
+        if i > 0 {
+            assert!(*g < gpu[i - 1], "#{i}: {g} after {}", gpu[i - 1]);
+        }
     }
 }
 

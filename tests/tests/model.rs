@@ -379,22 +379,38 @@ proptest! {
 
     #[test]
     fn stable_variants_are_finite_for_finite_input(
-        // |v| itself must be representable: components up to 1e38 (the naive
-        // `length()` already overflows above 1.07e19).
-        x in -1.0e38f32..1.0e38, y in -1.0e38f32..1.0e38, z in -1.0e38f32..1.0e38,
-        (c, l, q) in coeffs(), d in 0.0f32..3.0e38,
+        // Light, fragment and eye anywhere in f32, independently: differences
+        // of opposite-sign coordinates near f32::MAX overflow the naive forms.
+        p in prop::array::uniform3(-f32::MAX..f32::MAX),
+        f in prop::array::uniform3(-f32::MAX..f32::MAX),
+        e in prop::array::uniform3(-f32::MAX..f32::MAX),
+        (c, l, q) in coeffs(), d in 0.0f32..f32::MAX, t in 1.0e-4f32..0.5,
+        deg in 0.01f64..=90.0,
     ) {
-        let v = Vec3::new(x, y, z);
-        prop_assert!(light::stable_length(v).is_finite());
-        prop_assert!(light::safe_normalize(v).is_finite());
+        let (p, f, e) = (Vec3::from(p), Vec3::from(f), Vec3::from(e));
+        // Finite wherever |v| is (|p / 2| <= sqrt(3) / 2 * f32::MAX).
+        prop_assert!(light::stable_length(p * 0.5).is_finite());
+        prop_assert!(light::safe_normalize(p).is_finite());
         prop_assert!(light::safe_normalize(Vec3::ZERO) == Vec3::ZERO);
-        prop_assert!(light::attenuation_horner(d.min(1.0e18), c, l, q).is_finite());
+        prop_assert!(light::half_difference(p, f).is_finite());
+        prop_assert!(light::attenuation_horner(d, c, l, q).is_finite());
+        prop_assert!(light::attenuation_fma(d, c, l, q).is_finite());
+        prop_assert!(light::cull_radius(c, l, q, t).is_finite());
         prop_assert!(light::inverse_square_windowed(d, 1.0e3).is_finite());
         prop_assert!(light::gltf_range_attenuation(d, 1.0e3).is_finite());
-        let light = PointLight { colour: Vec3::ONE, ambient_intensity: 0.1, position: v, diffuse_intensity: 1.0, constant: c, linear: l, quadratic: q, clamp_to_one: 0 };
+        let point = PointLight { colour: Vec3::ONE, ambient_intensity: 0.1, position: p, diffuse_intensity: 1.0, constant: c, linear: l, quadratic: q, clamp_to_one: 0 };
         let m = Material { specular_intensity: 0.5, shininess: 16.0 };
-        prop_assert!(light::point_light_stable(light, m, v, Vec3::Y, Vec3::ZERO).is_finite());
-        prop_assert!(light::point_light_stable(light, m, Vec3::ZERO, Vec3::Y, Vec3::ONE).is_finite());
+        prop_assert!(light::point_light_stable(point, m, f, Vec3::Y, e).is_finite());
+        prop_assert!(light::point_light_stable(point, m, p, Vec3::Y, e).is_finite());
+        prop_assert!(light::point_light_stable(point, m, f, Vec3::Y, f).is_finite());
+        let spot = SpotLight::new(point, light::safe_normalize(e) + Vec3::X, deg);
+        prop_assume!(spot.is_ok()); // a zero direction is a typed error, tested elsewhere
+        let spot = spot.unwrap();
+        let ray = light::safe_normalize(light::half_difference(f, p));
+        prop_assert!(light::spot_fade_stable(ray, spot.direction, spot.fade_scale).is_finite());
+        prop_assert!(light::hard_cutoff_stable(ray, spot.direction, spot.one_minus_cos_cutoff).is_finite());
+        prop_assert!(light::spot_light_stable(spot, m, f, Vec3::Y, e).is_finite());
+        prop_assert!(light::spot_light_stable(spot, m, p, Vec3::Y, e).is_finite());
     }
 
     #[test]

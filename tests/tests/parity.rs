@@ -65,6 +65,7 @@ macro_rules! with_all_kernels {
             shade => domains::shade,
             stable_length => domains::vectors,
             safe_normalize => domains::vectors,
+            half_difference => domains::position_pairs,
             one_minus_dot => domains::rays,
             spot_fade_stable => domains::rays_with_cone,
             hard_cutoff_stable => domains::rays_with_one_minus_cos,
@@ -106,7 +107,7 @@ macro_rules! suite_cpu {
 fn every_light_model_function_is_within_its_cpu_bound_on_every_domain() {
     let mut reports: Vec<(&str, Domain, parity::PairStats)> = Vec::new();
     with_all_kernels!(suite_cpu!(reports,));
-    assert_eq!(reports.len(), 28 * 3);
+    assert_eq!(reports.len(), 29 * 3);
     let failures: Vec<String> = reports
         .iter()
         .filter(|(_, _, s)| s.outside_bound != 0)
