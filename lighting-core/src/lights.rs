@@ -390,13 +390,11 @@ impl SmoothCone {
                 outer_degrees,
             });
         }
-        let ci = inner_degrees.to_radians().cos();
         let co = outer_degrees.to_radians().cos();
         // cos_inner - cos_outer = 2 sin((o+i)/2) sin((o-i)/2): no cancellation.
         let (i, o) = (inner_degrees.to_radians(), outer_degrees.to_radians());
         let diff = 2.0 * ((o + i) / 2.0).sin() * ((o - i) / 2.0).sin();
         let scale = 1.0 / diff.max(Self::MIN_DIFFERENCE);
-        let _ = ci;
         Ok(SmoothCone {
             scale: scale as f32,
             offset: (-co * scale) as f32,

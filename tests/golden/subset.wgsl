@@ -46,14 +46,39 @@ fn rs_f32_to_u32(x: f32) -> u32 {
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
 // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
+fn rs_normalize_or_zero_vec2(v: vec2<f32>) -> vec2<f32> {
+    let l = length(v);
+    return select(vec2<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
+}
+
+// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
+// Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
     let l = length(v);
     return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
 }
 
+// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
+// Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
+fn rs_normalize_or_zero_vec4(v: vec4<f32>) -> vec4<f32> {
+    let l = length(v);
+    return select(vec4<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
+}
+
+// glam `length_squared`: dot(v, v).
+fn rs_length_squared_vec2(v: vec2<f32>) -> f32 {
+    return dot(v, v);
+}
+
 // glam `length_squared`: dot(v, v).
 fn rs_length_squared_vec3(v: vec3<f32>) -> f32 {
     return dot(v, v);
+}
+
+// glam `distance_squared`: |a - b|^2.
+fn rs_distance_squared_vec2(a: vec2<f32>, b: vec2<f32>) -> f32 {
+    let d = a - b;
+    return dot(d, d);
 }
 
 // glam `distance_squared`: |a - b|^2.
@@ -63,8 +88,25 @@ fn rs_distance_squared_vec3(a: vec3<f32>, b: vec3<f32>) -> f32 {
 }
 
 // glam `lerp`: a * (1 - s) + b * s.
+fn rs_lerp_vec2(a: vec2<f32>, b: vec2<f32>, s: f32) -> vec2<f32> {
+    return a * (1.0f - s) + b * s;
+}
+
+// glam `lerp`: a * (1 - s) + b * s.
 fn rs_lerp_vec3(a: vec3<f32>, b: vec3<f32>, s: f32) -> vec3<f32> {
     return a * (1.0f - s) + b * s;
+}
+
+// glam `lerp`: a * (1 - s) + b * s.
+fn rs_lerp_vec4(a: vec4<f32>, b: vec4<f32>, s: f32) -> vec4<f32> {
+    return a * (1.0f - s) + b * s;
+}
+
+// glam `min_element`: `if a < b { a } else { b }`, folded from the last lane.
+fn rs_min_element_vec2(v: vec2<f32>) -> f32 {
+    var m = v.y;
+    m = select(m, v.x, v.x < m);
+    return m;
 }
 
 // glam `min_element`: `if a < b { a } else { b }`, folded from the last lane.
@@ -75,9 +117,34 @@ fn rs_min_element_vec3(v: vec3<f32>) -> f32 {
     return m;
 }
 
+// glam `min_element`: `if a < b { a } else { b }`, folded from the last lane.
+fn rs_min_element_vec4(v: vec4<f32>) -> f32 {
+    var m = v.w;
+    m = select(m, v.z, v.z < m);
+    m = select(m, v.y, v.y < m);
+    m = select(m, v.x, v.x < m);
+    return m;
+}
+
+// glam `max_element`: `if a > b { a } else { b }`, folded from the last lane.
+fn rs_max_element_vec2(v: vec2<f32>) -> f32 {
+    var m = v.y;
+    m = select(m, v.x, v.x > m);
+    return m;
+}
+
 // glam `max_element`: `if a > b { a } else { b }`, folded from the last lane.
 fn rs_max_element_vec3(v: vec3<f32>) -> f32 {
     var m = v.z;
+    m = select(m, v.y, v.y > m);
+    m = select(m, v.x, v.x > m);
+    return m;
+}
+
+// glam `max_element`: `if a > b { a } else { b }`, folded from the last lane.
+fn rs_max_element_vec4(v: vec4<f32>) -> f32 {
+    var m = v.w;
+    m = select(m, v.z, v.z > m);
     m = select(m, v.y, v.y > m);
     m = select(m, v.x, v.x > m);
     return m;
@@ -218,6 +285,20 @@ fn vector_methods(a: vec3<f32>, b: vec3<f32>, s: f32) -> vec3<f32> {
     let v: vec3<f32> = (((((((cross(a, b) + normalize(a)) + rs_normalize_or_zero_vec3(a)) + rs_lerp_vec3(a, b, s)) + reflect(a, normalize(b))) + abs(a)) + min(a, b)) + max(a, b)) + clamp(a, vec3<f32>(0.0f, 0.0f, 0.0f), vec3<f32>(1.0f, 1.0f, 1.0f));
     let w: f32 = dot(a, b) + length(a);
     return ((v * k) + vec3<f32>(w)) + vec4<f32>(a, 1.0f).xyz;
+}
+
+// Vec2 and Vec4: constructors, constants, operators and methods.
+fn small_and_wide_vectors(a: vec2<f32>, b: vec4<f32>, s: f32) -> vec4<f32> {
+    let c2: vec2<f32> = (((((((vec2<f32>(s, 1.0f) + vec2<f32>(s)) + vec2<f32>(s, -s)) + vec2<f32>(0.0f, 0.0f)) + vec2<f32>(1.0f, 1.0f)) + vec2<f32>(1.0f, 0.0f)) + vec2<f32>(0.0f, 1.0f)) + vec2<f32>((-1.0f), 0.0f)) + vec2<f32>(0.0f, (-1.0f));
+    let k2: f32 = (((((dot(a, c2) + length(a)) + rs_length_squared_vec2(a)) + distance(a, c2)) + rs_distance_squared_vec2(a, c2)) + rs_min_element_vec2(a)) + rs_max_element_vec2(a);
+    let v2: vec2<f32> = (((((rs_normalize_or_zero_vec2(a) + rs_lerp_vec2(a, c2, 0.25f)) + max(min(abs(a), c2), -c2)) - (clamp(a, vec2<f32>((-1.0f), (-1.0f)), vec2<f32>(1.0f, 1.0f)) * 2.0f)) + reflect(a, vec2<f32>(0.0f, 1.0f))) + (1.0f / (abs(a) + 1.0f))) + (a % 3.0f);
+    let c4: vec4<f32> = ((((((((vec4<f32>(s, 1.0f, -s, 2.0f) + vec4<f32>(s)) + vec4<f32>(1.0f, 2.0f, 3.0f, 4.0f)) + vec4<f32>(0.0f, 0.0f, 0.0f, 0.0f)) + vec4<f32>(1.0f, 1.0f, 1.0f, 1.0f)) + vec4<f32>(1.0f, 0.0f, 0.0f, 0.0f)) + vec4<f32>(0.0f, 1.0f, 0.0f, 0.0f)) + vec4<f32>(0.0f, 0.0f, 1.0f, 0.0f)) + vec4<f32>(0.0f, 0.0f, 0.0f, 1.0f)) + vec4<f32>(0.0f, 0.0f, 0.0f, (-1.0f));
+    let k4: f32 = (((dot(b, c4) + length(b)) + distance(b, c4)) + rs_min_element_vec4(b)) + rs_max_element_vec4(b);
+    var w: vec4<f32> = (rs_lerp_vec4(b, c4, 0.5f) + max(min(abs(b), c4), -c4)) + clamp(b, vec4<f32>((-1.0f), (-1.0f), (-1.0f), (-1.0f)), vec4<f32>(1.0f, 1.0f, 1.0f, 1.0f));
+    w.w += k2;
+    w.x *= v2.x;
+    w.y -= v2.y;
+    return ((w * k4) / (abs(k4) + 1.0f)) + rs_normalize_or_zero_vec4(b);
 }
 
 fn unit_function(x: f32) {

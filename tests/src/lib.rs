@@ -89,7 +89,7 @@ pub mod subset {
         clippy::nonminimal_bool,
         clippy::overly_complex_bool_expr
     )]
-    use lighting_core::glam::{vec3, Vec2, Vec3};
+    use lighting_core::glam::{vec2, vec3, vec4, Vec2, Vec3, Vec4};
     use std::f32::consts::PI;
 
     pub const HALF: f32 = 0.5;
@@ -289,6 +289,47 @@ pub mod subset {
             + a.clamp(Vec3::ZERO, Vec3::ONE);
         let w = Vec3::dot(a, b) + Vec3::length(a);
         v * k + Vec3::splat(w) + a.extend(1.0).truncate()
+    }
+
+    /// Vec2 and Vec4: constructors, constants, operators and methods.
+    pub fn small_and_wide_vectors(a: Vec2, b: Vec4, s: f32) -> Vec4 {
+        let c2 = Vec2::new(s, 1.0)
+            + Vec2::splat(s)
+            + vec2(s, -s)
+            + Vec2::ZERO
+            + Vec2::ONE
+            + Vec2::X
+            + Vec2::Y
+            + Vec2::NEG_X
+            + Vec2::NEG_Y;
+        let k2 = a.dot(c2)
+            + a.length()
+            + a.length_squared()
+            + a.distance(c2)
+            + a.distance_squared(c2)
+            + a.min_element()
+            + a.max_element();
+        let v2 = a.normalize_or_zero() + a.lerp(c2, 0.25) + a.abs().min(c2).max(-c2)
+            - a.clamp(Vec2::NEG_ONE, Vec2::ONE) * 2.0
+            + a.reflect(Vec2::Y)
+            + 1.0 / (a.abs() + 1.0)
+            + a % 3.0;
+        let c4 = Vec4::new(s, 1.0, -s, 2.0)
+            + Vec4::splat(s)
+            + vec4(1.0, 2.0, 3.0, 4.0)
+            + Vec4::ZERO
+            + Vec4::ONE
+            + Vec4::X
+            + Vec4::Y
+            + Vec4::Z
+            + Vec4::W
+            + Vec4::NEG_W;
+        let k4 = b.dot(c4) + b.length() + b.distance(c4) + b.min_element() + b.max_element();
+        let mut w = b.lerp(c4, 0.5) + b.abs().min(c4).max(-c4) + b.clamp(Vec4::NEG_ONE, Vec4::ONE);
+        w.w += k2;
+        w.x *= v2.x;
+        w.y -= v2.y;
+        w * k4 / (k4.abs() + 1.0) + b.normalize_or_zero()
     }
 
     pub fn unit_function(x: f32) {

@@ -171,7 +171,13 @@ fn the_stable_fade_survives_a_tiny_cutoff() {
     let stable = light::spot_fade_stable(ray, Vec3::NEG_Y, cone.scale);
     // exact: 1 - (1 - cos 0.005)/(1 - cos 0.01) = 1 - sin^2(0.0025)/sin^2(0.005) ~ 0.75
     let exact = 1.0 - (0.0025f64.to_radians().sin() / 0.005f64.to_radians().sin()).powi(2);
-    assert!((stable as f64 - exact).abs() < 1e-3, "{stable} vs {exact}");
+    // The f32 ray carries half an ULP per component, `0.5 |l - d|^2` a few
+    // roundings and the f64-computed scale one: about 6 ULPs of 0.25 in the
+    // product, half an ULP of 0.75 in `1 - x`: under 8 EPS absolute.
+    assert!(
+        (stable as f64 - exact).abs() <= 8.0 * f32::EPSILON as f64,
+        "{stable} vs {exact}"
+    );
 }
 
 #[test]
@@ -432,5 +438,39 @@ proptest! {
             let s = lighting_core::parity::check_cpu(&light::kernels::cull_radius, &[(c, l, q, t)]);
             prop_assert_eq!(s.outside_bound, 0, "radius {} vs {}: {:?}", r, r64, s);
         }
+    }
+}
+
+#[test]
+fn f64_twins_give_the_lecture_values_in_f64() {
+    use lighting_core::glam::DVec3;
+    // The same operations in the same order as the Rust source, in f64.
+    assert_eq!(
+        light::f64::attenuation(2.0, 1.0, 0.09, 0.032),
+        1.0 / (0.032 * 2.0 * 2.0 + 0.09 * 2.0 + 1.0)
+    );
+    let cos = 20f64.to_radians().cos();
+    assert_eq!(
+        light::f64::spot_fade(0.99, cos),
+        1.0 - (1.0 - 0.99) / (1.0 - cos)
+    );
+    assert_eq!(light::f64::hard_cutoff(cos + 1e-12, cos), 1.0);
+    assert_eq!(light::f64::hard_cutoff(cos, cos), 0.0); // strictly greater, as the lecture
+                                                        // The f64 twin resolves what f32 cannot: 1 - cos(0.01 deg) = 1.52e-8.
+    let tiny = 0.01f64.to_radians();
+    let one_minus =
+        light::f64::one_minus_dot(DVec3::new(tiny.sin(), -tiny.cos(), 0.0), DVec3::NEG_Y);
+    // Reference 2 sin^2(t / 2), free of cancellation; a handful of f64
+    // roundings on either side: 16 EPS relative.
+    let exact = 2.0 * (tiny / 2.0).sin().powi(2);
+    assert!(
+        ((one_minus - exact) / exact).abs() <= 16.0 * f64::EPSILON,
+        "{one_minus} vs {exact}"
+    );
+    // The twins of the stable and lecture forms agree in f64.
+    for d in [0.0, 0.5, 3.0, 40.0] {
+        let a = light::f64::attenuation(d, 1.0, 0.7, 1.8);
+        let h = light::f64::attenuation_horner(d, 1.0, 0.7, 1.8);
+        assert!(((a - h) / a).abs() <= 4.0 * f64::EPSILON, "{a} vs {h}");
     }
 }

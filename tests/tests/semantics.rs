@@ -311,6 +311,22 @@ fn the_whole_subset_agrees_on_the_gpu() {
     reports.push(
         parity::check(
             &ctx,
+            subset::kernels::small_and_wide_vectors,
+            &(0..n)
+                .map(|k| {
+                    (
+                        lighting_core::glam::Vec2::new(a[k], b[k]),
+                        lighting_core::glam::Vec4::new(b[k], c[k], a[k], 1.0),
+                        c[k],
+                    )
+                })
+                .collect::<Vec<_>>(),
+        )
+        .unwrap(),
+    );
+    reports.push(
+        parity::check(
+            &ctx,
             subset::kernels::constructors,
             &a.iter().map(|&x| (x,)).collect::<Vec<_>>(),
         )
