@@ -5,7 +5,7 @@
 //! in the generated text can be reported under the user's code.
 
 use crate::ir::*;
-use crate::names::{Fresh, Helper};
+use crate::names::{Fresh, Helper, Pad};
 use crate::span::Sp;
 
 /// Generated text plus the Rust origin of its byte ranges.
@@ -48,6 +48,48 @@ pub fn wgsl_ty(t: &Ty, model: &Model) -> String {
     }
 }
 
+/// The WGSL spelling of a struct field's type: arrays of scalars and `Vec2`
+/// hold padded elements (`array<rs_pad_f32, N>`), so the struct is valid in
+/// uniform buffers.
+pub fn field_ty(t: &Ty, model: &Model) -> String {
+    match t {
+        Ty::Array(e, n) => match Pad::of(e) {
+            Some(p) => format!("array<{}, {n}>", p.struct_name()),
+            None => wgsl_ty(t, model),
+        },
+        _ => wgsl_ty(t, model),
+    }
+}
+
+/// The padded element type of a struct field, if it is one.
+pub fn padded_field(t: &Ty) -> Option<(Pad, u32)> {
+    match t {
+        Ty::Array(e, n) => Pad::of(e).map(|p| (p, *n)),
+        _ => None,
+    }
+}
+
+/// The padded-element structs the struct `s` uses.
+pub fn struct_helpers(s: &Struct) -> Vec<Helper> {
+    let mut h: Vec<Helper> = s
+        .fields
+        .iter()
+        .filter_map(|f| padded_field(&f.ty).map(|(p, _)| Helper::PadElem(p)))
+        .collect();
+    h.sort();
+    h.dedup();
+    h
+}
+
+/// The WGSL of every padded-element struct the model's structs use (to be
+/// placed before them when they are checked alone).
+pub fn struct_prelude(model: &Model) -> String {
+    let mut h: Vec<Helper> = model.structs.iter().flat_map(struct_helpers).collect();
+    h.sort();
+    h.dedup();
+    h.into_iter().map(|h| h.wgsl()).collect()
+}
+
 /// An f32 literal that WGSL parses back to the same value.
 pub fn f32_lit(v: f32) -> String {
     let s = format!("{v:?}");
@@ -87,7 +129,7 @@ pub fn write_struct(s: &Struct, model: &Model, attrs: &[String]) -> Frag {
         out.push(&format!(
             "    {a}{}: {},\n",
             f.wgsl_name,
-            wgsl_ty(&f.ty, model)
+            field_ty(&f.ty, model)
         ));
         out.mark(start, f.sp);
     }
@@ -97,6 +139,7 @@ pub fn write_struct(s: &Struct, model: &Model, attrs: &[String]) -> Frag {
 
 pub fn write_const(c: &Const, model: &Model) -> Frag {
     let mut w = Writer::new(model, &[], Fresh::default());
+    w.const_ctx = true;
     let mut out = Frag::default();
     doc_comment(&c.doc, &mut out);
     let start = out.text.len();
@@ -112,7 +155,9 @@ pub fn write_const(c: &Const, model: &Model) -> Frag {
     out
 }
 
-pub fn write_fn(f: &Function, model: &Model) -> Frag {
+/// A function's WGSL and the helpers its text uses beyond `f.helpers`
+/// (conversions of padded struct fields).
+pub fn write_fn_helpers(f: &Function, model: &Model) -> (Frag, Vec<Helper>) {
     let taken: Vec<String> = model
         .structs
         .iter()
@@ -160,7 +205,10 @@ pub fn write_fn(f: &Function, model: &Model) -> Frag {
     };
     w.block_body(&f.body, &target);
     w.out.push("}\n");
-    w.out
+    let mut used = w.used;
+    used.sort();
+    used.dedup();
+    (w.out, used)
 }
 
 /// Where the value of a block or `if` goes.
@@ -177,6 +225,10 @@ struct Writer<'m> {
     fresh: Fresh,
     out: Frag,
     indent: usize,
+    /// Helpers the text uses (padded-field conversions).
+    used: Vec<Helper>,
+    /// Writing a `const` initialiser: no function calls allowed.
+    const_ctx: bool,
 }
 
 impl<'m> Writer<'m> {
@@ -187,7 +239,89 @@ impl<'m> Writer<'m> {
             fresh,
             out: Frag::default(),
             indent: 0,
+            used: Vec::new(),
+            const_ctx: false,
         }
+    }
+
+    /// If `e` is a struct field holding padded elements: their kind and count.
+    fn padded(&self, e: &Expr) -> Option<(Pad, u32)> {
+        let ExprKind::Field(base, name) = &e.kind else {
+            return None;
+        };
+        let Ty::Struct(i) = base.ty else {
+            return None;
+        };
+        let f = self
+            .model
+            .structs
+            .get(i)?
+            .fields
+            .iter()
+            .find(|f| &f.wgsl_name == name)?;
+        padded_field(&f.ty)
+    }
+
+    /// A field access as stored, without unpadding.
+    fn field_raw(&mut self, e: &Expr) -> Frag {
+        let mut f = Frag::default();
+        if let ExprKind::Field(base, name) = &e.kind {
+            let b = self.expr(base, false);
+            f.append(b);
+            f.push(&format!(".{name}"));
+        }
+        f.mark(0, e.sp);
+        f
+    }
+
+    /// `value` (an `array<E, N>`) converted for a padded field.
+    fn repad(&mut self, value: &Expr, pad: Pad, n: u32) -> Frag {
+        let mut f = Frag::default();
+        let elem = pad.struct_name();
+        if self.padded(value) == Some((pad, n)) {
+            // Another padded field of the same shape: copied as stored.
+            return self.field_raw(value);
+        }
+        match &value.kind {
+            // A literal array: pad its elements in place (also valid in `const`).
+            ExprKind::Construct(Ty::Array(..), elems) => {
+                f.push(&format!("array<{elem}, {n}>("));
+                for (k, a) in elems.iter().enumerate() {
+                    if k > 0 {
+                        f.push(", ");
+                    }
+                    f.push(&format!("{elem}("));
+                    let a = self.expr(a, true);
+                    f.append(a);
+                    f.push(")");
+                }
+                f.push(")");
+            }
+            // A `const` initialiser cannot call a function: element by element.
+            _ if self.const_ctx => {
+                let v = self.expr(value, false);
+                f.push(&format!("array<{elem}, {n}>("));
+                for k in 0..n {
+                    if k > 0 {
+                        f.push(", ");
+                    }
+                    f.push(&format!("{elem}("));
+                    f.append(v.clone());
+                    f.push(&format!("[{k}])"));
+                }
+                f.push(")");
+            }
+            _ => {
+                let h = Helper::Repad(pad, n);
+                self.used.push(h);
+                self.used.push(Helper::PadElem(pad));
+                f.push(&format!("{}(", h.wgsl_name()));
+                let v = self.expr(value, true);
+                f.append(v);
+                f.push(")");
+            }
+        }
+        f
     }
 
     fn pad(&mut self) {
@@ -355,6 +489,14 @@ impl<'m> Writer<'m> {
             ExprKind::Return(Some(v)) => self.value(v, &Target::Return),
             ExprKind::Break => self.stmt("break", Frag::default(), ";", e.sp),
             ExprKind::Continue => self.stmt("continue", Frag::default(), ";", e.sp),
+            ExprKind::Assign(place, None, value) if self.padded(place).is_some() => {
+                let (pad, n) = self.padded(place).unwrap_or((Pad::F32, 0));
+                let mut f = self.field_raw(place);
+                f.push(" = ");
+                let v = self.repad(value, pad, n);
+                f.append(v);
+                self.stmt("", f, ";", e.sp);
+            }
             ExprKind::Assign(place, op, value) => {
                 let mut f = self.expr(place, true);
                 let op = match op {
@@ -519,14 +661,67 @@ impl<'m> Writer<'m> {
                 let name = h.wgsl_name();
                 self.call(&mut f, &name, args);
             }
+            ExprKind::Construct(Ty::Struct(si), args) => {
+                let fields: Vec<Option<(Pad, u32)>> = self.model.structs[*si]
+                    .fields
+                    .iter()
+                    .map(|fl| padded_field(&fl.ty))
+                    .collect();
+                f.push(&self.model.structs[*si].wgsl_name.clone());
+                f.push("(");
+                for (k, a) in args.iter().enumerate() {
+                    if k > 0 {
+                        f.push(", ");
+                    }
+                    let v = match fields.get(k).copied().flatten() {
+                        Some((pad, n)) => self.repad(a, pad, n),
+                        None => self.expr(a, true),
+                    };
+                    f.append(v);
+                }
+                f.push(")");
+            }
             ExprKind::Construct(t, args) => {
                 let name = self.ty(t);
                 self.call(&mut f, &name, args);
+            }
+            ExprKind::Field(..) if self.const_ctx && self.padded(e).is_some() => {
+                let (pad, n) = self.padded(e).unwrap_or((Pad::F32, 0));
+                let raw = self.field_raw(e);
+                f.push(&format!("array<{}, {n}>(", pad.wgsl()));
+                for k in 0..n {
+                    if k > 0 {
+                        f.push(", ");
+                    }
+                    f.append(raw.clone());
+                    f.push(&format!("[{k}].v"));
+                }
+                f.push(")");
+            }
+            ExprKind::Field(..) if self.padded(e).is_some() => {
+                // A padded field read whole: back to `array<E, N>`.
+                let (pad, n) = self.padded(e).unwrap_or((Pad::F32, 0));
+                let h = Helper::Unpad(pad, n);
+                self.used.push(h);
+                self.used.push(Helper::PadElem(pad));
+                f.push(&format!("{}(", h.wgsl_name()));
+                let raw = self.field_raw(e);
+                f.append(raw);
+                f.push(")");
             }
             ExprKind::Field(base, name) => {
                 let b = self.expr(base, false);
                 f.append(b);
                 f.push(&format!(".{name}"));
+            }
+            ExprKind::Index(base, index) if self.padded(base).is_some() => {
+                // One element of a padded field: its `v`.
+                let b = self.field_raw(base);
+                f.append(b);
+                f.push("[");
+                let i = self.expr(index, true);
+                f.append(i);
+                f.push("].v");
             }
             ExprKind::Index(base, index) => {
                 let b = self.expr(base, false);

@@ -12,7 +12,7 @@ use crate::back::{self, Frag};
 use crate::front;
 use crate::ir::*;
 use crate::layout::StructLayout;
-use crate::names::{Fresh, Helper};
+use crate::names::{Fresh, Helper, Pad};
 use crate::span::{Errors, Sp};
 use crate::twin;
 use crate::valid;
@@ -121,10 +121,17 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
 }
 
 fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
+    let fns: Vec<(Frag, Vec<Helper>)> = model
+        .fns
+        .iter()
+        .map(|f| back::write_fn_helpers(f, model))
+        .collect();
     let mut helpers: Vec<Helper> = model
         .fns
         .iter()
         .flat_map(|f| f.helpers.iter().copied())
+        .chain(fns.iter().flat_map(|(_, h)| h.iter().copied()))
+        .chain(model.structs.iter().flat_map(back::struct_helpers))
         .collect();
     helpers.sort();
     helpers.dedup();
@@ -138,7 +145,7 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 text: h.wgsl(),
                 spans: vec![],
             },
-            deps: vec![],
+            deps: h.deps().into_iter().map(|d| d.wgsl_name()).collect(),
         });
     }
     for (s, l) in model.structs.iter().zip(layouts) {
@@ -151,6 +158,7 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 .structs
                 .iter()
                 .map(|&i| model.structs[i].name.clone())
+                .chain(back::struct_helpers(s).into_iter().map(|h| h.wgsl_name()))
                 .collect(),
         });
     }
@@ -168,15 +176,16 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 .collect(),
         });
     }
-    for f in &model.fns {
+    for (f, (text, used)) in model.fns.iter().zip(fns) {
         infos.push(ItemInfo {
             name: f.name.clone(),
             wgsl_name: f.wgsl_name.clone(),
             kind: "Function",
-            text: back::write_fn(f, model),
+            text,
             deps: f
                 .helpers
                 .iter()
+                .chain(&used)
                 .map(|h| h.wgsl_name())
                 .chain(f.structs.iter().map(|&i| model.structs[i].name.clone()))
                 .chain(f.consts.iter().map(|&i| model.consts[i].name.clone()))
@@ -309,14 +318,24 @@ impl Place<'_> {
                 } else {
                     words(e, self.layouts)
                 };
+                // In a struct, scalars and Vec2 sit in padded elements.
+                let pad = if in_struct { Pad::of(e) } else { None };
                 let elems: Vec<String> = (0..*n as usize)
                     .map(|k| {
                         let mut eo = start + k * stride;
-                        self.load(e, &mut eo, in_struct)
+                        let v = self.load(e, &mut eo, in_struct);
+                        match pad {
+                            Some(p) => format!("{}({v})", p.struct_name()),
+                            None => v,
+                        }
                     })
                     .collect();
                 *off = start + *n as usize * stride;
-                format!("{}({})", back::wgsl_ty(t, self.model), elems.join(", "))
+                let ty = match pad {
+                    Some(p) => format!("array<{}, {n}>", p.struct_name()),
+                    None => back::wgsl_ty(t, self.model),
+                };
+                format!("{ty}({})", elems.join(", "))
             }
             Ty::Unit | Ty::Never | Ty::Error => String::new(),
         }
@@ -364,9 +383,14 @@ impl Place<'_> {
                 } else {
                     words(e, self.layouts)
                 };
+                let member = if in_struct && Pad::of(e).is_some() {
+                    ".v"
+                } else {
+                    ""
+                };
                 for k in 0..*n as usize {
                     let mut eo = start + k * stride;
-                    self.store(e, &format!("{value}[{k}]"), &mut eo, in_struct, out);
+                    self.store(e, &format!("{value}[{k}]{member}"), &mut eo, in_struct, out);
                 }
                 *off = start + *n as usize * stride;
             }
@@ -852,6 +876,27 @@ fn gpu_field(
                     quote!([[f32; 4]; #n]),
                     16 * n as u32,
                     quote!(::core::array::from_fn(|i| #value[i].to_array())),
+                ),
+                // Padded elements (`names::Pad`): the value, then 12 or 8 bytes of zeros.
+                Ty::Vec(2) => (
+                    quote!([[f32; 4]; #n]),
+                    16 * n as u32,
+                    quote!(::core::array::from_fn(|i| { let v = #value[i]; [v.x, v.y, 0.0, 0.0] })),
+                ),
+                Ty::F32 => (
+                    quote!([[f32; 4]; #n]),
+                    16 * n as u32,
+                    quote!(::core::array::from_fn(|i| [#value[i], 0.0, 0.0, 0.0])),
+                ),
+                Ty::I32 | Ty::IntVar(_) => (
+                    quote!([[i32; 4]; #n]),
+                    16 * n as u32,
+                    quote!(::core::array::from_fn(|i| [#value[i], 0, 0, 0])),
+                ),
+                Ty::U32 => (
+                    quote!([[u32; 4]; #n]),
+                    16 * n as u32,
+                    quote!(::core::array::from_fn(|i| [#value[i], 0, 0, 0])),
                 ),
                 Ty::Struct(j) => {
                     let name = format_ident!("{}", model.structs[*j].name);

@@ -5,8 +5,9 @@
 //! in either: its first member gets `@align(16)` (so the struct's alignment,
 //! and an array's stride, is a multiple of 16), members of struct type get
 //! `@align(16) @size(roundUp(16, size))`, array members `@align(16)`. Arrays
-//! whose element stride is not a multiple of 16 (`[f32; N]`, `[Vec2; N]`)
-//! cannot be laid out for uniform buffers and are rejected. The offsets and
+//! whose element stride is not a multiple of 16 (`[f32; N]`, `[Vec2; N]`,
+//! `[i32; N]`, `[u32; N]`) hold padded elements (`names::Pad`); arrays of
+//! arrays are rejected. The offsets and
 //! sizes are then taken from naga's own parse of the emitted WGSL, and the
 //! module is validated with a uniform and a storage binding of every struct.
 
@@ -60,7 +61,7 @@ pub fn layout(model: &Model, errors: &mut Errors) -> Vec<StructLayout> {
                     .collect()
             })
             .collect();
-        let mut text = String::new();
+        let mut text = back::struct_prelude(model);
         for (s, a) in model.structs.iter().zip(&attrs) {
             text.push_str(&back::write_struct(s, model, a).text);
         }
@@ -121,7 +122,9 @@ fn attr_for(index: usize, ty: &Ty, layouts: &[StructLayout]) -> String {
 fn check_array(ty: &Ty, model: &Model) -> Result<(), String> {
     if let Ty::Array(elem, _) = ty {
         match &**elem {
-            Ty::Vec(3) | Ty::Vec(4) | Ty::Struct(_) => Ok(()),
+            // Scalars and Vec2 are padded to 16 bytes per element
+            // (`names::Pad`); the rest already have a 16-byte stride.
+            Ty::Vec(_) | Ty::Struct(_) | Ty::F32 | Ty::I32 | Ty::U32 | Ty::IntVar(_) => Ok(()),
             Ty::Array(..) => Err("arrays of arrays are not supported in a light-model struct; use an array of a struct that holds the inner array".to_string()),
             other => Err(format!(
                 "this struct cannot be laid out for a uniform buffer: an array of `{}` has an element \
@@ -143,7 +146,7 @@ fn check_array(ty: &Ty, model: &Model) -> Result<(), String> {
 /// Validates a uniform and a storage binding of every struct (and of an
 /// array of it), so a layout that WGSL rejects is a compile error.
 fn validate_bindings(model: &Model, layouts: &[StructLayout], errors: &mut Errors) {
-    let mut text = String::new();
+    let mut text = back::struct_prelude(model);
     for (s, l) in model.structs.iter().zip(layouts) {
         text.push_str(&back::write_struct(s, model, &l.attrs).text);
     }

@@ -375,6 +375,57 @@ pub enum Helper {
     MinElement(u8),
     /// glam `max_element`.
     MaxElement(u8),
+    /// An array element of a struct field padded to the 16-byte stride of
+    /// uniform buffers: `struct rs_pad_f32 { @size(16) v: f32 }` (see [`Pad`]).
+    PadElem(Pad),
+    /// `array<rs_pad_E, N>` to `array<E, N>`: reading a padded field whole.
+    Unpad(Pad, u32),
+    /// `array<E, N>` to `array<rs_pad_E, N>`: writing a padded field whole.
+    Repad(Pad, u32),
+}
+
+/// Element types whose arrays are padded inside structs: their natural
+/// stride (4 or 8 bytes) is not the multiple of 16 uniform buffers need.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Pad {
+    F32,
+    I32,
+    U32,
+    Vec2,
+}
+
+impl Pad {
+    /// The padded element type of `[elem; N]`, if it needs padding.
+    pub fn of(elem: &crate::ir::Ty) -> Option<Pad> {
+        use crate::ir::Ty;
+        match elem {
+            Ty::F32 => Some(Pad::F32),
+            Ty::I32 | Ty::IntVar(_) => Some(Pad::I32),
+            Ty::U32 => Some(Pad::U32),
+            Ty::Vec(2) => Some(Pad::Vec2),
+            _ => None,
+        }
+    }
+
+    /// The WGSL element type.
+    pub fn wgsl(self) -> &'static str {
+        match self {
+            Pad::F32 => "f32",
+            Pad::I32 => "i32",
+            Pad::U32 => "u32",
+            Pad::Vec2 => "vec2<f32>",
+        }
+    }
+
+    /// The padded element struct's name.
+    pub fn struct_name(self) -> &'static str {
+        match self {
+            Pad::F32 => "rs_pad_f32",
+            Pad::I32 => "rs_pad_i32",
+            Pad::U32 => "rs_pad_u32",
+            Pad::Vec2 => "rs_pad_vec2",
+        }
+    }
 }
 
 fn vec_ty(n: u8) -> String {
@@ -400,6 +451,17 @@ impl Helper {
             Helper::Lerp(n) => format!("rs_lerp_vec{n}"),
             Helper::MinElement(n) => format!("rs_min_element_vec{n}"),
             Helper::MaxElement(n) => format!("rs_max_element_vec{n}"),
+            Helper::PadElem(p) => p.struct_name().into(),
+            Helper::Unpad(p, n) => format!("rs_unpad_{}_x{n}", &p.struct_name()[7..]),
+            Helper::Repad(p, n) => format!("rs_repad_{}_x{n}", &p.struct_name()[7..]),
+        }
+    }
+
+    /// The helpers this one's WGSL uses.
+    pub fn deps(self) -> Vec<Helper> {
+        match self {
+            Helper::Unpad(p, _) | Helper::Repad(p, _) => vec![Helper::PadElem(p)],
+            _ => Vec::new(),
         }
     }
 
@@ -486,6 +548,29 @@ impl Helper {
                      fn {name}(v: {t}) -> f32 {{\n{body}    return m;\n}}\n"
                 )
             }
+            Helper::PadElem(p) => format!(
+                "// An array element of a struct field, padded to the 16-byte stride uniform buffers need.\n\
+                 struct {name} {{\n    @size(16) v: {},\n}}\n",
+                p.wgsl()
+            ),
+            Helper::Unpad(p, n) => format!(
+                "// A padded struct field read whole: `array<{e}, {n}>`.\n\
+                 fn {name}(a: array<{s}, {n}>) -> array<{e}, {n}> {{\n    \
+                 var r: array<{e}, {n}>;\n    \
+                 for (var i = 0u; i < {n}u; i = i + 1u) {{\n        r[i] = a[i].v;\n    }}\n    \
+                 return r;\n}}\n",
+                e = p.wgsl(),
+                s = p.struct_name()
+            ),
+            Helper::Repad(p, n) => format!(
+                "// An `array<{e}, {n}>` stored whole into a padded struct field.\n\
+                 fn {name}(a: array<{e}, {n}>) -> array<{s}, {n}> {{\n    \
+                 var r: array<{s}, {n}>;\n    \
+                 for (var i = 0u; i < {n}u; i = i + 1u) {{\n        r[i].v = a[i];\n    }}\n    \
+                 return r;\n}}\n",
+                e = p.wgsl(),
+                s = p.struct_name()
+            ),
         }
     }
 }

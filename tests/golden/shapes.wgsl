@@ -1,5 +1,52 @@
 // WGSL of light model `shapes`, generated from its Rust source by #[light_model].
 
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+struct rs_pad_f32 {
+    @size(16) v: f32,
+}
+
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+struct rs_pad_i32 {
+    @size(16) v: i32,
+}
+
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+struct rs_pad_u32 {
+    @size(16) v: u32,
+}
+
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+struct rs_pad_vec2 {
+    @size(16) v: vec2<f32>,
+}
+
+// A padded struct field read whole: `array<f32, 3>`.
+fn rs_unpad_f32_x3(a: array<rs_pad_f32, 3>) -> array<f32, 3> {
+    var r: array<f32, 3>;
+    for (var i = 0u; i < 3u; i = i + 1u) {
+        r[i] = a[i].v;
+    }
+    return r;
+}
+
+// A padded struct field read whole: `array<u32, 2>`.
+fn rs_unpad_u32_x2(a: array<rs_pad_u32, 2>) -> array<u32, 2> {
+    var r: array<u32, 2>;
+    for (var i = 0u; i < 2u; i = i + 1u) {
+        r[i] = a[i].v;
+    }
+    return r;
+}
+
+// An `array<u32, 2>` stored whole into a padded struct field.
+fn rs_repad_u32_x2(a: array<u32, 2>) -> array<rs_pad_u32, 2> {
+    var r: array<rs_pad_u32, 2>;
+    for (var i = 0u; i < 2u; i = i + 1u) {
+        r[i].v = a[i];
+    }
+    return r;
+}
+
 struct Vec3ThenF32 {
     @align(16) v: vec3<f32>,
     s: f32,
@@ -39,10 +86,46 @@ struct Mixed {
     f: vec2<f32>,
 }
 
+// Arrays of scalars and Vec2 in a struct: padded to 16 bytes per
+// element in WGSL, plain arrays in Rust.
+struct ScalarArrays {
+    @align(16) weights: array<rs_pad_f32, 3>,
+    @align(16) uv: array<rs_pad_vec2, 2>,
+    @align(16) ids: array<rs_pad_u32, 2>,
+    @align(16) offsets: array<rs_pad_i32, 2>,
+    tail: f32,
+}
+
+const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(0.25f), rs_pad_f32(0.5f), rs_pad_f32(0.25f)), array<rs_pad_vec2, 2>(rs_pad_vec2(vec2<f32>(0.0f, 0.0f)), rs_pad_vec2(vec2<f32>(1.0f, 1.0f))), array<rs_pad_u32, 2>(rs_pad_u32(1u), rs_pad_u32(2u)), array<rs_pad_i32, 2>(rs_pad_i32(-1i), rs_pad_i32(1i)), 1.0f);
+
 // Functions take and return structs, read fields, index arrays and build values.
 fn shift(n: Nested, by: f32) -> Nested {
     let inner: Inner = Inner(n.inner.v + vec3<f32>(by));
     return Nested(n.head + by, inner, n.tail);
+}
+
+// Reads elements, reads and writes whole arrays, writes elements, and
+// builds the struct from a literal and from variables.
+fn blend(a: ScalarArrays, t: f32) -> ScalarArrays {
+    var w: array<f32, 3> = rs_unpad_f32_x3(a.weights);
+    var out: ScalarArrays = a;
+    out.weights[1i].v = (w[0i] * t) + a.weights[2i].v;
+    out.uv[0i].v += a.uv[1i].v * t;
+    out.uv[1i].v.x = a.weights[0i].v;
+    out.ids[0i].v += a.ids[1i].v;
+    out.offsets = array<rs_pad_i32, 2>(rs_pad_i32(a.offsets[1i].v), rs_pad_i32(a.offsets[0i].v));
+    var ids: array<u32, 2> = rs_unpad_u32_x2(out.ids);
+    let made: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(t), rs_pad_f32(w[1i]), rs_pad_f32(w[2i] + DEFAULT_ARRAYS.weights[0i].v)), out.uv, rs_repad_u32_x2(ids), out.offsets, a.tail + f32(a.ids[0i].v));
+    var sum: f32 = 0.0f;
+    {
+        let i_end: u32 = 3u;
+        for (var i: u32 = 0u; i < i_end; i = i + 1u) {
+            sum += made.weights[i].v;
+        }
+    }
+    var result: ScalarArrays = made;
+    result.tail = sum;
+    return result;
 }
 
 fn pick(a: ArrayOfVec3, i: u32) -> vec3<f32> {

@@ -66,6 +66,52 @@ pub mod shapes {
         }
     }
 
+    /// Arrays of scalars and Vec2 in a struct: padded to 16 bytes per
+    /// element in WGSL, plain arrays in Rust.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct ScalarArrays {
+        pub weights: [f32; 3],
+        pub uv: [Vec2; 2],
+        pub ids: [u32; 2],
+        pub offsets: [i32; 2],
+        pub tail: f32,
+    }
+
+    pub const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays {
+        weights: [0.25, 0.5, 0.25],
+        uv: [Vec2::ZERO, Vec2::ONE],
+        ids: [1, 2],
+        offsets: [-1, 1],
+        tail: 1.0,
+    };
+
+    /// Reads elements, reads and writes whole arrays, writes elements, and
+    /// builds the struct from a literal and from variables.
+    pub fn blend(a: ScalarArrays, t: f32) -> ScalarArrays {
+        let w = a.weights;
+        let mut out = a;
+        out.weights[1] = w[0] * t + a.weights[2];
+        out.uv[0] += a.uv[1] * t;
+        out.uv[1].x = a.weights[0];
+        out.ids[0] += a.ids[1];
+        out.offsets = [a.offsets[1], a.offsets[0]];
+        let ids = out.ids;
+        let made = ScalarArrays {
+            weights: [t, w[1], w[2] + DEFAULT_ARRAYS.weights[0]],
+            uv: out.uv,
+            ids,
+            offsets: out.offsets,
+            tail: a.tail + (a.ids[0] as f32),
+        };
+        let mut sum = 0.0;
+        for i in 0..3usize {
+            sum += made.weights[i];
+        }
+        let mut result = made;
+        result.tail = sum;
+        result
+    }
+
     pub fn pick(a: ArrayOfVec3, i: u32) -> Vec3 {
         let mut sum = a.points[0];
         for k in 1..3usize {

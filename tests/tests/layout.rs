@@ -244,3 +244,57 @@ round_trip!(material, lighting_core::light::Material, |x| {
         shininess: 32.0 * x,
     }
 });
+
+round_trip!(scalar_arrays, shapes::ScalarArrays, |x| {
+    shapes::ScalarArrays {
+        weights: [x, 2.0 * x, -x],
+        uv: [Vec2::new(x, 0.5), Vec2::new(-x, 3.0 * x)],
+        ids: [x as u32, 7 * x as u32],
+        offsets: [-(x as i32), 3],
+        tail: 0.125 * x,
+    }
+});
+
+/// A function on a struct with padded arrays, on the GPU: elements read and
+/// written, arrays read and written whole, the struct built from literals.
+#[test]
+fn padded_arrays_survive_a_kernel() {
+    let args: Vec<(shapes::ScalarArrays, f32)> = (1..=64)
+        .map(|i| {
+            let x = i as f32 * 0.37;
+            (
+                shapes::ScalarArrays {
+                    weights: [x, 1.0 - x, 0.5 * x],
+                    uv: [Vec2::new(x, -x), Vec2::new(2.0, x * x)],
+                    ids: [i, 2 * i + 1],
+                    offsets: [-(i as i32), i as i32],
+                    tail: x,
+                },
+                0.25 * x,
+            )
+        })
+        .collect();
+    // The CPU result, worked by hand for the first input.
+    let (a, t) = args[0];
+    let cpu = shapes::blend(a, t);
+    assert_eq!(cpu.ids, [a.ids[0] + a.ids[1], a.ids[1]]);
+    assert_eq!(cpu.offsets, [a.offsets[1], a.offsets[0]]);
+    assert_eq!(cpu.uv[1].x, a.weights[0]);
+    assert_eq!(cpu.weights[0], t);
+    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
+        return;
+    };
+    let r = lighting_core::parity::check(&ctx, shapes::kernels::blend, &args).expect("parity");
+    println!("{r}");
+    r.assert_within_bounds();
+    assert_eq!(r.bounded, args.len(), "{r}");
+    let gpu = ctx.eval(shapes::kernels::blend, &args).expect("eval");
+    for ((a, t), g) in args.iter().zip(&gpu) {
+        let c = shapes::blend(*a, *t);
+        // Integer and copied lanes agree exactly.
+        assert_eq!(g.ids, c.ids);
+        assert_eq!(g.offsets, c.offsets);
+        assert_eq!(g.uv[1].x.to_bits(), c.uv[1].x.to_bits());
+        assert_eq!(g.weights[0].to_bits(), c.weights[0].to_bits());
+    }
+}
