@@ -10,12 +10,16 @@
 //!   (IEEE 754: `+ - * / sqrt` correctly rounded, 0.5 ULP; libm's
 //!   transcendental functions 1 ULP);
 //! - `eg`: how far a GPU's f32 evaluation may be, by the WGSL accuracy rules
-//!   (division 2.5 ULP, `sqrt` inherited from `1/inverseSqrt`, `exp` 3+2|x| ULP,
+//!   (`+ - *` correctly rounded, which WGSL defines as either neighbouring
+//!   f32, so 1 ULP unless exact; division 2.5 ULP, `sqrt` inherited from `1/inverseSqrt`, `exp` 3+2|x| ULP,
 //!   `log` 2^-21 absolute on [0.5, 2] else 3 ULP, `sin`/`cos` 2^-11 absolute on
 //!   [-π, π], `atan`/`atan2` 4096 ULP, `pow` inherited from
 //!   `exp2(y * log2(x))`, everything else inherited from its formula;
-//!   subnormal results may flush to zero; fusing into fma is never less
-//!   accurate, so it stays inside the bound);
+//!   subnormal operands and results may flush to zero; fusing into fma is
+//!   never less accurate, so it stays inside the bound; `dot` (and `length`,
+//!   `distance`, `normalize`, `reflect`) gets a bound that holds for any order
+//!   of its sum; chains of scalar operators are taken in source order, as
+//!   naga emits them without reassociation flags);
 //! - `ef`: how far the f64 twin may be (0.5 ULP of f64 per operation).
 //!
 //! The parity harness accepts a CPU-vs-GPU difference up to `ec + eg`, a
@@ -68,6 +72,8 @@ fn flag_domain() {
 }
 
 const F32_MIN_NORMAL: f64 = 1.175_494_350_822_287_5e-38;
+/// One ULP of a normal f32 is at most this fraction of its magnitude.
+const F32_REL_ULP: f64 = 1.0 / 8_388_608.0; // 2^-23
 
 /// The spacing of f32 values at `r` (the ULP at `r`).
 pub fn ulp32(r: f64) -> f64 {
@@ -138,10 +144,15 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     } else {
         0.0
     };
+    let mut eg = prop[1] + gpu_ulps * u + flush;
+    // A normal result whose GPU value may be subnormal may flush as well.
+    if r.abs() >= F32_MIN_NORMAL && r.abs() - eg < F32_MIN_NORMAL {
+        eg += F32_MIN_NORMAL;
+    }
     B {
         v: r,
         ec: prop[0] + cpu_ulps * u,
-        eg: prop[1] + gpu_ulps * u + flush,
+        eg,
         ef: prop[2] + f64_ulps * ulp64(r),
     }
 }
@@ -167,10 +178,18 @@ impl B {
     pub const fn lit(exact: f64, rounded: f32) -> B {
         let d = exact - rounded as f64;
         let d = if d < 0.0 { -d } else { d };
+        // A subnormal constant may be flushed to zero on the GPU.
+        let r = rounded as f64;
+        let r = if r < 0.0 { -r } else { r };
+        let flush = if r != 0.0 && r < F32_MIN_NORMAL {
+            r
+        } else {
+            0.0
+        };
         B {
             v: exact,
             ec: d,
-            eg: d,
+            eg: d + flush,
             ef: 0.0,
         }
     }
@@ -523,19 +542,21 @@ impl PartialOrd for B {
 /// provably has none: each side whose operands carry no error computes the
 /// same exact result `r`, and when `r` (exact in f64: `exact_f64`) is an f32
 /// value, rounding it to f32 (or f64) changes nothing.
+/// (The GPU side gets a whole ULP: WGSL's "correctly rounded" allows either
+/// neighbouring f32.)
 fn half_ulps(a: B, b: B, r: f64, exact_f64: bool) -> [f64; 3] {
     let fits_f32 = exact_f64 && (r as f32) as f64 == r;
-    let side = |ea: f64, eb: f64, fits: bool| {
+    let side = |ea: f64, eb: f64, fits: bool, ulps: f64| {
         if ea == 0.0 && eb == 0.0 && fits {
             0.0
         } else {
-            0.5
+            ulps
         }
     };
     [
-        side(a.ec, b.ec, fits_f32),
-        side(a.eg, b.eg, fits_f32),
-        side(a.ef, b.ef, exact_f64),
+        side(a.ec, b.ec, fits_f32, 0.5),
+        side(a.eg, b.eg, fits_f32, 1.0),
+        side(a.ef, b.ef, exact_f64, 0.5),
     ]
 }
 
@@ -712,7 +733,9 @@ macro_rules! int_cast {
                 let v = self as f64;
                 let r = (self as f32) as f64;
                 let d = (v - r).abs();
-                B { v, ec: d, eg: d, ef: 0.0 }
+                // The GPU's conversion may round either way: up to 1 ULP.
+                let eg = if d == 0.0 { 0.0 } else { ulp32(r) };
+                B { v, ec: d, eg, ef: 0.0 }
             }
             fn to_i32(self) -> i32 { self as i32 }
             fn to_u32(self) -> u32 { self as u32 }
@@ -767,9 +790,28 @@ macro_rules! bvec {
             fn zip(self, o: $name, f: impl Fn(B, B) -> B) -> $name { $name { $($c: f(self.$c, o.$c)),* } }
             fn each(self, f: impl Fn(B) -> B) -> $name { $name { $($c: f(self.$c)),* } }
             pub fn dot(self, o: $name) -> B {
+                // CPU and f64: glam's left-to-right sum. GPU: WGSL leaves the
+                // order of the sum open, so its bound holds for any order:
+                // the products' own errors, plus one rounding of at most
+                // 2^-23 of the sum of |products| per addition.
                 let mut acc: Option<B> = None;
-                $(let p = self.$c * o.$c; acc = Some(match acc { None => p, Some(a) => a + p });)*
-                acc.unwrap_or_default()
+                let mut abs = 0.0f64;
+                let mut eg = 0.0f64;
+                let mut n = 0u32;
+                $(
+                    let p = self.$c * o.$c;
+                    abs += p.v.abs() + p.eg;
+                    eg += p.eg;
+                    n += 1;
+                    acc = Some(match acc { None => p, Some(a) => a + p });
+                )*
+                let mut out = acc.unwrap_or_default();
+                let gpu = eg + (n - 1) as f64 * abs * F32_REL_ULP;
+                out.eg = out.eg.max(gpu);
+                if out.v.abs() < F32_MIN_NORMAL && out.eg > 0.0 {
+                    out.eg = out.eg.max(F32_MIN_NORMAL);
+                }
+                out
             }
             pub fn length_squared(self) -> B { self.dot(self) }
             pub fn length(self) -> B { self.dot(self).sqrt() }
@@ -903,6 +945,40 @@ mod tests {
         // An operand that already carries error keeps the rounding term.
         let q = p * half;
         assert!(q.ec >= p.ec * 0.5 && q.ec > 0.0);
+    }
+
+    #[test]
+    fn dot_bounds_any_order_of_its_sum() {
+        // Left to right, (2^30 - 2^30) + 1 = 1 exactly; a GPU adding
+        // 2^30 + (-2^30 + 1) gets 0. The GPU bound must cover that.
+        let a = BVec3::new(
+            B::input(2f32.powi(30)),
+            B::input(-(2f32.powi(30))),
+            B::input(1.0),
+        );
+        let d = a.dot(BVec3::splat(B::input(1.0)));
+        assert_eq!(d.v, 1.0);
+        assert_eq!(d.ec, 0.0); // glam's order is exact
+        assert!(d.eg >= 1.0, "{d:?}");
+        // An exact zero vector stays exact.
+        let z = BVec3::splat(B::input(0.0)).dot(BVec3::splat(B::input(3.0)));
+        assert_eq!((z.ec, z.eg, z.ef), (0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn gpu_rounding_may_go_either_way_and_subnormals_flush() {
+        // 1 + 2^-24 is halfway: the CPU rounds to even (0.5 ULP), a GPU may
+        // return either neighbour (1 ULP).
+        let s = B::input(1.0) + B::input(2f32.powi(-24));
+        assert_eq!(s.ec, 0.5 * f32::EPSILON as f64);
+        assert_eq!(s.eg, f32::EPSILON as f64);
+        // A subnormal constant may be flushed on the GPU.
+        let tiny = B::lit(1.0e-40, 1.0e-40);
+        assert!(tiny.eg >= 1.0e-40 * 0.99);
+        // An integer the GPU converts inexactly: up to 1 ULP.
+        let big = Cast::to_b(16_777_217i32);
+        assert_eq!(big.ec, 1.0);
+        assert_eq!(big.eg, 2.0);
     }
 
     #[test]

@@ -91,7 +91,8 @@ pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
 /// bounded by the WGSL accuracy rules rather than correct rounding.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OpCounts {
-    /// `+ - *` (correctly rounded; may be fused into fma on the GPU).
+    /// `+ - *` (correctly rounded: on the GPU either neighbouring f32; may be
+    /// fused into fma).
     pub arith: u32,
     /// Divisions (2.5 ULP in WGSL).
     pub div: u32,

@@ -663,6 +663,16 @@ fn emit(
     }
 }
 
+/// A type without the parentheses and invisible groups (`macro_rules!`
+/// `$t:ty`) that the front end also looks through.
+fn strip_type(t: &syn::Type) -> &syn::Type {
+    match t {
+        syn::Type::Paren(p) => strip_type(&p.elem),
+        syn::Type::Group(g) => strip_type(&g.elem),
+        _ => t,
+    }
+}
+
 /// The name an item defines in its module, if it has one.
 fn item_name(i: &syn::Item) -> Option<String> {
     let id = match i {
@@ -763,7 +773,7 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             .enumerate()
             .map(|(k, (f, fty))| {
                 let o = l.offsets.get(k).copied().unwrap_or(0) as usize / 4;
-                match (&f.ty, fty) {
+                match (&f.ty, strip_type(fty)) {
                     (Ty::Array(e, _), syn::Type::Array(arr)) => {
                         let ety = &arr.elem;
                         let stride = stride_in_struct(e, &g.layouts);

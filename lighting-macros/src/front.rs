@@ -1915,13 +1915,10 @@ impl<'a> FnCx<'a> {
 
     fn if_expr(&mut self, i: &syn::ExprIf, sp: Sp, expected: Option<&Ty>) -> Expr {
         self.check_hoistable(sp, &i.then_branch);
-        let cond = {
-            let n = self.nesting;
-            self.nesting = 0;
-            let c = self.expr(&i.cond, Some(&Ty::Bool));
-            self.nesting = n;
-            c
-        };
+        // The condition keeps the nesting of the `if`: inside a larger
+        // expression the whole `if` is hoisted, so an assignment in its
+        // condition would run ahead of operands written before it.
+        let cond = self.expr(&i.cond, Some(&Ty::Bool));
         let then = self.block(&i.then_branch, expected);
         let then_ty = block_ty(&then);
         let (els, ty) = match &i.else_branch {

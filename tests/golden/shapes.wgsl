@@ -96,12 +96,31 @@ struct ScalarArrays {
     tail: f32,
 }
 
+// Padded arrays one and two levels down: in a nested struct and in an
+// array of structs.
+struct Holder {
+    @align(16) head: f32,
+    @align(16) @size(160) arrays: ScalarArrays,
+    @align(16) many: array<ScalarArrays, 2>,
+    @align(16) last: array<rs_pad_f32, 3>,
+}
+
 const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(0.25f), rs_pad_f32(0.5f), rs_pad_f32(0.25f)), array<rs_pad_vec2, 2>(rs_pad_vec2(vec2<f32>(0.0f, 0.0f)), rs_pad_vec2(vec2<f32>(1.0f, 1.0f))), array<rs_pad_u32, 2>(rs_pad_u32(1u), rs_pad_u32(2u)), array<rs_pad_i32, 2>(rs_pad_i32(-1i), rs_pad_i32(1i)), 1.0f);
 
 // Functions take and return structs, read fields, index arrays and build values.
 fn shift(n: Nested, by: f32) -> Nested {
     let inner: Inner = Inner(n.inner.v + vec3<f32>(by));
     return Nested(n.head + by, inner, n.tail);
+}
+
+fn rotate(h: Holder) -> Holder {
+    var out: Holder = h;
+    out.arrays.weights[0i].v = h.many[1i].weights[2i].v + h.last[1i].v;
+    out.many[0i].uv[1i].v = h.arrays.uv[0i].v;
+    out.many[1i] = h.arrays;
+    out.last = h.many[0i].weights;
+    out.head = f32(h.arrays.ids[1i].v);
+    return out;
 }
 
 // Reads elements, reads and writes whole arrays, writes elements, and

@@ -77,6 +77,26 @@ pub mod shapes {
         pub tail: f32,
     }
 
+    /// Padded arrays one and two levels down: in a nested struct and in an
+    /// array of structs.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Holder {
+        pub head: f32,
+        pub arrays: ScalarArrays,
+        pub many: [ScalarArrays; 2],
+        pub last: [f32; 3],
+    }
+
+    pub fn rotate(h: Holder) -> Holder {
+        let mut out = h;
+        out.arrays.weights[0] = h.many[1].weights[2] + h.last[1];
+        out.many[0].uv[1] = h.arrays.uv[0];
+        out.many[1] = h.arrays;
+        out.last = h.many[0].weights;
+        out.head = h.arrays.ids[1] as f32;
+        out
+    }
+
     pub const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays {
         weights: [0.25, 0.5, 0.25],
         uv: [Vec2::ZERO, Vec2::ONE],

@@ -298,3 +298,53 @@ fn padded_arrays_survive_a_kernel() {
         assert_eq!(g.weights[0].to_bits(), c.weights[0].to_bits());
     }
 }
+
+fn arrays(x: f32) -> shapes::ScalarArrays {
+    shapes::ScalarArrays {
+        weights: [x, 2.0 * x, -x],
+        uv: [Vec2::new(x, 0.5), Vec2::new(-x, 3.0 * x)],
+        ids: [x as u32, 7 * x as u32],
+        offsets: [-(x as i32), 3],
+        tail: 0.125 * x,
+    }
+}
+
+round_trip!(holder, shapes::Holder, |x| {
+    shapes::Holder {
+        head: x,
+        arrays: arrays(x + 1.0),
+        many: [arrays(x + 2.0), arrays(x + 3.0)],
+        last: [x, -x, 0.5 * x],
+    }
+});
+
+/// Padded arrays in a nested struct and in an array of structs, through a
+/// kernel: every lane is a copy, so the GPU must return the CPU's bits.
+#[test]
+fn nested_padded_arrays_survive_a_kernel() {
+    let args: Vec<(shapes::Holder,)> = (1..=16)
+        .map(|i| {
+            let x = i as f32;
+            (shapes::Holder {
+                head: x,
+                arrays: arrays(x + 0.5),
+                many: [arrays(x + 1.5), arrays(x + 2.5)],
+                last: [x, 2.0 * x, 3.0 * x],
+            },)
+        })
+        .collect();
+    let (h,) = args[3];
+    let cpu = shapes::rotate(h);
+    assert_eq!(cpu.many[1], h.arrays);
+    assert_eq!(cpu.last, h.many[0].weights);
+    assert_eq!(cpu.head, h.arrays.ids[1] as f32);
+    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
+        return;
+    };
+    let gpu = ctx.eval(shapes::kernels::rotate, &args).expect("eval");
+    for ((h,), g) in args.iter().zip(&gpu) {
+        let c = shapes::rotate(*h);
+        // One addition (exact here: small integers and halves), the rest copies.
+        assert_eq!(format!("{g:?}"), format!("{c:?}"));
+    }
+}
