@@ -556,7 +556,15 @@ impl GpuContext {
             return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
         }
         let words = self.read_back(name, encoder, &dst, out_bytes, scope)?;
-        Ok(words[..items * words_out].to_vec())
+        let n = items * words_out;
+        match words.get(..n) {
+            Some(w) => Ok(w.to_vec()),
+            None => Err(GpuError::ShapeMismatch {
+                kernel: name.to_string(),
+                expected: n,
+                got: words.len(),
+            }),
+        }
     }
 }
 
@@ -643,7 +651,14 @@ impl GpuContext {
         }
         let out = self.read_back(&name, encoder, &dst, out_bytes, scope)?;
         let half = 4 * T::WORDS;
-        Ok((out[..half].to_vec(), out[half..words].to_vec()))
+        match (out.get(..half), out.get(half..words)) {
+            (Some(u), Some(s)) => Ok((u.to_vec(), s.to_vec())),
+            _ => Err(GpuError::ShapeMismatch {
+                kernel: name,
+                expected: words,
+                got: out.len(),
+            }),
+        }
     }
 
     fn read_back(
