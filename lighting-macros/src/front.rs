@@ -485,7 +485,7 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
                 let msg = match last.as_str() {
                     "Vec" | "Box" | "Rc" | "Arc" | "HashMap" | "VecDeque" | "BTreeMap" => format!(
-                        "`{last}` is a heap type and cannot go to the GPU; use a fixed array `[T; N]`"
+                        "`{last}` is a heap type and cannot go to the GPU; use a fixed array `[T; N]` (for many lights, a storage buffer: `lighting_core::buffers`)"
                     ),
                     "Option" | "Result" => format!(
                         "`{last}` is not supported in a light model (WGSL has no sum types); return a value and a `bool` or `u32` flag in a struct"
@@ -542,12 +542,14 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                         "f64" => "`f64` is not available in WGSL's baseline (no SHADER_F64); use \
                                   `f32` (the macro generates the f64 twin `f64::` for reference)"
                             .to_string(),
-                        "String" | "str" => "strings are not supported in a light model; GPU \
-                                             code has no text"
+                        "String" | "str" => "strings are not supported in a light model: GPU \
+                                             code has no text; keep names on the CPU and give the \
+                                             light a `u32` id instead"
                             .to_string(),
                         "Vec" | "Box" | "Rc" | "Arc" | "HashMap" | "VecDeque" => format!(
                             "`{last}` is a heap type and cannot go to the GPU; use a fixed \
-                             array `[T; N]`"
+                             array `[T; N]` (for many lights, a storage buffer: \
+                             `lighting_core::buffers`)"
                         ),
                         "DVec2" | "DVec3" | "DVec4" => {
                             "f64 vectors are not available in WGSL's baseline; use Vec2/Vec3/Vec4"
@@ -1483,7 +1485,7 @@ impl<'a> FnCx<'a> {
             }
             syn::Lit::Bool(b) => mk(ExprKind::Lit(Lit::Bool(b.value)), Ty::Bool),
             syn::Lit::Str(_) | syn::Lit::ByteStr(_) | syn::Lit::CStr(_) => {
-                self.err(sp, "strings are not supported in a light model; GPU code has no text")
+                self.err(sp, "strings are not supported in a light model: GPU code has no text; use numbers (a `u32` id, an enum-like `const`)")
             }
             syn::Lit::Char(_) | syn::Lit::Byte(_) => {
                 self.err(sp, "characters are not supported in a light model; use `u32`")
