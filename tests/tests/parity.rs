@@ -159,6 +159,35 @@ fn every_light_model_function_agrees_with_the_cpu_on_every_domain() {
             d.name()
         );
     }
+    // The stable rewrites exist for the stiff and extreme inputs: on every
+    // domain they can be held to their bounds on at least as many inputs as
+    // the lecture's forms, and leave the WGSL accuracy domain no more often.
+    let find = |name: &str, d: Domain| {
+        reports
+            .iter()
+            .find(|(dd, r)| *dd == d && r.kernel.ends_with(&format!("::{name}")))
+            .map(|(_, r)| r)
+    };
+    for (lecture, stable) in [
+        ("point_light", "point_light_stable"),
+        ("spot_light", "spot_light_stable"),
+        ("attenuation", "attenuation_horner"),
+    ] {
+        for d in Domain::ALL {
+            let (Some(a), Some(b)) = (find(lecture, d), find(stable, d)) else {
+                panic!("no report for {lecture} / {stable} on {}", d.name());
+            };
+            assert!(
+                b.bounded >= a.bounded && b.out_of_domain <= a.out_of_domain,
+                "{stable} on {}: {} bounded, {} out of domain; {lecture}: {}, {}",
+                d.name(),
+                b.bounded,
+                b.out_of_domain,
+                a.bounded,
+                a.out_of_domain
+            );
+        }
+    }
     // The typical domain is what scenes use: nothing there may be out of
     // domain or non-finite.
     for (d, r) in reports.iter().filter(|(d, _)| *d == Domain::Typical) {
