@@ -356,6 +356,30 @@ impl GpuContext {
         )
     }
 
+    /// Releases the device now (its memory and pipelines). Every later call
+    /// on this context returns [`GpuError::DeviceLost`], as it would after a
+    /// driver reset.
+    ///
+    /// ```no_run
+    /// use lighting_core::{gpu::{GpuContext, GpuError}, light};
+    /// let ctx = GpuContext::new()?;
+    /// ctx.destroy();
+    /// assert!(matches!(
+    ///     ctx.eval(light::kernels::attenuation, &[(1.0, 1.0, 0.0, 0.0)]),
+    ///     Err(GpuError::DeviceLost(_))
+    /// ));
+    /// # Ok::<(), GpuError>(())
+    /// ```
+    pub fn destroy(&self) {
+        self.device.destroy();
+        // The loss callback may run later (or not at all on some back ends):
+        // record the loss here so that no call reaches a destroyed device.
+        let mut lost = lock(&self.lost);
+        if lost.is_none() {
+            *lost = Some("the device was destroyed by GpuContext::destroy".to_string());
+        }
+    }
+
     fn check_lost(&self) -> Result<(), GpuError> {
         match lock(&self.lost).clone() {
             Some(m) => Err(GpuError::DeviceLost(m)),

@@ -102,3 +102,25 @@ fn input_words_that_do_not_match_the_items_are_a_typed_error() {
         other => panic!("expected InputMismatch, got {other:?}"),
     }
 }
+
+#[test]
+fn a_lost_device_is_a_typed_error_on_every_later_call() {
+    let Some(ctx) = test_context().expect("GPU required") else {
+        return;
+    };
+    let k = light::kernels::attenuation;
+    assert!(ctx.eval(k, &args(4)).is_ok());
+    ctx.destroy();
+    for _ in 0..2 {
+        match ctx.eval(k, &args(4)) {
+            Err(GpuError::DeviceLost(m)) => assert!(!m.is_empty()),
+            other => panic!("expected DeviceLost, got {other:?}"),
+        }
+    }
+    let p =
+        PointLight::new(Vec3::ONE, 0.1, Vec3::Y, 1.0, ogre::RANGE_50.attenuation).expect("point");
+    assert!(matches!(
+        ctx.round_trip(&[p; 4]),
+        Err(GpuError::DeviceLost(_))
+    ));
+}
