@@ -28,6 +28,9 @@
 
 extern crate self as lighting_core;
 
+/// bytemuck, the version the GPU twins derive `Pod` with: `bytes_of` on a
+/// twin gives its buffer bytes.
+pub use bytemuck;
 pub use glam;
 pub use lighting_macros::light_model;
 
@@ -67,7 +70,7 @@ pub use value::{GpuArgs, GpuValue, Lane};
 /// let p = lights::Point { position: Vec3::new(1.0, 2.0, 3.0), range: 10.0 };
 /// let gpu = p.to_gpu();
 /// assert_eq!(std::mem::size_of_val(&gpu), 16); // vec3 then f32 fills one 16-byte slot
-/// assert_eq!(bytemuck::bytes_of(&gpu).len(), 16);
+/// assert_eq!(lighting_core::bytemuck::bytes_of(&gpu).len(), 16);
 /// ```
 pub trait GpuStruct {
     /// The `#[repr(C)]` twin with explicit padding, laid out as WGSL lays out

@@ -131,7 +131,7 @@ impl fmt::Display for ParityReport {
         )?;
         writeln!(
             f,
-            "  {:<11} {:>9} {:>9} {:>9} {:>11} {:>11} {:>9} {:>8}  worst input",
+            "  {:<11} {:>9} {:>9} {:>9} {:>11} {:>11} {:>9} {:>8}  input with the max ULP",
             "pair", "max ULP", "p99 ULP", "mean ULP", "max abs", "max rel", "err/bound", "outside"
         )?;
         for (name, s) in [
@@ -139,6 +139,16 @@ impl fmt::Display for ParityReport {
             ("cpu vs f64", &self.cpu_vs_f64),
             ("gpu vs f64", &self.gpu_vs_f64),
         ] {
+            // Nothing to point at when every lane agrees; long struct inputs
+            // are cut (the whole input is in `worst_input`).
+            let worst = if s.max_ulp == 0.0 && s.max_abs == 0.0 {
+                "-".to_string()
+            } else if s.worst_input.chars().count() > 96 {
+                let cut: String = s.worst_input.chars().take(95).collect();
+                format!("{cut}…")
+            } else {
+                s.worst_input.clone()
+            };
             writeln!(
                 f,
                 "  {:<11} {:>9.2} {:>9.2} {:>9.3} {:>11.3e} {:>11.3e} {:>9.3} {:>8}  {}",
@@ -150,7 +160,7 @@ impl fmt::Display for ParityReport {
                 s.max_rel,
                 s.worst_bound_ratio,
                 s.outside_bound,
-                s.worst_input
+                worst
             )?;
         }
         Ok(())

@@ -571,10 +571,20 @@ fn emit(
                 /// The item table: every item's WGSL and what it depends on.
                 pub const ITEMS: &[::lighting_core::Item] = &[#(#entries),*];
             };
-            let kernels = g
-                .kernels
-                .iter()
-                .map(|k| kernel_tokens(&g.model, k, &mod_name));
+            let kernels = g.kernels.iter().map(|k| {
+                // A private function's kernel is visible where the
+                // function is (the module), not beyond.
+                let name = &g.model.fns[k.func].name;
+                let vis = items
+                    .iter()
+                    .find_map(|i| match i {
+                        syn::Item::Fn(f) if f.sig.ident == name => Some(&f.vis),
+                        _ => None,
+                    })
+                    .map(kernel_vis)
+                    .unwrap_or_else(|| quote!(pub(super)));
+                kernel_tokens(&g.model, k, &mod_name, vis)
+            });
             (quote!(#wgsl), table, quote!(#(#kernels)*))
         }
         None => (
@@ -992,7 +1002,19 @@ fn {main}() {{
     text
 }
 
-fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
+/// The visibility of a function's kernel, one module further down: `pub`
+/// and `pub(crate)` stay, anything narrower becomes the light-model module.
+fn kernel_vis(v: &syn::Visibility) -> TokenStream {
+    match v {
+        syn::Visibility::Public(_) => quote!(pub),
+        syn::Visibility::Restricted(r) if r.path.is_ident("crate") && r.in_token.is_none() => {
+            quote!(pub(crate))
+        }
+        _ => quote!(pub(super)),
+    }
+}
+
+fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) -> TokenStream {
     let f = &model.fns[k.func];
     let name = format_ident!("{}", f.name);
     let cpu = format_ident!("__cpu_{}", f.name);
@@ -1017,7 +1039,7 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str) -> TokenStream {
     let sp = f.name_sp.start;
     quote_spanned! {sp=>
         #[doc = #doc]
-        pub const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
+        #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
             name: #fname,
             module: #module,
             wgsl_name: #wgsl_name,

@@ -55,6 +55,8 @@ struct ModuleCx {
     struct_fields: Vec<Vec<(String, Ty)>>,
     /// Every WGSL name at module scope: locals must not shadow them.
     module_names: Vec<String>,
+    /// Module `const`s with an integer literal value: usable as array lengths.
+    int_consts: HashMap<String, u128>,
 }
 
 /// Lowers an inline module. Returns the model; errors go to `errors`.
@@ -69,6 +71,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         structs: HashMap::new(),
         struct_fields: Vec::new(),
         module_names: Vec::new(),
+        int_consts: HashMap::new(),
     };
     let mut model = Model::default();
     let mut taken: HashMap<String, Sp> = HashMap::new();
@@ -117,6 +120,17 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
 
     for (i, s) in struct_items.iter().enumerate() {
         cx.structs.insert(s.ident.to_string(), i);
+    }
+    for c in &const_items {
+        if let syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) = &*c.expr
+        {
+            if let Ok(v) = i.base10_parse::<u128>() {
+                cx.int_consts.insert(c.ident.to_string(), v);
+            }
+        }
     }
     // Struct fields (may refer to other structs of the module).
     for s in &struct_items {
@@ -457,6 +471,11 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                     lit: syn::Lit::Int(i),
                     ..
                 }) => i.base10_parse::<u32>().ok(),
+                // A module `const` with a literal value (`const N: usize = 4;`).
+                syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => cx
+                    .int_consts
+                    .get(&p.path.segments[0].ident.to_string())
+                    .and_then(|v| u32::try_from(*v).ok()),
                 _ => None,
             };
             match n {
@@ -466,8 +485,9 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                         Sp::of(&a.len),
                         format!(
                             "the length of an array in a light model must be an integer literal \
-                             from 1 to {MAX_ARRAY_LEN} (arrays are passed by value, element by element); \
-                             for more lights use a storage buffer (`lighting_core::buffers`)"
+                             or a module `const` with a literal value, from 1 to {MAX_ARRAY_LEN} \
+                             (arrays are passed by value, element by element); for more lights \
+                             use a storage buffer (`lighting_core::buffers`)"
                         ),
                     );
                     Ty::Error
@@ -808,6 +828,7 @@ fn lower_fn(
                 ty: ty.clone(),
                 mutable,
             });
+            fx.param_locals.push(local);
             if name != "_" {
                 fx.bind(&name, local);
             }
@@ -920,6 +941,8 @@ struct FnCx<'a> {
     ops: OpCounts,
     /// Depth of expressions nested inside other expressions (for hoisting).
     nesting: usize,
+    /// Locals that are function parameters (never `usize` in a light model).
+    param_locals: Vec<usize>,
 }
 
 fn ty_name(t: &Ty, cx: &ModuleCx) -> String {
@@ -964,6 +987,28 @@ impl<'a> FnCx<'a> {
             call_sites: Vec::new(),
             ops: OpCounts::default(),
             nesting: 0,
+            param_locals: Vec::new(),
+        }
+    }
+
+    /// Rust indexes arrays with `usize`; a light model's parameters are never
+    /// `usize`, so indexing with one (or with an `i32` value) is a Rust type
+    /// error: say so here, once, instead of leaving rustc to report it for
+    /// the function and each of its twins.
+    fn check_usize_index(&mut self, index: &Expr) {
+        let ty = self.resolve(&index.ty);
+        let bad = match &index.kind {
+            ExprKind::Local(l) => self.param_locals.contains(l) && ty != Ty::Error,
+            _ => false,
+        } || ty == Ty::I32;
+        if bad {
+            let n = self.tyname(&index.ty.clone());
+            self.errors.at(
+                index.sp,
+                format!(
+                    "Rust indexes arrays with `usize`, and this index is `{n}`; write `[i as usize]`"
+                ),
+            );
         }
     }
 
@@ -1258,6 +1303,7 @@ impl<'a> FnCx<'a> {
                     let n = self.tyname(&it);
                     return self.err(index.sp, format!("an array index must be an integer, found `{n}`"));
                 }
+                self.check_usize_index(&index);
                 match self.resolve(&base.ty) {
                     Ty::Array(elem, _) => {
                         let elem = *elem;
@@ -1334,12 +1380,25 @@ impl<'a> FnCx<'a> {
                 self.loops.push(false);
                 let body = self.block(&l.body, Some(&Ty::Unit));
                 let has_break = self.loops.pop().unwrap_or(false);
-                let ty = if has_break { Ty::Unit } else { Ty::Never };
+                let valued = body_breaks_with_value(&l.body);
+                let ty = if valued {
+                    Ty::Error
+                } else if has_break {
+                    Ty::Unit
+                } else {
+                    Ty::Never
+                };
                 mk(ExprKind::Loop(Box::new(Loop::Forever { body })), ty)
             }
             syn::Expr::Break(b) => {
                 if b.label.is_some() || b.expr.is_some() {
-                    return self.err(sp, "`break` with a label or a value is not supported in a light model");
+                    // The loop still ends here: it gets type `()`, and its
+                    // value is an error already reported (no follow-up error
+                    // about a loop that never ends).
+                    if let Some(flag) = self.loops.last_mut() {
+                        *flag = true;
+                    }
+                    return self.err(sp, "`break` with a label or a value is not supported in a light model; assign the value to a `let mut` declared before the loop, then `break`");
                 }
                 match self.loops.last_mut() {
                     Some(flag) => {
@@ -1794,6 +1853,7 @@ impl<'a> FnCx<'a> {
             syn::Expr::Index(ix) => {
                 let base = self.place(&ix.expr);
                 let index = self.operand(&ix.index, None);
+                self.check_usize_index(&index);
                 match self.resolve(&base.ty) {
                     Ty::Array(elem, _) => {
                         let elem = *elem;
@@ -2556,6 +2616,26 @@ fn macro_msg(m: &syn::Macro) -> String {
         "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
          code out with the supported subset"
     )
+}
+
+/// Whether a loop body holds a `break value` for this loop (not for a
+/// nested one, and not inside a closure).
+fn body_breaks_with_value(body: &syn::Block) -> bool {
+    struct Finder(bool);
+    impl<'ast> syn::visit::Visit<'ast> for Finder {
+        fn visit_expr_break(&mut self, b: &'ast syn::ExprBreak) {
+            if b.expr.is_some() && b.label.is_none() {
+                self.0 = true;
+            }
+        }
+        fn visit_expr_loop(&mut self, _: &'ast syn::ExprLoop) {}
+        fn visit_expr_while(&mut self, _: &'ast syn::ExprWhile) {}
+        fn visit_expr_for_loop(&mut self, _: &'ast syn::ExprForLoop) {}
+        fn visit_expr_closure(&mut self, _: &'ast syn::ExprClosure) {}
+    }
+    let mut f = Finder(false);
+    syn::visit::Visit::visit_block(&mut f, body);
+    f.0
 }
 
 struct AssignFinder(bool);

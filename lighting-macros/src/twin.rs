@@ -87,7 +87,29 @@ pub fn twin(items: &[syn::Item]) -> Vec<syn::Item> {
         ToF64.visit_item_mut(&mut item);
         out.push(item);
     }
+    make_public(&mut out);
     out
+}
+
+/// Twin items are reached from the generated code around them (kernels, the
+/// `GpuValue` impls): they are public whatever the user's item is, so a
+/// private struct, field or function never shows up as a privacy error in
+/// code the user did not write.
+fn make_public(items: &mut [syn::Item]) {
+    let public: syn::Visibility = syn::parse_quote!(pub);
+    for item in items {
+        match item {
+            syn::Item::Struct(s) => {
+                s.vis = public.clone();
+                for f in s.fields.iter_mut() {
+                    f.vis = public.clone();
+                }
+            }
+            syn::Item::Fn(f) => f.vis = public.clone(),
+            syn::Item::Const(c) => c.vis = public.clone(),
+            _ => {}
+        }
+    }
 }
 
 #[cfg(test)]
@@ -202,6 +224,7 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
             }
         }
     }
+    make_public(&mut out);
     out
 }
 

@@ -50,7 +50,12 @@ fn report(
 ) -> syn::Error {
     let (sp, detail) = match ranges.first() {
         Some((r, label)) => {
-            let sp = innermost(spans, r.start, r.end.max(r.start)).unwrap_or(fallback);
+            // The smallest recorded range holding naga's whole span, else
+            // one holding where it starts (a function's whole body has no
+            // single range: its header does).
+            let sp = innermost(spans, r.start, r.end.max(r.start))
+                .or_else(|| innermost(spans, r.start, r.start + 1))
+                .unwrap_or(fallback);
             let line_start = text[..r.start.min(text.len())]
                 .rfind('\n')
                 .map(|i| i + 1)
@@ -67,11 +72,28 @@ fn report(
             };
             (sp, format!("{label}\n  in the generated WGSL: `{line}`"))
         }
-        None => (fallback, String::new()),
+        // No span from naga: point at the function it names, if any
+        // ("Function [0] 'name' is invalid: ...").
+        None => (
+            function_span(text, spans, message).unwrap_or(fallback),
+            String::new(),
+        ),
     };
     sp.error(format!(
         "the WGSL generated for this code does not validate: {message}{detail}"
     ))
+}
+
+/// The span of the function a naga message names (`Function [i] 'name'`).
+fn function_span(text: &str, spans: &[(usize, usize, Sp)], message: &str) -> Option<Sp> {
+    let rest = &message[message.find("Function [")?..];
+    let name = rest.split('\'').nth(1)?;
+    let head = format!("fn {name}(");
+    let at = text
+        .match_indices(&head)
+        .map(|(i, _)| i)
+        .find(|&i| i == 0 || text[..i].ends_with('\n'))?;
+    innermost(spans, at, at + head.len())
 }
 
 /// The smallest recorded range that contains `start..end`.

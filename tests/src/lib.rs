@@ -38,9 +38,12 @@ pub mod shapes {
         pub tail: f32,
     }
 
+    /// An array length given by a module `const`.
+    pub const POINTS: usize = 3;
+
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct ArrayOfVec3 {
-        pub points: [Vec3; 3],
+        pub points: [Vec3; POINTS],
         pub count: u32,
     }
 
@@ -134,7 +137,7 @@ pub mod shapes {
 
     pub fn pick(a: ArrayOfVec3, i: u32) -> Vec3 {
         let mut sum = a.points[0];
-        for k in 1..3usize {
+        for k in 1..POINTS {
             if k as u32 <= i {
                 sum += a.points[k];
             }
@@ -513,5 +516,28 @@ pub mod falloff {
         let d = p.distance(centre);
         let t = ((outer - d) / (outer - inner).max(EPS)).clamp(0.0, 1.0);
         t * t * (3.0 - 2.0 * t)
+    }
+
+    /// A private struct with private fields, used by a private function:
+    /// the generated twins and kernels must not trip over either.
+    #[derive(Clone, Copy, Debug)]
+    struct Window {
+        range: f32,
+        sharpness: f32,
+    }
+
+    fn windowed(d: f32, w: Window) -> f32 {
+        let x = (d / w.range).min(1.0);
+        (1.0 - x.powf(w.sharpness)).max(0.0)
+    }
+
+    pub fn window_falloff(d: f32, range: f32) -> f32 {
+        windowed(
+            d,
+            Window {
+                range,
+                sharpness: 4.0,
+            },
+        )
     }
 }

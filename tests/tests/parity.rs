@@ -233,4 +233,11 @@ fn a_user_module_outside_lighting_core_is_checked_the_same_way() {
     .expect("parity");
     println!("{r2}");
     r2.assert_within_bounds();
+    // A public function built on a private struct and a private function.
+    let d: Vec<(f32, f32)> = (0..300).map(|i| (i as f32 * 0.1, 20.0)).collect();
+    let r3 = parity::check(&ctx, falloff::kernels::window_falloff, &d).expect("parity");
+    println!("{r3}");
+    r3.assert_within_bounds();
+    assert_eq!(falloff::window_falloff(0.0, 20.0), 1.0);
+    assert_eq!(falloff::window_falloff(25.0, 20.0), 0.0);
 }
