@@ -13,12 +13,13 @@
 //! - `kernels`: one descriptor per function, with a naga-validated compute
 //!   shader that wraps it, for evaluation on a GPU.
 //!
-//! The pipeline is visible in the modules: [`front`] turns syn's tree into a
-//! typed IR ([`ir`]) and rejects what is outside the subset, [`back`] writes WGSL
-//! text while recording which Rust tokens produced which bytes, [`valid`] runs
-//! naga and maps its spans back, [`twin`] writes the f64 twin and [`expand`]
-//! assembles the output tokens. Everything runs on `proc_macro2` types so it is
-//! unit-tested in this crate; the entry point below only hands off.
+//! The pipeline is visible in the modules: `front` turns syn's tree into a
+//! typed IR (`ir`) and rejects what is outside the subset, `layout` lays out
+//! structs with naga, `back` writes WGSL text while recording which Rust
+//! tokens produced which bytes, `valid` runs naga and maps its spans back,
+//! `twin` writes the f64 and error-bound twins and `expand` assembles the
+//! output tokens. Everything runs on `proc_macro2` types so it is unit-tested
+//! in this crate; the entry point below only hands off.
 #![forbid(unsafe_code)]
 
 mod back;
