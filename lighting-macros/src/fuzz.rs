@@ -16,7 +16,8 @@ pub mod m {
     #[derive(Clone, Copy, Debug)]
     pub struct Light { pub position: Vec3, pub range: f32, pub dirs: [Vec3; 2] }
     #[derive(Clone, Copy, Debug)]
-    pub struct Pair { pub a: Light, pub n: u32 }
+    pub struct Pair { pub a: Light, pub n: u32, pub w: [f32; N_W], pub uv: [Vec2; 2] }
+    pub const N_W: usize = 3;
     pub fn falloff(d: f32, l: Light) -> f32 {
         let x = (d / l.range).min(1.0);
         let mut w = 1.0 - x * x;
@@ -28,7 +29,10 @@ pub mod m {
         for i in 0..2usize { t += p.a.dirs[i].length() + v.x; }
         let mut k = 0u32;
         while k < p.n { k += 1; if k == 3 { break; } }
-        t * K + (k as f32).sqrt() + later(t) as f32
+        let mut q = p;
+        q.w[1] = p.w[0] + q.uv[1].x;
+        q.w = [t, q.w[2], p.w[1]];
+        t * K + (k as f32).sqrt() + later(t) as f32 + q.w[0]
     }
     fn later(x: f32) -> i32 { (x.round() as i32).clamp(-5, 5) % 3 }
     pub fn pick(a: bool, b: Vec3) -> Vec3 {
