@@ -621,7 +621,7 @@ fn emit(
         quote! {
             /// The f64 twin of every item (`f32 -> f64`, `VecN -> DVecN`): the
             /// reference for accuracy measurements.
-            #[allow(dead_code, unused_imports, unused_mut, unused_variables, clippy::all, clippy::pedantic)]
+            #[allow(dead_code, missing_docs, unused_imports, unused_mut, unused_variables, clippy::all, clippy::pedantic)]
             pub mod f64 {
                 #(#twin_items)*
             }
@@ -633,7 +633,7 @@ fn emit(
             /// The error-bound twin of every item (see `lighting_core::bound`):
             /// first-order bounds on the CPU, GPU and f64 errors of each result.
             #[doc(hidden)]
-            #[allow(dead_code, unused_imports, unused_mut, unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            #[allow(dead_code, missing_docs, unused_imports, unused_mut, unused_variables, unused_parens, clippy::all, clippy::pedantic)]
             pub mod __bound {
                 #(#bound_items)*
             }
@@ -853,6 +853,7 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
     }
     quote! {
         /// GPU twins of this model's structs, laid out as naga lays out their WGSL.
+        #[allow(missing_docs)]
         pub mod gpu {
             #(#twins)*
         }
@@ -1002,13 +1003,22 @@ fn {main}() {{
     text
 }
 
-/// The visibility of a function's kernel, one module further down: `pub`
-/// and `pub(crate)` stay, anything narrower becomes the light-model module.
+/// The visibility of a function's kernel, which sits one module further
+/// down (in `kernels`): the same reach as the function. `pub`, `pub(crate)`
+/// and `pub(in crate::..)` stay; a private function's kernel is visible in the
+/// light-model module (`pub(super)`); a path relative to `super` gets one
+/// more `super`.
 fn kernel_vis(v: &syn::Visibility) -> TokenStream {
     match v {
         syn::Visibility::Public(_) => quote!(pub),
-        syn::Visibility::Restricted(r) if r.path.is_ident("crate") && r.in_token.is_none() => {
-            quote!(pub(crate))
+        syn::Visibility::Restricted(r) => {
+            let first = r.path.segments.first().map(|s| s.ident.to_string());
+            let path = &r.path;
+            match first.as_deref() {
+                Some("crate") => quote!(pub(in #path)),
+                Some("super") => quote!(pub(in super::#path)),
+                _ => quote!(pub(super)),
+            }
         }
         _ => quote!(pub(super)),
     }

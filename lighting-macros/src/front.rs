@@ -121,14 +121,17 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     for (i, s) in struct_items.iter().enumerate() {
         cx.structs.insert(s.ident.to_string(), i);
     }
+    // Rust takes array lengths of type `usize` only.
     for c in &const_items {
         if let syn::Expr::Lit(syn::ExprLit {
             lit: syn::Lit::Int(i),
             ..
         }) = &*c.expr
         {
-            if let Ok(v) = i.base10_parse::<u128>() {
-                cx.int_consts.insert(c.ident.to_string(), v);
+            if is_usize(&c.ty) && matches!(i.suffix(), "" | "usize") {
+                if let Ok(v) = i.base10_parse::<u128>() {
+                    cx.int_consts.insert(c.ident.to_string(), v);
+                }
             }
         }
     }
@@ -466,18 +469,7 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
         }
         syn::Type::Array(a) => {
             let elem = lower_type(&a.elem, cx, errors, usage);
-            let n = match &a.len {
-                syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Int(i),
-                    ..
-                }) => i.base10_parse::<u32>().ok(),
-                // A module `const` with a literal value (`const N: usize = 4;`).
-                syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => cx
-                    .int_consts
-                    .get(&p.path.segments[0].ident.to_string())
-                    .and_then(|v| u32::try_from(*v).ok()),
-                _ => None,
-            };
+            let n = array_len(&a.len, cx);
             match n {
                 Some(n) if n > 0 && n <= MAX_ARRAY_LEN => Ty::Array(Box::new(elem), n),
                 _ => {
@@ -485,7 +477,7 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                         Sp::of(&a.len),
                         format!(
                             "the length of an array in a light model must be an integer literal \
-                             or a module `const` with a literal value, from 1 to {MAX_ARRAY_LEN} \
+                             or a `usize` module `const` with a literal value, from 1 to {MAX_ARRAY_LEN} \
                              (arrays are passed by value, element by element); for more lights \
                              use a storage buffer (`lighting_core::buffers`)"
                         ),
@@ -996,6 +988,10 @@ impl<'a> FnCx<'a> {
     /// error: say so here, once, instead of leaving rustc to report it for
     /// the function and each of its twins.
     fn check_usize_index(&mut self, index: &Expr) {
+        // An untyped integer used as an index is a `usize`, as Rust infers.
+        if let Ty::IntVar(_) = self.resolve(&index.ty) {
+            self.unify(&index.ty.clone(), &Ty::U32, index.sp);
+        }
         let ty = self.resolve(&index.ty);
         let bad = match &index.kind {
             ExprKind::Local(l) => self.param_locals.contains(l) && ty != Ty::Error,
@@ -1337,10 +1333,9 @@ impl<'a> FnCx<'a> {
                     let (a, b) = (self.tyname(&from), self.tyname(&target));
                     return self.err(sp, format!("cannot cast `{a}` to `{b}` in a light model; `as` converts between f32, i32, u32 (and bool to an integer)"));
                 }
-                if let Ty::IntVar(_) = from {
-                    // `5 as f32`: the literal defaults to i32, as in Rust.
-                    self.unify(&from, &Ty::I32, sp);
-                }
+                // `i as f32` with `i` still untyped: like Rust, wait; a later
+                // use may make it `usize` (an index), else it defaults to
+                // `i32` when the function is finished.
                 if from == Ty::F32 && target == Ty::I32 {
                     self.deps_helpers.insert(Helper::F32ToI32);
                 }
@@ -1447,12 +1442,9 @@ impl<'a> FnCx<'a> {
                 mk(ExprKind::Construct(ty.clone(), elems), ty)
             }
             syn::Expr::Repeat(r) => {
-                let n = match &*r.len {
-                    syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) => i.base10_parse::<u32>().ok(),
-                    _ => None,
-                };
+                let n = array_len(&r.len, self.cx);
                 let Some(n) = n.filter(|n| *n > 0 && *n <= MAX_ARRAY_LEN) else {
-                    return self.err(Sp::of(&r.len), format!("the length of `[x; N]` must be an integer literal from 1 to {MAX_ARRAY_LEN}"));
+                    return self.err(Sp::of(&r.len), format!("the length of `[x; N]` must be an integer literal or a `usize` module `const` with a literal value, from 1 to {MAX_ARRAY_LEN}"));
                 };
                 let elem_ty = match expected.map(|t| self.resolve(t)) {
                     Some(Ty::Array(e, _)) => Some(*e),
@@ -2616,6 +2608,22 @@ fn macro_msg(m: &syn::Macro) -> String {
         "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
          code out with the supported subset"
     )
+}
+
+/// An array length: an integer literal, or a `usize` module `const` with a
+/// literal value (`const N: usize = 4;`).
+fn array_len(e: &syn::Expr, cx: &ModuleCx) -> Option<u32> {
+    match e {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) => i.base10_parse::<u32>().ok(),
+        syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => cx
+            .int_consts
+            .get(&p.path.segments[0].ident.to_string())
+            .and_then(|v| u32::try_from(*v).ok()),
+        _ => None,
+    }
 }
 
 /// Whether a loop body holds a `break value` for this loop (not for a

@@ -95,18 +95,31 @@ pub fn twin(items: &[syn::Item]) -> Vec<syn::Item> {
 /// `GpuValue` impls): they are public whatever the user's item is, so a
 /// private struct, field or function never shows up as a privacy error in
 /// code the user did not write.
+///
+/// `#[expect(..)]` attributes are dropped: an expectation about the user's
+/// item (`dead_code` on a private helper) does not hold for its public twin.
 fn make_public(items: &mut [syn::Item]) {
     let public: syn::Visibility = syn::parse_quote!(pub);
+    let no_expect =
+        |attrs: &mut Vec<syn::Attribute>| attrs.retain(|a| !a.path().is_ident("expect"));
     for item in items {
         match item {
             syn::Item::Struct(s) => {
                 s.vis = public.clone();
+                no_expect(&mut s.attrs);
                 for f in s.fields.iter_mut() {
                     f.vis = public.clone();
+                    no_expect(&mut f.attrs);
                 }
             }
-            syn::Item::Fn(f) => f.vis = public.clone(),
-            syn::Item::Const(c) => c.vis = public.clone(),
+            syn::Item::Fn(f) => {
+                f.vis = public.clone();
+                no_expect(&mut f.attrs);
+            }
+            syn::Item::Const(c) => {
+                c.vis = public.clone();
+                no_expect(&mut c.attrs);
+            }
             _ => {}
         }
     }

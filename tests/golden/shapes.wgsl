@@ -118,11 +118,11 @@ fn shift(n: Nested, by: f32) -> Nested {
 
 fn rotate(h: Holder) -> Holder {
     var out: Holder = h;
-    out.arrays.weights[0i].v = h.many[1i].weights[2i].v + h.last[1i].v;
-    out.many[0i].uv[1i].v = h.arrays.uv[0i].v;
-    out.many[1i] = h.arrays;
-    out.last = h.many[0i].weights;
-    out.head = f32(h.arrays.ids[1i].v);
+    out.arrays.weights[0u].v = h.many[1u].weights[2u].v + h.last[1u].v;
+    out.many[0u].uv[1u].v = h.arrays.uv[0u].v;
+    out.many[1u] = h.arrays;
+    out.last = h.many[0u].weights;
+    out.head = f32(h.arrays.ids[1u].v);
     return out;
 }
 
@@ -131,13 +131,13 @@ fn rotate(h: Holder) -> Holder {
 fn blend(a: ScalarArrays, t: f32) -> ScalarArrays {
     var w: array<f32, 3> = rs_unpad_f32_x3(a.weights);
     var out: ScalarArrays = a;
-    out.weights[1i].v = (w[0i] * t) + a.weights[2i].v;
-    out.uv[0i].v += a.uv[1i].v * t;
-    out.uv[1i].v.x = a.weights[0i].v;
-    out.ids[0i].v += a.ids[1i].v;
-    out.offsets = array<rs_pad_i32, 2>(rs_pad_i32(a.offsets[1i].v), rs_pad_i32(a.offsets[0i].v));
+    out.weights[1u].v = (w[0u] * t) + a.weights[2u].v;
+    out.uv[0u].v += a.uv[1u].v * t;
+    out.uv[1u].v.x = a.weights[0u].v;
+    out.ids[0u].v += a.ids[1u].v;
+    out.offsets = array<rs_pad_i32, 2>(rs_pad_i32(a.offsets[1u].v), rs_pad_i32(a.offsets[0u].v));
     var ids: array<u32, 2> = rs_unpad_u32_x2(out.ids);
-    let made: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(t), rs_pad_f32(w[1i]), rs_pad_f32(w[2i] + DEFAULT_ARRAYS.weights[0i].v)), out.uv, rs_repad_u32_x2(ids), out.offsets, a.tail + f32(a.ids[0i].v));
+    let made: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(t), rs_pad_f32(w[1u]), rs_pad_f32(w[2u] + DEFAULT_ARRAYS.weights[0u].v)), out.uv, rs_repad_u32_x2(ids), out.offsets, a.tail + f32(a.ids[0u].v));
     var sum: f32 = 0.0f;
     {
         let i_end: u32 = 3u;
@@ -151,7 +151,7 @@ fn blend(a: ScalarArrays, t: f32) -> ScalarArrays {
 }
 
 fn pick(a: ArrayOfVec3, i: u32) -> vec3<f32> {
-    var sum: vec3<f32> = a.points[0i];
+    var sum: vec3<f32> = a.points[0u];
     {
         let k_end: u32 = POINTS;
         for (var k: u32 = 1u; k < k_end; k = k + 1u) {

@@ -158,6 +158,8 @@ const COUNT: u32 = 3u;
 
 const NEG: i32 = -7i;
 
+const CAST_ONE: f32 = f32(1i);
+
 // Calls a function defined further down.
 fn calls_later(x: f32) -> f32 {
     return later(x) * 2.0f;
@@ -299,6 +301,20 @@ fn small_and_wide_vectors(a: vec2<f32>, b: vec4<f32>, s: f32) -> vec4<f32> {
     w.x *= v2.x;
     w.y -= v2.y;
     return ((w * k4) / (abs(k4) + 1.0f)) + rs_normalize_or_zero_vec4(b);
+}
+
+// A loop index cast before it indexes: Rust infers `usize` from the
+// index, after the cast.
+fn weighted_sum(a: array<f32, 4>) -> f32 {
+    var s: f32 = 0.0f;
+    {
+        let i_end: u32 = 4u;
+        for (var i: u32 = 0u; i < i_end; i = i + 1u) {
+            let w: f32 = f32(i) + CAST_ONE;
+            s += w * a[i];
+        }
+    }
+    return s;
 }
 
 fn unit_function(x: f32) {

@@ -156,7 +156,8 @@ pub mod subset {
         clippy::double_comparisons,
         clippy::unnecessary_cast,
         clippy::nonminimal_bool,
-        clippy::overly_complex_bool_expr
+        clippy::overly_complex_bool_expr,
+        clippy::needless_range_loop
     )]
     use lighting_core::glam::{vec2, vec3, vec4, Vec2, Vec3, Vec4};
     use std::f32::consts::PI;
@@ -401,6 +402,19 @@ pub mod subset {
         w * k4 / (k4.abs() + 1.0) + b.normalize_or_zero()
     }
 
+    /// A loop index cast before it indexes: Rust infers `usize` from the
+    /// index, after the cast.
+    pub fn weighted_sum(a: [f32; 4]) -> f32 {
+        let mut s = 0.0;
+        for i in 0..4 {
+            let w = i as f32 + CAST_ONE;
+            s += w * a[i];
+        }
+        s
+    }
+
+    pub const CAST_ONE: f32 = 1 as f32;
+
     pub fn unit_function(x: f32) {
         let _y = x * 2.0;
     }
@@ -539,5 +553,40 @@ pub mod falloff {
                 sharpness: 4.0,
             },
         )
+    }
+}
+
+/// Visibility: the kernels follow the reach of their functions, and private
+/// items (with an `#[expect(dead_code)]`) compile cleanly with their twins.
+pub mod outer {
+    #[lighting_core::light_model]
+    pub mod inner {
+        pub(crate) fn crate_wide(x: f32) -> f32 {
+            x * 2.0
+        }
+        pub(super) fn parent_only(x: f32) -> f32 {
+            x + 1.0
+        }
+        #[expect(dead_code)]
+        fn unused_helper(x: f32) -> f32 {
+            x
+        }
+        pub fn public(x: f32) -> f32 {
+            crate_wide(x) + parent_only(x)
+        }
+    }
+
+    /// The parent module reaches the kernel of a `pub(super)` function.
+    pub fn parent_kernel_words() -> usize {
+        inner::kernels::parent_only.words_in
+    }
+
+    /// Anywhere in the crate reaches the kernel of a `pub(crate)` function.
+    pub(crate) fn crate_kernel_words() -> usize {
+        crate::outer::inner::kernels::crate_wide.words_in
+    }
+
+    pub fn kernel_words() -> usize {
+        parent_kernel_words() + crate_kernel_words() + inner::kernels::public.words_in
     }
 }

@@ -190,6 +190,25 @@ fn min_and_clamp_agree_for_ordered_inputs() {
 }
 
 #[test]
+fn a_loop_index_cast_before_it_indexes_is_a_usize() {
+    let a = [1.0f32, 2.0, 3.0, 4.0];
+    // (0 + 1) * 1 + (1 + 1) * 2 + (2 + 1) * 3 + (3 + 1) * 4
+    assert_eq!(subset::weighted_sum(a), 30.0);
+    if let Some(ctx) = gpu() {
+        assert_eq!(
+            ctx.eval(subset::kernels::weighted_sum, &[(a,)]).unwrap(),
+            vec![30.0]
+        );
+    }
+}
+
+#[test]
+fn kernels_follow_the_visibility_of_their_functions() {
+    assert_eq!(lighting_tests::outer::kernel_words(), 3);
+    assert_eq!(lighting_tests::outer::inner::public(1.0), 4.0);
+}
+
+#[test]
 fn nan_in_min_max_clamp_follows_rust_on_the_cpu() {
     // Rust: min/max return the other operand; clamp of NaN is NaN. WGSL leaves
     // all of these indeterminate (finite math), so only the CPU is asserted.
