@@ -20,7 +20,7 @@ use std::time::{Duration, Instant};
 use lighting_core::domains::{self, Domain};
 use lighting_core::gpu::{GpuContext, KernelRef};
 use lighting_core::light::kernels as k;
-use lighting_core::parity;
+use lighting_core::parity::{self, format_ulps as ulps};
 use lighting_core::{GpuArgs, GpuValue, Kernel};
 
 /// One measured row.
@@ -119,16 +119,6 @@ macro_rules! measure {
             }
         )*
     };
-}
-
-fn ulps(x: f64) -> String {
-    if x >= 1.0e5 {
-        format!("{x:.1e}")
-    } else if x >= 100.0 || x == x.round() {
-        format!("{x:.0}")
-    } else {
-        format!("{x:.1}")
-    }
 }
 
 fn opt(x: Option<f64>, f: impl Fn(f64) -> String) -> String {

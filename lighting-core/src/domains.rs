@@ -427,22 +427,7 @@ pub fn spot_light_args(d: Domain, n: usize) -> Vec<(SpotLight, Material, Vec3, V
     })
 }
 
-#[allow(clippy::type_complexity)]
-pub fn shade(
-    d: Domain,
-    n: usize,
-) -> Vec<(
-    [DirectionalLight; 4],
-    u32,
-    [PointLight; 4],
-    u32,
-    [SpotLight; 4],
-    u32,
-    Material,
-    Vec3,
-    Vec3,
-    Vec3,
-)> {
+pub fn shade(d: Domain, n: usize) -> Vec<crate::ShadeArgs> {
     gen(n, 14, |r| {
         let frag = position(r, d);
         (

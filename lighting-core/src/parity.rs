@@ -167,6 +167,26 @@ impl fmt::Display for ParityReport {
     }
 }
 
+/// An ULP figure for tables: plain up to 1e5 (one decimal below 100, none
+/// for whole numbers), scientific beyond.
+///
+/// ```
+/// use lighting_core::parity::format_ulps;
+/// assert_eq!(format_ulps(2.25), "2.2");
+/// assert_eq!(format_ulps(3.0), "3");
+/// assert_eq!(format_ulps(56564.0), "56564");
+/// assert_eq!(format_ulps(1.1e9), "1.1e9");
+/// ```
+pub fn format_ulps(x: f64) -> String {
+    if x >= 1.0e5 {
+        format!("{x:.1e}")
+    } else if x >= 100.0 || x == x.round() {
+        format!("{x:.0}")
+    } else {
+        format!("{x:.1}")
+    }
+}
+
 /// Distance between two f32 values in ULPs: their positions in the ordered
 /// sequence of f32 values (so +0 and -0 are 0 apart).
 ///
@@ -333,65 +353,48 @@ pub fn check<K: KernelRef>(
         for lane in 0..cl.len().min(gl.len()).min(fl.len()) {
             report.lanes += 1;
             let (cv, gv, fv) = (lane_f64(&cl[lane]), lane_f64(&gl[lane]), fl[lane]);
-            if !(cv.is_finite() && gv.is_finite() && fv.is_finite()) {
-                report.non_finite += 1;
-                // Where the analysis bounds the result (a finite reference
-                // and finite error bounds), a NaN or infinity on one side is
-                // a violation, not something to skip.
-                let e = bl.get(lane).copied().unwrap_or_default();
-                if bounded && fv.is_finite() {
-                    for (pair, acc, ok, allowed) in [
-                        (
-                            "cpu vs gpu",
-                            &mut cg,
-                            cv.is_finite() && gv.is_finite(),
-                            e.ec + e.eg,
-                        ),
-                        ("cpu vs f64", &mut cf, cv.is_finite(), e.ec + e.ef),
-                        ("gpu vs f64", &mut gf, gv.is_finite(), e.eg + e.ef),
-                    ] {
-                        if !ok
-                            && allowed.is_finite()
-                            && !acc.bound(f64::INFINITY, allowed)
-                            && report.violations.len() < 8
-                        {
-                            report.violations.push(Violation {
-                                pair,
-                                index: i,
-                                lane,
-                                input: format!("{a:?}"),
-                                cpu: cv,
-                                gpu: gv,
-                                reference: fv,
-                                bound: allowed,
-                            });
-                        }
-                    }
-                }
-                continue;
-            }
-            let cg_ulps = match (&cl[lane], &gl[lane]) {
-                (Lane::F32(x), Lane::F32(y)) => ulp_distance(*x, *y) as f64,
-                _ => (cv - gv).abs(),
-            };
-            let is_float = matches!(cl[lane], Lane::F32(_));
-            let (cu, gu) = if is_float {
-                (ulps_from_reference(cv, fv), ulps_from_reference(gv, fv))
+            let finite = cv.is_finite() && gv.is_finite() && fv.is_finite();
+            if finite {
+                let cg_ulps = match (&cl[lane], &gl[lane]) {
+                    (Lane::F32(x), Lane::F32(y)) => ulp_distance(*x, *y) as f64,
+                    _ => (cv - gv).abs(),
+                };
+                let is_float = matches!(cl[lane], Lane::F32(_));
+                let (cu, gu) = if is_float {
+                    (ulps_from_reference(cv, fv), ulps_from_reference(gv, fv))
+                } else {
+                    ((cv - fv).abs(), (gv - fv).abs())
+                };
+                cg.add(i, cg_ulps, cv, gv);
+                cf.add(i, cu, cv, fv);
+                gf.add(i, gu, gv, fv);
             } else {
-                ((cv - fv).abs(), (gv - fv).abs())
-            };
-            cg.add(i, cg_ulps, cv, gv);
-            cf.add(i, cu, cv, fv);
-            gf.add(i, gu, gv, fv);
-            if !bounded {
+                report.non_finite += 1;
+            }
+            // Where the analysis bounds the result (a finite reference), a NaN
+            // or infinity on one side is an infinite difference: a violation
+            // unless its bound is infinite too.
+            if !bounded || !fv.is_finite() {
                 continue;
             }
+            let diff = |x: f64, y: f64| {
+                if x.is_finite() && y.is_finite() {
+                    (x - y).abs()
+                } else {
+                    f64::INFINITY
+                }
+            };
             let e = bl.get(lane).copied().unwrap_or_default();
             for (pair, acc, diff, allowed) in [
-                ("cpu vs gpu", &mut cg, (cv - gv).abs(), e.ec + e.eg),
-                ("cpu vs f64", &mut cf, (cv - fv).abs(), e.ec + e.ef),
-                ("gpu vs f64", &mut gf, (gv - fv).abs(), e.eg + e.ef),
+                ("cpu vs gpu", &mut cg, diff(cv, gv), e.ec + e.eg),
+                ("cpu vs f64", &mut cf, diff(cv, fv), e.ec + e.ef),
+                ("gpu vs f64", &mut gf, diff(gv, fv), e.eg + e.ef),
             ] {
+                // A lane with a non-finite value holds only its infinite pairs
+                // to their bounds.
+                if !finite && (diff.is_finite() || !allowed.is_finite()) {
+                    continue;
+                }
                 if !acc.bound(diff, allowed) && report.violations.len() < 8 {
                     report.violations.push(Violation {
                         pair,

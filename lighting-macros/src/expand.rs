@@ -269,6 +269,16 @@ struct Place<'a> {
 }
 
 impl Place<'_> {
+    /// Words between array elements of type `e`: their WGSL stride inside a
+    /// struct, packed elsewhere.
+    fn stride(&self, e: &Ty, in_struct: bool) -> usize {
+        if in_struct {
+            stride_in_struct(e, self.layouts)
+        } else {
+            words(e, self.layouts)
+        }
+    }
+
     fn word(&self, off: usize) -> String {
         format!("{}[{} + {off}u]", self.buf, self.base)
     }
@@ -313,11 +323,7 @@ impl Place<'_> {
             }
             Ty::Array(e, n) => {
                 let start = *off;
-                let stride = if in_struct {
-                    stride_in_struct(e, self.layouts)
-                } else {
-                    words(e, self.layouts)
-                };
+                let stride = self.stride(e, in_struct);
                 // In a struct, scalars and Vec2 sit in padded elements.
                 let pad = if in_struct { Pad::of(e) } else { None };
                 let elems: Vec<String> = (0..*n as usize)
@@ -378,11 +384,7 @@ impl Place<'_> {
             }
             Ty::Array(e, n) => {
                 let start = *off;
-                let stride = if in_struct {
-                    stride_in_struct(e, self.layouts)
-                } else {
-                    words(e, self.layouts)
-                };
+                let stride = self.stride(e, in_struct);
                 let member = if in_struct && Pad::of(e).is_some() {
                     ".v"
                 } else {
@@ -898,27 +900,20 @@ fn gpu_field(
                     16 * n as u32,
                     quote!(::core::array::from_fn(|i| #value[i].to_array())),
                 ),
-                // Padded elements (`names::Pad`): the value, then 12 or 8 bytes of zeros.
-                Ty::Vec(2) => (
-                    quote!([[f32; 4]; #n]),
-                    16 * n as u32,
-                    quote!(::core::array::from_fn(|i| { let v = #value[i]; [v.x, v.y, 0.0, 0.0] })),
-                ),
-                Ty::F32 => (
-                    quote!([[f32; 4]; #n]),
-                    16 * n as u32,
-                    quote!(::core::array::from_fn(|i| [#value[i], 0.0, 0.0, 0.0])),
-                ),
-                Ty::I32 | Ty::IntVar(_) => (
-                    quote!([[i32; 4]; #n]),
-                    16 * n as u32,
-                    quote!(::core::array::from_fn(|i| [#value[i], 0, 0, 0])),
-                ),
-                Ty::U32 => (
-                    quote!([[u32; 4]; #n]),
-                    16 * n as u32,
-                    quote!(::core::array::from_fn(|i| [#value[i], 0, 0, 0])),
-                ),
+                // Padded elements (`names::Pad`): the value, then zeros to 16 bytes.
+                e if Pad::of(e).is_some() => {
+                    let (lane, elem) = match Pad::of(e) {
+                        Some(Pad::I32) => (quote!(i32), quote!([v, 0, 0, 0])),
+                        Some(Pad::U32) => (quote!(u32), quote!([v, 0, 0, 0])),
+                        Some(Pad::Vec2) => (quote!(f32), quote!([v.x, v.y, 0.0, 0.0])),
+                        _ => (quote!(f32), quote!([v, 0.0, 0.0, 0.0])),
+                    };
+                    (
+                        quote!([[#lane; 4]; #n]),
+                        16 * n as u32,
+                        quote!(::core::array::from_fn(|i| { let v = #value[i]; #elem })),
+                    )
+                }
                 Ty::Struct(j) => {
                     let name = format_ident!("{}", model.structs[*j].name);
                     let size = layouts.get(*j).map(|l| l.size).unwrap_or(0);

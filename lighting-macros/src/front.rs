@@ -160,22 +160,9 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     }
     for (i, f) in fn_items.iter().enumerate() {
         cx.fns.insert(f.sig.ident.to_string(), i);
-        // A type parameter `T` is reported once, at the generics, not again
-        // at every use.
-        let generic: Vec<String> = f
-            .sig
-            .generics
-            .type_params()
-            .map(|p| p.ident.to_string())
-            .collect();
         let sig_type = |t: &syn::Type, errors: &mut Errors| -> Ty {
-            if let syn::Type::Path(p) = t {
-                if p.qself.is_none()
-                    && p.path.segments.len() == 1
-                    && generic.contains(&p.path.segments[0].ident.to_string())
-                {
-                    return Ty::Error;
-                }
+            if is_type_param(t, &f.sig.generics) {
+                return Ty::Error;
             }
             lower_type(t, &cx, errors, TypeUse::Param)
         };
@@ -622,19 +609,9 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
     let before = errors.count();
     match &s.fields {
         syn::Fields::Named(named) => {
-            // A type parameter is reported once, at the generics.
-            let generic: Vec<String> = s
-                .generics
-                .type_params()
-                .map(|p| p.ident.to_string())
-                .collect();
             for f in &named.named {
                 check_attrs(&f.attrs, errors);
-                let is_param = matches!(&f.ty, syn::Type::Path(p)
-                    if p.qself.is_none()
-                        && p.path.segments.len() == 1
-                        && generic.contains(&p.path.segments[0].ident.to_string()));
-                let ty = if is_param {
+                let ty = if is_type_param(&f.ty, &s.generics) {
                     Ty::Error
                 } else {
                     lower_type(&f.ty, cx, errors, TypeUse::Field)
@@ -2608,6 +2585,18 @@ fn macro_msg(m: &syn::Macro) -> String {
         "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
          code out with the supported subset"
     )
+}
+
+/// Whether `t` is a bare type parameter of `generics`. Generics have their
+/// own error; a parameter is not reported again at every use.
+fn is_type_param(t: &syn::Type, generics: &syn::Generics) -> bool {
+    match t {
+        syn::Type::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+            let name = &p.path.segments[0].ident;
+            generics.type_params().any(|g| &g.ident == name)
+        }
+        _ => false,
+    }
 }
 
 /// An array length: an integer literal, or a `usize` module `const` with a

@@ -417,14 +417,19 @@ impl Pad {
         }
     }
 
-    /// The padded element struct's name.
-    pub fn struct_name(self) -> &'static str {
+    /// The element's part of helper names.
+    fn suffix(self) -> &'static str {
         match self {
-            Pad::F32 => "rs_pad_f32",
-            Pad::I32 => "rs_pad_i32",
-            Pad::U32 => "rs_pad_u32",
-            Pad::Vec2 => "rs_pad_vec2",
+            Pad::F32 => "f32",
+            Pad::I32 => "i32",
+            Pad::U32 => "u32",
+            Pad::Vec2 => "vec2",
         }
+    }
+
+    /// The padded element struct's name (`rs_pad_f32`).
+    pub fn struct_name(self) -> String {
+        format!("rs_pad_{}", self.suffix())
     }
 }
 
@@ -451,9 +456,9 @@ impl Helper {
             Helper::Lerp(n) => format!("rs_lerp_vec{n}"),
             Helper::MinElement(n) => format!("rs_min_element_vec{n}"),
             Helper::MaxElement(n) => format!("rs_max_element_vec{n}"),
-            Helper::PadElem(p) => p.struct_name().into(),
-            Helper::Unpad(p, n) => format!("rs_unpad_{}_x{n}", &p.struct_name()[7..]),
-            Helper::Repad(p, n) => format!("rs_repad_{}_x{n}", &p.struct_name()[7..]),
+            Helper::PadElem(p) => p.struct_name(),
+            Helper::Unpad(p, n) => format!("rs_unpad_{}_x{n}", p.suffix()),
+            Helper::Repad(p, n) => format!("rs_repad_{}_x{n}", p.suffix()),
         }
     }
 

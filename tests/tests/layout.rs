@@ -245,15 +245,7 @@ round_trip!(material, lighting_core::light::Material, |x| {
     }
 });
 
-round_trip!(scalar_arrays, shapes::ScalarArrays, |x| {
-    shapes::ScalarArrays {
-        weights: [x, 2.0 * x, -x],
-        uv: [Vec2::new(x, 0.5), Vec2::new(-x, 3.0 * x)],
-        ids: [x as u32, 7 * x as u32],
-        offsets: [-(x as i32), 3],
-        tail: 0.125 * x,
-    }
-});
+round_trip!(scalar_arrays, shapes::ScalarArrays, arrays);
 
 /// A function on a struct with padded arrays, on the GPU: elements read and
 /// written, arrays read and written whole, the struct built from literals.

@@ -6,20 +6,9 @@
 use lighting_core::domains::{self, Domain};
 use lighting_core::gpu::test_context;
 use lighting_core::light::kernels as k;
-use lighting_core::parity::{self, ParityReport};
+use lighting_core::parity::{self, format_ulps as ulps, ParityReport};
 
 const N: usize = 400;
-
-/// ULP figures: plain up to a million, scientific beyond.
-fn ulps(x: f64) -> String {
-    if x >= 1.0e6 {
-        format!("{x:.1e}")
-    } else if x >= 100.0 || x == x.round() {
-        format!("{x:.0}")
-    } else {
-        format!("{x:.1}")
-    }
-}
 
 fn row(domain: Domain, r: &ParityReport) -> String {
     format!(
