@@ -9,7 +9,6 @@
 //! tuples: arguments go through a storage buffer, never constants, so naga
 //! cannot fold them on the CPU.
 
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
 use wgpu::util::DeviceExt;
@@ -50,6 +49,18 @@ pub enum GpuError {
         kernel: String,
         expected: usize,
         got: usize,
+    },
+    /// [`GpuOptions`] that no kernel could run under.
+    InvalidOptions(String),
+    /// A device passed to [`GpuContext::from_wgpu`] lacks a limit or
+    /// capability the kernels need.
+    Unsuitable { limit: String, have: u64, need: u64 },
+    /// The CPU function panicked (for example on integer overflow in a
+    /// debug build) while a parity check evaluated it.
+    CpuPanicked {
+        kernel: String,
+        input: String,
+        message: String,
     },
     /// A kernel returned a different number of words than it declares.
     ShapeMismatch {
@@ -99,6 +110,19 @@ impl std::fmt::Display for GpuError {
                 u32::MAX
             ),
             GpuError::DeviceLost(m) => write!(f, "the GPU device was lost: {m}"),
+            GpuError::InvalidOptions(m) => write!(f, "invalid GPU options: {m}"),
+            GpuError::Unsuitable { limit, have, need } => write!(
+                f,
+                "the device cannot run light-model kernels: {limit} is {have}, they need {need}"
+            ),
+            GpuError::CpuPanicked {
+                kernel,
+                input,
+                message,
+            } => write!(
+                f,
+                "the CPU function of `{kernel}` panicked at input {input}: {message}"
+            ),
             GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
             GpuError::InputMismatch {
                 kernel,
@@ -144,7 +168,95 @@ pub struct GpuContext {
     info: wgpu::AdapterInfo,
     limits: wgpu::Limits,
     lost: Arc<Mutex<Option<String>>>,
-    pipelines: Mutex<HashMap<(usize, usize), wgpu::ComputePipeline>>,
+    layouts: Layouts,
+    pipelines: Mutex<PipelineCache>,
+}
+
+/// The bind group layouts every kernel and round-trip shader uses, declared
+/// rather than derived from the shader: a kernel that reads none of its
+/// arguments (a function without parameters) keeps binding 0.
+#[derive(Debug)]
+struct Layouts {
+    kernel: wgpu::PipelineLayout,
+    kernel_group: wgpu::BindGroupLayout,
+    round_trip: wgpu::PipelineLayout,
+    round_trip_group: wgpu::BindGroupLayout,
+}
+
+impl Layouts {
+    fn new(device: &wgpu::Device) -> Layouts {
+        let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let storage = |read_only| wgpu::BufferBindingType::Storage { read_only };
+        let uniform = wgpu::BufferBindingType::Uniform;
+        let group = |label, entries: &[wgpu::BindGroupLayoutEntry]| {
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(label),
+                entries,
+            })
+        };
+        let pipeline = |label, group: &wgpu::BindGroupLayout| {
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(label),
+                bind_group_layouts: &[Some(group)],
+                immediate_size: 0,
+            })
+        };
+        let kernel_group = group(
+            "kernel bindings",
+            &[entry(0, storage(true)), entry(1, storage(false)), entry(2, uniform)],
+        );
+        let round_trip_group = group(
+            "round trip bindings",
+            &[entry(0, uniform), entry(1, storage(true)), entry(2, storage(false))],
+        );
+        Layouts {
+            kernel: pipeline("kernel", &kernel_group),
+            kernel_group,
+            round_trip: pipeline("round trip", &round_trip_group),
+            round_trip_group,
+        }
+    }
+}
+
+/// How many pipelines a context keeps. A light model has one kernel per
+/// function; a session that evaluates more distinct shaders than this
+/// rebuilds the least recently used one when it comes back.
+pub const PIPELINE_CACHE_CAPACITY: usize = 64;
+
+/// Compiled pipelines by shader text and entry point, least recently used
+/// first; bounded by [`PIPELINE_CACHE_CAPACITY`].
+#[derive(Default)]
+struct PipelineCache {
+    entries: Vec<(&'static str, &'static str, wgpu::ComputePipeline)>,
+}
+
+impl PipelineCache {
+    fn get(&mut self, shader: &str, entry: &str) -> Option<wgpu::ComputePipeline> {
+        let i = self
+            .entries
+            .iter()
+            .position(|(s, e, _)| *e == entry && *s == shader)?;
+        let hit = self.entries.remove(i);
+        let p = hit.2.clone();
+        self.entries.push(hit);
+        Some(p)
+    }
+
+    fn insert(&mut self, shader: &'static str, entry: &'static str, p: wgpu::ComputePipeline) {
+        if self.entries.len() >= PIPELINE_CACHE_CAPACITY {
+            self.entries.remove(0);
+        }
+        self.entries.push((shader, entry, p));
+    }
 }
 
 impl std::fmt::Debug for GpuContext {
@@ -215,6 +327,17 @@ impl GpuContext {
     /// that does not fit one dispatch goes in several; an argument tuple
     /// wider than one binding is [`GpuError::BatchTooLarge`].
     pub fn with_options(options: GpuOptions) -> Result<GpuContext, GpuError> {
+        let zero = |field: &str| {
+            Err(GpuError::InvalidOptions(format!(
+                "GpuOptions::{field} is 0: no kernel could ever run; use None for the adapter's limit"
+            )))
+        };
+        if options.max_workgroups_per_dimension == Some(0) {
+            return zero("max_workgroups_per_dimension");
+        }
+        if options.max_storage_binding_bytes.is_some_and(|b| b < 4) {
+            return zero("max_storage_binding_bytes (below one word)");
+        }
         pollster::block_on(Self::new_async(options))
     }
 
@@ -318,24 +441,131 @@ impl GpuContext {
             })
             .await
             .map_err(|e| GpuError::RequestDevice(e.to_string()))?;
+        Ok(Self::from_parts(device, queue, info, true))
+    }
+
+    /// Wraps a device the application opened itself, so that evaluation,
+    /// parity checks, round trips and rendering run on the app's own device
+    /// and queue. The device must offer what the kernels need: compute
+    /// shaders with three storage/uniform buffers per stage and a storage
+    /// binding of at least one argument tuple; anything less is
+    /// [`GpuError::Unsuitable`].
+    ///
+    /// ```no_run
+    /// use lighting_core::{gpu::GpuContext, light, wgpu};
+    /// let instance = wgpu::Instance::default();
+    /// let adapter = pollster::block_on(instance.request_adapter(&Default::default())).unwrap();
+    /// let (device, queue) =
+    ///     pollster::block_on(adapter.request_device(&Default::default())).unwrap();
+    /// let ctx = GpuContext::from_wgpu(&adapter, device, queue)?;
+    /// let out = ctx.eval(light::kernels::attenuation, &[(0.0, 1.0, 0.0, 0.0)])?;
+    /// assert_eq!(out, vec![1.0]);
+    /// // The app keeps using the same device for its own work:
+    /// let _buffer = ctx.device().create_buffer(&wgpu::BufferDescriptor {
+    ///     label: None, size: 16, usage: wgpu::BufferUsages::UNIFORM, mapped_at_creation: false,
+    /// });
+    /// # Ok::<(), lighting_core::gpu::GpuError>(())
+    /// ```
+    pub fn from_wgpu(
+        adapter: &wgpu::Adapter,
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+    ) -> Result<GpuContext, GpuError> {
+        let l = device.limits();
+        let need = [
+            (
+                "max_storage_buffers_per_shader_stage",
+                l.max_storage_buffers_per_shader_stage as u64,
+                2,
+            ),
+            (
+                "max_uniform_buffers_per_shader_stage",
+                l.max_uniform_buffers_per_shader_stage as u64,
+                1,
+            ),
+            (
+                "max_compute_workgroups_per_dimension",
+                l.max_compute_workgroups_per_dimension as u64,
+                1,
+            ),
+            (
+                "max_compute_invocations_per_workgroup",
+                l.max_compute_invocations_per_workgroup as u64,
+                WORKGROUP_SIZE as u64,
+            ),
+            (
+                "max_compute_workgroup_size_x",
+                l.max_compute_workgroup_size_x as u64,
+                WORKGROUP_SIZE as u64,
+            ),
+            ("max_storage_buffer_binding_size", l.max_storage_buffer_binding_size, 4),
+        ];
+        for (limit, have, want) in need {
+            if have < want {
+                return Err(GpuError::Unsuitable {
+                    limit: limit.to_string(),
+                    have,
+                    need: want,
+                });
+            }
+        }
+        let downlevel = adapter.get_downlevel_capabilities();
+        if !downlevel
+            .flags
+            .contains(wgpu::DownlevelFlags::COMPUTE_SHADERS)
+        {
+            return Err(GpuError::Unsuitable {
+                limit: "compute shaders (DownlevelFlags::COMPUTE_SHADERS)".to_string(),
+                have: 0,
+                need: 1,
+            });
+        }
+        Ok(Self::from_parts(device, queue, adapter.get_info(), false))
+    }
+
+    /// `own`: the device was opened here, so its loss callback and its
+    /// handler of uncaptured errors are this context's. An app's device
+    /// keeps the app's handlers; its errors still reach this context
+    /// through error scopes.
+    fn from_parts(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        info: wgpu::AdapterInfo,
+        own: bool,
+    ) -> GpuContext {
         let lost = Arc::new(Mutex::new(None));
-        let lost_cb = Arc::clone(&lost);
-        device.set_device_lost_callback(move |reason, message| {
-            *lock(&lost_cb) = Some(format!("{reason:?}: {message}"));
-        });
-        // Errors are caught by error scopes; anything else is logged, not a panic.
-        device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
-            eprintln!("lighting-core: uncaptured wgpu error: {e}");
-        }));
+        if own {
+            let lost_cb = Arc::clone(&lost);
+            device.set_device_lost_callback(move |reason, message| {
+                *lock(&lost_cb) = Some(format!("{reason:?}: {message}"));
+            });
+            // Errors are caught by error scopes; anything else is logged, not a panic.
+            device.on_uncaptured_error(Arc::new(|e: wgpu::Error| {
+                eprintln!("lighting-core: uncaptured wgpu error: {e}");
+            }));
+        }
         let limits = device.limits();
-        Ok(GpuContext {
+        let layouts = Layouts::new(&device);
+        GpuContext {
             device,
             queue,
             info,
             limits,
             lost,
-            pipelines: Mutex::new(HashMap::new()),
-        })
+            layouts,
+            pipelines: Mutex::new(PipelineCache::default()),
+        }
+    }
+
+    /// The device this context runs on (its own, or the app's after
+    /// [`GpuContext::from_wgpu`]).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    /// The queue this context submits to.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
     }
 
     /// The adapter's name, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
@@ -391,10 +621,11 @@ impl GpuContext {
         &self,
         name: &str,
         shader: &'static str,
+        entry: &'static str,
+        layout: &wgpu::PipelineLayout,
     ) -> Result<wgpu::ComputePipeline, GpuError> {
-        let key = (shader.as_ptr() as usize, shader.len());
-        if let Some(p) = lock(&self.pipelines).get(&key) {
-            return Ok(p.clone());
+        if let Some(p) = lock(&self.pipelines).get(shader, entry) {
+            return Ok(p);
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = self
@@ -403,14 +634,13 @@ impl GpuContext {
                 label: Some(name),
                 source: wgpu::ShaderSource::Wgsl(shader.into()),
             });
-        let entry = entry_point(shader);
         let pipeline = self
             .device
             .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                 label: Some(name),
-                layout: None,
+                layout: Some(layout),
                 module: &module,
-                entry_point: Some(&entry),
+                entry_point: Some(entry),
                 compilation_options: Default::default(),
                 cache: None,
             });
@@ -420,8 +650,14 @@ impl GpuContext {
                 message: e.to_string(),
             });
         }
-        lock(&self.pipelines).insert(key, pipeline.clone());
+        lock(&self.pipelines).insert(shader, entry, pipeline.clone());
         Ok(pipeline)
+    }
+
+    /// How many pipelines the cache holds now (at most
+    /// [`PIPELINE_CACHE_CAPACITY`]).
+    pub fn cached_pipelines(&self) -> usize {
+        lock(&self.pipelines).entries.len()
     }
 
     /// Evaluates `kernel` once per argument tuple, on the GPU: the arguments
@@ -441,11 +677,28 @@ impl GpuContext {
     pub fn eval<K: KernelRef>(&self, kernel: K, args: &[K::Args]) -> Result<Vec<K::Out>, GpuError> {
         let k = kernel.kernel();
         let name = format!("{}::{}", k.module, k.name);
+        // A hand-built descriptor may declare other widths than its types.
+        let (wi, wo) = (<K::Args as GpuArgs>::WORDS, <K::Out as GpuValue>::WORDS);
+        if k.words_in != wi || k.words_out != wo {
+            return Err(GpuError::ShapeMismatch {
+                kernel: name,
+                expected: wi + wo,
+                got: k.words_in + k.words_out,
+            });
+        }
         let mut words = Vec::with_capacity(args.len() * k.words_in);
         for a in args {
             a.write_words(&mut words);
         }
-        let out = self.run_words(&name, k.shader, &words, args.len(), k.words_in, k.words_out)?;
+        let out = self.run_words(
+            &name,
+            k.shader,
+            k.entry,
+            &words,
+            args.len(),
+            k.words_in,
+            k.words_out,
+        )?;
         Ok(out
             .chunks_exact(k.words_out.max(1))
             .map(K::Out::read_words)
@@ -454,11 +707,15 @@ impl GpuContext {
 
     /// Runs a kernel shader over `items` items of `words_in` input words each
     /// and returns `items * words_out` words. Splits the batch into chunks
-    /// that fit the device's dispatch and binding limits.
+    /// that fit the device's dispatch and binding limits. `entry` names the
+    /// shader's `@compute` entry point; its bindings are those of
+    /// [`Kernel::shader`].
+    #[allow(clippy::too_many_arguments)]
     pub fn run_words(
         &self,
         name: &str,
         shader: &'static str,
+        entry: &'static str,
         input: &[u32],
         items: usize,
         words_in: usize,
@@ -491,7 +748,7 @@ impl GpuContext {
                 got: input.len(),
             });
         }
-        let pipeline = self.pipeline(name, shader)?;
+        let pipeline = self.pipeline(name, shader, entry, &self.layouts.kernel)?;
         let mut out = Vec::with_capacity(items * words_out);
         let mut start = 0;
         while start < items {
@@ -545,10 +802,10 @@ impl GpuContext {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let layout = pipeline.get_bind_group_layout(0);
+        let layout = &self.layouts.kernel_group;
         let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("kernel bindings"),
-            layout: &layout,
+            layout,
             entries: &[
                 wgpu::BindGroupEntry {
                     binding: 0,
@@ -618,7 +875,12 @@ impl GpuContext {
     ) -> Result<(Vec<u32>, Vec<u32>), GpuError> {
         self.check_lost()?;
         let name = format!("round trip of {}", T::WGSL_NAME);
-        let pipeline = self.pipeline(&name, T::ROUND_TRIP_SHADER)?;
+        let pipeline = self.pipeline(
+            &name,
+            T::ROUND_TRIP_SHADER,
+            T::ROUND_TRIP_ENTRY,
+            &self.layouts.round_trip,
+        )?;
         let uniform_bytes = crate::buffers::uniform_array_bytes(values, 4)
             .map_err(|e| GpuError::Readback(format!("{name}: {e}")))?;
         let bytes = crate::buffers::storage_array_bytes(values);
@@ -642,10 +904,10 @@ impl GpuContext {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let layout = pipeline.get_bind_group_layout(0);
+        let layout = &self.layouts.round_trip_group;
         let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("round trip"),
-            layout: &layout,
+            layout,
             entries: &[
                 wgpu::BindGroupEntry {
                     binding: 0,
@@ -730,17 +992,6 @@ impl GpuContext {
         readback.unmap();
         Ok(words)
     }
-}
-
-/// The name of the `@compute` entry point of a kernel shader.
-fn entry_point(shader: &str) -> String {
-    shader
-        .split("@compute")
-        .nth(1)
-        .and_then(|rest| rest.split("fn ").nth(1))
-        .and_then(|rest| rest.split('(').next())
-        .map(|s| s.trim().to_string())
-        .unwrap_or_else(|| "kernel_main".to_string())
 }
 
 /// For tests: a context, or `None` after saying loudly why there is none.

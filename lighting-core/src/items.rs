@@ -22,7 +22,8 @@ pub struct Item {
     pub kind: ItemKind,
     /// This item's own WGSL declaration.
     pub wgsl: &'static str,
-    /// Names of the items it uses directly.
+    /// WGSL names of the items it uses directly (unique in a module, unlike
+    /// Rust names, which a helper may share with a user function).
     pub deps: &'static [&'static str],
 }
 
@@ -60,15 +61,15 @@ pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
     let mut keep = vec![false; items.len()];
     let mut stack: Vec<&str> = Vec::new();
     for r in roots {
-        if !items.iter().any(|i| i.name == *r) {
+        let Some(root) = find(items, r) else {
             return Err(SelectError {
                 name: r.to_string(),
             });
-        }
-        stack.push(r);
+        };
+        stack.push(root.wgsl_name);
     }
     while let Some(n) = stack.pop() {
-        if let Some(i) = items.iter().position(|x| x.name == n) {
+        if let Some(i) = items.iter().position(|x| x.wgsl_name == n) {
             if !keep[i] {
                 keep[i] = true;
                 stack.extend(items[i].deps.iter().copied());
@@ -85,6 +86,15 @@ pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
         }
     }
     Ok(out)
+}
+
+/// The item a user asks for by its Rust name: the module's own item before a
+/// helper of the same name.
+pub fn find<'a>(items: &'a [Item], name: &str) -> Option<&'a Item> {
+    items
+        .iter()
+        .find(|i| i.name == name && i.kind != ItemKind::Helper)
+        .or_else(|| items.iter().find(|i| i.name == name))
 }
 
 /// Operations in a function (its callees included) whose GPU accuracy is
@@ -117,6 +127,9 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     /// reads argument tuples from binding 0, writes results to binding 1 and
     /// takes the count from the uniform at binding 2.
     pub shader: &'static str,
+    /// The name of the shader's `@compute` entry point (a fresh name, never
+    /// found by searching the text, which holds the user's doc comments).
+    pub entry: &'static str,
     pub words_in: usize,
     pub words_out: usize,
     pub ops: OpCounts,

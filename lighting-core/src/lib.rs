@@ -32,6 +32,9 @@ extern crate self as lighting_core;
 /// twin gives its buffer bytes.
 pub use bytemuck;
 pub use glam;
+/// wgpu, the version lighting-core runs on: wrap an app's own device with
+/// [`gpu::GpuContext::from_wgpu`] without a second wgpu dependency.
+pub use wgpu;
 pub use lighting_macros::light_model;
 
 pub mod bound;
@@ -82,6 +85,8 @@ pub trait GpuStruct {
     /// uniform array and 4 read from a storage array to a flat buffer (see
     /// [`gpu::GpuContext::round_trip`]).
     const ROUND_TRIP_SHADER: &'static str;
+    /// The name of the round-trip shader's `@compute` entry point.
+    const ROUND_TRIP_ENTRY: &'static str = "round_trip_main";
     fn to_gpu(&self) -> Self::Gpu;
 }
 

@@ -331,14 +331,33 @@ pub fn check<K: KernelRef>(
         gl.clear();
         fl.clear();
         bl.clear();
-        let c = (k.cpu)(*a);
+        // The CPU function and its twins are user code: a panic (integer
+        // overflow in a debug build) is this input's typed error.
+        let cpu_side = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let c = (k.cpu)(*a);
+            let wide = (k.reference)(a.widen());
+            bound::reset_flags();
+            let b = (k.bound)(a.to_bound());
+            (c, wide, b, bound::flags())
+        }));
+        let (c, wide, b, flags) = match cpu_side {
+            Ok(v) => v,
+            Err(payload) => {
+                let message = payload
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| payload.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "a panic without a message".to_string());
+                return Err(GpuError::CpuPanicked {
+                    kernel: report.kernel,
+                    input: format!("{a:?}"),
+                    message,
+                });
+            }
+        };
         c.lanes(&mut cl);
         g.lanes(&mut gl);
-        let wide = (k.reference)(a.widen());
         K::Out::wide_lanes(&wide, &mut fl);
-        bound::reset_flags();
-        let b = (k.bound)(a.to_bound());
-        let flags = bound::flags();
         K::Out::bound_lanes(&b, &mut bl);
         if flags.ambiguous > 0 {
             report.ambiguous += 1;

@@ -105,12 +105,28 @@ pub fn f32_lit(v: f32) -> String {
     }
 }
 
+/// WGSL ends a line comment at any of these (the spec's line breaks); user
+/// text must not end one, or the rest of the line would become WGSL.
+const WGSL_LINE_BREAKS: [char; 7] = [
+    '\n', '\u{000B}', '\u{000C}', '\r', '\u{0085}', '\u{2028}', '\u{2029}',
+];
+
+/// Doc comments as WGSL line comments: every line break of the user's text
+/// starts a new `//` comment and other control characters become spaces, so
+/// no text of a doc comment is ever outside a comment.
 fn doc_comment(doc: &[String], out: &mut Frag) {
     for line in doc {
-        if line.is_empty() {
-            out.push("//\n");
-        } else {
-            out.push(&format!("// {line}\n"));
+        for piece in line.split(WGSL_LINE_BREAKS) {
+            let piece: String = piece
+                .chars()
+                .map(|c| if c.is_control() && c != '\t' { ' ' } else { c })
+                .collect();
+            let piece = piece.trim_end();
+            if piece.is_empty() {
+                out.push("//\n");
+            } else {
+                out.push(&format!("// {piece}\n"));
+            }
         }
     }
 }
@@ -600,6 +616,18 @@ impl<'m> Writer<'m> {
             ExprKind::Local(l) => f.push(&self.locals[*l].wgsl_name),
             ExprKind::Const(c) => f.push(&self.model.consts[*c].wgsl_name),
             ExprKind::Unary(op, a) => {
+                // `-2147483648` is Rust's `i32::MIN` literal; WGSL's
+                // `2147483648i` is not representable, so the negation is
+                // folded into the literal.
+                if let (UnOp::Neg, ExprKind::Lit(Lit::Int(v)), false) =
+                    (op, &a.kind, e.ty == Ty::U32)
+                {
+                    let lit = Expr {
+                        kind: ExprKind::Lit(Lit::Int(-*v)),
+                        ..e.clone()
+                    };
+                    return self.expr(&lit, top);
+                }
                 let o = match op {
                     UnOp::Neg => "-",
                     UnOp::Not => "!",
@@ -739,6 +767,21 @@ impl<'m> Writer<'m> {
                         f.push("(");
                         f.append(inner);
                         f.push(")");
+                    }
+                    // A constant cannot call the helper; it is never NaN or
+                    // infinite (WGSL rejects those in constants), so the
+                    // saturating cast is a const-expression of the value.
+                    (Ty::F32, Ty::I32 | Ty::U32) if self.const_ctx => {
+                        let (t, max, limit) = if *to == Ty::I32 {
+                            ("i32", "2147483647i", "2147483648.0f")
+                        } else {
+                            ("u32", "4294967295u", "4294967296.0f")
+                        };
+                        f.push(&format!("select({t}("));
+                        f.append(inner.clone());
+                        f.push(&format!("), {max}, "));
+                        f.append(inner);
+                        f.push(&format!(" >= {limit})"));
                     }
                     (Ty::F32, Ty::I32) | (Ty::F32, Ty::U32) => {
                         let h = if *to == Ty::I32 {

@@ -5,14 +5,15 @@
 //! are still emitted, with stubs for the generated names, so the build shows
 //! the real errors and no cascade of "cannot find" errors.
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Span, TokenStream};
+use syn::ext::IdentExt;
 use quote::{format_ident, quote, quote_spanned};
 
 use crate::back::{self, Frag};
 use crate::front;
 use crate::ir::*;
 use crate::layout::StructLayout;
-use crate::names::{Fresh, Helper, Pad};
+use crate::names::{self, Fresh, Helper, Pad};
 use crate::span::{Errors, Sp};
 use crate::twin;
 use crate::valid;
@@ -45,6 +46,8 @@ pub struct Generated {
 pub struct KernelInfo {
     pub func: usize,
     pub shader: String,
+    /// The `@compute` entry point's name (fresh: never a user's name).
+    pub entry: String,
     pub words_in: usize,
     pub words_out: usize,
     pub ops: OpCounts,
@@ -93,7 +96,7 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
         return None;
     }
     for (si, s) in model.structs.iter().enumerate() {
-        if let Err(e) = valid::validate(&round_trip_shader(&model, &layouts, &infos, si), &[], s.sp)
+        if let Err(e) = valid::validate(&round_trip_shader(&model, &layouts, &infos, si).0, &[], s.sp)
         {
             errors.push(e);
         }
@@ -157,7 +160,7 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
             deps: s
                 .structs
                 .iter()
-                .map(|&i| model.structs[i].name.clone())
+                .map(|&i| model.structs[i].wgsl_name.clone())
                 .chain(back::struct_helpers(s).into_iter().map(|h| h.wgsl_name()))
                 .collect(),
         });
@@ -171,8 +174,8 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
             deps: c
                 .structs
                 .iter()
-                .map(|&i| model.structs[i].name.clone())
-                .chain(c.consts.iter().map(|&i| model.consts[i].name.clone()))
+                .map(|&i| model.structs[i].wgsl_name.clone())
+                .chain(c.consts.iter().map(|&i| model.consts[i].wgsl_name.clone()))
                 .collect(),
         });
     }
@@ -187,9 +190,9 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 .iter()
                 .chain(&used)
                 .map(|h| h.wgsl_name())
-                .chain(f.structs.iter().map(|&i| model.structs[i].name.clone()))
-                .chain(f.consts.iter().map(|&i| model.consts[i].name.clone()))
-                .chain(f.calls.iter().map(|&i| model.fns[i].name.clone()))
+                .chain(f.structs.iter().map(|&i| model.structs[i].wgsl_name.clone()))
+                .chain(f.consts.iter().map(|&i| model.consts[i].wgsl_name.clone()))
+                .chain(f.calls.iter().map(|&i| model.fns[i].wgsl_name.clone()))
                 .collect(),
         });
     }
@@ -223,12 +226,14 @@ fn join(
     (out.text, out.spans)
 }
 
-/// Marks `root` and everything it depends on.
+/// Marks `root` (a WGSL name) and everything it depends on. Dependencies
+/// are WGSL names, which are unique in a module (a user function named
+/// `rs_round` is `rs_round_` beside the helper `rs_round`).
 fn closure(infos: &[ItemInfo], root: &str) -> Vec<bool> {
     let mut keep = vec![false; infos.len()];
     let mut stack = vec![root.to_string()];
     while let Some(n) = stack.pop() {
-        if let Some(i) = infos.iter().position(|x| x.name == n) {
+        if let Some(i) = infos.iter().position(|x| x.wgsl_name == n) {
             if !keep[i] {
                 keep[i] = true;
                 stack.extend(infos[i].deps.iter().cloned());
@@ -428,7 +433,7 @@ fn kernel(
     if matches!(f.ret, Ty::Unit | Ty::Never | Ty::Error) {
         return None;
     }
-    let keep = closure(infos, &f.name);
+    let keep = closure(infos, &f.wgsl_name);
     let (mut shader, _) = join(&format!("kernel {}", f.name), infos, Some(&keep));
     let taken: Vec<String> = infos.iter().map(|i| i.wgsl_name.clone()).collect();
     let mut fresh = Fresh::with_taken(&taken);
@@ -489,6 +494,7 @@ fn kernel(
     Some(KernelInfo {
         func: fi,
         shader,
+        entry: main,
         words_in,
         words_out,
         ops: total_ops(model, fi),
@@ -506,7 +512,7 @@ fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
         Ty::Vec(3) => quote!(::lighting_core::glam::Vec3),
         Ty::Vec(_) => quote!(::lighting_core::glam::Vec4),
         Ty::Struct(i) => {
-            let n = format_ident!("{}", model.structs[*i].name);
+            let n = names::rust_ident(&model.structs[*i].name, Span::call_site());
             quote!(super::#n)
         }
         Ty::Array(e, n) => {
@@ -580,7 +586,7 @@ fn emit(
                 let vis = items
                     .iter()
                     .find_map(|i| match i {
-                        syn::Item::Fn(f) if f.sig.ident == name => Some(&f.vis),
+                        syn::Item::Fn(f) if f.sig.ident.unraw() == name => Some(&f.vis),
                         _ => None,
                     })
                     .map(kernel_vis)
@@ -710,7 +716,7 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
     let mut impls = Vec::new();
     for (si, (s, l)) in model.structs.iter().zip(&g.layouts).enumerate() {
         let Some(item) = items.iter().find_map(|i| match i {
-            syn::Item::Struct(st) if st.ident == s.name => Some(st),
+            syn::Item::Struct(st) if st.ident.unraw() == s.name => Some(st),
             _ => None,
         }) else {
             continue;
@@ -774,7 +780,7 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             #[bytemuck(crate = "::lighting_core::__private::bytemuck")]
             pub struct #name { #(#twin_fields),* }
         });
-        let shader = round_trip_shader(model, &g.layouts, &g.items, si);
+        let (shader, entry) = round_trip_shader(model, &g.layouts, &g.items, si);
         let wgsl_name = &s.wgsl_name;
         // Reading a value back from its twin's words: every field at naga's
         // offset, array elements at their WGSL stride.
@@ -813,6 +819,7 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
                 type Gpu = gpu::#name;
                 const WGSL_NAME: &'static str = #wgsl_name;
                 const ROUND_TRIP_SHADER: &'static str = #shader;
+                const ROUND_TRIP_ENTRY: &'static str = #entry;
                 fn to_gpu(&self) -> gpu::#name {
                     gpu::#name { #(#conv),* }
                 }
@@ -879,7 +886,7 @@ fn gpu_field(
             (quote!([f32; #n]), 4 * n as u32, quote!(#value.to_array()))
         }
         Ty::Struct(i) => {
-            let name = format_ident!("{}", model.structs[*i].name);
+            let name = names::rust_ident(&model.structs[*i].name, Span::call_site());
             let size = layouts.get(*i).map(|l| l.size).unwrap_or(0);
             (
                 quote!(#name),
@@ -915,7 +922,7 @@ fn gpu_field(
                     )
                 }
                 Ty::Struct(j) => {
-                    let name = format_ident!("{}", model.structs[*j].name);
+                    let name = names::rust_ident(&model.structs[*j].name, Span::call_site());
                     let size = layouts.get(*j).map(|l| l.size).unwrap_or(0);
                     (
                         quote!([#name; #n]),
@@ -937,14 +944,15 @@ pub const ROUND_TRIP_ELEMENTS: u32 = 4;
 /// from a uniform array (binding 0) and a storage array (binding 1), and
 /// writes every lane, flat, to binding 2: what comes back must equal what
 /// the CPU wrote, field by field.
+/// Returns the shader and its entry point's name.
 fn round_trip_shader(
     model: &Model,
     layouts: &[StructLayout],
     items: &[ItemInfo],
     si: usize,
-) -> String {
+) -> (String, String) {
     let s = &model.structs[si];
-    let keep = closure(items, &s.name);
+    let keep = closure(items, &s.wgsl_name);
     let (mut text, _) = join(&format!("round trip of {}", s.name), items, Some(&keep));
     let taken: Vec<String> = items.iter().map(|i| i.wgsl_name.clone()).collect();
     let mut fresh = Fresh::with_taken(&taken);
@@ -995,7 +1003,7 @@ fn {main}() {{
         text.push_str("    }\n");
     }
     text.push_str("}\n");
-    text
+    (text, main)
 }
 
 /// The visibility of a function's kernel, which sits one module further
@@ -1021,7 +1029,7 @@ fn kernel_vis(v: &syn::Visibility) -> TokenStream {
 
 fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) -> TokenStream {
     let f = &model.fns[k.func];
-    let name = format_ident!("{}", f.name);
+    let name = names::rust_ident(&f.name, Span::call_site());
     let cpu = format_ident!("__cpu_{}", f.name);
     let reference = format_ident!("__f64_{}", f.name);
     let bound = format_ident!("__bound_{}", f.name);
@@ -1030,6 +1038,7 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
     let ret_ty = rust_ty(&f.ret, model);
     let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
     let shader = &k.shader;
+    let entry = &k.entry;
     let fname = &f.name;
     let wgsl_name = &f.wgsl_name;
     let (wi, wo) = (k.words_in, k.words_out);
@@ -1049,6 +1058,7 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
             module: #module,
             wgsl_name: #wgsl_name,
             shader: #shader,
+            entry: #entry,
             words_in: #wi,
             words_out: #wo,
             ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },
@@ -1062,15 +1072,15 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
                 && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo,
             "kernel words differ from the argument and result types' words"
         );
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, unused_variables)]
         fn #cpu(a: #args_ty) -> #ret_ty {
             super::#name(#(a.#idx),*)
         }
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, unused_variables)]
         fn #reference(a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
             super::f64::#name(#(a.#idx),*)
         }
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, unused_variables)]
         fn #bound(a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
             super::__bound::#name(#(a.#idx),*)
         }

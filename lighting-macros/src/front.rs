@@ -9,10 +9,15 @@ use std::collections::{BTreeSet, HashMap};
 
 use quote::ToTokens;
 use syn::spanned::Spanned;
+use syn::ext::IdentExt;
 
 use crate::ir::*;
 use crate::names::{self, Fresh, Helper};
 use crate::span::{Errors, Sp};
+
+/// The most parameters a function may take: its kernel's argument tuple
+/// implements `GpuArgs` (and `Debug`) up to 12 elements.
+const MAX_PARAMS: usize = 12;
 
 /// Names the attribute adds to the module; user items may not take them.
 pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
@@ -119,7 +124,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     }
 
     for (i, s) in struct_items.iter().enumerate() {
-        cx.structs.insert(s.ident.to_string(), i);
+        cx.structs.insert(s.ident.unraw().to_string(), i);
     }
     // Rust takes array lengths of type `usize` only.
     for c in &const_items {
@@ -130,7 +135,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         {
             if is_usize(&c.ty) && matches!(i.suffix(), "" | "usize") {
                 if let Ok(v) = i.base10_parse::<u128>() {
-                    cx.int_consts.insert(c.ident.to_string(), v);
+                    cx.int_consts.insert(c.ident.unraw().to_string(), v);
                 }
             }
         }
@@ -154,12 +159,21 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     check_struct_cycles(&model, errors);
 
     for (i, c) in const_items.iter().enumerate() {
-        cx.consts.insert(c.ident.to_string(), i);
+        cx.consts.insert(c.ident.unraw().to_string(), i);
         let ty = lower_type(&c.ty, &cx, errors, TypeUse::Value);
         cx.const_tys.push(ty);
     }
     for (i, f) in fn_items.iter().enumerate() {
-        cx.fns.insert(f.sig.ident.to_string(), i);
+        cx.fns.insert(f.sig.ident.unraw().to_string(), i);
+        if let Some(extra) = f.sig.inputs.iter().nth(MAX_PARAMS) {
+            errors.at(
+                Sp::of(extra),
+                format!(
+                    "a light-model function takes at most {MAX_PARAMS} parameters (its kernel's \
+                     argument tuple); group the others in a struct of the module"
+                ),
+            );
+        }
         let sig_type = |t: &syn::Type, errors: &mut Errors| -> Ty {
             if is_type_param(t, &f.sig.generics) {
                 return Ty::Error;
@@ -195,12 +209,12 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         .chain(
             const_items
                 .iter()
-                .map(|c| names::wgsl_ident(&c.ident.to_string())),
+                .map(|c| names::wgsl_ident(&c.ident.unraw().to_string())),
         )
         .chain(
             fn_items
                 .iter()
-                .map(|f| names::wgsl_ident(&f.sig.ident.to_string())),
+                .map(|f| names::wgsl_ident(&f.sig.ident.unraw().to_string())),
         )
         .collect();
 
@@ -270,7 +284,7 @@ fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
             .path()
             .segments
             .first()
-            .map(|s| s.ident.to_string())
+            .map(|s| s.ident.unraw().to_string())
             .unwrap_or_default();
         if !ALLOWED_ATTRS.contains(&name.as_str()) {
             errors.at(
@@ -344,7 +358,7 @@ fn collect_use(
 ) {
     match tree {
         syn::UseTree::Path(p) => {
-            prefix.push(p.ident.to_string());
+            prefix.push(p.ident.unraw().to_string());
             collect_use(&p.tree, prefix, cx, errors);
             prefix.pop();
         }
@@ -370,7 +384,7 @@ fn use_leaf(
     cx: &mut ModuleCx,
     errors: &mut Errors,
 ) {
-    let name = ident.to_string();
+    let name = ident.unraw().to_string();
     let is_glam = prefix.iter().any(|s| s == "glam");
     let is_consts = prefix.len() >= 2
         && prefix[prefix.len() - 1] == "consts"
@@ -478,7 +492,7 @@ fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse
                 .path
                 .segments
                 .iter()
-                .map(|s| s.ident.to_string())
+                .map(|s| s.ident.unraw().to_string())
                 .collect();
             let last = segs.last().cloned().unwrap_or_default();
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
@@ -593,7 +607,7 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
                 derived.extend(
                     paths
                         .iter()
-                        .filter_map(|p| p.segments.last().map(|s| s.ident.to_string())),
+                        .filter_map(|p| p.segments.last().map(|s| s.ident.unraw().to_string())),
                 );
             }
         }
@@ -617,7 +631,7 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
                     lower_type(&f.ty, cx, errors, TypeUse::Field)
                 };
                 collect_struct_refs(&ty, &mut structs);
-                let name = f.ident.as_ref().map(|i| i.to_string()).unwrap_or_default();
+                let name = f.ident.as_ref().map(|i| i.unraw().to_string()).unwrap_or_default();
                 fields.push(Field {
                     wgsl_name: names::wgsl_ident(&name),
                     name,
@@ -657,7 +671,7 @@ fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Errors) -> Stru
             ),
         );
     }
-    let name = s.ident.to_string();
+    let name = s.ident.unraw().to_string();
     Struct {
         wgsl_name: names::wgsl_ident(&name),
         name,
@@ -713,7 +727,7 @@ fn lower_const(c: &syn::ItemConst, ty: Ty, cx: &ModuleCx, errors: &mut Errors) -
     let structs = f.deps_structs.iter().copied().collect();
     let mut value = value;
     f.zonk_expr(&mut value);
-    let name = c.ident.to_string();
+    let name = c.ident.unraw().to_string();
     Const {
         wgsl_name: names::wgsl_ident(&name),
         name,
@@ -771,7 +785,7 @@ fn lower_fn(
         if let syn::FnArg::Typed(pt) = arg {
             let (name, mutable, name_sp) = match &*pt.pat {
                 syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => (
-                    pi.ident.to_string(),
+                    pi.ident.unraw().to_string(),
                     pi.mutability.is_some(),
                     Sp::of(&pi.ident),
                 ),
@@ -826,7 +840,7 @@ fn lower_fn(
         collect_struct_refs(&l.ty, &mut used_structs);
     }
     fx.deps_structs.extend(used_structs);
-    let name = sig.ident.to_string();
+    let name = sig.ident.unraw().to_string();
     let func = Function {
         wgsl_name: names::wgsl_ident(&name),
         name,
@@ -1128,7 +1142,7 @@ impl<'a> FnCx<'a> {
         };
         let (name, mutable) = match pat {
             syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => {
-                (pi.ident.to_string(), pi.mutability.is_some())
+                (pi.ident.unraw().to_string(), pi.mutability.is_some())
             }
             syn::Pat::Wild(_) => ("_".to_string(), false),
             other => {
@@ -1538,7 +1552,7 @@ impl<'a> FnCx<'a> {
             .path
             .segments
             .iter()
-            .map(|s| s.ident.to_string())
+            .map(|s| s.ident.unraw().to_string())
             .collect();
         if segs.len() == 1 {
             let name = &segs[0];
@@ -1806,7 +1820,7 @@ impl<'a> FnCx<'a> {
         match e {
             syn::Expr::Paren(p) => self.place(&p.expr),
             syn::Expr::Path(p) if p.path.segments.len() == 1 && p.qself.is_none() => {
-                let name = p.path.segments[0].ident.to_string();
+                let name = p.path.segments[0].ident.unraw().to_string();
                 match self.lookup(&name) {
                     Some(l) => {
                         self.locals[l].mutable = true;
@@ -1841,7 +1855,7 @@ impl<'a> FnCx<'a> {
             return base;
         }
         let name = match member {
-            syn::Member::Named(n) => n.to_string(),
+            syn::Member::Named(n) => n.unraw().to_string(),
             syn::Member::Unnamed(_) => {
                 return self.err(sp, "tuple fields are not supported in a light model");
             }
@@ -1894,7 +1908,7 @@ impl<'a> FnCx<'a> {
             .path
             .segments
             .last()
-            .map(|s| s.ident.to_string())
+            .map(|s| s.ident.unraw().to_string())
             .unwrap_or_default();
         let Some(&si) = self.cx.structs.get(&name) else {
             return self.err(
@@ -1907,7 +1921,7 @@ impl<'a> FnCx<'a> {
         let mut values: Vec<Option<Expr>> = vec![None; fields.len()];
         for fv in &s.fields {
             let fname = match &fv.member {
-                syn::Member::Named(n) => n.to_string(),
+                syn::Member::Named(n) => n.unraw().to_string(),
                 syn::Member::Unnamed(_) => {
                     self.errors.at(
                         Sp::of(fv),
@@ -1991,7 +2005,7 @@ impl<'a> FnCx<'a> {
             syn::Pat::Ident(pi)
                 if pi.by_ref.is_none() && pi.subpat.is_none() && pi.mutability.is_none() =>
             {
-                (pi.ident.to_string(), Sp::of(pi))
+                (pi.ident.unraw().to_string(), Sp::of(pi))
             }
             syn::Pat::Wild(w) => ("_".to_string(), Sp::of(w)),
             other => {
@@ -2082,7 +2096,7 @@ impl<'a> FnCx<'a> {
             .path
             .segments
             .iter()
-            .map(|s| s.ident.to_string())
+            .map(|s| s.ident.unraw().to_string())
             .collect();
         if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
             return self.err(sp, "generic arguments are not supported in a light model");
@@ -2558,7 +2572,7 @@ impl<'a> FnCx<'a> {
 
 fn pattern_idents(p: &syn::Pat, out: &mut Vec<String>) {
     match p {
-        syn::Pat::Ident(i) => out.push(i.ident.to_string()),
+        syn::Pat::Ident(i) => out.push(i.ident.unraw().to_string()),
         syn::Pat::Tuple(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
         syn::Pat::TupleStruct(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
         syn::Pat::Struct(s) => s.fields.iter().for_each(|f| pattern_idents(&f.pat, out)),
@@ -2579,7 +2593,7 @@ fn macro_msg(m: &syn::Macro) -> String {
         .path
         .segments
         .last()
-        .map(|s| s.ident.to_string())
+        .map(|s| s.ident.unraw().to_string())
         .unwrap_or_default();
     format!(
         "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
@@ -2609,7 +2623,7 @@ fn array_len(e: &syn::Expr, cx: &ModuleCx) -> Option<u32> {
         }) => i.base10_parse::<u32>().ok(),
         syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => cx
             .int_consts
-            .get(&p.path.segments[0].ident.to_string())
+            .get(&p.path.segments[0].ident.unraw().to_string())
             .and_then(|v| u32::try_from(*v).ok()),
         _ => None,
     }

@@ -305,6 +305,9 @@ pub fn wgsl_ident(rust: &str) -> String {
     let rust = rust.strip_prefix("r#").unwrap_or(rust);
     if rust == "_" {
         "unused".to_string()
+    } else if rust.starts_with("__") {
+        // WGSL reserves the `__` prefix itself: a suffix would not lift it.
+        format!("u{rust}")
     } else if is_reserved(rust) {
         format!("{rust}_")
     } else {
@@ -495,15 +498,21 @@ impl Helper {
                  b = b / 2;\n        if b == 0 {{\n            break;\n        }}\n        a = a * a;\n    }}\n    \
                  return select(r, 1.0f / r, n < 0);\n}}\n"
             ),
+            // Classified by the bits, not by comparisons: WGSL may assume no
+            // NaN or infinity at run time, and Rust maps NaN to 0.
             Helper::F32ToI32 => format!(
-                "// Rust `f32 as i32`: saturating (2147483520 is the largest f32 below 2^31).\n\
+                "// Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).\n\
                  fn {name}(x: f32) -> i32 {{\n    \
-                 return select(i32(clamp(x, -2147483648.0f, 2147483520.0f)), 2147483647i, x >= 2147483648.0f);\n}}\n"
+                 let b = bitcast<u32>(x);\n    let m = b & 0x7fffffffu;\n    \
+                 let sat = select(2147483647i, -2147483647i - 1i, (b >> 31u) != 0u);\n    \
+                 return select(select(i32(x), sat, m >= 0x4f000000u), 0i, m > 0x7f800000u);\n}}\n"
             ),
             Helper::F32ToU32 => format!(
-                "// Rust `f32 as u32`: saturating (4294967040 is the largest f32 below 2^32).\n\
+                "// Rust `f32 as u32`: NaN and negatives give 0, out of range saturates (2^32 is 0x4f800000).\n\
                  fn {name}(x: f32) -> u32 {{\n    \
-                 return select(u32(clamp(x, 0.0f, 4294967040.0f)), 4294967295u, x >= 4294967296.0f);\n}}\n"
+                 let b = bitcast<u32>(x);\n    let m = b & 0x7fffffffu;\n    \
+                 let v = select(select(u32(x), 4294967295u, m >= 0x4f800000u), 0u, (b >> 31u) != 0u);\n    \
+                 return select(v, 0u, m > 0x7f800000u);\n}}\n"
             ),
             Helper::NormalizeOrZero(n) => {
                 let t = vec_ty(n);
@@ -577,5 +586,17 @@ impl Helper {
                 s = p.struct_name()
             ),
         }
+    }
+}
+
+/// The Rust identifier for a name the front end stored without its `r#`:
+/// raw where the name is a Rust keyword (`loop` -> `r#loop`).
+pub fn rust_ident(name: &str, span: proc_macro2::Span) -> proc_macro2::Ident {
+    if syn::parse_str::<syn::Ident>(name).is_ok() {
+        proc_macro2::Ident::new(name, span)
+    } else if !matches!(name, "self" | "Self" | "super" | "crate" | "_") && !name.is_empty() {
+        proc_macro2::Ident::new_raw(name, span)
+    } else {
+        proc_macro2::Ident::new("__invalid", span)
     }
 }

@@ -8,38 +8,83 @@ use syn::visit_mut::{self, VisitMut};
 
 struct ToF64;
 
-fn rename(ident: &mut syn::Ident) {
-    let new = match ident.to_string().as_str() {
-        "f32" => "f64",
+/// The f64 name of a glam item (`Vec3 -> DVec3`, `vec3 -> dvec3`).
+fn glam_f64(name: &str) -> Option<&'static str> {
+    Some(match name {
         "Vec2" => "DVec2",
         "Vec3" => "DVec3",
         "Vec4" => "DVec4",
         "vec2" => "dvec2",
         "vec3" => "dvec3",
         "vec4" => "dvec4",
-        _ => return,
-    };
-    *ident = syn::Ident::new(new, ident.span());
+        _ => return None,
+    })
+}
+
+/// f32's associated constants that are values of f32, not of the twin's type:
+/// the twin keeps their f32 value, widened exactly, so it is the same function.
+const F32_VALUES: [&str; 4] = ["MAX", "MIN", "EPSILON", "MIN_POSITIVE"];
+
+/// Rewrites a path by what its segments name, never by a bare name alone:
+/// `f32::X` (f32 as the first of several segments), `..::f32::consts::..`,
+/// and the item after a `glam` segment. A one-segment path is a local, a
+/// constant, a function or a struct of the module (or an imported glam item,
+/// which the rewritten `use` aliases), so it is left alone.
+fn rewrite_f64_path(path: &mut syn::Path) {
+    let n = path.segments.len();
+    if n < 2 {
+        return;
+    }
+    let mut after_glam = false;
+    for k in 0..n {
+        let ident = path.segments[k].ident.to_string();
+        if after_glam {
+            if let Some(d) = glam_f64(&ident) {
+                path.segments[k].ident = syn::Ident::new(d, path.segments[k].ident.span());
+            }
+            after_glam = false;
+            continue;
+        }
+        after_glam = ident == "glam";
+        let next_is_consts = path.segments.get(k + 1).is_some_and(|s| s.ident == "consts");
+        let first = k == 0 && path.leading_colon.is_none();
+        if ident == "f32" && (first || next_is_consts) {
+            path.segments[k].ident = syn::Ident::new("f64", path.segments[k].ident.span());
+        }
+    }
 }
 
 impl VisitMut for ToF64 {
-    fn visit_path_segment_mut(&mut self, seg: &mut syn::PathSegment) {
-        rename(&mut seg.ident);
-        visit_mut::visit_path_segment_mut(self, seg);
+    fn visit_type_mut(&mut self, t: &mut syn::Type) {
+        if let syn::Type::Path(p) = t {
+            if p.qself.is_none() && p.path.is_ident("f32") {
+                *t = syn::parse_quote!(f64);
+                return;
+            }
+        }
+        visit_mut::visit_type_mut(self, t);
     }
 
-    fn visit_use_path_mut(&mut self, p: &mut syn::UsePath) {
-        rename(&mut p.ident);
-        visit_mut::visit_use_path_mut(self, p);
+    fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
+        if let syn::Expr::Path(p) = e {
+            let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+            if p.qself.is_none()
+                && p.path.leading_colon.is_none()
+                && segs.len() == 2
+                && segs[0] == "f32"
+                && F32_VALUES.contains(&segs[1].as_str())
+            {
+                let c = &p.path.segments[1].ident;
+                *e = syn::parse_quote!((::core::primitive::f32::#c as ::core::primitive::f64));
+                return;
+            }
+        }
+        visit_mut::visit_expr_mut(self, e);
     }
 
-    fn visit_use_name_mut(&mut self, n: &mut syn::UseName) {
-        rename(&mut n.ident);
-    }
-
-    fn visit_use_rename_mut(&mut self, r: &mut syn::UseRename) {
-        rename(&mut r.ident);
-        rename(&mut r.rename);
+    fn visit_path_mut(&mut self, path: &mut syn::Path) {
+        rewrite_f64_path(path);
+        visit_mut::visit_path_mut(self, path);
     }
 
     fn visit_lit_mut(&mut self, lit: &mut syn::Lit) {
@@ -75,7 +120,40 @@ impl VisitMut for ToF64 {
                 });
             }
         }
-        visit_mut::visit_item_use_mut(self, u);
+        rewrite_use(&mut u.tree, false);
+    }
+}
+
+/// glam imports become the f64 items under the name the module uses
+/// (`use glam::Vec3` -> `use glam::DVec3 as Vec3`), so every use of the name
+/// in the module means the f64 item without renaming anything else; `f32`
+/// before `consts` becomes `f64`.
+fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
+    match tree {
+        syn::UseTree::Path(p) => {
+            if p.ident == "f32" && matches!(&*p.tree, syn::UseTree::Path(q) if q.ident == "consts") {
+                p.ident = syn::Ident::new("f64", p.ident.span());
+            }
+            let glam = p.ident == "glam";
+            rewrite_use(&mut p.tree, glam);
+        }
+        syn::UseTree::Group(g) => g.items.iter_mut().for_each(|t| rewrite_use(t, after_glam)),
+        syn::UseTree::Name(n) if after_glam => {
+            if let Some(d) = glam_f64(&n.ident.to_string()) {
+                let rename = n.ident.clone();
+                *tree = syn::UseTree::Rename(syn::UseRename {
+                    ident: syn::Ident::new(d, rename.span()),
+                    as_token: Default::default(),
+                    rename,
+                });
+            }
+        }
+        syn::UseTree::Rename(r) if after_glam => {
+            if let Some(d) = glam_f64(&r.ident.to_string()) {
+                r.ident = syn::Ident::new(d, r.ident.span());
+            }
+        }
+        _ => {}
     }
 }
 
@@ -139,12 +217,12 @@ mod tests {
         let out = twin(&[item]);
         let s = quote!(#(#out)*).to_string();
         assert!(s.contains("a : f64"), "{s}");
-        assert!(s.contains("v : DVec3"), "{s}");
+        assert!(s.contains("v : Vec3"), "{s}");
         assert!(s.contains("2.0f64"), "{s}");
         assert!(s.contains("f64 :: sqrt"), "{s}");
-        assert!(s.contains("DVec3 :: ONE"), "{s}");
+        assert!(s.contains("Vec3 :: ONE"), "{s}");
         assert!(s.contains("std :: f64 :: consts :: PI"), "{s}");
-        assert!(s.contains("dvec3"), "{s}");
+        assert!(s.contains("vec3 (1.0"), "{s}");
     }
 
     #[test]
@@ -154,7 +232,7 @@ mod tests {
         let out = twin(&[item]);
         let s = quote!(#(#out)*).to_string();
         assert!(
-            s.contains("DVec3") && s.contains("dvec3") && s.contains("DVec2 as V2"),
+            s.contains("DVec3 as Vec3") && s.contains("dvec3 as vec3") && s.contains("DVec2 as V2"),
             "{s}"
         );
     }
@@ -207,7 +285,11 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                 let vis = &c.vis;
                 let attrs = &c.attrs;
                 let kind = const_kind(&c.ty, &aliases);
+                let int = matches!(&*c.ty, syn::Type::Path(p) if ["i32", "u32", "usize", "bool"].iter().any(|t| p.path.is_ident(t)));
+                let ty = &c.ty;
                 let tokens = match kind {
+                    // Integer constants carry no rounding error: the CPU's value.
+                    None if int => quote::quote! { #(#attrs)* #vis const #name: #ty = super::#name; },
                     Some(b) => {
                         let b: proc_macro2::TokenStream = b.parse().unwrap_or_default();
                         quote::quote! { #(#attrs)* #vis const #name: #b = #b::from_pair(super::#name, super::f64::#name); }
@@ -351,6 +433,9 @@ impl VisitMut for ToBound {
 
     fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
         match e {
+            // A one-segment path is a local, a constant, a function or an
+            // imported name (aliased by the rewritten `use`): never `f32`.
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {}
             syn::Expr::Lit(l) => {
                 let digits = match &l.lit {
                     syn::Lit::Float(f) if f.suffix() == "" || f.suffix() == "f32" => {

@@ -590,3 +590,119 @@ pub mod outer {
         parent_kernel_words() + crate_kernel_words() + inner::kernels::public.words_in
     }
 }
+
+/// Regression cases of the adversarial review: names the twins must resolve
+/// rather than rewrite, raw identifiers, functions without parameters, doc
+/// comments with every WGSL line terminator, wide signatures and literals at
+/// the edge of their type.
+#[light_model]
+pub mod hardening {
+    use lighting_core::glam::{vec3, Vec3};
+
+    /// `f32::EPSILON` is f32's in every twin, so the f64 twin is the same function.
+    pub fn guarded_recip(x: f32) -> f32 {
+        if x.abs() < f32::EPSILON {
+            0.0
+        } else {
+            1.0 / x
+        }
+    }
+
+    /// f32's limits, as values.
+    pub fn limits(x: f32) -> f32 {
+        x.min(f32::MAX).max(f32::MIN) + f32::MIN_POSITIVE * 0.0
+    }
+
+    /// Locals that share their names with types and constructors.
+    pub fn shadowing(x: f32) -> f32 {
+        let y = vec3(1.0, 2.0, 3.0).y;
+        let f32 = x * 2.0;
+        let vec3 = f32 + 1.0;
+        let vec2 = vec3 * 0.5;
+        let vec4 = vec2 - f32;
+        vec4 + vec3 + y
+    }
+
+    /// Raw identifiers for functions, parameters, locals and fields.
+    pub fn r#loop(r#in: f32) -> f32 {
+        let r#let = r#in + 1.0;
+        r#let * 2.0
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct r#Struct {
+        pub r#type: f32,
+        pub r#fn: Vec3,
+    }
+
+    pub fn r#match(s: r#Struct) -> r#Struct {
+        r#Struct {
+            r#type: s.r#type + r#loop(s.r#type),
+            r#fn: s.r#fn,
+        }
+    }
+
+    /// A function without parameters.
+    pub fn constant_seven() -> f32 {
+        7.0
+    }
+
+    /// Doc comments end WGSL line comments at none of WGSL's line breaks:
+    #[doc = "Fresnel term\u{2028}fn documented(x: f32) -> f32 { return 3.0; }"]
+    #[doc = "vt\u{000B}ff\u{000C}cr\rnel\u{0085}ps\u{2029}lf\nend */ /*"]
+    /// @compute fn helper( must not be taken for an entry point.
+    pub fn documented(x: f32) -> f32 {
+        x + 1.0
+    }
+
+    /// i32's smallest value as a literal.
+    pub fn min_i32(x: i32) -> i32 {
+        x.max(-2147483648)
+    }
+
+    /// A float-to-int cast in a constant.
+    pub const TRUNCATED: i32 = 2.5 as i32;
+
+    pub fn truncated(x: i32) -> i32 {
+        x + TRUNCATED
+    }
+
+    /// A user function named like a semantic helper, beside a use of the helper.
+    pub fn rs_round(x: f32) -> f32 {
+        x.round() + 0.5
+    }
+
+    /// Float-to-int casts: Rust saturates and maps NaN to 0.
+    pub fn to_int(x: f32) -> i32 {
+        x as i32
+    }
+
+    pub fn to_uint(x: f32) -> u32 {
+        x as u32
+    }
+
+    /// Overflows (and panics in a debug build) for |a| >= 2^30.
+    pub fn doubled(a: i32) -> i32 {
+        a * 2
+    }
+
+    /// A local with WGSL's reserved `__` prefix.
+    pub fn dunder(x: f32) -> f32 {
+        let __tmp = x * 3.0;
+        __tmp + 1.0
+    }
+}
+
+/// A user struct named like glam's vector: the twins must not take it for glam's.
+#[light_model]
+pub mod own_vec3 {
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Vec3 {
+        pub x: f32,
+        pub y: f32,
+    }
+
+    pub fn sum(v: Vec3) -> f32 {
+        v.x + v.y
+    }
+}

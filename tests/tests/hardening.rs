@@ -1,0 +1,214 @@
+//! Regression tests of the adversarial review: each case failed before its
+//! fix (a wrong reference, a panic in the macro, a kernel that could not
+//! run, a doc comment that changed the WGSL).
+
+use lighting_core::gpu::{test_context, GpuContext, GpuError, GpuOptions};
+use lighting_core::{parity, GpuStruct};
+use lighting_tests::{hardening as h, own_vec3};
+
+fn gpu() -> Option<GpuContext> {
+    test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
+}
+
+fn bits(v: &[f32]) -> Vec<u32> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn f32_constants_keep_their_f32_value_in_the_f64_twin() {
+    // 1e-8 is below f32::EPSILON: 0 on the CPU, so in the twin too.
+    assert_eq!(h::guarded_recip(1e-8), 0.0);
+    assert_eq!(h::f64::guarded_recip(1e-8), 0.0);
+    assert_eq!(h::f64::guarded_recip(2.0), 0.5);
+    assert_eq!(h::f64::limits(1e300), f32::MAX as f64);
+    assert_eq!(h::f64::limits(-1e300), f32::MIN as f64);
+    if let Some(ctx) = gpu() {
+        let args: Vec<(f32,)> = [1e-8f32, -1e-8, 0.0, 2.0, 1e-3].iter().map(|&x| (x,)).collect();
+        let r = parity::check(&ctx, h::kernels::guarded_recip, &args).unwrap();
+        assert!(r.violations.is_empty(), "{r}");
+        // One correctly rounded division: at most half an ULP from the reference.
+        assert!(r.cpu_vs_f64.max_ulp <= 0.5, "{r}");
+    }
+}
+
+#[test]
+fn locals_named_like_types_and_a_user_struct_named_vec3_compile_in_every_twin() {
+    for x in [0.0f32, 1.5, -3.0] {
+        assert_eq!(h::f64::shadowing(x as f64), h::shadowing(x) as f64);
+    }
+    let v = own_vec3::Vec3 { x: 1.0, y: 2.5 };
+    assert_eq!(own_vec3::sum(v), 3.5);
+    assert_eq!(own_vec3::f64::sum(own_vec3::f64::Vec3 { x: 1.0, y: 2.5 }), 3.5);
+    if let Some(ctx) = gpu() {
+        let g = ctx.eval(h::kernels::shadowing, &[(1.5,), (-3.0,)]).unwrap();
+        assert_eq!(bits(&g), bits(&[h::shadowing(1.5), h::shadowing(-3.0)]));
+        assert_eq!(ctx.eval(own_vec3::kernels::sum, &[(v,)]).unwrap(), vec![3.5]);
+    }
+}
+
+#[test]
+fn raw_identifiers_work_for_functions_parameters_locals_structs_and_fields() {
+    assert_eq!(h::r#loop(1.0), 4.0);
+    let s = h::r#Struct {
+        r#type: 1.0,
+        r#fn: lighting_core::glam::Vec3::X,
+    };
+    assert_eq!(h::r#match(s).r#type, 5.0);
+    assert!(h::WGSL.contains("fn loop_(in: f32)"), "{}", h::WGSL);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(h::kernels::r#loop, &[(1.0,)]).unwrap(), vec![4.0]);
+        assert_eq!(ctx.eval(h::kernels::r#match, &[(s,)]).unwrap(), vec![h::r#match(s)]);
+        let (u, st) = ctx.round_trip(&[s; 4]).unwrap();
+        assert_eq!(u, st);
+        assert_eq!(bytemuck::bytes_of(&s.to_gpu()).len(), 32);
+    }
+}
+
+#[test]
+fn a_function_without_parameters_runs_as_a_kernel() {
+    assert_eq!(h::constant_seven(), 7.0);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(h::kernels::constant_seven, &[(), ()]).unwrap(), vec![7.0, 7.0]);
+    }
+}
+
+#[test]
+fn doc_comments_stay_comments_whatever_line_breaks_they_hold() {
+    let module = naga::front::wgsl::parse_str(h::WGSL).expect("the module parses");
+    let names: Vec<_> = module
+        .functions
+        .iter()
+        .filter_map(|(_, f)| f.name.clone())
+        .filter(|n| n == "documented")
+        .collect();
+    assert_eq!(names, vec!["documented".to_string()]);
+    for line in h::WGSL.lines() {
+        if line.contains("return 3.0") || line.contains("@compute fn helper") {
+            assert!(line.trim_start().starts_with("//"), "outside a comment: {line:?}");
+        }
+    }
+    for c in ['\u{000B}', '\u{000C}', '\r', '\u{0085}', '\u{2028}', '\u{2029}'] {
+        assert!(!h::WGSL.contains(c), "{c:?} reached the WGSL");
+    }
+    assert_eq!(h::kernels::documented.entry, "kernel_main");
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(h::kernels::documented, &[(1.0,)]).unwrap(), vec![2.0]);
+    }
+}
+
+#[test]
+fn the_smallest_i32_literal_and_casts_in_constants_translate() {
+    assert_eq!(h::TRUNCATED, 2);
+    assert_eq!(h::min_i32(i32::MIN), i32::MIN);
+    if let Some(ctx) = gpu() {
+        let g = ctx
+            .eval(h::kernels::min_i32, &[(i32::MIN,), (-5,), (7,)])
+            .unwrap();
+        assert_eq!(g, vec![i32::MIN, -5, 7]);
+        assert_eq!(ctx.eval(h::kernels::truncated, &[(1,)]).unwrap(), vec![3]);
+    }
+}
+
+#[test]
+fn user_names_never_clash_with_helpers_or_reserved_prefixes() {
+    assert_eq!(h::rs_round(1.5), 2.5);
+    assert!(h::WGSL.contains("fn rs_round_("), "{}", h::WGSL);
+    assert!(h::WGSL.contains("let u__tmp"), "{}", h::WGSL);
+    let only = lighting_core::select(h::ITEMS, &["rs_round"]).unwrap();
+    assert!(only.contains("fn rs_round_(") && only.contains("fn rs_round("), "{only}");
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(h::kernels::rs_round, &[(1.5,), (-2.5,)]).unwrap(), vec![2.5, -2.5]);
+        assert_eq!(ctx.eval(h::kernels::dunder, &[(2.0,)]).unwrap(), vec![7.0]);
+    }
+}
+
+#[test]
+fn float_to_int_casts_keep_rust_meaning_for_nan_infinity_and_range() {
+    let x = [
+        f32::NAN,
+        -f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        3e9,
+        -3e9,
+        2147483520.0,
+        -2147483648.0,
+        2147483648.0,
+        4294967040.0,
+        4294967296.0,
+        -0.0,
+        -0.75,
+        2.75,
+        -2.75,
+    ];
+    let args: Vec<(f32,)> = x.iter().map(|&v| (v,)).collect();
+    let cpu_i: Vec<i32> = x.iter().map(|&v| h::to_int(v)).collect();
+    let cpu_u: Vec<u32> = x.iter().map(|&v| h::to_uint(v)).collect();
+    assert_eq!(cpu_i[0], 0);
+    assert_eq!(cpu_u[0], 0);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(h::kernels::to_int, &args).unwrap(), cpu_i);
+        assert_eq!(ctx.eval(h::kernels::to_uint, &args).unwrap(), cpu_u);
+    }
+}
+
+#[test]
+fn a_panicking_cpu_function_is_a_typed_error_of_the_parity_check() {
+    if !cfg!(debug_assertions) {
+        return;
+    }
+    if let Some(ctx) = gpu() {
+        match parity::check(&ctx, h::kernels::doubled, &[(1,), (i32::MAX,)]) {
+            Err(GpuError::CpuPanicked { kernel, input, .. }) => {
+                assert_eq!(kernel, "hardening::doubled");
+                assert!(input.contains("2147483647"), "{input}");
+            }
+            other => panic!("expected CpuPanicked, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn options_no_kernel_could_run_under_are_a_typed_error() {
+    let r = GpuContext::with_options(GpuOptions {
+        max_workgroups_per_dimension: Some(0),
+        ..GpuOptions::default()
+    });
+    match r {
+        Err(GpuError::InvalidOptions(m)) => assert!(m.contains("max_workgroups_per_dimension"), "{m}"),
+        other => panic!("expected InvalidOptions, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_hand_built_kernel_that_lies_about_its_words_is_a_typed_error() {
+    if let Some(ctx) = gpu() {
+        let mut k = h::kernels::documented;
+        k.words_out = 4;
+        match ctx.eval(k, &[(1.0,)]) {
+            Err(GpuError::ShapeMismatch { .. }) => {}
+            other => panic!("expected ShapeMismatch, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_pipeline_cache_is_bounded() {
+    if let Some(ctx) = gpu() {
+        // Every kernel of the light model, then more: the cache stays at its capacity.
+        let mut shaders = 0;
+        for item in lighting_core::light::ITEMS {
+            if item.kind == lighting_core::ItemKind::Function {
+                shaders += 1;
+            }
+        }
+        assert!(shaders > 0);
+        let args: Vec<(f32,)> = vec![(1.0,)];
+        for _ in 0..3 {
+            ctx.eval(h::kernels::documented, &args).unwrap();
+            ctx.eval(h::kernels::shadowing, &args).unwrap();
+        }
+        assert_eq!(ctx.cached_pipelines(), 2);
+        assert!(ctx.cached_pipelines() <= lighting_core::gpu::PIPELINE_CACHE_CAPACITY);
+    }
+}
