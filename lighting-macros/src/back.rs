@@ -671,7 +671,24 @@ impl<'m> Writer<'m> {
                 } else if !top {
                     f.push("(");
                 }
-                let a = self.expr(a, false);
+                // A left operand of the same precedence needs no parentheses
+                // (WGSL's + - and * / % chains are left-associative): long
+                // sums stay flat instead of nesting one level per term,
+                // which WGSL front ends limit.
+                let chain = |o: &BinOp| match o {
+                    BinOp::Add | BinOp::Sub => 1,
+                    BinOp::Mul | BinOp::Div | BinOp::Rem => 2,
+                    BinOp::BitAnd => 3,
+                    BinOp::BitOr => 4,
+                    BinOp::BitXor => 5,
+                    BinOp::And => 6,
+                    BinOp::Or => 7,
+                    _ => 0,
+                };
+                let flat = !vec_cmp
+                    && chain(op) != 0
+                    && matches!(&a.kind, ExprKind::Binary(inner, ..) if chain(inner) == chain(op) && !hoists(a));
+                let a = self.expr(a, flat);
                 f.append(a);
                 f.push(&format!(" {} ", op.wgsl()));
                 let b = self.expr(b, false);

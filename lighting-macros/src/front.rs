@@ -1320,6 +1320,14 @@ impl<'a> FnCx<'a> {
                         | (Ty::Error, _)
                         | (_, Ty::Error)
                 );
+                // `usize` is 64 bits on the CPU and 32 on the GPU: they agree
+                // on values below 2^32, which a `u32` (or a literal) always
+                // is, while a negative i32 or a large f32 gives 2^64-sized
+                // values on the CPU only.
+                if is_usize(&c.ty) && matches!(from, Ty::I32 | Ty::F32) {
+                    let a = self.tyname(&from);
+                    return self.err(sp, format!("`{a} as usize` has different values on the CPU (64-bit usize) and the GPU (32-bit); cast a `u32` instead (`x as u32 as usize` keeps the GPU's value on both)"));
+                }
                 if !ok {
                     let (a, b) = (self.tyname(&from), self.tyname(&target));
                     return self.err(sp, format!("cannot cast `{a}` to `{b}` in a light model; `as` converts between f32, i32, u32 (and bool to an integer)"));

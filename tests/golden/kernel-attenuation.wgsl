@@ -3,7 +3,7 @@
 // The lecture's attenuation factor:
 // `1 / (quadratic * distance^2 + linear * distance + constant)`.
 fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
-    return 1.0f / ((((quadratic * distance_) * distance_) + (linear * distance_)) + constant);
+    return 1.0f / ((quadratic * distance_ * distance_) + (linear * distance_) + constant);
 }
 
 // Evaluates `attenuation` once per invocation: 4 argument word(s) in, 1 result word(s) out.

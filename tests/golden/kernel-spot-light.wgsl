@@ -63,13 +63,13 @@ fn phong(colour: vec3<f32>, ambient_intensity: f32, diffuse_intensity: f32, to_l
     let a: vec3<f32> = ambient(colour, ambient_intensity);
     let d: vec3<f32> = colour * (diffuse_intensity * diffuse_factor(normal, to_light));
     let s: vec3<f32> = colour * (material.specular_intensity * specular_factor(normal, to_light, to_eye, material.shininess));
-    return (a + d) + s;
+    return a + d + s;
 }
 
 // The lecture's attenuation factor:
 // `1 / (quadratic * distance^2 + linear * distance + constant)`.
 fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
-    return 1.0f / ((((quadratic * distance_) * distance_) + (linear * distance_)) + constant);
+    return 1.0f / ((quadratic * distance_ * distance_) + (linear * distance_) + constant);
 }
 
 // A point light (lecture): the direction from the difference between the

@@ -107,7 +107,7 @@ fn phong(colour: vec3<f32>, ambient_intensity: f32, diffuse_intensity: f32, to_l
     let a: vec3<f32> = ambient(colour, ambient_intensity);
     let d: vec3<f32> = colour * (diffuse_intensity * diffuse_factor(normal, to_light));
     let s: vec3<f32> = colour * (material.specular_intensity * specular_factor(normal, to_light, to_eye, material.shininess));
-    return (a + d) + s;
+    return a + d + s;
 }
 
 // A directional light: the Phong terms for the light's direction.
@@ -124,7 +124,7 @@ fn linear_falloff(distance_: f32, range: f32) -> f32 {
 // The lecture's attenuation factor:
 // `1 / (quadratic * distance^2 + linear * distance + constant)`.
 fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
-    return 1.0f / ((((quadratic * distance_) * distance_) + (linear * distance_)) + constant);
+    return 1.0f / ((quadratic * distance_ * distance_) + (linear * distance_) + constant);
 }
 
 // The attenuation clamped to at most 1, so a denominator below 1 near the
@@ -324,7 +324,7 @@ fn cull_radius(constant: f32, linear: f32, quadratic: f32, threshold: f32) -> f3
     if k <= 0.0f {
         return 0.0f;
     }
-    return (2.0f * k) / (linear + sqrt((linear * linear) + ((4.0f * quadratic) * k)));
+    return 2.0f * k / (linear + sqrt((linear * linear) + (4.0f * quadratic * k)));
 }
 
 // Frostbite/Filament/Bevy: inverse square times a smooth window,
@@ -337,7 +337,7 @@ fn inverse_square_windowed(distance_: f32, range: f32) -> f32 {
     if x >= 1.0f {
         return 0.0f;
     } else {
-        return (w * w) / max(distance_ * distance_, MIN_DISTANCE_SQUARED);
+        return w * w / max(distance_ * distance_, MIN_DISTANCE_SQUARED);
     }
 }
 

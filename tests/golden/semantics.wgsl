@@ -34,14 +34,20 @@ fn rs_powi(x: f32, n: i32) -> f32 {
     return select(r, 1.0f / r, n < 0);
 }
 
-// Rust `f32 as i32`: saturating (2147483520 is the largest f32 below 2^31).
+// Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).
 fn rs_f32_to_i32(x: f32) -> i32 {
-    return select(i32(clamp(x, -2147483648.0f, 2147483520.0f)), 2147483647i, x >= 2147483648.0f);
+    let b = bitcast<u32>(x);
+    let m = b & 0x7fffffffu;
+    let sat = select(2147483647i, -2147483647i - 1i, (b >> 31u) != 0u);
+    return select(select(i32(x), sat, m >= 0x4f000000u), 0i, m > 0x7f800000u);
 }
 
-// Rust `f32 as u32`: saturating (4294967040 is the largest f32 below 2^32).
+// Rust `f32 as u32`: NaN and negatives give 0, out of range saturates (2^32 is 0x4f800000).
 fn rs_f32_to_u32(x: f32) -> u32 {
-    return select(u32(clamp(x, 0.0f, 4294967040.0f)), 4294967295u, x >= 4294967296.0f);
+    let b = bitcast<u32>(x);
+    let m = b & 0x7fffffffu;
+    let v = select(select(u32(x), 4294967295u, m >= 0x4f800000u), 0u, (b >> 31u) != 0u);
+    return select(v, 0u, m > 0x7f800000u);
 }
 
 // glam `min_element`: `if a < b { a } else { b }`, folded from the last lane.

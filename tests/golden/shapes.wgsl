@@ -108,7 +108,7 @@ struct Holder {
 // An array length given by a module `const`.
 const POINTS: u32 = 3u;
 
-const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(0.25f), rs_pad_f32(0.5f), rs_pad_f32(0.25f)), array<rs_pad_vec2, 2>(rs_pad_vec2(vec2<f32>(0.0f, 0.0f)), rs_pad_vec2(vec2<f32>(1.0f, 1.0f))), array<rs_pad_u32, 2>(rs_pad_u32(1u), rs_pad_u32(2u)), array<rs_pad_i32, 2>(rs_pad_i32(-1i), rs_pad_i32(1i)), 1.0f);
+const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(0.25f), rs_pad_f32(0.5f), rs_pad_f32(0.25f)), array<rs_pad_vec2, 2>(rs_pad_vec2(vec2<f32>(0.0f, 0.0f)), rs_pad_vec2(vec2<f32>(1.0f, 1.0f))), array<rs_pad_u32, 2>(rs_pad_u32(1u), rs_pad_u32(2u)), array<rs_pad_i32, 2>(rs_pad_i32((-1i)), rs_pad_i32(1i)), 1.0f);
 
 // Functions take and return structs, read fields, index arrays and build values.
 fn shift(n: Nested, by: f32) -> Nested {

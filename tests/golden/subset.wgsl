@@ -34,14 +34,20 @@ fn rs_powi(x: f32, n: i32) -> f32 {
     return select(r, 1.0f / r, n < 0);
 }
 
-// Rust `f32 as i32`: saturating (2147483520 is the largest f32 below 2^31).
+// Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).
 fn rs_f32_to_i32(x: f32) -> i32 {
-    return select(i32(clamp(x, -2147483648.0f, 2147483520.0f)), 2147483647i, x >= 2147483648.0f);
+    let b = bitcast<u32>(x);
+    let m = b & 0x7fffffffu;
+    let sat = select(2147483647i, -2147483647i - 1i, (b >> 31u) != 0u);
+    return select(select(i32(x), sat, m >= 0x4f000000u), 0i, m > 0x7f800000u);
 }
 
-// Rust `f32 as u32`: saturating (4294967040 is the largest f32 below 2^32).
+// Rust `f32 as u32`: NaN and negatives give 0, out of range saturates (2^32 is 0x4f800000).
 fn rs_f32_to_u32(x: f32) -> u32 {
-    return select(u32(clamp(x, 0.0f, 4294967040.0f)), 4294967295u, x >= 4294967296.0f);
+    let b = bitcast<u32>(x);
+    let m = b & 0x7fffffffu;
+    let v = select(select(u32(x), 4294967295u, m >= 0x4f800000u), 0u, (b >> 31u) != 0u);
+    return select(v, 0u, m > 0x7f800000u);
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
@@ -156,7 +162,7 @@ const UP: vec3<f32> = vec3<f32>(0.0f, 1.0f, 0.0f);
 
 const COUNT: u32 = 3u;
 
-const NEG: i32 = -7i;
+const NEG: i32 = (-7i);
 
 const CAST_ONE: f32 = f32(1i);
 
@@ -232,7 +238,7 @@ fn control_flow(x: f32, n: i32) -> f32 {
         y = 0.0f;
     }
     {
-        let inner: f32 = (y + f32(k)) + f32(j);
+        let inner: f32 = y + f32(k) + f32(j);
         acc = inner;
     }
     var tmp: f32;
@@ -247,13 +253,13 @@ fn control_flow(x: f32, n: i32) -> f32 {
 fn operators(a: f32, b: f32, i: i32, u: u32, p: bool) -> f32 {
     let v: vec3<f32> = vec3<f32>(a, b, 1.0f);
     let w: vec3<f32> = vec3<f32>(b, a, 2.0f);
-    let s: f32 = ((((v + w).x + (v - w).y) + (v * w).z) + (v / w).x) + (v % w).y;
-    let t: f32 = ((((v * 2.0f).x + (2.0f * v).y) + (v / 2.0f).z) + (2.0f / v).x) + (-v).y;
-    let q: f32 = ((((a % b) + f32(i % 3i)) + f32(u % 4u)) + f32(i / 2i)) + f32(u / 2u);
-    let logic: bool = (((((a < b) && p) || (!(a >= b))) || (a == b)) || ((a != b) && (a <= b))) || (a > b);
+    let s: f32 = (v + w).x + (v - w).y + (v * w).z + (v / w).x + (v % w).y;
+    let t: f32 = (v * 2.0f).x + (2.0f * v).y + (v / 2.0f).z + (2.0f / v).x + (-v).y;
+    let q: f32 = (a % b) + f32(i % 3i) + f32(u % 4u) + f32(i / 2i) + f32(u / 2u);
+    let logic: bool = ((a < b) && p) || (!(a >= b)) || (a == b) || ((a != b) && (a <= b)) || (a > b);
     let bits: u32 = (u & 3u) | (u ^ 1u);
     let vector_eq: bool = all(v == w) || any(v != w);
-    let r: f32 = (((((s + t) + q) + f32(bits)) + f32(-i)) + f32(~u)) + f32(select(0i, 1i, logic));
+    let r: f32 = s + t + q + f32(bits) + f32(-i) + f32(~u) + f32(select(0i, 1i, logic));
     if vector_eq {
         return r;
     } else {
@@ -262,45 +268,45 @@ fn operators(a: f32, b: f32, i: i32, u: u32, p: bool) -> f32 {
 }
 
 fn casts(x: f32, i: i32, u: u32, p: bool) -> f32 {
-    return (((((((((f32(rs_f32_to_i32(x)) + f32(rs_f32_to_u32(x))) + f32(i)) + f32(u)) + f32(bitcast<u32>(i))) + f32(bitcast<i32>(u))) + f32(select(0u, 1u, p))) + f32(3i)) + f32(2u)) + 1.5f) + 2.5f;
+    return f32(rs_f32_to_i32(x)) + f32(rs_f32_to_u32(x)) + f32(i) + f32(u) + f32(bitcast<u32>(i)) + f32(bitcast<i32>(u)) + f32(select(0u, 1u, p)) + f32(3i) + f32(2u) + 1.5f + 2.5f;
 }
 
 fn constructors(a: f32) -> vec3<f32> {
-    return (((((((((vec3<f32>(0.0f, 0.0f, 0.0f) + vec3<f32>(1.0f, 1.0f, 1.0f)) + vec3<f32>(1.0f, 0.0f, 0.0f)) + vec3<f32>(0.0f, 1.0f, 0.0f)) + vec3<f32>(0.0f, 0.0f, 1.0f)) + vec3<f32>((-1.0f), 0.0f, 0.0f)) + vec3<f32>(0.0f, (-1.0f), 0.0f)) + vec3<f32>(0.0f, 0.0f, (-1.0f))) + vec3<f32>(a)) + vec3<f32>(a, a, a)) + UP;
+    return vec3<f32>(0.0f, 0.0f, 0.0f) + vec3<f32>(1.0f, 1.0f, 1.0f) + vec3<f32>(1.0f, 0.0f, 0.0f) + vec3<f32>(0.0f, 1.0f, 0.0f) + vec3<f32>(0.0f, 0.0f, 1.0f) + vec3<f32>((-1.0f), 0.0f, 0.0f) + vec3<f32>(0.0f, (-1.0f), 0.0f) + vec3<f32>(0.0f, 0.0f, (-1.0f)) + vec3<f32>(a) + vec3<f32>(a, a, a) + UP;
 }
 
 fn float_methods(x: f32, y: f32) -> f32 {
-    let a: f32 = (((((abs(x) + sqrt(abs(x))) + (1.0f / (x + 2.0f))) + pow(abs(x), 1.5f)) + rs_powi(x, 3i)) + exp(x * 0.1f)) + exp2(x * 0.1f);
-    let b: f32 = (((((((log(abs(x) + 1.0f) + log2(abs(x) + 1.0f)) + sin(x)) + cos(x)) + tan(x * 0.1f)) + asin(x * 0.1f)) + acos(x * 0.1f)) + atan(x)) + atan2(x, y);
-    let c: f32 = (((((((sinh(x * 0.1f) + cosh(x * 0.1f)) + tanh(x)) + floor(x)) + ceil(x)) + rs_round(x)) + trunc(x)) + rs_fract(x)) + rs_signum(x);
-    let d: f32 = ((((min(x, y) + max(x, y)) + clamp(x, -1.0f, 1.0f)) + fma(x, y, 1.0f)) + (x * 0.017453292f)) + (x * 57.29578f);
-    let e: f32 = (((((abs(x) + sqrt(abs(x))) + max(x, y)) + fma(x, 2.0f, y)) + 3.1415927f) + 6.2831855f) + 1.1920929e-7f;
-    return (((a + b) + c) + d) + e;
+    let a: f32 = abs(x) + sqrt(abs(x)) + (1.0f / (x + 2.0f)) + pow(abs(x), 1.5f) + rs_powi(x, 3i) + exp(x * 0.1f) + exp2(x * 0.1f);
+    let b: f32 = log(abs(x) + 1.0f) + log2(abs(x) + 1.0f) + sin(x) + cos(x) + tan(x * 0.1f) + asin(x * 0.1f) + acos(x * 0.1f) + atan(x) + atan2(x, y);
+    let c: f32 = sinh(x * 0.1f) + cosh(x * 0.1f) + tanh(x) + floor(x) + ceil(x) + rs_round(x) + trunc(x) + rs_fract(x) + rs_signum(x);
+    let d: f32 = min(x, y) + max(x, y) + clamp(x, -1.0f, 1.0f) + fma(x, y, 1.0f) + (x * 0.017453292f) + (x * 57.29578f);
+    let e: f32 = abs(x) + sqrt(abs(x)) + max(x, y) + fma(x, 2.0f, y) + 3.1415927f + 6.2831855f + 1.1920929e-7f;
+    return a + b + c + d + e;
 }
 
 fn int_methods(a: i32, b: i32, u: u32) -> i32 {
-    return ((((((((min(a, b) + max(a, b)) + clamp(a, -5i, 5i)) + abs(a)) + max(a, 0i)) + bitcast<i32>(min(u, 7u))) + bitcast<i32>(max(u, 1u))) + bitcast<i32>(clamp(u, 1u, 9u))) + NEG) + bitcast<i32>(COUNT);
+    return min(a, b) + max(a, b) + clamp(a, (-5i), 5i) + abs(a) + max(a, 0i) + bitcast<i32>(min(u, 7u)) + bitcast<i32>(max(u, 1u)) + bitcast<i32>(clamp(u, 1u, 9u)) + NEG + bitcast<i32>(COUNT);
 }
 
 fn vector_methods(a: vec3<f32>, b: vec3<f32>, s: f32) -> vec3<f32> {
-    let k: f32 = (((((dot(a, b) + length(a)) + rs_length_squared_vec3(a)) + distance(a, b)) + rs_distance_squared_vec3(a, b)) + rs_min_element_vec3(a)) + rs_max_element_vec3(a);
-    let v: vec3<f32> = (((((((cross(a, b) + normalize(a)) + rs_normalize_or_zero_vec3(a)) + rs_lerp_vec3(a, b, s)) + reflect(a, normalize(b))) + abs(a)) + min(a, b)) + max(a, b)) + clamp(a, vec3<f32>(0.0f, 0.0f, 0.0f), vec3<f32>(1.0f, 1.0f, 1.0f));
+    let k: f32 = dot(a, b) + length(a) + rs_length_squared_vec3(a) + distance(a, b) + rs_distance_squared_vec3(a, b) + rs_min_element_vec3(a) + rs_max_element_vec3(a);
+    let v: vec3<f32> = cross(a, b) + normalize(a) + rs_normalize_or_zero_vec3(a) + rs_lerp_vec3(a, b, s) + reflect(a, normalize(b)) + abs(a) + min(a, b) + max(a, b) + clamp(a, vec3<f32>(0.0f, 0.0f, 0.0f), vec3<f32>(1.0f, 1.0f, 1.0f));
     let w: f32 = dot(a, b) + length(a);
-    return ((v * k) + vec3<f32>(w)) + vec4<f32>(a, 1.0f).xyz;
+    return (v * k) + vec3<f32>(w) + vec4<f32>(a, 1.0f).xyz;
 }
 
 // Vec2 and Vec4: constructors, constants, operators and methods.
 fn small_and_wide_vectors(a: vec2<f32>, b: vec4<f32>, s: f32) -> vec4<f32> {
-    let c2: vec2<f32> = (((((((vec2<f32>(s, 1.0f) + vec2<f32>(s)) + vec2<f32>(s, -s)) + vec2<f32>(0.0f, 0.0f)) + vec2<f32>(1.0f, 1.0f)) + vec2<f32>(1.0f, 0.0f)) + vec2<f32>(0.0f, 1.0f)) + vec2<f32>((-1.0f), 0.0f)) + vec2<f32>(0.0f, (-1.0f));
-    let k2: f32 = (((((dot(a, c2) + length(a)) + rs_length_squared_vec2(a)) + distance(a, c2)) + rs_distance_squared_vec2(a, c2)) + rs_min_element_vec2(a)) + rs_max_element_vec2(a);
-    let v2: vec2<f32> = (((((rs_normalize_or_zero_vec2(a) + rs_lerp_vec2(a, c2, 0.25f)) + max(min(abs(a), c2), -c2)) - (clamp(a, vec2<f32>((-1.0f), (-1.0f)), vec2<f32>(1.0f, 1.0f)) * 2.0f)) + reflect(a, vec2<f32>(0.0f, 1.0f))) + (1.0f / (abs(a) + 1.0f))) + (a % 3.0f);
-    let c4: vec4<f32> = ((((((((vec4<f32>(s, 1.0f, -s, 2.0f) + vec4<f32>(s)) + vec4<f32>(1.0f, 2.0f, 3.0f, 4.0f)) + vec4<f32>(0.0f, 0.0f, 0.0f, 0.0f)) + vec4<f32>(1.0f, 1.0f, 1.0f, 1.0f)) + vec4<f32>(1.0f, 0.0f, 0.0f, 0.0f)) + vec4<f32>(0.0f, 1.0f, 0.0f, 0.0f)) + vec4<f32>(0.0f, 0.0f, 1.0f, 0.0f)) + vec4<f32>(0.0f, 0.0f, 0.0f, 1.0f)) + vec4<f32>(0.0f, 0.0f, 0.0f, (-1.0f));
-    let k4: f32 = (((dot(b, c4) + length(b)) + distance(b, c4)) + rs_min_element_vec4(b)) + rs_max_element_vec4(b);
-    var w: vec4<f32> = (rs_lerp_vec4(b, c4, 0.5f) + max(min(abs(b), c4), -c4)) + clamp(b, vec4<f32>((-1.0f), (-1.0f), (-1.0f), (-1.0f)), vec4<f32>(1.0f, 1.0f, 1.0f, 1.0f));
+    let c2: vec2<f32> = vec2<f32>(s, 1.0f) + vec2<f32>(s) + vec2<f32>(s, -s) + vec2<f32>(0.0f, 0.0f) + vec2<f32>(1.0f, 1.0f) + vec2<f32>(1.0f, 0.0f) + vec2<f32>(0.0f, 1.0f) + vec2<f32>((-1.0f), 0.0f) + vec2<f32>(0.0f, (-1.0f));
+    let k2: f32 = dot(a, c2) + length(a) + rs_length_squared_vec2(a) + distance(a, c2) + rs_distance_squared_vec2(a, c2) + rs_min_element_vec2(a) + rs_max_element_vec2(a);
+    let v2: vec2<f32> = rs_normalize_or_zero_vec2(a) + rs_lerp_vec2(a, c2, 0.25f) + max(min(abs(a), c2), -c2) - (clamp(a, vec2<f32>((-1.0f), (-1.0f)), vec2<f32>(1.0f, 1.0f)) * 2.0f) + reflect(a, vec2<f32>(0.0f, 1.0f)) + (1.0f / (abs(a) + 1.0f)) + (a % 3.0f);
+    let c4: vec4<f32> = vec4<f32>(s, 1.0f, -s, 2.0f) + vec4<f32>(s) + vec4<f32>(1.0f, 2.0f, 3.0f, 4.0f) + vec4<f32>(0.0f, 0.0f, 0.0f, 0.0f) + vec4<f32>(1.0f, 1.0f, 1.0f, 1.0f) + vec4<f32>(1.0f, 0.0f, 0.0f, 0.0f) + vec4<f32>(0.0f, 1.0f, 0.0f, 0.0f) + vec4<f32>(0.0f, 0.0f, 1.0f, 0.0f) + vec4<f32>(0.0f, 0.0f, 0.0f, 1.0f) + vec4<f32>(0.0f, 0.0f, 0.0f, (-1.0f));
+    let k4: f32 = dot(b, c4) + length(b) + distance(b, c4) + rs_min_element_vec4(b) + rs_max_element_vec4(b);
+    var w: vec4<f32> = rs_lerp_vec4(b, c4, 0.5f) + max(min(abs(b), c4), -c4) + clamp(b, vec4<f32>((-1.0f), (-1.0f), (-1.0f), (-1.0f)), vec4<f32>(1.0f, 1.0f, 1.0f, 1.0f));
     w.w += k2;
     w.x *= v2.x;
     w.y -= v2.y;
-    return ((w * k4) / (abs(k4) + 1.0f)) + rs_normalize_or_zero_vec4(b);
+    return (w * k4 / (abs(k4) + 1.0f)) + rs_normalize_or_zero_vec4(b);
 }
 
 // A loop index cast before it indexes: Rust infers `usize` from the

@@ -706,3 +706,11 @@ pub mod own_vec3 {
         v.x + v.y
     }
 }
+
+/// Long sums: 260 terms in one expression.
+#[light_model]
+pub mod long_sum {
+    pub fn sum(x0: f32, x1: f32, x2: f32, x3: f32) -> f32 {
+        x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3
+    }
+}

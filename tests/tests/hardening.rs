@@ -212,3 +212,13 @@ fn the_pipeline_cache_is_bounded() {
         assert!(ctx.cached_pipelines() <= lighting_core::gpu::PIPELINE_CACHE_CAPACITY);
     }
 }
+
+#[test]
+fn a_sum_of_260_terms_translates_and_runs() {
+    use lighting_tests::long_sum;
+    let cpu = long_sum::sum(1.0, 2.0, 3.0, 4.0);
+    assert_eq!(cpu, 650.0);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(long_sum::kernels::sum, &[(1.0, 2.0, 3.0, 4.0)]).unwrap(), vec![cpu]);
+    }
+}
