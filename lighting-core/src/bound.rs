@@ -783,31 +783,45 @@ macro_rules! bvec {
             pub const MAX: $name = $name::lanes([f32::MAX as f64; $n]);
             pub const MIN: $name = $name::lanes([f32::MIN as f64; $n]);
             /// A constant of the model: its f32 value and its f64 twin's value.
+            #[allow(unused_assignments)]
             pub const fn from_pair(a: $vec, b: $dvec) -> $name {
-                $name { $($c: B::from_pair(a.$c, b.$c)),* }
+                // Lanes through arrays: SIMD glam types have no fields in const code.
+                let (a, b) = (a.to_array(), b.to_array());
+                let mut k = 0usize;
+                $name { $($c: { let l = B::from_pair(a[k], b[k]); k += 1; l }),* }
             }
             pub fn input(v: $vec) -> $name { $name { $($c: B::input(v.$c)),* } }
             fn zip(self, o: $name, f: impl Fn(B, B) -> B) -> $name { $name { $($c: f(self.$c, o.$c)),* } }
             fn each(self, f: impl Fn(B) -> B) -> $name { $name { $($c: f(self.$c)),* } }
             pub fn dot(self, o: $name) -> B {
-                // CPU and f64: glam's left-to-right sum. GPU: WGSL leaves the
-                // order of the sum open, so its bound holds for any order:
-                // the products' own errors, plus one rounding of at most
-                // 2^-23 of the sum of |products| per addition.
+                // f64: the left-to-right sum. GPU: WGSL leaves the order of
+                // the sum open, so its bound holds for any order: the
+                // products' own errors, plus one rounding of at most 2^-23 of
+                // the sum of |products| per addition. CPU: Vec2 and Vec3 are
+                // scalar in glam (left to right, as the f64 twin); Vec4 is a
+                // SIMD type where the target has SSE2, NEON or wasm SIMD and
+                // sums pairwise, so its CPU bound is the any-order one too,
+                // which holds whichever glam the build links.
                 let mut acc: Option<B> = None;
-                let mut abs = 0.0f64;
-                let mut eg = 0.0f64;
+                let (mut abs_g, mut abs_c) = (0.0f64, 0.0f64);
+                let (mut eg, mut ec) = (0.0f64, 0.0f64);
                 let mut n = 0u32;
                 $(
                     let p = self.$c * o.$c;
-                    abs += p.v.abs() + p.eg;
+                    abs_g += p.v.abs() + p.eg;
+                    abs_c += p.v.abs() + p.ec;
                     eg += p.eg;
+                    ec += p.ec;
                     n += 1;
                     acc = Some(match acc { None => p, Some(a) => a + p });
                 )*
                 let mut out = acc.unwrap_or_default();
-                let gpu = eg + (n - 1) as f64 * abs * F32_REL_ULP;
+                let gpu = eg + (n - 1) as f64 * abs_g * F32_REL_ULP;
                 out.eg = out.eg.max(gpu);
+                if n == 4 {
+                    let cpu = ec + (n - 1) as f64 * abs_c * F32_REL_ULP;
+                    out.ec = out.ec.max(cpu);
+                }
                 if out.v.abs() < F32_MIN_NORMAL && out.eg > 0.0 {
                     out.eg = out.eg.max(F32_MIN_NORMAL);
                 }
@@ -960,6 +974,16 @@ mod tests {
         assert_eq!(d.v, 1.0);
         assert_eq!(d.ec, 0.0); // glam's order is exact
         assert!(d.eg >= 1.0, "{d:?}");
+        // Vec4 (SIMD in glam on this target: pairwise) gets the any-order
+        // bound on the CPU as well.
+        let a4 = BVec4::new(
+            B::input(2f32.powi(30)),
+            B::input(-(2f32.powi(30))),
+            B::input(1.0),
+            B::input(0.0),
+        );
+        let d4 = a4.dot(BVec4::splat(B::input(1.0)));
+        assert!(d4.ec >= 1.0 && d4.eg >= 1.0, "{d4:?}");
         // An exact zero vector stays exact.
         let z = BVec3::splat(B::input(0.0)).dot(BVec3::splat(B::input(3.0)));
         assert_eq!((z.ec, z.eg, z.ef), (0.0, 0.0, 0.0));

@@ -212,11 +212,19 @@ impl Layouts {
         };
         let kernel_group = group(
             "kernel bindings",
-            &[entry(0, storage(true)), entry(1, storage(false)), entry(2, uniform)],
+            &[
+                entry(0, storage(true)),
+                entry(1, storage(false)),
+                entry(2, uniform),
+            ],
         );
         let round_trip_group = group(
             "round trip bindings",
-            &[entry(0, uniform), entry(1, storage(true)), entry(2, storage(false))],
+            &[
+                entry(0, uniform),
+                entry(1, storage(true)),
+                entry(2, storage(false)),
+            ],
         );
         Layouts {
             kernel: pipeline("kernel", &kernel_group),
@@ -498,7 +506,11 @@ impl GpuContext {
                 l.max_compute_workgroup_size_x as u64,
                 WORKGROUP_SIZE as u64,
             ),
-            ("max_storage_buffer_binding_size", l.max_storage_buffer_binding_size, 4),
+            (
+                "max_storage_buffer_binding_size",
+                l.max_storage_buffer_binding_size,
+                4,
+            ),
         ];
         for (limit, have, want) in need {
             if have < want {

@@ -32,10 +32,10 @@ extern crate self as lighting_core;
 /// twin gives its buffer bytes.
 pub use bytemuck;
 pub use glam;
+pub use lighting_macros::light_model;
 /// wgpu, the version lighting-core runs on: wrap an app's own device with
 /// [`gpu::GpuContext::from_wgpu`] without a second wgpu dependency.
 pub use wgpu;
-pub use lighting_macros::light_model;
 
 pub mod bound;
 pub mod buffers;

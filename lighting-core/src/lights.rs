@@ -192,7 +192,10 @@ impl Attenuation {
     }
 
     /// Ogre3D's fit for any range: `1 / (1 + 4.5 x + 75 x^2)` with
-    /// `x = d / range`, which every row of the Ogre table follows.
+    /// `x = d / range`. The table's rows are hand-tuned near it, not on it:
+    /// their linear terms deviate from the fit by -6.7 % to +8.9 % and their
+    /// quadratic terms by -4.4 % to +17.6 % (the range-7 row), so the fit is
+    /// for ranges the table lacks, not a replacement of its rows.
     ///
     /// ```
     /// use lighting_core::{ogre, Attenuation};
@@ -256,7 +259,7 @@ const fn ogre(range: f32, constant: f32, linear: f32, quadratic: f32) -> OgrePre
 
 /// The Ogre3D attenuation table (wiki.ogre3d.org, "Point Light Attenuation"):
 /// range, constant, linear, quadratic. In Ogre the range is a hard cut; at the
-/// range these rows still give about 1.1-1.3 % (about 3/255).
+/// range these rows still give 1.06-1.30 % (about 3/255).
 pub const OGRE_PRESETS: [OgrePreset; 12] = [
     ogre(7.0, 1.0, 0.7, 1.8),
     ogre(13.0, 1.0, 0.35, 0.44),
@@ -353,7 +356,11 @@ impl SpotCone {
 }
 
 /// The glTF/Filament/Bevy inner-outer cone: `scale = 1 / max(cos_inner -
-/// cos_outer, 1e-4)`, `offset = -cos_outer * scale`, both computed in f64.
+/// cos_outer, floor)`, `offset = -cos_outer * scale`, both computed in f64.
+/// The floor differs between them: the glTF KHR_lights_punctual
+/// specification uses 1e-3, Filament 1/1024, Bevy 1e-4; this one is Bevy's
+/// ([`SmoothCone::MIN_DIFFERENCE`]), the smallest, so narrow cones keep
+/// their shape longest.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SmoothCone {
     pub scale: f32,

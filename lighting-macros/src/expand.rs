@@ -6,8 +6,8 @@
 //! the real errors and no cascade of "cannot find" errors.
 
 use proc_macro2::{Span, TokenStream};
-use syn::ext::IdentExt;
 use quote::{format_ident, quote, quote_spanned};
+use syn::ext::IdentExt;
 
 use crate::back::{self, Frag};
 use crate::front;
@@ -96,8 +96,11 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
         return None;
     }
     for (si, s) in model.structs.iter().enumerate() {
-        if let Err(e) = valid::validate(&round_trip_shader(&model, &layouts, &infos, si).0, &[], s.sp)
-        {
+        if let Err(e) = valid::validate(
+            &round_trip_shader(&model, &layouts, &infos, si).0,
+            &[],
+            s.sp,
+        ) {
             errors.push(e);
         }
     }
@@ -190,7 +193,11 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 .iter()
                 .chain(&used)
                 .map(|h| h.wgsl_name())
-                .chain(f.structs.iter().map(|&i| model.structs[i].wgsl_name.clone()))
+                .chain(
+                    f.structs
+                        .iter()
+                        .map(|&i| model.structs[i].wgsl_name.clone()),
+                )
                 .chain(f.consts.iter().map(|&i| model.consts[i].wgsl_name.clone()))
                 .chain(f.calls.iter().map(|&i| model.fns[i].wgsl_name.clone()))
                 .collect(),
@@ -270,8 +277,17 @@ struct Place<'a> {
     model: &'a Model,
     layouts: &'a [StructLayout],
     buf: &'a str,
-    base: &'a str,
+    base: String,
+    /// Loop nesting of the array being read or written (names its index).
+    depth: usize,
+    /// Functions that read long arrays in a loop, emitted before the entry
+    /// point (names start with `rs_`, which no user item keeps).
+    helpers: &'a std::cell::RefCell<Vec<String>>,
 }
+
+/// Arrays longer than this are read and written in WGSL loops, so a
+/// kernel's size does not grow with the array length.
+const UNROLL_MAX: u32 = 4;
 
 impl Place<'_> {
     /// Words between array elements of type `e`: their WGSL stride inside a
@@ -325,6 +341,40 @@ impl Place<'_> {
                     .collect();
                 *off = start + l.map_or(0, |l| l.size as usize / 4);
                 format!("{}({})", s.wgsl_name, fields.join(", "))
+            }
+            Ty::Array(e, n) if *n > UNROLL_MAX => {
+                let start = *off;
+                let stride = self.stride(e, in_struct);
+                let pad = if in_struct { Pad::of(e) } else { None };
+                let ty = match pad {
+                    Some(p) => format!("array<{}, {n}>", p.struct_name()),
+                    None => back::wgsl_ty(t, self.model),
+                };
+                let name = format!("rs_load_{}", self.helpers.borrow().len());
+                // Reserve the name before the element's own helpers.
+                self.helpers.borrow_mut().push(String::new());
+                let k = format!("rs_k{}", self.depth);
+                let elem = Place {
+                    base: format!("rs_base + {k} * {stride}u"),
+                    depth: self.depth + 1,
+                    ..*self
+                };
+                let v = elem.load(e, &mut 0, in_struct);
+                let v = match pad {
+                    Some(p) => format!("{}({v})", p.struct_name()),
+                    None => v,
+                };
+                let body = format!(
+                    "fn {name}(rs_base: u32) -> {ty} {{\n    var rs_v: {ty};\n    \
+                     for (var {k}: u32 = 0u; {k} < {n}u; {k} = {k} + 1u) {{\n        \
+                     rs_v[{k}] = {v};\n    }}\n    return rs_v;\n}}\n"
+                );
+                let index: usize = name["rs_load_".len()..].parse().unwrap_or(0);
+                if let Some(slot) = self.helpers.borrow_mut().get_mut(index) {
+                    *slot = body;
+                }
+                *off = start + *n as usize * stride;
+                format!("{name}({} + {start}u)", self.base)
             }
             Ty::Array(e, n) => {
                 let start = *off;
@@ -395,9 +445,33 @@ impl Place<'_> {
                 } else {
                     ""
                 };
-                for k in 0..*n as usize {
-                    let mut eo = start + k * stride;
-                    self.store(e, &format!("{value}[{k}]{member}"), &mut eo, in_struct, out);
+                if *n > UNROLL_MAX {
+                    let k = format!("rs_k{}", self.depth);
+                    let elem = Place {
+                        base: format!("{} + {start}u + {k} * {stride}u", self.base),
+                        depth: self.depth + 1,
+                        ..*self
+                    };
+                    let mut body = String::new();
+                    elem.store(
+                        e,
+                        &format!("{value}[{k}]{member}"),
+                        &mut 0,
+                        in_struct,
+                        &mut body,
+                    );
+                    out.push_str(&format!(
+                        "    for (var {k}: u32 = 0u; {k} < {n}u; {k} = {k} + 1u) {{\n"
+                    ));
+                    for line in body.lines() {
+                        out.push_str(&format!("    {line}\n"));
+                    }
+                    out.push_str("    }\n");
+                } else {
+                    for k in 0..*n as usize {
+                        let mut eo = start + k * stride;
+                        self.store(e, &format!("{value}[{k}]{member}"), &mut eo, in_struct, out);
+                    }
                 }
                 *off = start + *n as usize * stride;
             }
@@ -461,11 +535,14 @@ fn kernel(
     ));
     let mut off = 0;
     let mut args = Vec::new();
+    let helpers = std::cell::RefCell::new(Vec::new());
     let src = Place {
         model,
         layouts,
         buf: &input,
-        base: &base_in,
+        base: base_in.clone(),
+        depth: 0,
+        helpers: &helpers,
     };
     for p in &f.params {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
@@ -487,10 +564,16 @@ fn kernel(
         model,
         layouts,
         buf: &output,
-        base: &base_out,
+        base: base_out.clone(),
+        depth: 0,
+        helpers: &helpers,
     };
     dst.store(&f.ret, &result, &mut off, false, &mut shader);
     shader.push_str("}\n");
+    for h in helpers.borrow().iter() {
+        shader.push('\n');
+        shader.push_str(h);
+    }
     Some(KernelInfo {
         func: fi,
         shader,
@@ -956,14 +1039,13 @@ fn round_trip_shader(
     let (mut text, _) = join(&format!("round trip of {}", s.name), items, Some(&keep));
     let taken: Vec<String> = items.iter().map(|i| i.wgsl_name.clone()).collect();
     let mut fresh = Fresh::with_taken(&taken);
-    let (u, st, out, main, i, b, v) = (
+    let (u, st, out, main, i, b) = (
         fresh.name("round_trip_uniform"),
         fresh.name("round_trip_storage"),
         fresh.name("round_trip_out"),
         fresh.name("round_trip_main"),
         fresh.name("i"),
         fresh.name("base"),
-        fresh.name("value"),
     );
     let n = ROUND_TRIP_ELEMENTS;
     let ty = Ty::Struct(si);
@@ -982,19 +1064,23 @@ fn {main}() {{
     for (src, first) in [(&u, 0u32), (&st, n)] {
         text.push_str(&format!(
             "    for (var {i}: u32 = 0u; {i} < {n}u; {i} = {i} + 1u) {{
-        let {v} = {src}[{i}];
         let {b} = ({i} + {first}u) * {w}u;
 "
         ));
         let mut body = String::new();
         let mut off = 0;
+        let helpers = std::cell::RefCell::new(Vec::new());
         let dst = Place {
             model,
             layouts,
             buf: &out,
-            base: &b,
+            base: b.clone(),
+            depth: 0,
+            helpers: &helpers,
         };
-        dst.store(&ty, &v, &mut off, false, &mut body);
+        // Fields are read from the buffer in place: a copy of a struct with
+        // a long array into a local makes lavapipe's compiler take minutes.
+        dst.store(&ty, &format!("{src}[{i}]"), &mut off, false, &mut body);
         for line in body.lines() {
             text.push_str("    ");
             text.push_str(line);

@@ -8,8 +8,8 @@
 use std::collections::{BTreeSet, HashMap};
 
 use quote::ToTokens;
-use syn::spanned::Spanned;
 use syn::ext::IdentExt;
+use syn::spanned::Spanned;
 
 use crate::ir::*;
 use crate::names::{self, Fresh, Helper};

@@ -46,7 +46,10 @@ fn rewrite_f64_path(path: &mut syn::Path) {
             continue;
         }
         after_glam = ident == "glam";
-        let next_is_consts = path.segments.get(k + 1).is_some_and(|s| s.ident == "consts");
+        let next_is_consts = path
+            .segments
+            .get(k + 1)
+            .is_some_and(|s| s.ident == "consts");
         let first = k == 0 && path.leading_colon.is_none();
         if ident == "f32" && (first || next_is_consts) {
             path.segments[k].ident = syn::Ident::new("f64", path.segments[k].ident.span());
@@ -67,7 +70,12 @@ impl VisitMut for ToF64 {
 
     fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
         if let syn::Expr::Path(p) = e {
-            let segs: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+            let segs: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| s.ident.to_string())
+                .collect();
             if p.qself.is_none()
                 && p.path.leading_colon.is_none()
                 && segs.len() == 2
@@ -131,7 +139,8 @@ impl VisitMut for ToF64 {
 fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
     match tree {
         syn::UseTree::Path(p) => {
-            if p.ident == "f32" && matches!(&*p.tree, syn::UseTree::Path(q) if q.ident == "consts") {
+            if p.ident == "f32" && matches!(&*p.tree, syn::UseTree::Path(q) if q.ident == "consts")
+            {
                 p.ident = syn::Ident::new("f64", p.ident.span());
             }
             let glam = p.ident == "glam";
@@ -289,7 +298,9 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                 let ty = &c.ty;
                 let tokens = match kind {
                     // Integer constants carry no rounding error: the CPU's value.
-                    None if int => quote::quote! { #(#attrs)* #vis const #name: #ty = super::#name; },
+                    None if int => {
+                        quote::quote! { #(#attrs)* #vis const #name: #ty = super::#name; }
+                    }
                     Some(b) => {
                         let b: proc_macro2::TokenStream = b.parse().unwrap_or_default();
                         quote::quote! { #(#attrs)* #vis const #name: #b = #b::from_pair(super::#name, super::f64::#name); }
@@ -308,7 +319,7 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                 let mut s = s.clone();
                 s.attrs.retain(|a| !a.path().is_ident("derive"));
                 s.attrs
-                    .push(syn::parse_quote!(#[derive(Clone, Copy, Debug, Default, PartialEq)]));
+                    .push(syn::parse_quote!(#[derive(Clone, Copy, Debug, PartialEq)]));
                 ToBound.visit_item_struct_mut(&mut s);
                 out.push(syn::Item::Struct(s));
             }

@@ -17,21 +17,19 @@ struct Nested {
          @compute @workgroup_size(1)
 fn round_trip_main() {
     for (var i: u32 = 0u; i < 4u; i = i + 1u) {
-        let value = round_trip_uniform[i];
         let base = (i + 0u) * 12u;
-        round_trip_out[base + 0u] = bitcast<u32>(value.head);
-        round_trip_out[base + 4u] = bitcast<u32>(value.inner.v.x);
-        round_trip_out[base + 5u] = bitcast<u32>(value.inner.v.y);
-        round_trip_out[base + 6u] = bitcast<u32>(value.inner.v.z);
-        round_trip_out[base + 8u] = bitcast<u32>(value.tail);
+        round_trip_out[base + 0u] = bitcast<u32>(round_trip_uniform[i].head);
+        round_trip_out[base + 4u] = bitcast<u32>(round_trip_uniform[i].inner.v.x);
+        round_trip_out[base + 5u] = bitcast<u32>(round_trip_uniform[i].inner.v.y);
+        round_trip_out[base + 6u] = bitcast<u32>(round_trip_uniform[i].inner.v.z);
+        round_trip_out[base + 8u] = bitcast<u32>(round_trip_uniform[i].tail);
     }
     for (var i: u32 = 0u; i < 4u; i = i + 1u) {
-        let value = round_trip_storage[i];
         let base = (i + 4u) * 12u;
-        round_trip_out[base + 0u] = bitcast<u32>(value.head);
-        round_trip_out[base + 4u] = bitcast<u32>(value.inner.v.x);
-        round_trip_out[base + 5u] = bitcast<u32>(value.inner.v.y);
-        round_trip_out[base + 6u] = bitcast<u32>(value.inner.v.z);
-        round_trip_out[base + 8u] = bitcast<u32>(value.tail);
+        round_trip_out[base + 0u] = bitcast<u32>(round_trip_storage[i].head);
+        round_trip_out[base + 4u] = bitcast<u32>(round_trip_storage[i].inner.v.x);
+        round_trip_out[base + 5u] = bitcast<u32>(round_trip_storage[i].inner.v.y);
+        round_trip_out[base + 6u] = bitcast<u32>(round_trip_storage[i].inner.v.z);
+        round_trip_out[base + 8u] = bitcast<u32>(round_trip_storage[i].tail);
     }
 }

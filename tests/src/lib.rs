@@ -711,6 +711,303 @@ pub mod own_vec3 {
 #[light_model]
 pub mod long_sum {
     pub fn sum(x0: f32, x1: f32, x2: f32, x3: f32) -> f32 {
-        x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3 + x0 + x1 + x2 + x3
+        x0 + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+            + x0
+            + x1
+            + x2
+            + x3
+    }
+}
+
+/// Arrays at and near the length cap, as parameters, results and fields.
+#[light_model]
+pub mod long_arrays {
+    use lighting_core::glam::Vec4;
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Weights {
+        pub w: [f32; 33],
+        pub tail: u32,
+    }
+
+    pub fn total(a: [f32; 1024]) -> f32 {
+        let mut s = 0.0;
+        for i in 0..1024 {
+            s += a[i];
+        }
+        s
+    }
+
+    pub fn reversed(a: [f32; 1024]) -> [f32; 1024] {
+        let mut out = a;
+        for i in 0..1024 {
+            out[i] = a[1023 - i];
+        }
+        out
+    }
+
+    pub fn last_lane(v: [Vec4; 1024]) -> f32 {
+        v[1023].w
+    }
+
+    pub fn weigh(w: Weights) -> Weights {
+        let mut out = w;
+        out.w[32] = w.w[0] + w.w[31];
+        out.tail = w.tail + 1;
+        out
     }
 }

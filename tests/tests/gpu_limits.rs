@@ -95,7 +95,15 @@ fn input_words_that_do_not_match_the_items_are_a_typed_error() {
         return;
     };
     let k = &light::kernels::attenuation;
-    match ctx.run_words("attenuation", k.shader, k.entry, &[0; 7], 2, k.words_in, k.words_out) {
+    match ctx.run_words(
+        "attenuation",
+        k.shader,
+        k.entry,
+        &[0; 7],
+        2,
+        k.words_in,
+        k.words_out,
+    ) {
         Err(GpuError::InputMismatch { expected, got, .. }) => {
             assert_eq!((expected, got), (8, 7));
         }

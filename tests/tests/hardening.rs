@@ -23,7 +23,10 @@ fn f32_constants_keep_their_f32_value_in_the_f64_twin() {
     assert_eq!(h::f64::limits(1e300), f32::MAX as f64);
     assert_eq!(h::f64::limits(-1e300), f32::MIN as f64);
     if let Some(ctx) = gpu() {
-        let args: Vec<(f32,)> = [1e-8f32, -1e-8, 0.0, 2.0, 1e-3].iter().map(|&x| (x,)).collect();
+        let args: Vec<(f32,)> = [1e-8f32, -1e-8, 0.0, 2.0, 1e-3]
+            .iter()
+            .map(|&x| (x,))
+            .collect();
         let r = parity::check(&ctx, h::kernels::guarded_recip, &args).unwrap();
         assert!(r.violations.is_empty(), "{r}");
         // One correctly rounded division: at most half an ULP from the reference.
@@ -38,11 +41,17 @@ fn locals_named_like_types_and_a_user_struct_named_vec3_compile_in_every_twin() 
     }
     let v = own_vec3::Vec3 { x: 1.0, y: 2.5 };
     assert_eq!(own_vec3::sum(v), 3.5);
-    assert_eq!(own_vec3::f64::sum(own_vec3::f64::Vec3 { x: 1.0, y: 2.5 }), 3.5);
+    assert_eq!(
+        own_vec3::f64::sum(own_vec3::f64::Vec3 { x: 1.0, y: 2.5 }),
+        3.5
+    );
     if let Some(ctx) = gpu() {
         let g = ctx.eval(h::kernels::shadowing, &[(1.5,), (-3.0,)]).unwrap();
         assert_eq!(bits(&g), bits(&[h::shadowing(1.5), h::shadowing(-3.0)]));
-        assert_eq!(ctx.eval(own_vec3::kernels::sum, &[(v,)]).unwrap(), vec![3.5]);
+        assert_eq!(
+            ctx.eval(own_vec3::kernels::sum, &[(v,)]).unwrap(),
+            vec![3.5]
+        );
     }
 }
 
@@ -57,7 +66,10 @@ fn raw_identifiers_work_for_functions_parameters_locals_structs_and_fields() {
     assert!(h::WGSL.contains("fn loop_(in: f32)"), "{}", h::WGSL);
     if let Some(ctx) = gpu() {
         assert_eq!(ctx.eval(h::kernels::r#loop, &[(1.0,)]).unwrap(), vec![4.0]);
-        assert_eq!(ctx.eval(h::kernels::r#match, &[(s,)]).unwrap(), vec![h::r#match(s)]);
+        assert_eq!(
+            ctx.eval(h::kernels::r#match, &[(s,)]).unwrap(),
+            vec![h::r#match(s)]
+        );
         let (u, st) = ctx.round_trip(&[s; 4]).unwrap();
         assert_eq!(u, st);
         assert_eq!(bytemuck::bytes_of(&s.to_gpu()).len(), 32);
@@ -68,7 +80,10 @@ fn raw_identifiers_work_for_functions_parameters_locals_structs_and_fields() {
 fn a_function_without_parameters_runs_as_a_kernel() {
     assert_eq!(h::constant_seven(), 7.0);
     if let Some(ctx) = gpu() {
-        assert_eq!(ctx.eval(h::kernels::constant_seven, &[(), ()]).unwrap(), vec![7.0, 7.0]);
+        assert_eq!(
+            ctx.eval(h::kernels::constant_seven, &[(), ()]).unwrap(),
+            vec![7.0, 7.0]
+        );
     }
 }
 
@@ -84,15 +99,23 @@ fn doc_comments_stay_comments_whatever_line_breaks_they_hold() {
     assert_eq!(names, vec!["documented".to_string()]);
     for line in h::WGSL.lines() {
         if line.contains("return 3.0") || line.contains("@compute fn helper") {
-            assert!(line.trim_start().starts_with("//"), "outside a comment: {line:?}");
+            assert!(
+                line.trim_start().starts_with("//"),
+                "outside a comment: {line:?}"
+            );
         }
     }
-    for c in ['\u{000B}', '\u{000C}', '\r', '\u{0085}', '\u{2028}', '\u{2029}'] {
+    for c in [
+        '\u{000B}', '\u{000C}', '\r', '\u{0085}', '\u{2028}', '\u{2029}',
+    ] {
         assert!(!h::WGSL.contains(c), "{c:?} reached the WGSL");
     }
     assert_eq!(h::kernels::documented.entry, "kernel_main");
     if let Some(ctx) = gpu() {
-        assert_eq!(ctx.eval(h::kernels::documented, &[(1.0,)]).unwrap(), vec![2.0]);
+        assert_eq!(
+            ctx.eval(h::kernels::documented, &[(1.0,)]).unwrap(),
+            vec![2.0]
+        );
     }
 }
 
@@ -115,9 +138,15 @@ fn user_names_never_clash_with_helpers_or_reserved_prefixes() {
     assert!(h::WGSL.contains("fn rs_round_("), "{}", h::WGSL);
     assert!(h::WGSL.contains("let u__tmp"), "{}", h::WGSL);
     let only = lighting_core::select(h::ITEMS, &["rs_round"]).unwrap();
-    assert!(only.contains("fn rs_round_(") && only.contains("fn rs_round("), "{only}");
+    assert!(
+        only.contains("fn rs_round_(") && only.contains("fn rs_round("),
+        "{only}"
+    );
     if let Some(ctx) = gpu() {
-        assert_eq!(ctx.eval(h::kernels::rs_round, &[(1.5,), (-2.5,)]).unwrap(), vec![2.5, -2.5]);
+        assert_eq!(
+            ctx.eval(h::kernels::rs_round, &[(1.5,), (-2.5,)]).unwrap(),
+            vec![2.5, -2.5]
+        );
         assert_eq!(ctx.eval(h::kernels::dunder, &[(2.0,)]).unwrap(), vec![7.0]);
     }
 }
@@ -175,7 +204,9 @@ fn options_no_kernel_could_run_under_are_a_typed_error() {
         ..GpuOptions::default()
     });
     match r {
-        Err(GpuError::InvalidOptions(m)) => assert!(m.contains("max_workgroups_per_dimension"), "{m}"),
+        Err(GpuError::InvalidOptions(m)) => {
+            assert!(m.contains("max_workgroups_per_dimension"), "{m}")
+        }
         other => panic!("expected InvalidOptions, got {other:?}"),
     }
 }
@@ -219,6 +250,48 @@ fn a_sum_of_260_terms_translates_and_runs() {
     let cpu = long_sum::sum(1.0, 2.0, 3.0, 4.0);
     assert_eq!(cpu, 650.0);
     if let Some(ctx) = gpu() {
-        assert_eq!(ctx.eval(long_sum::kernels::sum, &[(1.0, 2.0, 3.0, 4.0)]).unwrap(), vec![cpu]);
+        assert_eq!(
+            ctx.eval(long_sum::kernels::sum, &[(1.0, 2.0, 3.0, 4.0)])
+                .unwrap(),
+            vec![cpu]
+        );
+    }
+}
+
+#[test]
+fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
+    use lighting_core::glam::Vec4;
+    use lighting_tests::long_arrays as la;
+    let a: [f32; 1024] = std::array::from_fn(|i| i as f32);
+    assert_eq!(la::total(a), 523776.0);
+    let w = la::Weights {
+        w: std::array::from_fn(|i| i as f32 * 0.5),
+        tail: 9,
+    };
+    // The kernels read and write long arrays in loops: the first evaluation
+    // builds its pipeline quickly (the benchmark reports the time).
+    if let Some(ctx) = gpu() {
+        let t = std::time::Instant::now();
+        assert_eq!(
+            ctx.eval(la::kernels::total, &[(a,)]).unwrap(),
+            vec![523776.0]
+        );
+        let r = ctx.eval(la::kernels::reversed, &[(a,)]).unwrap();
+        assert_eq!(r[0], la::reversed(a));
+        let v: [Vec4; 1024] = std::array::from_fn(|i| Vec4::splat(i as f32));
+        assert_eq!(
+            ctx.eval(la::kernels::last_lane, &[(v,)]).unwrap(),
+            vec![1023.0]
+        );
+        assert_eq!(
+            ctx.eval(la::kernels::weigh, &[(w,)]).unwrap(),
+            vec![la::weigh(w)]
+        );
+        let (u, s) = ctx.round_trip(&[w; 4]).unwrap();
+        assert_eq!(u, s);
+        eprintln!(
+            "long-array kernels: {:.2} s including pipeline builds",
+            t.elapsed().as_secs_f64()
+        );
     }
 }
