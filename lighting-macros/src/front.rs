@@ -19,6 +19,9 @@ use crate::span::{Errors, Sp};
 /// implements `GpuArgs` (and `Debug`) up to 12 elements.
 const MAX_PARAMS: usize = 12;
 
+/// WGSL's limit on brace-enclosed statements nested in a function.
+const MAX_BLOCK_NESTING: usize = 127;
+
 /// Names the attribute adds to the module; user items may not take them.
 pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
 
@@ -924,6 +927,9 @@ struct FnCx<'a> {
     ops: OpCounts,
     /// Depth of expressions nested inside other expressions (for hoisting).
     nesting: usize,
+    /// Blocks open around the current one (the function body is 1): WGSL
+    /// allows 127 nested braces in a function.
+    blocks: usize,
     /// Locals that are function parameters (never `usize` in a light model).
     param_locals: Vec<usize>,
 }
@@ -970,6 +976,7 @@ impl<'a> FnCx<'a> {
             call_sites: Vec::new(),
             ops: OpCounts::default(),
             nesting: 0,
+            blocks: 0,
             param_locals: Vec::new(),
         }
     }
@@ -1092,6 +1099,17 @@ impl<'a> FnCx<'a> {
     fn block(&mut self, b: &syn::Block, expected: Option<&Ty>) -> Block {
         self.scopes.push(Vec::new());
         let sp = Sp::of(b);
+        self.blocks += 1;
+        if self.blocks == MAX_BLOCK_NESTING + 1 {
+            self.errors.at(
+                sp,
+                format!(
+                    "this block is nested {} deep; WGSL allows {MAX_BLOCK_NESTING} nested blocks in a \
+                     function (its body included): move the inner part into a function of the module",
+                    self.blocks
+                ),
+            );
+        }
         let mut stmts = Vec::new();
         let mut tail = None;
         let n = b.stmts.len();
@@ -1131,6 +1149,7 @@ impl<'a> FnCx<'a> {
             }
         }
         self.scopes.pop();
+        self.blocks -= 1;
         Block { stmts, tail, sp }
     }
 

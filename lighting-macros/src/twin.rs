@@ -166,10 +166,24 @@ fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
     }
 }
 
+/// `i32`, `u32`, `usize` or `bool`: types whose constants carry no rounding.
+fn is_int_ty(t: &syn::Type) -> bool {
+    matches!(t, syn::Type::Path(p) if ["i32", "u32", "usize", "bool"].iter().any(|n| p.path.is_ident(n)))
+}
+
 /// The twin of the module's items.
 pub fn twin(items: &[syn::Item]) -> Vec<syn::Item> {
     let mut out = Vec::new();
     for item in items {
+        // Integer constants are the same in f64: the twin names the
+        // module's own, so a const-evaluation error is reported once.
+        if let syn::Item::Const(c) = item {
+            if is_int_ty(&c.ty) {
+                let (attrs, name, ty) = (&c.attrs, &c.ident, &c.ty);
+                out.push(syn::parse_quote! { #(#attrs)* pub const #name: #ty = super::#name; });
+                continue;
+            }
+        }
         let mut item = item.clone();
         ToF64.visit_item_mut(&mut item);
         out.push(item);
@@ -294,7 +308,7 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                 let vis = &c.vis;
                 let attrs = &c.attrs;
                 let kind = const_kind(&c.ty, &aliases);
-                let int = matches!(&*c.ty, syn::Type::Path(p) if ["i32", "u32", "usize", "bool"].iter().any(|t| p.path.is_ident(t)));
+                let int = is_int_ty(&c.ty);
                 let ty = &c.ty;
                 let tokens = match kind {
                     // Integer constants carry no rounding error: the CPU's value.

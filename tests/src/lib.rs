@@ -1011,3 +1011,13 @@ pub mod long_arrays {
         out
     }
 }
+
+/// WGSL's limit on nested blocks, reached exactly: the body and 126 blocks in it.
+#[light_model]
+pub mod deep_blocks {
+    #[rustfmt::skip]
+    #[allow(unused_braces)]
+    pub fn deep(x: f32) -> f32 {
+        { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { x } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } }
+    }
+}

@@ -295,3 +295,12 @@ fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
         );
     }
 }
+
+#[test]
+fn blocks_nested_to_wgsls_limit_translate_and_run() {
+    use lighting_tests::deep_blocks;
+    assert_eq!(deep_blocks::deep(2.0), 2.0);
+    if let Some(ctx) = gpu() {
+        assert_eq!(ctx.eval(deep_blocks::kernels::deep, &[(2.0,)]).unwrap(), vec![2.0]);
+    }
+}
