@@ -310,26 +310,59 @@ impl B {
         self.log_with(std::f64::consts::LOG2_E, f64::log2)
     }
     pub fn powf(self, y: B) -> B {
-        if self.v <= 0.0 {
-            // WGSL pow goes through log2(x): undefined for x <= 0.
+        let (x, yv) = (self.v, y.v);
+        // The WGSL helper gives IEEE pow's values where WGSL's pow is
+        // undefined; they are exact wherever the operands are.
+        if !x.is_finite() || !yv.is_finite() {
             flag_domain();
+            return B::exact(x.powf(yv));
         }
-        let r = self.v.powf(y.v);
-        let x = self.v;
-        let dx = if x != 0.0 {
-            (y.v * r / x).abs()
-        } else {
-            f64::INFINITY
-        };
-        let dy = if x > 0.0 { (r * x.ln()).abs() } else { 0.0 };
+        if yv == 0.0 && y.worst() == 0.0 || x == 1.0 && self.worst() == 0.0 {
+            return B::exact(1.0);
+        }
+        let yint = yv.fract() == 0.0;
+        if y.worst() > 0.0 && (x < 0.0 || x - self.worst() < 0.0) {
+            // A negative base with an exponent that may or may not be an
+            // integer: NaN on one side of the bound, a value on the other.
+            flag_ambiguous();
+        }
+        if x == 0.0 {
+            if yv < 0.0 {
+                flag_domain();
+                return B::exact(f64::INFINITY);
+            }
+            // A base within e of zero: the result is at most e^y.
+            let e = self.map(|e| if e > 0.0 { e.powf(yv) } else { 0.0 });
+            return B {
+                v: 0.0,
+                ec: e[0],
+                eg: e[1],
+                ef: e[2],
+            };
+        }
+        if x < 0.0 {
+            if !yint {
+                flag_domain();
+                return B::exact(f64::NAN);
+            }
+            // An integer exponent: |x|^y, negative for odd y.
+            let m = (-self).powf(y);
+            let odd = (yv.abs() < 2f64.powi(24)) && (yv as i64) % 2 != 0;
+            return if odd { -m } else { m };
+        }
+        if x - self.worst() <= 0.0 {
+            // A base that may be zero: continuous there for y > 0.
+            if yv <= 0.0 {
+                flag_ambiguous();
+            }
+        }
+        let r = x.powf(yv);
+        let dx = (yv * r / x).abs();
+        let dy = (r * x.ln()).abs();
         let prop = [dx * self.ec + dy * y.ec, 0.0, dx * self.ef + dy * y.ef];
         let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
         // GPU: inherited from exp2(y * log2(x)).
-        if x > 0.0 {
-            out.eg = (y * self.log2()).exp2().eg;
-        } else {
-            out.eg = f64::INFINITY;
-        }
+        out.eg = (y * self.log2()).exp2().eg;
         out
     }
     pub fn powi(self, n: i32) -> B {
@@ -387,9 +420,27 @@ impl B {
     }
     pub fn atan2(self, x: B) -> B {
         let (yv, xv) = (self.v, x.v);
+        // The WGSL helper decides zeros and infinities on the bits, as Rust
+        // does; WGSL's atan2 is accurate only for normal, finite operands.
+        if !xv.is_finite() || !yv.is_finite() {
+            flag_domain();
+            return B::exact(yv.atan2(xv));
+        }
+        let tiny = |v: f64| v != 0.0 && v.abs() < F32_MIN_NORMAL;
+        if tiny(xv) || tiny(yv) || xv.abs() > 2f64.powi(126) {
+            flag_domain();
+        }
+        if yv == 0.0 && (xv < 0.0 || xv == 0.0) {
+            // ±π or ±0 by the sign of a zero, which WGSL may not keep.
+            flag_ambiguous();
+        }
+        if self.worst() >= yv.abs() && xv < 0.0 {
+            // y may have either sign: the result jumps between -π and π.
+            flag_ambiguous();
+        }
         let n = xv * xv + yv * yv;
         if n == 0.0 {
-            flag_domain();
+            return B::exact(yv.atan2(xv));
         }
         let prop = [
             (xv.abs() * self.ec + yv.abs() * x.ec) / n,
@@ -454,6 +505,11 @@ impl B {
         self.piecewise(f64::round)
     }
     pub fn signum(self) -> B {
+        if self.v == 0.0 {
+            // ±1 by the sign of a zero: WGSL may ignore the sign of a zero
+            // that an operation produced (lavapipe: `x * -0.0` is +0).
+            flag_ambiguous();
+        }
         self.piecewise(f64::signum)
     }
     pub fn fract(self) -> B {

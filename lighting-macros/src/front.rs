@@ -2340,11 +2340,22 @@ impl<'a> FnCx<'a> {
                     return builtin(w, vec![], Ty::F32);
                 }
                 match name {
-                    "powf" | "atan2" | "min" | "max" => {
+                    // Rust's values where WGSL's accuracy domain ends (zeros,
+                    // infinities, negative bases): the helpers decide those
+                    // on the bits and call the built-in for the rest.
+                    "powf" | "atan2" => {
                         if !arity(self, 1) { return self.err(sp, "wrong number of arguments"); }
                         let a = argv(self, &[Ty::F32]);
-                        let w = match name { "powf" => { self.ops.exp_log += 2; "pow" } "atan2" => { self.ops.trig += 1; "atan2" } "min" => "min", _ => "max" };
-                        builtin(w, a, Ty::F32)
+                        let h = if name == "powf" { self.ops.exp_log += 2; Helper::Powf } else { self.ops.trig += 1; Helper::Atan2 };
+                        self.deps_helpers.insert(h);
+                        let mut all = vec![recv];
+                        all.extend(a);
+                        Expr { kind: ExprKind::Helper(h, all), ty: Ty::F32, sp }
+                    }
+                    "min" | "max" => {
+                        if !arity(self, 1) { return self.err(sp, "wrong number of arguments"); }
+                        let a = argv(self, &[Ty::F32]);
+                        builtin(if name == "min" { "min" } else { "max" }, a, Ty::F32)
                     }
                     "clamp" | "mul_add" => {
                         if !arity(self, 2) { return self.err(sp, "wrong number of arguments"); }

@@ -362,6 +362,12 @@ pub enum Helper {
     Signum,
     /// `f32::powi`: compiler-rt's `__powisf2` loop, bit for bit.
     Powi,
+    /// `f32::powf`: IEEE pow's values at zeros, infinities, one and negative
+    /// bases (WGSL's `pow` is exp2(y * log2(x)), undefined there).
+    Powf,
+    /// `f32::atan2`: IEEE atan2's values at zeros and infinities (outside
+    /// WGSL's accuracy domain).
+    Atan2,
     /// `f32 as i32`: saturating.
     F32ToI32,
     /// `f32 as u32`: saturating.
@@ -451,6 +457,8 @@ impl Helper {
             Helper::Fract => "rs_fract".into(),
             Helper::Signum => "rs_signum".into(),
             Helper::Powi => "rs_powi".into(),
+            Helper::Powf => "rs_powf".into(),
+            Helper::Atan2 => "rs_atan2".into(),
             Helper::F32ToI32 => "rs_f32_to_i32".into(),
             Helper::F32ToU32 => "rs_f32_to_u32".into(),
             Helper::NormalizeOrZero(n) => format!("rs_normalize_or_zero_vec{n}"),
@@ -500,6 +508,47 @@ impl Helper {
             ),
             // Classified by the bits, not by comparisons: WGSL may assume no
             // NaN or infinity at run time, and Rust maps NaN to 0.
+            // NaN and infinity are never WGSL constants (a shader-creation
+            // error): they are made from the operand's bits at run time.
+            Helper::Powf => format!(
+                "// Rust `f32::powf` (IEEE pow): zeros, infinities, 1, NaN and negative bases decided on the bits;\n\
+                 // WGSL's pow (exp2(y * log2(x))) only for |x|^y with finite x != 0 and finite y.\n\
+                 fn {name}(x: f32, y: f32) -> f32 {{\n    \
+                 let bx = bitcast<u32>(x);\n    let by = bitcast<u32>(y);\n    \
+                 let ax = bx & 0x7fffffffu;\n    let ay = by & 0x7fffffffu;\n    \
+                 let inf = bitcast<f32>(0x7f800000u | (bx & 0u));\n    \
+                 let nan = bitcast<f32>(0x7fc00000u | (bx & 0u));\n    \
+                 // |y| >= 2^24 is an even integer; below, trunc and i32 are exact.\n    \
+                 let big = ay >= 0x4b800000u;\n    \
+                 let yint = big || trunc(y) == y;\n    \
+                 let odd = !big && yint && (i32(y) & 1) != 0;\n    \
+                 var m = pow(bitcast<f32>(ax), y);\n    \
+                 if ax == 0u || ax == 0x7f800000u {{\n        \
+                 m = select(inf, 0.0f, (ax == 0u) == ((by >> 31u) == 0u));\n    }}\n    \
+                 if ay == 0x7f800000u {{\n        \
+                 m = select(select(0.0f, inf, (ax < 0x3f800000u) == ((by >> 31u) != 0u)), 1.0f, ax == 0x3f800000u);\n    }}\n    \
+                 var r = select(m, -m, odd && (bx >> 31u) != 0u);\n    \
+                 if (bx >> 31u) != 0u && ax != 0u && ax < 0x7f800000u && !yint {{\n        r = nan;\n    }}\n    \
+                 if ax > 0x7f800000u || ay > 0x7f800000u {{\n        r = nan;\n    }}\n    \
+                 if ay == 0u || bx == 0x3f800000u {{\n        r = 1.0f;\n    }}\n    \
+                 return r;\n}}\n"
+            ),
+            Helper::Atan2 => format!(
+                "// Rust `f32::atan2` (IEEE atan2): zeros and infinities decided on the bits, the sign\n\
+                 // always y's; WGSL's atan2 (accurate for normal, finite operands) for the rest.\n\
+                 fn {name}(y: f32, x: f32) -> f32 {{\n    \
+                 let by = bitcast<u32>(y);\n    let bx = bitcast<u32>(x);\n    \
+                 let ay = by & 0x7fffffffu;\n    let ax = bx & 0x7fffffffu;\n    \
+                 let xneg = (bx >> 31u) != 0u;\n    \
+                 var r = abs(atan2(y, x));\n    \
+                 if ax == 0u {{\n        r = 1.57079637f;\n    }}\n    \
+                 if ay == 0u {{\n        r = select(0.0f, 3.14159274f, xneg);\n    }}\n    \
+                 if ax == 0x7f800000u {{\n        \
+                 r = select(select(0.0f, 3.14159274f, xneg), select(0.785398185f, 2.35619450f, xneg), ay == 0x7f800000u);\n    \
+                 }} else if ay == 0x7f800000u {{\n        r = 1.57079637f;\n    }}\n    \
+                 r = bitcast<f32>(bitcast<u32>(r) | (by & 0x80000000u));\n    \
+                 return select(r, y + x, ax > 0x7f800000u || ay > 0x7f800000u);\n}}\n"
+            ),
             Helper::F32ToI32 => format!(
                 "// Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).\n\
                  fn {name}(x: f32) -> i32 {{\n    \

@@ -1,5 +1,38 @@
 // WGSL of light model `light`, generated from its Rust source by #[light_model].
 
+// Rust `f32::powf` (IEEE pow): zeros, infinities, 1, NaN and negative bases decided on the bits;
+// WGSL's pow (exp2(y * log2(x))) only for |x|^y with finite x != 0 and finite y.
+fn rs_powf(x: f32, y: f32) -> f32 {
+    let bx = bitcast<u32>(x);
+    let by = bitcast<u32>(y);
+    let ax = bx & 0x7fffffffu;
+    let ay = by & 0x7fffffffu;
+    let inf = bitcast<f32>(0x7f800000u | (bx & 0u));
+    let nan = bitcast<f32>(0x7fc00000u | (bx & 0u));
+    // |y| >= 2^24 is an even integer; below, trunc and i32 are exact.
+    let big = ay >= 0x4b800000u;
+    let yint = big || trunc(y) == y;
+    let odd = !big && yint && (i32(y) & 1) != 0;
+    var m = pow(bitcast<f32>(ax), y);
+    if ax == 0u || ax == 0x7f800000u {
+        m = select(inf, 0.0f, (ax == 0u) == ((by >> 31u) == 0u));
+    }
+    if ay == 0x7f800000u {
+        m = select(select(0.0f, inf, (ax < 0x3f800000u) == ((by >> 31u) != 0u)), 1.0f, ax == 0x3f800000u);
+    }
+    var r = select(m, -m, odd && (bx >> 31u) != 0u);
+    if (bx >> 31u) != 0u && ax != 0u && ax < 0x7f800000u && !yint {
+        r = nan;
+    }
+    if ax > 0x7f800000u || ay > 0x7f800000u {
+        r = nan;
+    }
+    if ay == 0u || bx == 0x3f800000u {
+        r = 1.0f;
+    }
+    return r;
+}
+
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
 // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
@@ -97,7 +130,7 @@ fn specular_factor(normal: vec3<f32>, to_light: vec3<f32>, to_eye: vec3<f32>, sh
     if s <= 0.0f {
         return 0.0f;
     } else {
-        return pow(s, shininess);
+        return rs_powf(s, shininess);
     }
 }
 

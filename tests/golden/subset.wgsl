@@ -34,6 +34,63 @@ fn rs_powi(x: f32, n: i32) -> f32 {
     return select(r, 1.0f / r, n < 0);
 }
 
+// Rust `f32::powf` (IEEE pow): zeros, infinities, 1, NaN and negative bases decided on the bits;
+// WGSL's pow (exp2(y * log2(x))) only for |x|^y with finite x != 0 and finite y.
+fn rs_powf(x: f32, y: f32) -> f32 {
+    let bx = bitcast<u32>(x);
+    let by = bitcast<u32>(y);
+    let ax = bx & 0x7fffffffu;
+    let ay = by & 0x7fffffffu;
+    let inf = bitcast<f32>(0x7f800000u | (bx & 0u));
+    let nan = bitcast<f32>(0x7fc00000u | (bx & 0u));
+    // |y| >= 2^24 is an even integer; below, trunc and i32 are exact.
+    let big = ay >= 0x4b800000u;
+    let yint = big || trunc(y) == y;
+    let odd = !big && yint && (i32(y) & 1) != 0;
+    var m = pow(bitcast<f32>(ax), y);
+    if ax == 0u || ax == 0x7f800000u {
+        m = select(inf, 0.0f, (ax == 0u) == ((by >> 31u) == 0u));
+    }
+    if ay == 0x7f800000u {
+        m = select(select(0.0f, inf, (ax < 0x3f800000u) == ((by >> 31u) != 0u)), 1.0f, ax == 0x3f800000u);
+    }
+    var r = select(m, -m, odd && (bx >> 31u) != 0u);
+    if (bx >> 31u) != 0u && ax != 0u && ax < 0x7f800000u && !yint {
+        r = nan;
+    }
+    if ax > 0x7f800000u || ay > 0x7f800000u {
+        r = nan;
+    }
+    if ay == 0u || bx == 0x3f800000u {
+        r = 1.0f;
+    }
+    return r;
+}
+
+// Rust `f32::atan2` (IEEE atan2): zeros and infinities decided on the bits, the sign
+// always y's; WGSL's atan2 (accurate for normal, finite operands) for the rest.
+fn rs_atan2(y: f32, x: f32) -> f32 {
+    let by = bitcast<u32>(y);
+    let bx = bitcast<u32>(x);
+    let ay = by & 0x7fffffffu;
+    let ax = bx & 0x7fffffffu;
+    let xneg = (bx >> 31u) != 0u;
+    var r = abs(atan2(y, x));
+    if ax == 0u {
+        r = 1.57079637f;
+    }
+    if ay == 0u {
+        r = select(0.0f, 3.14159274f, xneg);
+    }
+    if ax == 0x7f800000u {
+        r = select(select(0.0f, 3.14159274f, xneg), select(0.785398185f, 2.35619450f, xneg), ay == 0x7f800000u);
+    } else if ay == 0x7f800000u {
+        r = 1.57079637f;
+    }
+    r = bitcast<f32>(bitcast<u32>(r) | (by & 0x80000000u));
+    return select(r, y + x, ax > 0x7f800000u || ay > 0x7f800000u);
+}
+
 // Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).
 fn rs_f32_to_i32(x: f32) -> i32 {
     let b = bitcast<u32>(x);
@@ -276,8 +333,8 @@ fn constructors(a: f32) -> vec3<f32> {
 }
 
 fn float_methods(x: f32, y: f32) -> f32 {
-    let a: f32 = abs(x) + sqrt(abs(x)) + (1.0f / (x + 2.0f)) + pow(abs(x), 1.5f) + rs_powi(x, 3i) + exp(x * 0.1f) + exp2(x * 0.1f);
-    let b: f32 = log(abs(x) + 1.0f) + log2(abs(x) + 1.0f) + sin(x) + cos(x) + tan(x * 0.1f) + asin(x * 0.1f) + acos(x * 0.1f) + atan(x) + atan2(x, y);
+    let a: f32 = abs(x) + sqrt(abs(x)) + (1.0f / (x + 2.0f)) + rs_powf(abs(x), 1.5f) + rs_powi(x, 3i) + exp(x * 0.1f) + exp2(x * 0.1f);
+    let b: f32 = log(abs(x) + 1.0f) + log2(abs(x) + 1.0f) + sin(x) + cos(x) + tan(x * 0.1f) + asin(x * 0.1f) + acos(x * 0.1f) + atan(x) + rs_atan2(x, y);
     let c: f32 = sinh(x * 0.1f) + cosh(x * 0.1f) + tanh(x) + floor(x) + ceil(x) + rs_round(x) + trunc(x) + rs_fract(x) + rs_signum(x);
     let d: f32 = min(x, y) + max(x, y) + clamp(x, -1.0f, 1.0f) + fma(x, y, 1.0f) + (x * 0.017453292f) + (x * 57.29578f);
     let e: f32 = abs(x) + sqrt(abs(x)) + max(x, y) + fma(x, 2.0f, y) + 3.1415927f + 6.2831855f + 1.1920929e-7f;

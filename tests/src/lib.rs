@@ -681,6 +681,20 @@ pub mod hardening {
         x as u32
     }
 
+    /// powf, atan2 and a signum of a computed zero: Rust's values where
+    /// WGSL's built-ins are undefined.
+    pub fn pow(x: f32, y: f32) -> f32 {
+        x.powf(y)
+    }
+
+    pub fn angle(y: f32, x: f32) -> f32 {
+        y.atan2(x)
+    }
+
+    pub fn sign_of_product(x: f32) -> f32 {
+        (x * -0.0).signum()
+    }
+
     /// Overflows (and panics in a debug build) for |a| >= 2^30.
     pub fn doubled(a: i32) -> i32 {
         a * 2

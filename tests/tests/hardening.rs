@@ -301,6 +301,97 @@ fn blocks_nested_to_wgsls_limit_translate_and_run() {
     use lighting_tests::deep_blocks;
     assert_eq!(deep_blocks::deep(2.0), 2.0);
     if let Some(ctx) = gpu() {
-        assert_eq!(ctx.eval(deep_blocks::kernels::deep, &[(2.0,)]).unwrap(), vec![2.0]);
+        assert_eq!(
+            ctx.eval(deep_blocks::kernels::deep, &[(2.0,)]).unwrap(),
+            vec![2.0]
+        );
+    }
+}
+
+fn same(a: f32, b: f32) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+#[test]
+fn powf_and_atan2_give_rusts_values_where_wgsl_leaves_them_open() {
+    let inf = f32::INFINITY;
+    let vals = [
+        0.0f32,
+        -0.0,
+        1.0,
+        -1.0,
+        2.0,
+        -2.0,
+        0.5,
+        -0.5,
+        3.0,
+        -3.0,
+        inf,
+        -inf,
+        f32::NAN,
+        1e-3,
+        7.5,
+    ];
+    let mut pairs = Vec::new();
+    for &a in &vals {
+        for &b in &vals {
+            pairs.push((a, b));
+        }
+    }
+    // The cases of the review, on the CPU.
+    assert_eq!(h::pow(0.0, 0.0), 1.0);
+    assert_eq!(h::pow(-2.0, 3.0), -8.0);
+    assert_eq!(h::pow(1.0, f32::NAN), 1.0);
+    assert_eq!(h::angle(0.0, -0.0), std::f32::consts::PI);
+    assert_eq!(h::angle(0.0, 0.0), 0.0);
+    if let Some(ctx) = gpu() {
+        let gp = ctx.eval(h::kernels::pow, &pairs).unwrap();
+        let ga = ctx.eval(h::kernels::angle, &pairs).unwrap();
+        for (k, &(a, b)) in pairs.iter().enumerate() {
+            let (cp, ca) = (h::pow(a, b), h::angle(a, b));
+            // Exact cases must agree bit for bit; the rest are held by parity below.
+            let exact_pow = a == 0.0
+                || b == 0.0
+                || a == 1.0
+                || a.is_infinite()
+                || b.is_infinite()
+                || a.is_nan()
+                || b.is_nan()
+                || (a < 0.0 && b.fract() != 0.0);
+            if exact_pow {
+                assert!(same(gp[k], cp), "powf({a}, {b}): GPU {} CPU {cp}", gp[k]);
+            }
+            let exact_atan = a == 0.0
+                || b == 0.0
+                || a.is_infinite()
+                || b.is_infinite()
+                || a.is_nan()
+                || b.is_nan();
+            if exact_atan {
+                assert!(same(ga[k], ca), "atan2({a}, {b}): GPU {} CPU {ca}", ga[k]);
+            }
+        }
+        let finite: Vec<(f32, f32)> = pairs
+            .iter()
+            .copied()
+            .filter(|(a, b)| a.is_finite() && b.is_finite())
+            .collect();
+        for r in [
+            parity::check(&ctx, h::kernels::pow, &finite).unwrap(),
+            parity::check(&ctx, h::kernels::angle, &finite).unwrap(),
+        ] {
+            assert!(r.violations.is_empty(), "{r}");
+        }
+    }
+}
+
+#[test]
+fn a_result_that_depends_on_the_sign_of_a_computed_zero_is_flagged() {
+    // CPU: -0.0 * 2 = -0, signum -1. WGSL may ignore the zero's sign.
+    assert_eq!(h::sign_of_product(2.0), -1.0);
+    if let Some(ctx) = gpu() {
+        let r = parity::check(&ctx, h::kernels::sign_of_product, &[(2.0,), (-3.0,)]).unwrap();
+        assert_eq!(r.ambiguous, 2, "{r}");
+        assert!(r.violations.is_empty(), "{r}");
     }
 }
