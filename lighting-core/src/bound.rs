@@ -53,6 +53,7 @@ pub struct Flags {
 pub fn reset_flags() {
     AMBIGUOUS.with(|c| c.set(0));
     OUT_OF_DOMAIN.with(|c| c.set(0));
+    REASONS.with(|r| r.borrow_mut().clear());
 }
 
 /// The flags raised since the last [`reset_flags`].
@@ -63,12 +64,82 @@ pub fn flags() -> Flags {
     }
 }
 
-fn flag_ambiguous() {
-    AMBIGUOUS.with(|c| c.set(c.get() + 1));
+/// Why an input was not held to a bound: the operation, where the model
+/// calls it (the bound twin carries the model's spans, so this is the
+/// user's source line), and the offending operand.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reason {
+    /// `true`: ambiguous (a branch or discontinuity too close to call);
+    /// `false`: outside an operation's WGSL accuracy domain.
+    pub ambiguous: bool,
+    pub why: &'static str,
+    pub file: &'static str,
+    pub line: u32,
+    pub column: u32,
+    /// The operand that decided it (as the f64 analysis sees it).
+    pub operand: f64,
 }
 
-fn flag_domain() {
+impl std::fmt::Display for Reason {
+    #[track_caller]
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: {} at {}:{}:{} (operand {:e})",
+            if self.ambiguous {
+                "ambiguous"
+            } else {
+                "out of domain"
+            },
+            self.why,
+            self.file,
+            self.line,
+            self.column,
+            self.operand
+        )
+    }
+}
+
+/// Reasons kept per evaluation (the counts are exact beyond it).
+const MAX_REASONS: usize = 8;
+
+thread_local! {
+    static REASONS: std::cell::RefCell<Vec<Reason>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The reasons recorded since the last [`reset_flags`] (at most 8, first first).
+pub fn reasons() -> Vec<Reason> {
+    REASONS.with(|r| r.borrow().clone())
+}
+
+#[track_caller]
+fn record(ambiguous: bool, why: &'static str, operand: f64) {
+    let at = std::panic::Location::caller();
+    REASONS.with(|r| {
+        let mut r = r.borrow_mut();
+        if r.len() < MAX_REASONS {
+            r.push(Reason {
+                ambiguous,
+                why,
+                file: at.file(),
+                line: at.line(),
+                column: at.column(),
+                operand,
+            });
+        }
+    });
+}
+
+#[track_caller]
+fn flag_ambiguous(why: &'static str, operand: f64) {
+    AMBIGUOUS.with(|c| c.set(c.get() + 1));
+    record(true, why, operand);
+}
+
+#[track_caller]
+fn flag_domain(why: &'static str, operand: f64) {
     OUT_OF_DOMAIN.with(|c| c.set(c.get() + 1));
+    record(false, why, operand);
 }
 
 const F32_MIN_NORMAL: f64 = 1.175_494_350_822_287_5e-38;
@@ -119,16 +190,17 @@ pub struct B {
 
 /// Rounding added by one operation with result `r`: CPU `cpu_ulps` and GPU
 /// `gpu_ulps` of f32, f64 `f64_ulps` of f64.
+#[track_caller]
 fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) -> B {
     if !r.is_finite() || r.abs() > f32::MAX as f64 {
-        flag_domain();
+        flag_domain("the result overflows f32", r);
     }
     // An error bound that is no longer finite (or NaN, from 0 * inf) means the
     // first-order analysis no longer holds: the input is outside the domain
     // where a bound can be given.
     let prop = prop.map(|p| if p.is_finite() { p } else { f64::INFINITY });
     if prop.iter().any(|p| p.is_infinite()) {
-        flag_domain();
+        flag_domain("the first-order error bound is not finite", r);
     }
     let u = ulp32(r);
     // Any result may be flushed to zero on the GPU if it is subnormal.
@@ -159,6 +231,7 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
 
 impl B {
     /// An exact input (a kernel argument). A subnormal input may be flushed on the GPU.
+    #[track_caller]
     pub fn input(x: f32) -> B {
         let v = x as f64;
         let eg = if v != 0.0 && v.abs() < F32_MIN_NORMAL {
@@ -214,22 +287,29 @@ impl B {
     pub const EPSILON: B = B::exact(f32::EPSILON as f64);
     pub const MIN_POSITIVE: B = B::exact(f32::MIN_POSITIVE as f64);
 
+    #[track_caller]
     fn map(self, f: impl Fn(f64) -> f64) -> [f64; 3] {
         [f(self.ec), f(self.eg), f(self.ef)]
     }
 
     /// The largest of the three bounds.
+    #[track_caller]
     pub fn worst(self) -> f64 {
         self.ec.max(self.eg).max(self.ef)
     }
 
+    #[track_caller]
     fn discontinuity(self, f: impl Fn(f64) -> f64) {
         let e = self.worst();
         if e > 0.0 && f(self.v - e) != f(self.v + e) {
-            flag_ambiguous();
+            flag_ambiguous(
+                "a discontinuity (floor, trunc, round, fract, signum, %) within the error bound",
+                self.v,
+            );
         }
     }
 
+    #[track_caller]
     fn piecewise(self, f: impl Fn(f64) -> f64) -> B {
         self.discontinuity(&f);
         B {
@@ -240,15 +320,17 @@ impl B {
         }
     }
 
+    #[track_caller]
     pub fn abs(self) -> B {
         B {
             v: self.v.abs(),
             ..self
         }
     }
+    #[track_caller]
     pub fn sqrt(self) -> B {
         if self.v < 0.0 {
-            flag_domain();
+            flag_domain("sqrt of a negative value", self.v);
         }
         let r = self.v.max(0.0).sqrt();
         let prop = self.map(|e| {
@@ -263,23 +345,28 @@ impl B {
         out.eg += 2.0 * f32::EPSILON as f64 * r;
         out
     }
+    #[track_caller]
     pub fn recip(self) -> B {
         B::exact(1.0) / self
     }
+    #[track_caller]
     fn exp_with(self, base_ln: f64, f: impl Fn(f64) -> f64) -> B {
         let r = f(self.v);
         let prop = self.map(|e| r * ((base_ln * e).exp() - 1.0));
         rounded(r, prop, 1.0, 3.0 + 2.0 * self.v.abs(), 1.0)
     }
+    #[track_caller]
     pub fn exp(self) -> B {
         self.exp_with(1.0, f64::exp)
     }
+    #[track_caller]
     pub fn exp2(self) -> B {
         self.exp_with(std::f64::consts::LN_2, f64::exp2)
     }
+    #[track_caller]
     fn log_with(self, scale: f64, f: impl Fn(f64) -> f64) -> B {
         if self.v <= 0.0 {
-            flag_domain();
+            flag_domain("ln/log2 of a value <= 0", self.v);
             return B {
                 v: f(self.v),
                 ec: f64::INFINITY,
@@ -303,18 +390,21 @@ impl B {
         }
         out
     }
+    #[track_caller]
     pub fn ln(self) -> B {
         self.log_with(1.0, f64::ln)
     }
+    #[track_caller]
     pub fn log2(self) -> B {
         self.log_with(std::f64::consts::LOG2_E, f64::log2)
     }
+    #[track_caller]
     pub fn powf(self, y: B) -> B {
         let (x, yv) = (self.v, y.v);
         // The WGSL helper gives IEEE pow's values where WGSL's pow is
         // undefined; they are exact wherever the operands are.
         if !x.is_finite() || !yv.is_finite() {
-            flag_domain();
+            flag_domain("powf with an infinite or NaN operand", x);
             return B::exact(x.powf(yv));
         }
         if yv == 0.0 && y.worst() == 0.0 || x == 1.0 && self.worst() == 0.0 {
@@ -324,11 +414,14 @@ impl B {
         if y.worst() > 0.0 && (x < 0.0 || x - self.worst() < 0.0) {
             // A negative base with an exponent that may or may not be an
             // integer: NaN on one side of the bound, a value on the other.
-            flag_ambiguous();
+            flag_ambiguous(
+                "powf of a base that may be negative, with an inexact exponent",
+                x,
+            );
         }
         if x == 0.0 {
             if yv < 0.0 {
-                flag_domain();
+                flag_domain("powf(0, y) with y < 0 (infinite)", yv);
                 return B::exact(f64::INFINITY);
             }
             // A base within e of zero: the result is at most e^y.
@@ -342,7 +435,10 @@ impl B {
         }
         if x < 0.0 {
             if !yint {
-                flag_domain();
+                flag_domain(
+                    "powf of a negative base with a non-integer exponent (NaN)",
+                    x,
+                );
                 return B::exact(f64::NAN);
             }
             // An integer exponent: |x|^y, negative for odd y.
@@ -353,7 +449,7 @@ impl B {
         if x - self.worst() <= 0.0 {
             // A base that may be zero: continuous there for y > 0.
             if yv <= 0.0 {
-                flag_ambiguous();
+                flag_ambiguous("powf of a base that may be zero, with y <= 0", x);
             }
         }
         let r = x.powf(yv);
@@ -365,6 +461,7 @@ impl B {
         out.eg = (y * self.log2()).exp2().eg;
         out
     }
+    #[track_caller]
     pub fn powi(self, n: i32) -> B {
         // compiler-rt's __powisf2, which the WGSL helper repeats.
         let mut a = self;
@@ -386,6 +483,7 @@ impl B {
             r
         }
     }
+    #[track_caller]
     fn trig(self, f: impl Fn(f64) -> f64, lipschitz: f64) -> B {
         let r = f(self.v);
         let prop = self.map(|e| (lipschitz * e).min(2.0));
@@ -393,17 +491,23 @@ impl B {
         if self.v.abs() <= std::f64::consts::PI {
             out.eg += 2f64.powi(-11);
         } else {
-            flag_domain();
+            flag_domain(
+                "sin/cos/tan beyond [-pi, pi], outside WGSL's accuracy domain",
+                self.v,
+            );
             out.eg = f64::INFINITY;
         }
         out
     }
+    #[track_caller]
     pub fn sin(self) -> B {
         self.trig(f64::sin, 1.0)
     }
+    #[track_caller]
     pub fn cos(self) -> B {
         self.trig(f64::cos, 1.0)
     }
+    #[track_caller]
     pub fn tan(self) -> B {
         let r = self.v.tan();
         let d = 1.0 + r * r;
@@ -411,32 +515,41 @@ impl B {
         out.eg = (self.sin() / self.cos()).eg;
         out
     }
+    #[track_caller]
     fn atan_like(r: f64, prop: [f64; 3]) -> B {
         rounded(r, prop, 1.0, 4096.0, 1.0)
     }
+    #[track_caller]
     pub fn atan(self) -> B {
         let d = 1.0 / (1.0 + self.v * self.v);
         B::atan_like(self.v.atan(), self.map(|e| d * e))
     }
+    #[track_caller]
     pub fn atan2(self, x: B) -> B {
         let (yv, xv) = (self.v, x.v);
         // The WGSL helper decides zeros and infinities on the bits, as Rust
         // does; WGSL's atan2 is accurate only for normal, finite operands.
         if !xv.is_finite() || !yv.is_finite() {
-            flag_domain();
+            flag_domain("atan2 with an infinite or NaN operand", xv);
             return B::exact(yv.atan2(xv));
         }
         let tiny = |v: f64| v != 0.0 && v.abs() < F32_MIN_NORMAL;
         if tiny(xv) || tiny(yv) || xv.abs() > 2f64.powi(126) {
-            flag_domain();
+            flag_domain("atan2 with a subnormal or huge operand", xv);
         }
         if yv == 0.0 && (xv < 0.0 || xv == 0.0) {
             // ±π or ±0 by the sign of a zero, which WGSL may not keep.
-            flag_ambiguous();
+            flag_ambiguous(
+                "atan2 of a zero y with x <= 0 (decided by the sign of a zero)",
+                xv,
+            );
         }
         if self.worst() >= yv.abs() && xv < 0.0 {
             // y may have either sign: the result jumps between -π and π.
-            flag_ambiguous();
+            flag_ambiguous(
+                "atan2 with y of either sign within its bound and x < 0 (+-pi)",
+                yv,
+            );
         }
         let n = xv * xv + yv * yv;
         if n == 0.0 {
@@ -449,9 +562,10 @@ impl B {
         ];
         B::atan_like(yv.atan2(xv), prop)
     }
+    #[track_caller]
     fn inv_trig(self, f: impl Fn(f64) -> f64, gpu: impl Fn(B) -> B) -> B {
         if self.v.abs() > 1.0 {
-            flag_domain();
+            flag_domain("asin/acos beyond [-1, 1]", self.v);
         }
         let r = f(self.v);
         let s = (1.0 - self.v * self.v).max(0.0).sqrt();
@@ -466,52 +580,67 @@ impl B {
         out.eg = gpu(self).eg;
         out
     }
+    #[track_caller]
     pub fn asin(self) -> B {
         // WGSL: inherited from atan2(x, sqrt(1 - x * x)).
         self.inv_trig(f64::asin, |x| x.atan2((B::exact(1.0) - x * x).sqrt()))
     }
+    #[track_caller]
     pub fn acos(self) -> B {
         self.inv_trig(f64::acos, |x| (B::exact(1.0) - x * x).sqrt().atan2(x))
     }
+    #[track_caller]
     fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, gpu: B) -> B {
         let r = f(self.v);
         let mut out = rounded(r, self.map(|e| d * e * (1.0 + e)), 1.0, 0.0, 1.0);
         out.eg = gpu.eg;
         out
     }
+    #[track_caller]
     pub fn sinh(self) -> B {
         let g = (self.exp() - (-self).exp()) * B::exact(0.5);
         self.hyperbolic(f64::sinh, self.v.cosh(), g)
     }
+    #[track_caller]
     pub fn cosh(self) -> B {
         let g = (self.exp() + (-self).exp()) * B::exact(0.5);
         self.hyperbolic(f64::cosh, self.v.sinh().abs().max(self.v.cosh()), g)
     }
+    #[track_caller]
     pub fn tanh(self) -> B {
         let g = self.sinh() / self.cosh();
         let t = self.v.tanh();
         self.hyperbolic(f64::tanh, 1.0 - t * t, g)
     }
+    #[track_caller]
     pub fn floor(self) -> B {
         self.piecewise(f64::floor)
     }
+    #[track_caller]
     pub fn ceil(self) -> B {
         self.piecewise(f64::ceil)
     }
+    #[track_caller]
     pub fn trunc(self) -> B {
         self.piecewise(f64::trunc)
     }
+    #[track_caller]
     pub fn round(self) -> B {
         self.piecewise(f64::round)
     }
+    #[track_caller]
     pub fn signum(self) -> B {
         if self.v == 0.0 {
             // ±1 by the sign of a zero: WGSL may ignore the sign of a zero
             // that an operation produced (lavapipe: `x * -0.0` is +0).
-            flag_ambiguous();
+            flag_ambiguous(
+                "signum of a zero (decided by its sign, which WGSL may ignore)",
+                self.v,
+            );
         }
         self.piecewise(f64::signum)
     }
+    #[track_caller]
     pub fn fract(self) -> B {
         self.discontinuity(f64::trunc);
         B {
@@ -521,6 +650,7 @@ impl B {
     }
     /// `min`/`max` are continuous: no flag. Where one operand wins by more
     /// than both bounds, the result carries only the winner's bound.
+    #[track_caller]
     fn pick(self, o: B, take_self: bool) -> B {
         let v = if take_self { self.v } else { o.v };
         let d = (self.v - o.v).abs();
@@ -542,15 +672,19 @@ impl B {
             ef: ch(self.ef, o.ef),
         }
     }
+    #[track_caller]
     pub fn min(self, o: B) -> B {
         self.pick(o, self.v < o.v)
     }
+    #[track_caller]
     pub fn max(self, o: B) -> B {
         self.pick(o, self.v > o.v)
     }
+    #[track_caller]
     pub fn clamp(self, lo: B, hi: B) -> B {
         self.max(lo).min(hi)
     }
+    #[track_caller]
     pub fn mul_add(self, a: B, b: B) -> B {
         // CPU and f64: one rounding (fused). GPU: inherited from x * a + b.
         let r = self.v * a.v + b.v;
@@ -560,17 +694,23 @@ impl B {
         out.eg = (self * a + b).eg;
         out
     }
+    #[track_caller]
     pub fn to_radians(self) -> B {
         self * B::lit(std::f64::consts::PI / 180.0, std::f32::consts::PI / 180.0)
     }
+    #[track_caller]
     pub fn to_degrees(self) -> B {
         self * B::lit(180.0 / std::f64::consts::PI, 57.295_78)
     }
 
+    #[track_caller]
     fn compare(self, o: B) -> std::cmp::Ordering {
         let e = (self.ec + o.ec).max(self.eg + o.eg).max(self.ef + o.ef);
         if e > 0.0 && (self.v - o.v).abs() <= e {
-            flag_ambiguous();
+            flag_ambiguous(
+                "a comparison whose operands are within their error bounds",
+                self.v - o.v,
+            );
         }
         self.v
             .partial_cmp(&o.v)
@@ -579,6 +719,7 @@ impl B {
 }
 
 impl PartialEq for B {
+    #[track_caller]
     fn eq(&self, o: &B) -> bool {
         self.compare(*o);
         self.v == o.v
@@ -586,6 +727,7 @@ impl PartialEq for B {
 }
 
 impl PartialOrd for B {
+    #[track_caller]
     fn partial_cmp(&self, o: &B) -> Option<std::cmp::Ordering> {
         if self.v.is_nan() || o.v.is_nan() {
             return None;
@@ -600,6 +742,7 @@ impl PartialOrd for B {
 /// value, rounding it to f32 (or f64) changes nothing.
 /// (The GPU side gets a whole ULP: WGSL's "correctly rounded" allows either
 /// neighbouring f32.)
+#[track_caller]
 fn half_ulps(a: B, b: B, r: f64, exact_f64: bool) -> [f64; 3] {
     let fits_f32 = exact_f64 && (r as f32) as f64 == r;
     let side = |ea: f64, eb: f64, fits: bool, ulps: f64| {
@@ -617,6 +760,7 @@ fn half_ulps(a: B, b: B, r: f64, exact_f64: bool) -> [f64; 3] {
 }
 
 /// Whether `x + y` is exact in f64 (Knuth's two-sum error is zero).
+#[track_caller]
 fn sum_is_exact(x: f64, y: f64, r: f64) -> bool {
     let bb = r - x;
     (x - (r - bb)) + (y - bb) == 0.0
@@ -624,6 +768,7 @@ fn sum_is_exact(x: f64, y: f64, r: f64) -> bool {
 
 impl Add for B {
     type Output = B;
+    #[track_caller]
     fn add(self, o: B) -> B {
         let r = self.v + o.v;
         let [c, g, f] = half_ulps(self, o, r, sum_is_exact(self.v, o.v, r));
@@ -633,6 +778,7 @@ impl Add for B {
 
 impl Sub for B {
     type Output = B;
+    #[track_caller]
     fn sub(self, o: B) -> B {
         let r = self.v - o.v;
         let [c, g, f] = half_ulps(self, o, r, sum_is_exact(self.v, -o.v, r));
@@ -643,6 +789,7 @@ impl Sub for B {
 #[allow(clippy::suspicious_arithmetic_impl)]
 impl Mul for B {
     type Output = B;
+    #[track_caller]
     fn mul(self, o: B) -> B {
         let r = self.v * o.v;
         let p = |a: f64, b: f64| self.v.abs() * b + o.v.abs() * a + a * b;
@@ -662,6 +809,7 @@ impl Mul for B {
 #[allow(clippy::suspicious_arithmetic_impl)]
 impl Div for B {
     type Output = B;
+    #[track_caller]
     fn div(self, o: B) -> B {
         let r = self.v / o.v;
         let b = o.v.abs();
@@ -675,7 +823,7 @@ impl Div for B {
         // WGSL: 2.5 ULP for |y| in [2^-126, 2^126], unbounded outside.
         let in_range = (F32_MIN_NORMAL..=2f64.powi(126)).contains(&b);
         if !in_range {
-            flag_domain();
+            flag_domain("division by a zero, subnormal or huge divisor", o.v);
         }
         let mut out = rounded(
             r,
@@ -694,6 +842,7 @@ impl Div for B {
 #[allow(clippy::suspicious_arithmetic_impl)]
 impl Rem for B {
     type Output = B;
+    #[track_caller]
     fn rem(self, o: B) -> B {
         // Rust's % is exact (fmod); WGSL's is x - y * trunc(x / y).
         let q = self / o;
@@ -709,6 +858,7 @@ impl Rem for B {
 
 impl Neg for B {
     type Output = B;
+    #[track_caller]
     fn neg(self) -> B {
         B { v: -self.v, ..self }
     }
@@ -759,24 +909,32 @@ pub mod consts {
 
 /// `as` casts in the bound twin.
 pub trait Cast: Copy {
+    #[track_caller]
     fn to_b(self) -> B;
+    #[track_caller]
     fn to_i32(self) -> i32;
+    #[track_caller]
     fn to_u32(self) -> u32;
+    #[track_caller]
     fn to_usize(self) -> usize;
 }
 
 impl Cast for B {
+    #[track_caller]
     fn to_b(self) -> B {
         self
     }
+    #[track_caller]
     fn to_i32(self) -> i32 {
         self.discontinuity(f64::trunc);
         self.v as i32
     }
+    #[track_caller]
     fn to_u32(self) -> u32 {
         self.discontinuity(f64::trunc);
         self.v as u32
     }
+    #[track_caller]
     fn to_usize(self) -> usize {
         self.to_u32() as usize
     }
@@ -785,6 +943,7 @@ impl Cast for B {
 macro_rules! int_cast {
     ($($t:ty),*) => {$(
         impl Cast for $t {
+            #[track_caller]
             fn to_b(self) -> B {
                 let v = self as f64;
                 let r = (self as f32) as f64;
@@ -793,8 +952,11 @@ macro_rules! int_cast {
                 let eg = if d == 0.0 { 0.0 } else { ulp32(r) };
                 B { v, ec: d, eg, ef: 0.0 }
             }
+            #[track_caller]
             fn to_i32(self) -> i32 { self as i32 }
+            #[track_caller]
             fn to_u32(self) -> u32 { self as u32 }
+            #[track_caller]
             fn to_usize(self) -> usize { self as usize }
         }
     )*};
@@ -803,15 +965,19 @@ macro_rules! int_cast {
 int_cast!(i32, u32, usize);
 
 impl Cast for bool {
+    #[track_caller]
     fn to_b(self) -> B {
         B::exact(if self { 1.0 } else { 0.0 })
     }
+    #[track_caller]
     fn to_i32(self) -> i32 {
         self as i32
     }
+    #[track_caller]
     fn to_u32(self) -> u32 {
         self as u32
     }
+    #[track_caller]
     fn to_usize(self) -> usize {
         self as usize
     }
@@ -846,9 +1012,13 @@ macro_rules! bvec {
                 let mut k = 0usize;
                 $name { $($c: { let l = B::from_pair(a[k], b[k]); k += 1; l }),* }
             }
+            #[track_caller]
             pub fn input(v: $vec) -> $name { $name { $($c: B::input(v.$c)),* } }
+            #[track_caller]
             fn zip(self, o: $name, f: impl Fn(B, B) -> B) -> $name { $name { $($c: f(self.$c, o.$c)),* } }
+            #[track_caller]
             fn each(self, f: impl Fn(B) -> B) -> $name { $name { $($c: f(self.$c)),* } }
+            #[track_caller]
             pub fn dot(self, o: $name) -> B {
                 // f64: the left-to-right sum. GPU: WGSL leaves the order of
                 // the sum open, so its bound holds for any order: the
@@ -883,10 +1053,15 @@ macro_rules! bvec {
                 }
                 out
             }
+            #[track_caller]
             pub fn length_squared(self) -> B { self.dot(self) }
+            #[track_caller]
             pub fn length(self) -> B { self.dot(self).sqrt() }
+            #[track_caller]
             pub fn distance(self, o: $name) -> B { (self - o).length() }
+            #[track_caller]
             pub fn distance_squared(self, o: $name) -> B { (self - o).length_squared() }
+            #[track_caller]
             pub fn normalize(self) -> $name {
                 let len = self.length();
                 // glam: self * (1 / |v|); WGSL: inherited from v / length(v).
@@ -894,6 +1069,7 @@ macro_rules! bvec {
                 let gpu = self / len;
                 cpu.zip(gpu, |c, g| B { eg: g.eg, ..c })
             }
+            #[track_caller]
             pub fn normalize_or_zero(self) -> $name {
                 // As the WGSL helper decides: on a normal, finite length.
                 let l = self.length();
@@ -903,18 +1079,26 @@ macro_rules! bvec {
                     $name::ZERO
                 }
             }
+            #[track_caller]
             pub fn lerp(self, o: $name, s: B) -> $name { self * (B::exact(1.0) - s) + o * s }
+            #[track_caller]
             pub fn reflect(self, n: $name) -> $name { self - B::exact(2.0) * self.dot(n) * n }
+            #[track_caller]
             pub fn abs(self) -> $name { self.each(B::abs) }
+            #[track_caller]
             pub fn min(self, o: $name) -> $name { self.zip(o, B::min) }
+            #[track_caller]
             pub fn max(self, o: $name) -> $name { self.zip(o, B::max) }
+            #[track_caller]
             pub fn clamp(self, lo: $name, hi: $name) -> $name { self.max(lo).min(hi) }
+            #[track_caller]
             pub fn min_element(self) -> B {
                 let l = [$(self.$c),*];
                 let mut m = l[$n - 1];
                 for x in l[..$n - 1].iter().rev() { m = if *x < m { *x } else { m }; }
                 m
             }
+            #[track_caller]
             pub fn max_element(self) -> B {
                 let l = [$(self.$c),*];
                 let mut m = l[$n - 1];
@@ -922,21 +1106,21 @@ macro_rules! bvec {
                 m
             }
         }
-        impl Add for $name { type Output = $name; fn add(self, o: $name) -> $name { self.zip(o, |a, b| a + b) } }
-        impl Sub for $name { type Output = $name; fn sub(self, o: $name) -> $name { self.zip(o, |a, b| a - b) } }
-        impl Mul for $name { type Output = $name; fn mul(self, o: $name) -> $name { self.zip(o, |a, b| a * b) } }
-        impl Div for $name { type Output = $name; fn div(self, o: $name) -> $name { self.zip(o, |a, b| a / b) } }
-        impl Rem for $name { type Output = $name; fn rem(self, o: $name) -> $name { self.zip(o, |a, b| a % b) } }
-        impl Add<B> for $name { type Output = $name; fn add(self, s: B) -> $name { self.each(|a| a + s) } }
-        impl Sub<B> for $name { type Output = $name; fn sub(self, s: B) -> $name { self.each(|a| a - s) } }
-        impl Mul<B> for $name { type Output = $name; fn mul(self, s: B) -> $name { self.each(|a| a * s) } }
-        impl Div<B> for $name { type Output = $name; fn div(self, s: B) -> $name { self.each(|a| a / s) } }
-        impl Rem<B> for $name { type Output = $name; fn rem(self, s: B) -> $name { self.each(|a| a % s) } }
-        impl Add<$name> for B { type Output = $name; fn add(self, v: $name) -> $name { v.each(|a| self + a) } }
-        impl Sub<$name> for B { type Output = $name; fn sub(self, v: $name) -> $name { v.each(|a| self - a) } }
-        impl Mul<$name> for B { type Output = $name; fn mul(self, v: $name) -> $name { v.each(|a| self * a) } }
-        impl Div<$name> for B { type Output = $name; fn div(self, v: $name) -> $name { v.each(|a| self / a) } }
-        impl Rem<$name> for B { type Output = $name; fn rem(self, v: $name) -> $name { v.each(|a| self % a) } }
+        impl Add for $name { type Output = $name; #[track_caller] fn add(self, o: $name) -> $name { $name { $($c: self.$c + o.$c),* } } }
+        impl Sub for $name { type Output = $name; #[track_caller] fn sub(self, o: $name) -> $name { $name { $($c: self.$c - o.$c),* } } }
+        impl Mul for $name { type Output = $name; #[track_caller] fn mul(self, o: $name) -> $name { $name { $($c: self.$c * o.$c),* } } }
+        impl Div for $name { type Output = $name; #[track_caller] fn div(self, o: $name) -> $name { $name { $($c: self.$c / o.$c),* } } }
+        impl Rem for $name { type Output = $name; #[track_caller] fn rem(self, o: $name) -> $name { $name { $($c: self.$c % o.$c),* } } }
+        impl Add<B> for $name { type Output = $name; #[track_caller] fn add(self, s: B) -> $name { $name { $($c: self.$c + s),* } } }
+        impl Sub<B> for $name { type Output = $name; #[track_caller] fn sub(self, s: B) -> $name { $name { $($c: self.$c - s),* } } }
+        impl Mul<B> for $name { type Output = $name; #[track_caller] fn mul(self, s: B) -> $name { $name { $($c: self.$c * s),* } } }
+        impl Div<B> for $name { type Output = $name; #[track_caller] fn div(self, s: B) -> $name { $name { $($c: self.$c / s),* } } }
+        impl Rem<B> for $name { type Output = $name; #[track_caller] fn rem(self, s: B) -> $name { $name { $($c: self.$c % s),* } } }
+        impl Add<$name> for B { type Output = $name; #[track_caller] fn add(self, v: $name) -> $name { $name { $($c: self + v.$c),* } } }
+        impl Sub<$name> for B { type Output = $name; #[track_caller] fn sub(self, v: $name) -> $name { $name { $($c: self - v.$c),* } } }
+        impl Mul<$name> for B { type Output = $name; #[track_caller] fn mul(self, v: $name) -> $name { $name { $($c: self * v.$c),* } } }
+        impl Div<$name> for B { type Output = $name; #[track_caller] fn div(self, v: $name) -> $name { $name { $($c: self / v.$c),* } } }
+        impl Rem<$name> for B { type Output = $name; #[track_caller] fn rem(self, v: $name) -> $name { $name { $($c: self % v.$c),* } } }
         impl Neg for $name { type Output = $name; fn neg(self) -> $name { self.each(|a| -a) } }
         assign_ops!($name, $name: AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /, RemAssign rem_assign %);
         assign_ops!($name, B: AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /, RemAssign rem_assign %);
@@ -952,6 +1136,7 @@ impl BVec2 {
     pub const Y: BVec2 = BVec2::lanes([0.0, 1.0]);
     pub const NEG_X: BVec2 = BVec2::lanes([-1.0, 0.0]);
     pub const NEG_Y: BVec2 = BVec2::lanes([0.0, -1.0]);
+    #[track_caller]
     pub fn extend(self, z: B) -> BVec3 {
         BVec3::new(self.x, self.y, z)
     }
@@ -964,6 +1149,7 @@ impl BVec3 {
     pub const NEG_X: BVec3 = BVec3::lanes([-1.0, 0.0, 0.0]);
     pub const NEG_Y: BVec3 = BVec3::lanes([0.0, -1.0, 0.0]);
     pub const NEG_Z: BVec3 = BVec3::lanes([0.0, 0.0, -1.0]);
+    #[track_caller]
     pub fn cross(self, o: BVec3) -> BVec3 {
         BVec3::new(
             self.y * o.z - o.y * self.z,
@@ -971,9 +1157,11 @@ impl BVec3 {
             self.x * o.y - o.x * self.y,
         )
     }
+    #[track_caller]
     pub fn extend(self, w: B) -> BVec4 {
         BVec4::new(self.x, self.y, self.z, w)
     }
+    #[track_caller]
     pub fn truncate(self) -> BVec2 {
         BVec2::new(self.x, self.y)
     }
@@ -988,6 +1176,7 @@ impl BVec4 {
     pub const NEG_Y: BVec4 = BVec4::lanes([0.0, -1.0, 0.0, 0.0]);
     pub const NEG_Z: BVec4 = BVec4::lanes([0.0, 0.0, -1.0, 0.0]);
     pub const NEG_W: BVec4 = BVec4::lanes([0.0, 0.0, 0.0, -1.0]);
+    #[track_caller]
     pub fn truncate(self) -> BVec3 {
         BVec3::new(self.x, self.y, self.z)
     }

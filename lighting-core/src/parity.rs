@@ -41,6 +41,9 @@ pub struct PairStats {
     pub max_rel: f64,
     /// Index (into the inputs) of the largest ULP distance.
     pub worst_index: Option<usize>,
+    /// The result lane of the largest ULP distance (0 for a scalar; `x y z w`
+    /// for a vector; struct fields in declaration order, lane by lane).
+    pub worst_lane: usize,
     /// The worst input, as `Debug` prints it.
     pub worst_input: String,
     /// Lanes whose difference exceeds the derived bound.
@@ -87,6 +90,34 @@ pub struct ParityReport {
     pub non_finite: usize,
     /// The first lanes outside their bound (at most 8).
     pub violations: Vec<Violation>,
+    /// Why inputs were not held to a bound: each operation and source line
+    /// that made an input ambiguous or out of domain, with how many inputs
+    /// it concerned, most frequent first.
+    pub unbounded: Vec<Unbounded>,
+    /// The strict tier, reported beside the derived bounds and not
+    /// asserted: float lanes where the GPU is more than [`STRICT_ULPS`]
+    /// farther from the correctly rounded f64 reference than the CPU is.
+    /// The WGSL bounds allow some of this (sin and cos carry an absolute
+    /// 2^-11, meaningless near zero); a wrong translation shows up here even
+    /// where the specification would accept it.
+    pub strict_outside: usize,
+    /// The worst lane of the strict tier: input index, GPU ULPs from f64,
+    /// the input.
+    pub strict_worst: Option<(usize, f64, String)>,
+}
+
+/// The strict tier's allowance: ULPs of f32 beyond the CPU's own distance
+/// from the f64 reference.
+pub const STRICT_ULPS: f64 = 8.0;
+
+/// One reason inputs were not held to a bound, with how many inputs it
+/// concerned and the first of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unbounded {
+    pub reason: bound::Reason,
+    pub inputs: usize,
+    pub first_index: usize,
+    pub first_input: String,
 }
 
 impl ParityReport {
@@ -139,15 +170,13 @@ impl fmt::Display for ParityReport {
             ("cpu vs f64", &self.cpu_vs_f64),
             ("gpu vs f64", &self.gpu_vs_f64),
         ] {
-            // Nothing to point at when every lane agrees; long struct inputs
-            // are cut (the whole input is in `worst_input`).
-            let worst = if s.max_ulp == 0.0 && s.max_abs == 0.0 {
-                "-".to_string()
-            } else if s.worst_input.chars().count() > 96 {
-                let cut: String = s.worst_input.chars().take(95).collect();
-                format!("{cut}…")
-            } else {
-                s.worst_input.clone()
+            // Nothing to point at when every lane agrees; the input itself
+            // follows the table, whole.
+            let worst = match s.worst_index {
+                Some(i) if s.max_ulp > 0.0 || s.max_abs > 0.0 => {
+                    format!("#{i} lane {}", s.worst_lane)
+                }
+                _ => "-".to_string(),
             };
             writeln!(
                 f,
@@ -161,6 +190,31 @@ impl fmt::Display for ParityReport {
                 s.worst_bound_ratio,
                 s.outside_bound,
                 worst
+            )?;
+        }
+        let mut shown: Vec<usize> = Vec::new();
+        for s in [&self.cpu_vs_gpu, &self.cpu_vs_f64, &self.gpu_vs_f64] {
+            if let Some(i) = s.worst_index {
+                if (s.max_ulp > 0.0 || s.max_abs > 0.0) && !shown.contains(&i) {
+                    shown.push(i);
+                    writeln!(f, "  input #{i}: {}", s.worst_input)?;
+                }
+            }
+        }
+        writeln!(
+            f,
+            "  strict tier (GPU within {STRICT_ULPS} ULP of f64 beyond the CPU's distance): {} lane(s) outside{}",
+            self.strict_outside,
+            match &self.strict_worst {
+                Some((i, u, input)) => format!(", worst #{i} at {} ULP: {input}", format_ulps(*u)),
+                None => String::new(),
+            }
+        )?;
+        for u in &self.unbounded {
+            writeln!(
+                f,
+                "  not bounded, {} input(s): {} (first: #{} {})",
+                u.inputs, u.reason, u.first_index, u.first_input
             )?;
         }
         Ok(())
@@ -218,6 +272,7 @@ struct Acc {
     max_abs: f64,
     max_rel: f64,
     worst: Option<(usize, f64)>,
+    worst_lane: usize,
     outside: usize,
     worst_ratio: f64,
 }
@@ -229,12 +284,13 @@ impl Acc {
             max_abs: 0.0,
             max_rel: 0.0,
             worst: None,
+            worst_lane: 0,
             outside: 0,
             worst_ratio: 0.0,
         }
     }
 
-    fn add(&mut self, index: usize, ulps: f64, a: f64, b: f64) {
+    fn add(&mut self, index: usize, lane: usize, ulps: f64, a: f64, b: f64) {
         let abs = (a - b).abs();
         self.ulps.push(ulps);
         self.max_abs = self.max_abs.max(abs);
@@ -243,6 +299,7 @@ impl Acc {
         }
         if self.worst.map(|(_, u)| ulps > u).unwrap_or(true) {
             self.worst = Some((index, ulps));
+            self.worst_lane = lane;
         }
     }
 
@@ -283,6 +340,7 @@ impl Acc {
             max_abs: self.max_abs,
             max_rel: self.max_rel,
             worst_index: self.worst.map(|w| w.0),
+            worst_lane: self.worst_lane,
             worst_input: self
                 .worst
                 .map(|w| format!("{:?}", args[w.0]))
@@ -323,6 +381,9 @@ pub fn check<K: KernelRef>(
         bounded: 0,
         non_finite: 0,
         violations: Vec::new(),
+        unbounded: Vec::new(),
+        strict_outside: 0,
+        strict_worst: None,
     };
     let (mut cg, mut cf, mut gf) = (Acc::new(), Acc::new(), Acc::new());
     let (mut cl, mut gl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::new(), Vec::<B>::new());
@@ -338,9 +399,9 @@ pub fn check<K: KernelRef>(
             let wide = (k.reference)(a.widen());
             bound::reset_flags();
             let b = (k.bound)(a.to_bound());
-            (c, wide, b, bound::flags())
+            (c, wide, b, bound::flags(), bound::reasons())
         }));
-        let (c, wide, b, flags) = match cpu_side {
+        let (c, wide, b, flags, reasons) = match cpu_side {
             Ok(v) => v,
             Err(payload) => {
                 let message = payload
@@ -355,6 +416,31 @@ pub fn check<K: KernelRef>(
                 });
             }
         };
+        let mut seen: Vec<(bool, &str, &str, u32, u32)> = Vec::new();
+        for r in reasons {
+            let key = (r.ambiguous, r.why, r.file, r.line, r.column);
+            if seen.contains(&key) {
+                continue;
+            }
+            seen.push(key);
+            match report.unbounded.iter_mut().find(|u| {
+                (
+                    u.reason.ambiguous,
+                    u.reason.why,
+                    u.reason.file,
+                    u.reason.line,
+                    u.reason.column,
+                ) == key
+            }) {
+                Some(u) => u.inputs += 1,
+                None => report.unbounded.push(Unbounded {
+                    reason: r,
+                    inputs: 1,
+                    first_index: i,
+                    first_input: format!("{a:?}"),
+                }),
+            }
+        }
         c.lanes(&mut cl);
         g.lanes(&mut gl);
         K::Out::wide_lanes(&wide, &mut fl);
@@ -384,9 +470,15 @@ pub fn check<K: KernelRef>(
                 } else {
                     ((cv - fv).abs(), (gv - fv).abs())
                 };
-                cg.add(i, cg_ulps, cv, gv);
-                cf.add(i, cu, cv, fv);
-                gf.add(i, gu, gv, fv);
+                cg.add(i, lane, cg_ulps, cv, gv);
+                cf.add(i, lane, cu, cv, fv);
+                gf.add(i, lane, gu, gv, fv);
+                if is_float && gu > cu + STRICT_ULPS {
+                    report.strict_outside += 1;
+                    if report.strict_worst.as_ref().is_none_or(|w| gu > w.1) {
+                        report.strict_worst = Some((i, gu, format!("{a:?}")));
+                    }
+                }
             } else {
                 report.non_finite += 1;
             }
@@ -432,6 +524,7 @@ pub fn check<K: KernelRef>(
     report.cpu_vs_gpu = cg.finish(args);
     report.cpu_vs_f64 = cf.finish(args);
     report.gpu_vs_f64 = gf.finish(args);
+    report.unbounded.sort_by(|a, b| b.inputs.cmp(&a.inputs));
     Ok(report)
 }
 
@@ -472,7 +565,7 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[
             } else {
                 (cv - fv).abs()
             };
-            acc.add(i, u, cv, fv);
+            acc.add(i, lane, u, cv, fv);
             if flags.ambiguous == 0 && flags.out_of_domain == 0 {
                 let e = bl.get(lane).copied().unwrap_or_default();
                 acc.bound((cv - fv).abs(), e.ec + e.ef);

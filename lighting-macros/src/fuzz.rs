@@ -90,6 +90,10 @@ const IDENTS: &[&str] = &[
     "array",
     "Box",
     "splat",
+    "r#loop",
+    "r#match",
+    "rs_round",
+    "__tmp",
 ];
 const LITERALS: &[&str] = &[
     "0",
@@ -108,6 +112,8 @@ const LITERALS: &[&str] = &[
     "true",
     "1024",
     "100000",
+    "2147483647",
+    "4294967295u32",
 ];
 const OPERATORS: &[&str] = &[
     "+", "-", "*", "/", "%", "<", ">", "<=", ">=", "==", "!=", "&&", "||", "&", "|", "^", "<<",
@@ -229,4 +235,122 @@ fn mutated_models_never_panic_the_macro() {
         "only {} of {lexed} mutants translated",
         lexed - rejected
     );
+}
+
+/// Generated models for the classes the adversarial review found: raw
+/// identifiers, doc comments with every WGSL line break, long sums, many
+/// parameters, arrays near the cap and deep blocks. None may panic; those
+/// inside the subset must translate, and no doc comment text may reach the
+/// WGSL outside a comment.
+#[test]
+fn generated_edge_models_never_panic_and_doc_text_stays_in_comments() {
+    // Deep blocks and long sums recurse through syn, the front end and naga
+    // in a debug build: give them the stack a compiler thread has.
+    std::thread::Builder::new()
+        .stack_size(256 << 20)
+        .spawn(edge_models)
+        .expect("a test thread")
+        .join()
+        .expect("the edge models ran");
+}
+
+fn edge_models() {
+    const BREAKS: [&str; 7] = [
+        "\n", "\u{000B}", "\u{000C}", "\r", "\u{0085}", "\u{2028}", "\u{2029}",
+    ];
+    let mut rng = Rng(0xED6E);
+    let mut translated = 0;
+    for case in 0..120 {
+        let kind = case % 6;
+        let (src, inside) = match kind {
+            0 => {
+                let name = ["r#loop", "r#match", "r#fn", "r#in", "r#struct", "r#type"][rng.below(6)];
+                let local = ["r#let", "r#while", "r#var", "r#override"][rng.below(4)];
+                (
+                    format!(
+                        "mod m {{ pub fn {name}({local}: f32) -> f32 {{ let r#mut = {local} * 2.0; r#mut }} \
+                         #[derive(Clone, Copy, Debug)] pub struct r#Self2 {{ pub r#as: f32 }} \
+                         pub fn g(s: r#Self2) -> f32 {{ {name}(s.r#as) }} }}"
+                    ),
+                    true,
+                )
+            }
+            1 => {
+                let b = BREAKS[rng.below(BREAKS.len())];
+                let doc = format!("text{b}fn injected() -> f32 {{ return 3.0; }}{b}@compute fn helper(");
+                (
+                    format!("mod m {{ #[doc = {doc:?}] pub fn f(x: f32) -> f32 {{ x + 1.0 }} }}"),
+                    true,
+                )
+            }
+            2 => {
+                let n = 150 + rng.below(200);
+                let terms: Vec<&str> = (0..n).map(|k| ["a", "b"][k % 2]).collect();
+                (
+                    format!("mod m {{ pub fn f(a: f32, b: f32) -> f32 {{ {} }} }}", terms.join(" + ")),
+                    true,
+                )
+            }
+            3 => {
+                let n = 10 + rng.below(6);
+                let params: Vec<String> = (0..n).map(|k| format!("p{k}: f32")).collect();
+                let sum: Vec<String> = (0..n).map(|k| format!("p{k}")).collect();
+                (
+                    format!(
+                        "mod m {{ pub fn f({}) -> f32 {{ {} }} }}",
+                        params.join(", "),
+                        sum.join(" + ")
+                    ),
+                    n <= 12,
+                )
+            }
+            4 => {
+                let n = [1, 4, 5, 32, 33, 255, 1024, 1025][rng.below(8)];
+                (
+                    format!(
+                        "mod m {{ #[derive(Clone, Copy, Debug)] pub struct S {{ pub w: [f32; {n}] }} \
+                         pub fn f(a: [f32; {n}], s: S) -> [f32; {n}] {{ let mut o = a; o[0] = s.w[{n} - 1]; o }} }}"
+                    ),
+                    n <= 1024,
+                )
+            }
+            _ => {
+                let n = 120 + rng.below(12);
+                (
+                    format!(
+                        "mod m {{ pub fn f(x: f32) -> f32 {{ {}x{} }} }}",
+                        "{ ".repeat(n),
+                        " }".repeat(n)
+                    ),
+                    n < 127,
+                )
+            }
+        };
+        let ts = TokenStream::from_str(&src).expect("generated models lex");
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            let module: syn::ItemMod = syn::parse2(ts.clone()).expect("generated models parse");
+            let items = module.content.map(|c| c.1).unwrap_or_default();
+            let mut errors = crate::span::Errors::default();
+            let g = crate::expand::generate("m", &items, &mut errors);
+            (g.map(|g| g.wgsl), errors.into_error().is_none())
+        }));
+        let (wgsl, ok) = match result {
+            Ok(v) => v,
+            Err(_) => panic!("case {case}: the macro panicked on\n{src}"),
+        };
+        assert_eq!(ok, inside, "case {case}: accepted = {ok} for\n{src}");
+        if ok {
+            translated += 1;
+            let wgsl = wgsl.unwrap_or_default();
+            for line in wgsl.lines() {
+                if line.contains("injected") || line.contains("helper(") {
+                    assert!(line.trim_start().starts_with("//"), "case {case}: {line:?}");
+                }
+            }
+            for b in &BREAKS[1..] {
+                assert!(!wgsl.contains(b), "case {case}: {b:?} reached the WGSL");
+            }
+        }
+    }
+    assert!(translated > 60, "only {translated} generated models translated");
 }

@@ -695,6 +695,16 @@ pub mod hardening {
         (x * -0.0).signum()
     }
 
+    /// sin and the identity: a kernel that computed `x` for `sin(x)` would
+    /// pass WGSL's absolute 2^-11 bound near zero; the strict tier sees it.
+    pub fn sine(x: f32) -> f32 {
+        x.sin()
+    }
+
+    pub fn ident(x: f32) -> f32 {
+        x
+    }
+
     /// Overflows (and panics in a debug build) for |a| >= 2^30.
     pub fn doubled(a: i32) -> i32 {
         a * 2

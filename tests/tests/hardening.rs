@@ -395,3 +395,53 @@ fn a_result_that_depends_on_the_sign_of_a_computed_zero_is_flagged() {
         assert!(r.violations.is_empty(), "{r}");
     }
 }
+
+#[test]
+fn the_strict_tier_sees_a_wrong_translation_the_spec_bound_allows() {
+    let args: Vec<(f32,)> = (0..64).map(|i| (0.01 + 0.04 * i as f32 / 63.0,)).collect();
+    if let Some(ctx) = gpu() {
+        // sin(x) on the CPU, x on the GPU: within WGSL's absolute 2^-11.
+        let wrong = lighting_core::Kernel {
+            shader: h::kernels::ident.shader,
+            entry: h::kernels::ident.entry,
+            ..h::kernels::sine
+        };
+        let bad = parity::check(&ctx, wrong, &args).unwrap();
+        assert!(
+            bad.violations.is_empty(),
+            "the spec's bound accepts it: {bad}"
+        );
+        assert_eq!(bad.strict_outside, args.len(), "{bad}");
+        let good = parity::check(&ctx, h::kernels::sine, &args).unwrap();
+        assert!(good.violations.is_empty(), "{good}");
+        assert!(good.strict_outside < bad.strict_outside, "{good}");
+        assert!(format!("{bad}").contains("strict tier"), "{bad}");
+    }
+}
+
+#[test]
+fn unbounded_inputs_are_explained_by_operation_source_line_and_operand() {
+    let args = [(-2.0f32, 0.5f32), (-3.0, 1.5), (2.0, 0.5), (0.0, -1.0)];
+    if let Some(ctx) = gpu() {
+        let r = parity::check(&ctx, h::kernels::pow, &args).unwrap();
+        let text = format!("{r}");
+        let neg = r
+            .unbounded
+            .iter()
+            .find(|u| u.reason.why.contains("negative base"))
+            .unwrap_or_else(|| panic!("no reason for the negative bases: {text}"));
+        assert_eq!(neg.inputs, 2, "{text}");
+        assert_eq!(neg.first_index, 0);
+        assert_eq!(neg.reason.operand, -2.0);
+        assert!(neg.reason.file.ends_with("src/lib.rs"), "{:?}", neg.reason);
+        // The line of `x.powf(y)` in the sample model.
+        let src = include_str!("../src/lib.rs");
+        let line = src.lines().nth(neg.reason.line as usize - 1).unwrap_or("");
+        assert!(line.contains("powf"), "line {}: {line}", neg.reason.line);
+        assert!(
+            r.unbounded.iter().any(|u| u.reason.why.contains("y < 0")),
+            "{text}"
+        );
+        assert!(text.contains("not bounded, 2 input(s)"), "{text}");
+    }
+}
