@@ -537,7 +537,7 @@ impl B {
         if tiny(xv) || tiny(yv) || xv.abs() > 2f64.powi(126) {
             flag_domain("atan2 with a subnormal or huge operand", xv);
         }
-        if yv == 0.0 && (xv < 0.0 || xv == 0.0) {
+        if yv == 0.0 && xv <= 0.0 {
             // ±π or ±0 by the sign of a zero, which WGSL may not keep.
             flag_ambiguous(
                 "atan2 of a zero y with x <= 0 (decided by the sign of a zero)",

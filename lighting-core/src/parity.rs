@@ -524,7 +524,9 @@ pub fn check<K: KernelRef>(
     report.cpu_vs_gpu = cg.finish(args);
     report.cpu_vs_f64 = cf.finish(args);
     report.gpu_vs_f64 = gf.finish(args);
-    report.unbounded.sort_by(|a, b| b.inputs.cmp(&a.inputs));
+    report
+        .unbounded
+        .sort_by_key(|u| std::cmp::Reverse(u.inputs));
     Ok(report)
 }
 

@@ -264,7 +264,8 @@ fn edge_models() {
         let kind = case % 6;
         let (src, inside) = match kind {
             0 => {
-                let name = ["r#loop", "r#match", "r#fn", "r#in", "r#struct", "r#type"][rng.below(6)];
+                let name =
+                    ["r#loop", "r#match", "r#fn", "r#in", "r#struct", "r#type"][rng.below(6)];
                 let local = ["r#let", "r#while", "r#var", "r#override"][rng.below(4)];
                 (
                     format!(
@@ -277,7 +278,8 @@ fn edge_models() {
             }
             1 => {
                 let b = BREAKS[rng.below(BREAKS.len())];
-                let doc = format!("text{b}fn injected() -> f32 {{ return 3.0; }}{b}@compute fn helper(");
+                let doc =
+                    format!("text{b}fn injected() -> f32 {{ return 3.0; }}{b}@compute fn helper(");
                 (
                     format!("mod m {{ #[doc = {doc:?}] pub fn f(x: f32) -> f32 {{ x + 1.0 }} }}"),
                     true,
@@ -287,7 +289,10 @@ fn edge_models() {
                 let n = 150 + rng.below(200);
                 let terms: Vec<&str> = (0..n).map(|k| ["a", "b"][k % 2]).collect();
                 (
-                    format!("mod m {{ pub fn f(a: f32, b: f32) -> f32 {{ {} }} }}", terms.join(" + ")),
+                    format!(
+                        "mod m {{ pub fn f(a: f32, b: f32) -> f32 {{ {} }} }}",
+                        terms.join(" + ")
+                    ),
                     true,
                 )
             }
@@ -352,5 +357,8 @@ fn edge_models() {
             }
         }
     }
-    assert!(translated > 60, "only {translated} generated models translated");
+    assert!(
+        translated > 60,
+        "only {translated} generated models translated"
+    );
 }

@@ -609,6 +609,7 @@ pub mod hardening {
     }
 
     /// f32's limits, as values.
+    #[allow(clippy::manual_clamp)]
     pub fn limits(x: f32) -> f32 {
         x.min(f32::MAX).max(f32::MIN) + f32::MIN_POSITIVE * 0.0
     }
@@ -1008,6 +1009,7 @@ pub mod long_arrays {
         pub tail: u32,
     }
 
+    #[allow(clippy::needless_range_loop)]
     pub fn total(a: [f32; 1024]) -> f32 {
         let mut s = 0.0;
         for i in 0..1024 {
