@@ -734,6 +734,28 @@ impl PartialOrd for B {
         }
         Some(self.compare(*o))
     }
+    // Each operator names the comparison's own line (the defaults would
+    // report a line of `core::cmp`).
+    #[track_caller]
+    fn lt(&self, o: &B) -> bool {
+        self.compare(*o);
+        self.v < o.v
+    }
+    #[track_caller]
+    fn le(&self, o: &B) -> bool {
+        self.compare(*o);
+        self.v <= o.v
+    }
+    #[track_caller]
+    fn gt(&self, o: &B) -> bool {
+        self.compare(*o);
+        self.v > o.v
+    }
+    #[track_caller]
+    fn ge(&self, o: &B) -> bool {
+        self.compare(*o);
+        self.v >= o.v
+    }
 }
 
 /// Rounding of a correctly rounded operation (half an ULP), or none where it

@@ -45,6 +45,7 @@ mod items;
 mod lights;
 mod model;
 pub mod parity;
+pub mod scene;
 mod value;
 
 pub use lights::{

@@ -441,4 +441,110 @@ pub mod light {
         let t = (cos_angle * scale + offset).clamp(0.0, 1.0);
         t * t
     }
+
+    // ---- Scene building blocks ----
+    //
+    // A scene's shader (and its CPU path) is a sequence of calls of these,
+    // one group per light: direction and distance, a falloff, an edge, and
+    // the Phong terms scaled by both. Every formula stays in this module.
+
+    /// The lecture's distance between two points: `|a - b|`.
+    pub fn lecture_distance(a: Vec3, b: Vec3) -> f32 {
+        (a - b).length()
+    }
+
+    /// The lecture's unit direction from `b` to `a`: `normalize(a - b)` (NaN
+    /// when the points coincide).
+    pub fn lecture_direction(a: Vec3, b: Vec3) -> Vec3 {
+        (a - b).normalize()
+    }
+
+    /// The distance between two points without overflow:
+    /// `2 |a/2 - b/2|`, scaled by the largest component, saturated at f32::MAX.
+    pub fn stable_distance(a: Vec3, b: Vec3) -> f32 {
+        (2.0 * stable_length(half_difference(a, b))).min(F32_MAX)
+    }
+
+    /// The unit direction from `b` to `a` without overflow, zero when the
+    /// points coincide.
+    pub fn stable_direction(a: Vec3, b: Vec3) -> Vec3 {
+        safe_normalize(half_difference(a, b))
+    }
+
+    /// The lecture's soft edge as a factor: `spot_fade` inside the cut-off
+    /// (`angleToFragment > cos(cutOff)`), 0 outside.
+    pub fn lecture_spot_edge(angle_to_fragment: f32, cos_cutoff: f32) -> f32 {
+        if angle_to_fragment > cos_cutoff {
+            spot_fade(angle_to_fragment, cos_cutoff)
+        } else {
+            0.0
+        }
+    }
+
+    /// The stable soft edge as a factor: the stable cone test, then the
+    /// stable fade.
+    pub fn stable_spot_edge(
+        light_to_fragment: Vec3,
+        spot_direction: Vec3,
+        one_minus_cos_cutoff: f32,
+        fade_scale: f32,
+    ) -> f32 {
+        if hard_cutoff_stable(light_to_fragment, spot_direction, one_minus_cos_cutoff) > 0.0 {
+            spot_fade_stable(light_to_fragment, spot_direction, fade_scale)
+        } else {
+            0.0
+        }
+    }
+
+    /// One light's contribution to a scene: the Phong terms for a light
+    /// arriving along `to_light`, scaled by its falloff and its edge.
+    /// A term a scene switches off arrives here as a zero intensity.
+    pub fn scene_light(
+        colour: Vec3,
+        ambient_intensity: f32,
+        diffuse_intensity: f32,
+        to_light: Vec3,
+        material: Material,
+        normal: Vec3,
+        to_eye: Vec3,
+        falloff: f32,
+        edge: f32,
+    ) -> Vec3 {
+        phong(
+            colour,
+            ambient_intensity,
+            diffuse_intensity,
+            to_light,
+            material,
+            normal,
+            to_eye,
+        ) * (falloff * edge)
+    }
+
+    /// A directional light in a scene: the Phong terms for the light
+    /// arriving against its direction of travel.
+    pub fn scene_directional(
+        colour: Vec3,
+        ambient_intensity: f32,
+        diffuse_intensity: f32,
+        direction: Vec3,
+        material: Material,
+        normal: Vec3,
+        to_eye: Vec3,
+    ) -> Vec3 {
+        phong(
+            colour,
+            ambient_intensity,
+            diffuse_intensity,
+            -direction,
+            material,
+            normal,
+            to_eye,
+        )
+    }
+
+    /// A surface's colour under the summed light: `albedo * light`.
+    pub fn surface_colour(albedo: Vec3, light: Vec3) -> Vec3 {
+        albedo * light
+    }
 }

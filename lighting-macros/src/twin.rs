@@ -473,7 +473,9 @@ impl VisitMut for ToBound {
                     let d = float_digits(&d);
                     let wide = syn::LitFloat::new(&format!("{d}f64"), l.lit.span());
                     let narrow = syn::LitFloat::new(&format!("{d}f32"), l.lit.span());
-                    *e = syn::parse_quote!(::lighting_core::bound::B::lit(#wide, #narrow));
+                    // The literal's own span: a flag raised by an operation
+                    // on it names the model's source line.
+                    *e = syn::parse_quote_spanned!(l.lit.span()=> ::lighting_core::bound::B::lit(#wide, #narrow));
                 }
             }
             syn::Expr::Cast(c) => {
@@ -491,7 +493,8 @@ impl VisitMut for ToBound {
                 };
                 let f = syn::Ident::new(f, Span::call_site());
                 let inner = &c.expr;
-                *e = syn::parse_quote!(::lighting_core::bound::Cast::#f(#inner));
+                let sp = syn::spanned::Spanned::span(&c.as_token);
+                *e = syn::parse_quote_spanned!(sp=> ::lighting_core::bound::Cast::#f(#inner));
             }
             _ => visit_mut::visit_expr_mut(self, e),
         }

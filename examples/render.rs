@@ -1,0 +1,283 @@
+//! Renders a scene on the GPU (a wgpu render pipeline whose fragment shader
+//! calls the light model's WGSL) and on the CPU (the same model's
+//! functions), compares both against the f64 twin, and writes the images,
+//! the shader and the figures under `target/render/<scene>/`.
+//!
+//! ```text
+//! cargo run -p lighting-examples --example render [-- --list | --scene NAME|all] [--size WxH]
+//! ```
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use lighting_core::glam::Vec3;
+use lighting_core::gpu::GpuContext;
+use lighting_core::scene::{self, presets, Comparison, GBuffer, Image, Shading};
+
+const USAGE: &str = "usage: render [--list] [--scene NAME|all] [--size WxH]
+  --list         list the preset scenes, one a line, name first
+  --scene NAME   render one preset (default: default); `all` renders every preset
+  --size WxH     image size in pixels (default 320x240)";
+
+struct Args {
+    list: bool,
+    scenes: Vec<String>,
+    width: u32,
+    height: u32,
+}
+
+fn parse(args: &[String]) -> Result<Args, String> {
+    let mut a = Args {
+        list: false,
+        scenes: vec!["default".to_string()],
+        width: 320,
+        height: 240,
+    };
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--list" => a.list = true,
+            "--scene" => {
+                let name = it.next().ok_or("--scene needs a name (see --list)")?;
+                a.scenes = if name == "all" {
+                    presets::NAMES.iter().map(|s| s.to_string()).collect()
+                } else if presets::NAMES.contains(&name.as_str()) {
+                    vec![name.clone()]
+                } else {
+                    return Err(format!("no scene named `{name}` (see --list)"));
+                };
+            }
+            "--size" => {
+                let s = it.next().ok_or("--size needs WxH, e.g. 320x240")?;
+                let (w, h) = s
+                    .split_once('x')
+                    .ok_or_else(|| format!("--size `{s}`: expected WxH, e.g. 320x240"))?;
+                let parse = |v: &str| {
+                    v.parse::<u32>()
+                        .ok()
+                        .filter(|&v| (1..=4096).contains(&v))
+                        .ok_or_else(|| format!("--size `{s}`: sides must be whole numbers from 1 to 4096"))
+                };
+                a.width = parse(w)?;
+                a.height = parse(h)?;
+            }
+            "--help" | "-h" => return Err(String::new()),
+            other => return Err(format!("unknown argument `{other}`")),
+        }
+    }
+    Ok(a)
+}
+
+fn write_png(path: &Path, width: u32, height: u32, rgba: &[[u8; 4]]) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), width, height);
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+    let mut w = enc.write_header().map_err(|e| e.to_string())?;
+    w.write_image_data(bytemuck_flat(rgba)).map_err(|e| e.to_string())
+}
+
+fn bytemuck_flat(rgba: &[[u8; 4]]) -> &[u8] {
+    lighting_core::bytemuck::cast_slice(rgba)
+}
+
+/// The GPU-CPU difference, amplified so that the largest difference is
+/// white: returns the image and the scale (linear units per 255).
+fn diff_image(gpu: &Image, cpu: &[Vec3]) -> (Vec<[u8; 4]>, f32) {
+    let d: Vec<f32> = gpu
+        .linear
+        .iter()
+        .zip(cpu)
+        .map(|(g, c)| {
+            let d = (*g - *c).abs().max_element();
+            if d.is_finite() {
+                d
+            } else {
+                f32::INFINITY
+            }
+        })
+        .collect();
+    let max = d.iter().copied().filter(|x| x.is_finite()).fold(0.0f32, f32::max);
+    let img = d
+        .iter()
+        .map(|&x| {
+            if !x.is_finite() {
+                [255, 0, 255, 255]
+            } else if max == 0.0 {
+                [0, 0, 0, 255]
+            } else {
+                let v = (x / max * 255.0).round() as u8;
+                [v, v, v, 255]
+            }
+        })
+        .collect();
+    (img, max)
+}
+
+fn json_str(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x}")
+    } else {
+        "null".to_string()
+    }
+}
+
+fn figures_json(c: &Comparison, wgsl_bytes: usize, gpu_ms: f64, cpu_ms: f64, adapter: &str, diff_scale: f32) -> String {
+    let reasons: Vec<String> = c
+        .unbounded
+        .iter()
+        .map(|(r, n)| format!("{{\"reason\": {}, \"pixels\": {n}}}", json_str(r)))
+        .collect();
+    format!(
+        "{{\n  \"width\": {},\n  \"height\": {},\n  \"pixels\": {},\n  \"bounded_pixels\": {},\n  \
+         \"outside_bound\": {},\n  \"gpu_cpu_max_ulp\": {},\n  \"gpu_cpu_p99_ulp\": {},\n  \
+         \"gpu_cpu_max_8bit\": {},\n  \"gpu_f64_max_ulp\": {},\n  \"gpu_f64_p99_ulp\": {},\n  \
+         \"cpu_f64_max_ulp\": {},\n  \"cpu_f64_p99_ulp\": {},\n  \"gpu_cpu_max_ulp_rgb\": [{}],\n  \
+         \"non_finite_gpu_cpu_f64\": [{}, {}, {}],\n  \"black_but_lit\": {},\n  \"wgsl_bytes\": {wgsl_bytes},\n  \
+         \"gpu_frame_ms\": {},\n  \"cpu_frame_ms\": {},\n  \"diff_scale\": {},\n  \"adapter\": {},\n  \"unbounded\": [{}]\n}}\n",
+        c.width,
+        c.height,
+        c.pixels,
+        c.bounded_pixels,
+        c.outside_bound,
+        num(c.gpu_cpu.max()),
+        num(c.gpu_cpu.p99()),
+        c.gpu_cpu_max_8bit,
+        num(c.gpu_f64.max()),
+        num(c.gpu_f64.p99()),
+        num(c.cpu_f64.max()),
+        num(c.cpu_f64.p99()),
+        c.gpu_cpu.max_ulp.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", "),
+        c.non_finite[0],
+        c.non_finite[1],
+        c.non_finite[2],
+        c.black_but_lit,
+        num(gpu_ms),
+        num(cpu_ms),
+        num(diff_scale as f64),
+        json_str(adapter),
+        reasons.join(", ")
+    )
+}
+
+fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> Result<(), String> {
+    let s = presets::by_name(name, width, height)
+        .ok_or_else(|| format!("scene `{name}` cannot be built at {width}x{height}"))?;
+    let g = GBuffer::of(&s, width, height);
+    let shading = Shading::of_scene(&s).map_err(|e| e.to_string())?;
+    let gpu = scene::render_gpu(ctx, &shading, &g).map_err(|e| e.to_string())?;
+    let bar = ProgressBar::new(3 * height as u64);
+    bar.set_style(
+        ProgressStyle::with_template("  CPU {bar:30} {pos}/{len} rows ({elapsed})")
+            .map_err(|e| e.to_string())?,
+    );
+    let cpu = scene::render_cpu(&shading, &g, &|n| bar.inc(n as u64));
+    bar.finish_and_clear();
+    let c = scene::compare(&g, &gpu, &cpu);
+    let dir = out.join(name);
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    write_png(&dir.join("gpu.png"), width, height, &gpu.srgb)?;
+    let cpu8: Vec<[u8; 4]> = cpu
+        .cpu
+        .iter()
+        .map(|v| [scene::srgb8(v.x), scene::srgb8(v.y), scene::srgb8(v.z), 255])
+        .collect();
+    write_png(&dir.join("cpu.png"), width, height, &cpu8)?;
+    let (diff, scale) = diff_image(&gpu, &cpu.cpu);
+    write_png(&dir.join("diff.png"), width, height, &diff)?;
+    std::fs::write(dir.join("shader.wgsl"), &shading.wgsl).map_err(|e| e.to_string())?;
+    let json = figures_json(&c, shading.wgsl.len(), gpu.frame_ms, cpu.frame_ms, &ctx.describe(), scale);
+    std::fs::write(dir.join("figures.json"), json).map_err(|e| e.to_string())?;
+    println!("{name} ({width}x{height}): {}", presets::description(name));
+    for (k, l) in s.lights.iter().enumerate() {
+        println!("  light {k}: {}", scene::describe_light(l));
+    }
+    println!(
+        "  pixels {} (surface), {} held to a derived bound, {} outside it",
+        c.pixels, c.bounded_pixels, c.outside_bound
+    );
+    for (pair, st) in [("GPU vs CPU", &c.gpu_cpu), ("GPU vs f64", &c.gpu_f64), ("CPU vs f64", &c.cpu_f64)] {
+        println!(
+            "  {pair}: max ULP R {} G {} B {}, p99 {}",
+            fmt(st.max_ulp[0]),
+            fmt(st.max_ulp[1]),
+            fmt(st.max_ulp[2]),
+            fmt(st.p99())
+        );
+    }
+    println!(
+        "  max 8-bit difference GPU vs CPU: {}; diff.png scale: white = {:e} (linear)",
+        c.gpu_cpu_max_8bit, scale
+    );
+    println!(
+        "  non-finite pixels GPU/CPU/f64: {}/{}/{}; lit in f64 but black or non-finite on the GPU: {}",
+        c.non_finite[0], c.non_finite[1], c.non_finite[2], c.black_but_lit
+    );
+    for (r, n) in c.unbounded.iter().take(6) {
+        println!("  not bounded, {n} pixel(s): {r}");
+    }
+    println!(
+        "  frame: GPU {:.2} ms (render pass, median of 5), CPU {:.2} ms (f32, all cores); shader {} bytes",
+        gpu.frame_ms,
+        cpu.frame_ms,
+        shading.wgsl.len()
+    );
+    println!("  wrote {}", dir.display());
+    Ok(())
+}
+
+fn fmt(x: f64) -> String {
+    lighting_core::parity::format_ulps(x)
+}
+
+fn main() -> ExitCode {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    let args = match parse(&argv) {
+        Ok(a) => a,
+        Err(e) => {
+            if !e.is_empty() {
+                eprintln!("render: {e}");
+            }
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    if args.list {
+        for n in presets::NAMES {
+            println!("{n}  {}", presets::description(n));
+        }
+        return ExitCode::SUCCESS;
+    }
+    let ctx = match GpuContext::new() {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("render: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    println!("adapter: {}", ctx.describe());
+    let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/render");
+    for name in &args.scenes {
+        if let Err(e) = render(&ctx, name, args.width, args.height, &out) {
+            eprintln!("render: {name}: {e}");
+            return ExitCode::FAILURE;
+        }
+    }
+    ExitCode::SUCCESS
+}

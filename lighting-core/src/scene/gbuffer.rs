@@ -1,0 +1,156 @@
+//! The G-buffer: what the camera sees at each pixel (world position, normal,
+//! albedo), ray cast once on the CPU. The GPU and the CPU shade exactly
+//! these values, so their images differ only by the lighting.
+
+use super::describe::{Camera, Object, Scene};
+use crate::glam::Vec3;
+
+/// One visible surface point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Texel {
+    pub position: Vec3,
+    pub normal: Vec3,
+    pub albedo: Vec3,
+}
+
+/// Per pixel, row by row from the top: the surface the camera sees, or
+/// `None` for the background.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GBuffer {
+    pub width: u32,
+    pub height: u32,
+    pub texels: Vec<Option<Texel>>,
+}
+
+impl GBuffer {
+    /// Ray casts `scene`'s objects through the centre of every pixel.
+    pub fn of(scene: &Scene, width: u32, height: u32) -> GBuffer {
+        let mut texels = Vec::with_capacity((width * height) as usize);
+        let rays = Rays::new(&scene.camera, width, height);
+        for y in 0..height {
+            for x in 0..width {
+                let d = rays.dir(x, y);
+                texels.push(hit(&scene.objects, scene.camera.eye, d));
+            }
+        }
+        GBuffer {
+            width,
+            height,
+            texels,
+        }
+    }
+
+    /// Pixels that show a surface.
+    pub fn surface_pixels(&self) -> usize {
+        self.texels.iter().filter(|t| t.is_some()).count()
+    }
+
+    /// The G-buffer as the shader reads it: three `vec4<f32>` per pixel
+    /// (position and a hit flag, normal, albedo).
+    pub fn words(&self) -> Vec<[f32; 4]> {
+        let mut out = Vec::with_capacity(self.texels.len() * 3);
+        for t in &self.texels {
+            match t {
+                Some(t) => {
+                    out.push([t.position.x, t.position.y, t.position.z, 1.0]);
+                    out.push([t.normal.x, t.normal.y, t.normal.z, 0.0]);
+                    out.push([t.albedo.x, t.albedo.y, t.albedo.z, 0.0]);
+                }
+                None => out.extend([[0.0; 4]; 3]),
+            }
+        }
+        out
+    }
+}
+
+struct Rays {
+    forward: Vec3,
+    right: Vec3,
+    up: Vec3,
+    half_h: f32,
+    half_w: f32,
+    width: u32,
+    height: u32,
+}
+
+impl Rays {
+    fn new(c: &Camera, width: u32, height: u32) -> Rays {
+        let forward = (c.target - c.eye).normalize();
+        let right = forward.cross(c.up).normalize();
+        let up = right.cross(forward);
+        let half_h = (c.fov_y_degrees.to_radians() * 0.5).tan();
+        let half_w = half_h * width as f32 / height as f32;
+        Rays {
+            forward,
+            right,
+            up,
+            half_h,
+            half_w,
+            width,
+            height,
+        }
+    }
+
+    fn dir(&self, x: u32, y: u32) -> Vec3 {
+        let u = ((x as f32 + 0.5) / self.width as f32 * 2.0 - 1.0) * self.half_w;
+        let v = (1.0 - (y as f32 + 0.5) / self.height as f32 * 2.0) * self.half_h;
+        (self.forward + self.right * u + self.up * v).normalize()
+    }
+}
+
+fn hit(objects: &[Object], eye: Vec3, d: Vec3) -> Option<Texel> {
+    let mut best: Option<(f32, Vec3, Vec3)> = None;
+    let mut consider = |t: f32, n: Vec3, albedo: Vec3| {
+        if t > 1e-4 && best.is_none_or(|b| t < b.0) {
+            best = Some((t, n, albedo));
+        }
+    };
+    for o in objects {
+        match *o {
+            Object::Floor { height, albedo } => {
+                if d.y < 0.0 && eye.y > height {
+                    consider((height - eye.y) / d.y, Vec3::Y, albedo);
+                }
+            }
+            Object::Sphere {
+                centre,
+                radius,
+                albedo,
+            } => {
+                let oc = eye - centre;
+                let b = oc.dot(d);
+                let c = oc.length_squared() - radius * radius;
+                let disc = b * b - c;
+                if disc >= 0.0 {
+                    let t = -b - disc.sqrt();
+                    let n = (eye + d * t - centre).normalize();
+                    consider(t, n, albedo);
+                }
+            }
+            Object::Cuboid { min, max, albedo } => {
+                let inv = d.recip();
+                let t0 = (min - eye) * inv;
+                let t1 = (max - eye) * inv;
+                let near = t0.min(t1);
+                let far = t0.max(t1);
+                let t_near = near.max_element();
+                let t_far = far.min_element();
+                if t_near <= t_far && t_far > 0.0 {
+                    let axis = if near.x >= near.y && near.x >= near.z {
+                        Vec3::X * -d.x.signum()
+                    } else if near.y >= near.z {
+                        Vec3::Y * -d.y.signum()
+                    } else {
+                        Vec3::Z * -d.z.signum()
+                    };
+                    consider(t_near, axis, albedo);
+                }
+            }
+        }
+    }
+    best.map(|(t, n, albedo)| Texel {
+        position: eye + d * t,
+        normal: n,
+        albedo,
+    })
+}

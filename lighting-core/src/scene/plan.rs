@@ -1,0 +1,410 @@
+//! A scene's shading as a sequence of light-model calls, one group per
+//! light, fixed when the scene is specialised: the WGSL fragment shader that
+//! makes those calls on the GPU, and the same calls on the CPU in f32, in
+//! f64 (the reference) and in the error-bound twin. Every formula is a
+//! function of [`crate::light`]; this file only decides which are called,
+//! in which order, with which of the light's parameters.
+
+use super::describe::{Edge, Falloff, Geometry, Light, LightKind, Scene, SurfaceMaterial};
+use super::gbuffer::Texel;
+use crate::glam::Vec3;
+
+/// `vec4<f32>` per light in the shader's light buffer.
+pub const WORDS_PER_LIGHT: usize = 5;
+
+/// A light's parameters as the shader reads them: five `vec4<f32>`:
+/// `[colour, ambient]`, `[position, diffuse]`, `[direction, 0]`,
+/// `[constant, linear, quadratic, range]`, `[cos_cutoff, 1 - cos, fade or
+/// cone scale, cone offset]`.
+pub fn light_words(l: &Light) -> [[f32; 4]; WORDS_PER_LIGHT] {
+    let (position, direction, falloff, edge) = match l.kind {
+        LightKind::Directional { direction } => (Vec3::ZERO, direction, None, None),
+        LightKind::Point { position, falloff } => (position, Vec3::ZERO, Some(falloff), None),
+        LightKind::Spot {
+            position,
+            direction,
+            falloff,
+            edge,
+        } => (position, direction, Some(falloff), Some(edge)),
+    };
+    let direction = direction.normalize_or_zero();
+    let f = match falloff {
+        Some(Falloff::Lecture(a) | Falloff::Clamped(a) | Falloff::Horner(a)) => {
+            [a.constant, a.linear, a.quadratic, 0.0]
+        }
+        Some(
+            Falloff::Linear { range }
+            | Falloff::WindowedInverseSquare { range }
+            | Falloff::GltfRange { range },
+        ) => [0.0, 0.0, 0.0, range],
+        None => [0.0; 4],
+    };
+    let e = match edge {
+        Some(Edge::Hard(c) | Edge::LectureSoft(c) | Edge::StableSoft(c)) => {
+            [c.cos_cutoff, c.one_minus_cos, c.scale, c.offset]
+        }
+        Some(Edge::SmoothCone(c)) => [0.0, 0.0, c.scale, c.offset],
+        None => [0.0; 4],
+    };
+    [
+        [l.colour.x, l.colour.y, l.colour.z, l.ambient_intensity],
+        [position.x, position.y, position.z, l.diffuse_intensity],
+        [direction.x, direction.y, direction.z, 0.0],
+        f,
+        e,
+    ]
+}
+
+/// All lights of a scene, in order.
+pub fn scene_light_words(scene: &Scene) -> Vec<[f32; 4]> {
+    scene.lights.iter().flat_map(light_words).collect()
+}
+
+fn geometry_fns(g: Geometry) -> (&'static str, &'static str) {
+    match g {
+        Geometry::Lecture => ("lecture_distance", "lecture_direction"),
+        Geometry::Stable => ("stable_distance", "stable_direction"),
+    }
+}
+
+fn falloff_call(f: &Falloff, d: &str, w3: &str) -> (&'static str, String) {
+    match f {
+        Falloff::Lecture(_) => ("attenuation", format!("attenuation({d}, {w3}.x, {w3}.y, {w3}.z)")),
+        Falloff::Clamped(_) => (
+            "attenuation_clamped",
+            format!("attenuation_clamped({d}, {w3}.x, {w3}.y, {w3}.z)"),
+        ),
+        Falloff::Horner(_) => (
+            "attenuation_horner",
+            format!("attenuation_horner({d}, {w3}.x, {w3}.y, {w3}.z)"),
+        ),
+        Falloff::Linear { .. } => ("linear_falloff", format!("linear_falloff({d}, {w3}.w)")),
+        Falloff::WindowedInverseSquare { .. } => (
+            "inverse_square_windowed",
+            format!("inverse_square_windowed({d}, {w3}.w)"),
+        ),
+        Falloff::GltfRange { .. } => (
+            "gltf_range_attenuation",
+            format!("gltf_range_attenuation({d}, {w3}.w)"),
+        ),
+    }
+}
+
+fn edge_call(e: &Edge, ray: &str, dir: &str, w4: &str) -> (&'static [&'static str], String) {
+    match e {
+        Edge::Hard(_) => (
+            &["hard_cutoff", "angle_to_fragment"],
+            format!("hard_cutoff(angle_to_fragment({ray}, {dir}), {w4}.x)"),
+        ),
+        Edge::LectureSoft(_) => (
+            &["lecture_spot_edge", "angle_to_fragment"],
+            format!("lecture_spot_edge(angle_to_fragment({ray}, {dir}), {w4}.x)"),
+        ),
+        Edge::StableSoft(_) => (
+            &["stable_spot_edge"],
+            format!("stable_spot_edge({ray}, {dir}, {w4}.y, {w4}.z)"),
+        ),
+        Edge::SmoothCone(_) => (
+            &["smooth_cone", "angle_to_fragment"],
+            format!("smooth_cone(angle_to_fragment({ray}, {dir}), {w4}.z, {w4}.w)"),
+        ),
+    }
+}
+
+/// The bindings and entry points every scene shader has: the G-buffer at
+/// binding 0, the light words at 1, the frame uniform (eye and shininess,
+/// specular intensity and width) at 2; a full-screen triangle; a fragment
+/// entry writing the linear colour to two targets (float and sRGB).
+pub(crate) fn entry_prelude() -> &'static str {
+    "
+@group(0) @binding(0) var<storage, read> entry_gbuffer: array<vec4<f32>>;
+@group(0) @binding(1) var<storage, read> entry_lights: array<vec4<f32>>;
+@group(0) @binding(2) var<uniform> entry_frame: array<vec4<f32>, 2>;
+
+struct EntryOut {
+    @location(0) linear: vec4<f32>,
+    @location(1) view: vec4<f32>,
+}
+
+// A triangle that covers the screen: vertices (-1, 1), (3, 1), (-1, -3).
+@vertex
+fn entry_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let x = f32((i << 1u) & 2u);
+    let y = f32(i & 2u);
+    return vec4<f32>(x * 2.0 - 1.0, 1.0 - y * 2.0, 0.0, 1.0);
+}
+"
+}
+
+/// The fragment entry's head: the pixel's G-buffer texel, background black.
+fn fragment_head() -> &'static str {
+    "
+@fragment
+fn entry_fs(@builtin(position) frag: vec4<f32>) -> EntryOut {
+    let width = u32(entry_frame[1].y);
+    let g = (u32(frag.y) * width + u32(frag.x)) * 3u;
+    let g0 = entry_gbuffer[g];
+    if g0.w == 0.0 {
+        return EntryOut(vec4<f32>(0.0, 0.0, 0.0, 1.0), vec4<f32>(0.0, 0.0, 0.0, 1.0));
+    }
+    let p = g0.xyz;
+    let n = entry_gbuffer[g + 1u].xyz;
+    let albedo = entry_gbuffer[g + 2u].xyz;
+    let eye = entry_frame[0].xyz;
+"
+}
+
+fn fragment_tail(colour: &str) -> String {
+    format!(
+        "    let c = {colour};\n    return EntryOut(vec4<f32>(c, 1.0), vec4<f32>(c, 1.0));\n}}\n"
+    )
+}
+
+/// The body of a scene's fragment shader and the model items it calls: one
+/// group of calls per light, in the scene's order, each with the formulas
+/// the light chose; switched-off terms are constant zeros.
+pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
+    let mut used: Vec<&'static str> = vec!["surface_colour", "Material"];
+    let mut body = String::new();
+    let spec_on = scene.lights.iter().any(|l| l.terms.specular);
+    let spec_off = scene.lights.iter().any(|l| !l.terms.specular);
+    if spec_on {
+        body.push_str("    let mat = Material(entry_frame[1].x, entry_frame[0].w);\n");
+    }
+    if spec_off {
+        body.push_str("    let mat_nospec = Material(0.0f, entry_frame[0].w);\n");
+    }
+    for g in [Geometry::Lecture, Geometry::Stable] {
+        if scene.lights.iter().any(|l| l.geometry == g) {
+            let (_, dirf) = geometry_fns(g);
+            used.push(dirf);
+            body.push_str(&format!(
+                "    let to_eye_{} = {dirf}(eye, p);\n",
+                geom_tag(g)
+            ));
+        }
+    }
+    body.push_str("    var total = vec3<f32>(0.0f);\n");
+    for (k, l) in scene.lights.iter().enumerate() {
+        let b = k * WORDS_PER_LIGHT;
+        let w = |i: usize| format!("entry_lights[{}u]", b + i);
+        let ai = if l.terms.ambient { format!("{}.w", w(0)) } else { "0.0f".into() };
+        let di = if l.terms.diffuse { format!("{}.w", w(1)) } else { "0.0f".into() };
+        let mat = if l.terms.specular { "mat" } else { "mat_nospec" };
+        let to_eye = format!("to_eye_{}", geom_tag(l.geometry));
+        let (distf, dirf) = geometry_fns(l.geometry);
+        body.push_str(&format!("    // light {k}: {}\n", describe_light(l)));
+        match &l.kind {
+            LightKind::Directional { .. } => {
+                used.push("scene_directional");
+                body.push_str(&format!(
+                    "    total = total + scene_directional({}.xyz, {ai}, {di}, {}.xyz, {mat}, n, {to_eye});\n",
+                    w(0),
+                    w(2)
+                ));
+            }
+            LightKind::Point { falloff, .. } => {
+                used.extend([distf, dirf, "scene_light"]);
+                let (ff, call) = falloff_call(falloff, &format!("d_{k}"), &w(3));
+                used.push(ff);
+                body.push_str(&format!(
+                    "    let d_{k} = {distf}({pos}.xyz, p);\n    let l_{k} = {dirf}({pos}.xyz, p);\n    let f_{k} = {call};\n    \
+                     total = total + scene_light({c}.xyz, {ai}, {di}, l_{k}, {mat}, n, {to_eye}, f_{k}, 1.0f);\n",
+                    pos = w(1),
+                    c = w(0)
+                ));
+            }
+            LightKind::Spot { falloff, edge, .. } => {
+                used.extend([distf, dirf, "scene_light"]);
+                let (ef, ecall) = edge_call(edge, &format!("ray_{k}"), &format!("{}.xyz", w(2)), &w(4));
+                used.extend(ef.iter().copied());
+                let (ff, fcall) = falloff_call(falloff, &format!("d_{k}"), &w(3));
+                used.push(ff);
+                body.push_str(&format!(
+                    "    let ray_{k} = {dirf}(p, {pos}.xyz);\n    let e_{k} = {ecall};\n    if e_{k} > 0.0f {{\n        \
+                     let d_{k} = {distf}({pos}.xyz, p);\n        let l_{k} = {dirf}({pos}.xyz, p);\n        let f_{k} = {fcall};\n        \
+                     total = total + scene_light({c}.xyz, {ai}, {di}, l_{k}, {mat}, n, {to_eye}, f_{k}, e_{k});\n    }}\n",
+                    pos = w(1),
+                    c = w(0)
+                ));
+            }
+        }
+    }
+    used.sort_unstable();
+    used.dedup();
+    (body, used)
+}
+
+fn geom_tag(g: Geometry) -> &'static str {
+    match g {
+        Geometry::Lecture => "lecture",
+        Geometry::Stable => "stable",
+    }
+}
+
+/// A one-line description of a light's choices, for shader comments and reports.
+pub fn describe_light(l: &Light) -> String {
+    let falloff = |f: &Falloff| match f {
+        Falloff::Lecture(_) => "lecture attenuation",
+        Falloff::Clamped(_) => "clamped attenuation",
+        Falloff::Horner(_) => "Horner attenuation",
+        Falloff::Linear { .. } => "linear drop-off",
+        Falloff::WindowedInverseSquare { .. } => "windowed inverse square",
+        Falloff::GltfRange { .. } => "glTF range",
+    };
+    let edge = |e: &Edge| match e {
+        Edge::Hard(_) => "hard cut-off",
+        Edge::LectureSoft(_) => "lecture soft edge",
+        Edge::StableSoft(_) => "stable soft edge",
+        Edge::SmoothCone(_) => "smooth cone",
+    };
+    let kind = match &l.kind {
+        LightKind::Directional { .. } => "directional".to_string(),
+        LightKind::Point { falloff: f, .. } => format!("point, {}", falloff(f)),
+        LightKind::Spot { falloff: f, edge: e, .. } => format!("spot, {}, {}", falloff(f), edge(e)),
+    };
+    let t = l.terms;
+    format!(
+        "{kind}, {} geometry, terms:{}{}{}",
+        geom_tag(l.geometry),
+        if t.ambient { " ambient" } else { "" },
+        if t.diffuse { " diffuse" } else { "" },
+        if t.specular { " specular" } else { "" }
+    )
+}
+
+/// The scene's fragment shader: the model items its lights use (through the
+/// item table, with their dependencies), the bindings and the entry points.
+pub(crate) fn scene_wgsl(scene: &Scene) -> Result<String, crate::SelectError> {
+    let (body, used) = scene_body(scene);
+    let model = crate::select(crate::light::ITEMS, &used)?;
+    Ok(format!(
+        "// Shader of scene `{}`: {} light(s), specialised.\n{model}\n{}{}{body}{}",
+        scene.name,
+        scene.lights.len(),
+        entry_prelude(),
+        fragment_head(),
+        fragment_tail("surface_colour(albedo, total)")
+    ))
+}
+
+/// The fragment shader for a user model's shading function `wgsl_name`,
+/// which takes `(position, normal, albedo, eye)` and returns the colour.
+pub(crate) fn model_wgsl(model_wgsl: &str, wgsl_name: &str) -> String {
+    format!(
+        "{model_wgsl}\n{}{}{}",
+        entry_prelude(),
+        fragment_head(),
+        fragment_tail(&format!("{wgsl_name}(p, n, albedo, eye)"))
+    )
+}
+
+/// The CPU side of [`scene_body`]: the same calls in the same order, in
+/// the world of one twin of the model (f32, f64 or the error bounds).
+macro_rules! scene_eval {
+    ($name:ident, $($m:ident)::+, $V:ty, $s:expr, $v:expr) => {
+        pub(crate) fn $name(
+            scene: &Scene,
+            words: &[[f32; 4]],
+            t: &Texel,
+            eye: Vec3,
+            material: &SurfaceMaterial,
+        ) -> $V {
+            use $($m)::+ as m;
+            let s = $s;
+            let v = $v;
+            let p = v(t.position);
+            let n = v(t.normal);
+            let e = v(eye);
+            let mat = m::Material {
+                specular_intensity: s(material.specular_intensity),
+                shininess: s(material.shininess),
+            };
+            let mat_nospec = m::Material {
+                specular_intensity: s(0.0),
+                shininess: s(material.shininess),
+            };
+            // As the shader: only the eye directions some light uses.
+            let uses = |g| scene.lights.iter().any(|l| l.geometry == g);
+            let to_eye_lecture = uses(Geometry::Lecture).then(|| m::lecture_direction(e, p));
+            let to_eye_stable = uses(Geometry::Stable).then(|| m::stable_direction(e, p));
+            let mut total = v(Vec3::ZERO);
+            for (k, l) in scene.lights.iter().enumerate() {
+                let w = &words[k * WORDS_PER_LIGHT..(k + 1) * WORDS_PER_LIGHT];
+                let xyz = |i: usize| v(Vec3::new(w[i][0], w[i][1], w[i][2]));
+                let ai = if l.terms.ambient { s(w[0][3]) } else { s(0.0) };
+                let di = if l.terms.diffuse { s(w[1][3]) } else { s(0.0) };
+                let mt = if l.terms.specular { mat } else { mat_nospec };
+                let to_eye = match l.geometry {
+                    Geometry::Lecture => to_eye_lecture,
+                    Geometry::Stable => to_eye_stable,
+                }
+                .unwrap_or(v(Vec3::ZERO));
+                let dist = |a, b| match l.geometry {
+                    Geometry::Lecture => m::lecture_distance(a, b),
+                    Geometry::Stable => m::stable_distance(a, b),
+                };
+                let dir = |a, b| match l.geometry {
+                    Geometry::Lecture => m::lecture_direction(a, b),
+                    Geometry::Stable => m::stable_direction(a, b),
+                };
+                let fall = |f: &Falloff, d| match f {
+                    Falloff::Lecture(_) => m::attenuation(d, s(w[3][0]), s(w[3][1]), s(w[3][2])),
+                    Falloff::Clamped(_) => m::attenuation_clamped(d, s(w[3][0]), s(w[3][1]), s(w[3][2])),
+                    Falloff::Horner(_) => m::attenuation_horner(d, s(w[3][0]), s(w[3][1]), s(w[3][2])),
+                    Falloff::Linear { .. } => m::linear_falloff(d, s(w[3][3])),
+                    Falloff::WindowedInverseSquare { .. } => m::inverse_square_windowed(d, s(w[3][3])),
+                    Falloff::GltfRange { .. } => m::gltf_range_attenuation(d, s(w[3][3])),
+                };
+                match &l.kind {
+                    LightKind::Directional { .. } => {
+                        total = total + m::scene_directional(xyz(0), ai, di, xyz(2), mt, n, to_eye);
+                    }
+                    LightKind::Point { falloff, .. } => {
+                        let d = dist(xyz(1), p);
+                        let tl = dir(xyz(1), p);
+                        let f = fall(falloff, d);
+                        total = total + m::scene_light(xyz(0), ai, di, tl, mt, n, to_eye, f, s(1.0));
+                    }
+                    LightKind::Spot { falloff, edge, .. } => {
+                        let ray = dir(p, xyz(1));
+                        let sd = xyz(2);
+                        let ed = match edge {
+                            Edge::Hard(_) => m::hard_cutoff(m::angle_to_fragment(ray, sd), s(w[4][0])),
+                            Edge::LectureSoft(_) => {
+                                m::lecture_spot_edge(m::angle_to_fragment(ray, sd), s(w[4][0]))
+                            }
+                            Edge::StableSoft(_) => m::stable_spot_edge(ray, sd, s(w[4][1]), s(w[4][2])),
+                            Edge::SmoothCone(_) => {
+                                m::smooth_cone(m::angle_to_fragment(ray, sd), s(w[4][2]), s(w[4][3]))
+                            }
+                        };
+                        if ed > s(0.0) {
+                            let d = dist(xyz(1), p);
+                            let tl = dir(xyz(1), p);
+                            let f = fall(falloff, d);
+                            total = total + m::scene_light(xyz(0), ai, di, tl, mt, n, to_eye, f, ed);
+                        }
+                    }
+                }
+            }
+            m::surface_colour(v(t.albedo), total)
+        }
+    };
+}
+
+scene_eval!(shade_f32, crate::light, Vec3, |x: f32| x, |x: Vec3| x);
+scene_eval!(
+    shade_f64,
+    crate::light::f64,
+    crate::glam::DVec3,
+    |x: f32| x as f64,
+    |x: Vec3| x.as_dvec3()
+);
+scene_eval!(
+    shade_bound,
+    crate::light::__bound,
+    crate::bound::BVec3,
+    crate::bound::B::input,
+    crate::bound::BVec3::input
+);

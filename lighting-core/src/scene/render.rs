@@ -1,0 +1,673 @@
+//! Rendering a scene: the GPU through a real wgpu render pipeline (a
+//! full-screen triangle whose fragment shader calls the light model's
+//! WGSL), the CPU through the same model's functions, and the comparison of
+//! both against the f64 twin, pixel by pixel, with derived bounds.
+
+use std::time::Instant;
+
+use super::describe::{Scene, SceneError, SurfaceMaterial};
+use super::gbuffer::{GBuffer, Texel};
+use super::plan;
+use crate::glam::{DVec3, Vec3};
+use crate::gpu::{GpuContext, GpuError};
+use crate::parity::{ulp_distance, ulps_from_reference};
+use crate::{bound, Kernel};
+
+/// What can go wrong while rendering. Never a panic.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RenderError {
+    Scene(SceneError),
+    Gpu(GpuError),
+    /// The shader did not validate (naga, at run time, before wgpu sees it).
+    Shader(String),
+    /// A width or height of zero, or larger than the device's textures.
+    Size { width: u32, height: u32, max: u32 },
+}
+
+impl std::fmt::Display for RenderError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RenderError::Scene(e) => write!(f, "{e}"),
+            RenderError::Gpu(e) => write!(f, "{e}"),
+            RenderError::Shader(m) => write!(f, "the scene shader does not validate: {m}"),
+            RenderError::Size { width, height, max } => write!(
+                f,
+                "cannot render {width}x{height}: each side must be 1 to {max} pixels on this device"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RenderError {}
+
+impl From<GpuError> for RenderError {
+    fn from(e: GpuError) -> Self {
+        RenderError::Gpu(e)
+    }
+}
+
+impl From<SceneError> for RenderError {
+    fn from(e: SceneError) -> Self {
+        RenderError::Scene(e)
+    }
+}
+
+/// Validates a shader with naga (the WebGPU baseline), as the macro does at
+/// compile time: run-time shaders get the same check before wgpu.
+pub fn validate_wgsl(wgsl: &str) -> Result<naga::Module, RenderError> {
+    let module = naga::front::wgsl::parse_str(wgsl)
+        .map_err(|e| RenderError::Shader(e.emit_to_string(wgsl)))?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .map_err(|e| RenderError::Shader(e.emit_to_string(wgsl)))?;
+    Ok(module)
+}
+
+/// A shading source: the WGSL that shades a G-buffer texel, and the same
+/// shading on the CPU in f32, in f64 and in the error-bound twin.
+pub struct Shading<'a> {
+    /// The complete fragment shader (bindings and entry points included).
+    pub wgsl: String,
+    pub(crate) cpu: Box<dyn Fn(&Texel) -> Vec3 + Sync + 'a>,
+    pub(crate) reference: Box<dyn Fn(&Texel) -> DVec3 + Sync + 'a>,
+    pub(crate) bound: Box<dyn Fn(&Texel) -> bound::BVec3 + Sync + 'a>,
+    /// The light words the shader reads (binding 1).
+    pub lights: Vec<[f32; 4]>,
+    pub eye: Vec3,
+    pub material: SurfaceMaterial,
+}
+
+impl<'a> Shading<'a> {
+    /// A scene's specialised shading: exactly the model items its lights
+    /// use, each light's formulas fixed in the shader.
+    pub fn of_scene(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
+        let wgsl = plan::scene_wgsl(scene).map_err(|e| RenderError::Shader(e.to_string()))?;
+        let lights = plan::scene_light_words(scene);
+        let (eye, material) = (scene.camera.eye, scene.material);
+        let (w1, w2, w3) = (lights.clone(), lights.clone(), lights.clone());
+        Ok(Shading {
+            wgsl,
+            cpu: Box::new(move |t| plan::shade_f32(scene, &w1, t, eye, &material)),
+            reference: Box::new(move |t| plan::shade_f64(scene, &w2, t, eye, &material)),
+            bound: Box::new(move |t| plan::shade_bound(scene, &w3, t, eye, &material)),
+            lights,
+            eye,
+            material,
+        })
+    }
+
+    /// A user model's shading function: any `#[light_model]` function
+    /// `fn shade(position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3`
+    /// (its lights are the model's own constants), given by its kernel
+    /// descriptor and the model's WGSL.
+    ///
+    /// ```no_run
+    /// use lighting_core::{glam::Vec3, light_model, scene::{self, GBuffer, Shading}};
+    /// #[light_model]
+    /// mod mine {
+    ///     use lighting_core::glam::Vec3;
+    ///     pub fn shade(position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3 {
+    ///         let l = (Vec3::new(0.0, 4.0, 0.0) - position).normalize();
+    ///         albedo * normal.dot(l).max(0.0) + (eye - position).normalize() * 0.0
+    ///     }
+    /// }
+    /// let s = scene::presets::default_scene();
+    /// let shading = Shading::of_model(mine::WGSL, mine::kernels::shade, s.camera.eye);
+    /// let ctx = lighting_core::gpu::GpuContext::new()?;
+    /// let g = GBuffer::of(&s, 64, 48);
+    /// let image = scene::render_gpu(&ctx, &shading, &g)?;
+    /// assert_eq!(image.linear.len(), 64 * 48);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn of_model(
+        model_wgsl: &str,
+        kernel: Kernel<(Vec3, Vec3, Vec3, Vec3), Vec3>,
+        eye: Vec3,
+    ) -> Shading<'static> {
+        Shading {
+            wgsl: plan::model_wgsl(model_wgsl, kernel.wgsl_name),
+            cpu: Box::new(move |t| (kernel.cpu)((t.position, t.normal, t.albedo, eye))),
+            reference: Box::new(move |t| {
+                (kernel.reference)((
+                    t.position.as_dvec3(),
+                    t.normal.as_dvec3(),
+                    t.albedo.as_dvec3(),
+                    eye.as_dvec3(),
+                ))
+            }),
+            bound: Box::new(move |t| {
+                use bound::BVec3;
+                (kernel.bound)((
+                    BVec3::input(t.position),
+                    BVec3::input(t.normal),
+                    BVec3::input(t.albedo),
+                    BVec3::input(eye),
+                ))
+            }),
+            lights: vec![[0.0; 4]],
+            eye,
+            material: SurfaceMaterial {
+                specular_intensity: 0.0,
+                shininess: 1.0,
+            },
+        }
+    }
+}
+
+/// An image: linear RGB as rendered (float), and the 8-bit sRGB view.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    pub width: u32,
+    pub height: u32,
+    pub linear: Vec<Vec3>,
+    pub srgb: Vec<[u8; 4]>,
+    /// Median time of one frame (the render pass alone), in milliseconds.
+    pub frame_ms: f64,
+}
+
+const LINEAR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+const VIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+/// Frames timed after one warm-up frame; the median is reported.
+const TIMED_FRAMES: usize = 5;
+
+/// Renders the G-buffer with `shading`'s shader through a wgpu render
+/// pipeline on `ctx`'s device, to a float target and an sRGB target, and
+/// reads both back.
+pub fn render_gpu(ctx: &GpuContext, shading: &Shading<'_>, g: &GBuffer) -> Result<Image, RenderError> {
+    let device = ctx.device();
+    let max = device.limits().max_texture_dimension_2d;
+    if g.width == 0 || g.height == 0 || g.width > max || g.height > max {
+        return Err(RenderError::Size {
+            width: g.width,
+            height: g.height,
+            max,
+        });
+    }
+    validate_wgsl(&shading.wgsl)?;
+    let gwords = g.words();
+    let storage_max = device.limits().max_storage_buffer_binding_size as usize;
+    let light_bytes = shading.lights.len() * 16;
+    if light_bytes > storage_max {
+        return Err(SceneError::TooManyLights {
+            lights: shading.lights.len() / plan::WORDS_PER_LIGHT,
+            max: storage_max / (16 * plan::WORDS_PER_LIGHT),
+        }
+        .into());
+    }
+    if gwords.len() * 16 > storage_max {
+        return Err(RenderError::Size {
+            width: g.width,
+            height: g.height,
+            max: ((storage_max / 48) as f64).sqrt() as u32,
+        });
+    }
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    use wgpu::util::DeviceExt;
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("scene"),
+        source: wgpu::ShaderSource::Wgsl(shading.wgsl.as_str().into()),
+    });
+    let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    };
+    let ro = wgpu::BufferBindingType::Storage { read_only: true };
+    let group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("scene bindings"),
+        entries: &[entry(0, ro), entry(1, ro), entry(2, wgpu::BufferBindingType::Uniform)],
+    });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("scene"),
+        bind_group_layouts: &[Some(&group_layout)],
+        immediate_size: 0,
+    });
+    let target = |format| {
+        Some(wgpu::ColorTargetState {
+            format,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        })
+    };
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("scene"),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("entry_vs"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("entry_fs"),
+            compilation_options: Default::default(),
+            targets: &[target(LINEAR_FORMAT), target(VIEW_FORMAT)],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    let gbuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("g-buffer"),
+        contents: bytemuck::cast_slice(&gwords),
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let lights = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("lights"),
+        contents: bytemuck::cast_slice(&shading.lights),
+        usage: wgpu::BufferUsages::STORAGE,
+    });
+    let e = shading.eye;
+    let frame_words: [[f32; 4]; 2] = [
+        [e.x, e.y, e.z, shading.material.shininess],
+        [shading.material.specular_intensity, g.width as f32, g.height as f32, 0.0],
+    ];
+    let frame = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("frame"),
+        contents: bytemuck::cast_slice(&frame_words),
+        usage: wgpu::BufferUsages::UNIFORM,
+    });
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("scene"),
+        layout: &group_layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: gbuf.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: lights.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: frame.as_entire_binding(),
+            },
+        ],
+    });
+    let size = wgpu::Extent3d {
+        width: g.width,
+        height: g.height,
+        depth_or_array_layers: 1,
+    };
+    let texture = |format, label| {
+        device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        })
+    };
+    let linear_tex = texture(LINEAR_FORMAT, "linear");
+    let view_tex = texture(VIEW_FORMAT, "view");
+    let linear_view = linear_tex.create_view(&Default::default());
+    let view_view = view_tex.create_view(&Default::default());
+    let pass = |encoder: &mut wgpu::CommandEncoder| {
+        let attach = |view| {
+            Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })
+        };
+        let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[attach(&linear_view), attach(&view_view)],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        rp.set_pipeline(&pipeline);
+        rp.set_bind_group(0, &bind, &[]);
+        rp.draw(0..3, 0..1);
+    };
+    let wait = |index| {
+        device
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(index),
+                timeout: None,
+            })
+            .map_err(|e| GpuError::Readback(e.to_string()))
+    };
+    let mut times = Vec::new();
+    for frame in 0..=TIMED_FRAMES {
+        let mut encoder = device.create_command_encoder(&Default::default());
+        pass(&mut encoder);
+        let t = Instant::now();
+        let index = ctx.queue().submit([encoder.finish()]);
+        wait(index)?;
+        if frame > 0 {
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(RenderError::Shader(e.to_string()));
+    }
+    times.sort_by(|a, b| a.total_cmp(b));
+    let frame_ms = times[times.len() / 2];
+    let linear_bytes = read_texture(ctx, &linear_tex, size, 16)?;
+    let view_bytes = read_texture(ctx, &view_tex, size, 4)?;
+    let linear = bytemuck::cast_slice::<u8, [f32; 4]>(&linear_bytes)
+        .iter()
+        .map(|p| Vec3::new(p[0], p[1], p[2]))
+        .collect();
+    let srgb = bytemuck::cast_slice::<u8, [u8; 4]>(&view_bytes).to_vec();
+    Ok(Image {
+        width: g.width,
+        height: g.height,
+        linear,
+        srgb,
+        frame_ms,
+    })
+}
+
+/// A texture's texels, rows unpadded.
+fn read_texture(
+    ctx: &GpuContext,
+    texture: &wgpu::Texture,
+    size: wgpu::Extent3d,
+    texel_bytes: u32,
+) -> Result<Vec<u8>, GpuError> {
+    let device = ctx.device();
+    let row = size.width * texel_bytes;
+    let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("texture readback"),
+        size: (padded * size.height) as u64,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(size.height),
+            },
+        },
+        size,
+    );
+    let index = ctx.queue().submit([encoder.finish()]);
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: None,
+        })
+        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| GpuError::Readback(e.to_string()))?
+        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    let mut out = Vec::with_capacity((row * size.height) as usize);
+    {
+        let view = buffer
+            .get_mapped_range(..)
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        for y in 0..size.height as usize {
+            let start = y * padded as usize;
+            out.extend_from_slice(&view[start..start + row as usize]);
+        }
+    }
+    buffer.unmap();
+    Ok(out)
+}
+
+/// The CPU image (f32, the model's CPU functions), its time, and the f64
+/// reference and per-pixel bounds.
+#[derive(Clone, Debug)]
+pub struct CpuImages {
+    pub cpu: Vec<Vec3>,
+    /// The f32 pass alone, over all threads, in milliseconds.
+    pub frame_ms: f64,
+    pub reference: Vec<DVec3>,
+    /// Per pixel: the bound twin's result and why it is not held to a bound.
+    pub bounds: Vec<(bound::BVec3, Vec<bound::Reason>)>,
+}
+
+fn rows_in_parallel<T: Send + Clone>(
+    g: &GBuffer,
+    background: T,
+    f: &(dyn Fn(&Texel) -> T + Sync),
+    progress: &(dyn Fn(usize) + Sync),
+) -> Vec<T> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).max(1);
+    let w = g.width as usize;
+    let rows_per = (g.height as usize).div_ceil(threads).max(1);
+    let mut out = vec![background.clone(); g.texels.len()];
+    std::thread::scope(|s| {
+        for (chunk, texels) in out.chunks_mut(rows_per * w).zip(g.texels.chunks(rows_per * w)) {
+            let bg = background.clone();
+            s.spawn(move || {
+                for (row, (o, t)) in chunk.chunks_mut(w).zip(texels.chunks(w)).enumerate() {
+                    for (o, t) in o.iter_mut().zip(t) {
+                        *o = match t {
+                            Some(t) => f(t),
+                            None => bg.clone(),
+                        };
+                    }
+                    let _ = row;
+                    progress(1);
+                }
+            });
+        }
+    });
+    out
+}
+
+/// Shades every pixel on the CPU with all cores: the f32 image (timed),
+/// then the f64 reference and the bound twin. `progress` is called once per
+/// row and pass (3 passes).
+pub fn render_cpu(
+    shading: &Shading<'_>,
+    g: &GBuffer,
+    progress: &(dyn Fn(usize) + Sync),
+) -> CpuImages {
+    let t = Instant::now();
+    let cpu = rows_in_parallel(g, Vec3::ZERO, &*shading.cpu, progress);
+    let frame_ms = t.elapsed().as_secs_f64() * 1e3;
+    let reference = rows_in_parallel(g, DVec3::ZERO, &*shading.reference, progress);
+    let bounded = |t: &Texel| {
+        bound::reset_flags();
+        let b = (shading.bound)(t);
+        (b, bound::reasons())
+    };
+    let bounds = rows_in_parallel(
+        g,
+        (bound::BVec3::input(Vec3::ZERO), Vec::new()),
+        &bounded,
+        progress,
+    );
+    CpuImages {
+        cpu,
+        frame_ms,
+        reference,
+        bounds,
+    }
+}
+
+/// Per-channel error figures of one pair of images.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ChannelStats {
+    /// Max and p99 ULP distance per channel (R, G, B), over surface pixels.
+    pub max_ulp: [f64; 3],
+    pub p99_ulp: [f64; 3],
+}
+
+impl ChannelStats {
+    pub fn max(&self) -> f64 {
+        self.max_ulp.iter().copied().fold(0.0, f64::max)
+    }
+    pub fn p99(&self) -> f64 {
+        self.p99_ulp.iter().copied().fold(0.0, f64::max)
+    }
+}
+
+fn stats(mut per: [Vec<f64>; 3]) -> ChannelStats {
+    let mut s = ChannelStats::default();
+    for (c, v) in per.iter_mut().enumerate() {
+        v.sort_by(|a, b| a.total_cmp(b));
+        if let Some(m) = v.last() {
+            s.max_ulp[c] = *m;
+            s.p99_ulp[c] = v[((v.len() as f64 * 0.99).ceil() as usize).clamp(1, v.len()) - 1];
+        }
+    }
+    s
+}
+
+/// GPU against CPU and each against f64, with how many pixels were held to
+/// a derived bound and why the others were not.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Comparison {
+    pub width: u32,
+    pub height: u32,
+    /// Pixels that show a surface (the background is black on both).
+    pub pixels: usize,
+    /// Surface pixels whose bound twin raised no flag.
+    pub bounded_pixels: usize,
+    /// Bounded pixels whose GPU-CPU difference exceeds the bound (any channel).
+    pub outside_bound: usize,
+    pub gpu_cpu: ChannelStats,
+    pub gpu_f64: ChannelStats,
+    pub cpu_f64: ChannelStats,
+    /// Largest difference of the 8-bit sRGB views.
+    pub gpu_cpu_max_8bit: u8,
+    /// Surface pixels that are NaN or infinite on the GPU / the CPU / in f64.
+    pub non_finite: [usize; 3],
+    /// Surface pixels the f64 image lights (a channel above 1e-6) that are
+    /// black, NaN or infinite on the GPU: light lost to the formula.
+    pub black_but_lit: usize,
+    /// Why pixels were not held to a bound: reason and pixel count, most
+    /// frequent first.
+    pub unbounded: Vec<(String, usize)>,
+}
+
+/// The 8-bit sRGB encoding of a linear value in [0, 1] (what the sRGB
+/// render target stores), for CPU images.
+pub fn srgb8(linear: f32) -> u8 {
+    let x = if linear.is_nan() { 0.0 } else { linear.clamp(0.0, 1.0) };
+    let s = if x <= 0.003_130_8 {
+        12.92 * x
+    } else {
+        1.055 * x.powf(1.0 / 2.4) - 0.055
+    };
+    (s * 255.0).round() as u8
+}
+
+/// Compares the GPU image, the CPU images and the f64 reference.
+pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
+    let mut c = Comparison {
+        width: g.width,
+        height: g.height,
+        pixels: g.surface_pixels(),
+        ..Default::default()
+    };
+    let (mut gc, mut gf, mut cf) = (
+        [Vec::new(), Vec::new(), Vec::new()],
+        [Vec::new(), Vec::new(), Vec::new()],
+        [Vec::new(), Vec::new(), Vec::new()],
+    );
+    let mut reasons: Vec<(String, usize)> = Vec::new();
+    for (i, t) in g.texels.iter().enumerate() {
+        if t.is_none() {
+            continue;
+        }
+        let (gv, cv, fv) = (gpu.linear[i], cpu.cpu[i], cpu.reference[i]);
+        let (b, why) = &cpu.bounds[i];
+        let ga = gv.to_array();
+        let ca = cv.to_array();
+        let fa = fv.to_array();
+        let ba = [b.x, b.y, b.z];
+        if !gv.is_finite() {
+            c.non_finite[0] += 1;
+        }
+        if !cv.is_finite() {
+            c.non_finite[1] += 1;
+        }
+        if !fv.is_finite() {
+            c.non_finite[2] += 1;
+        }
+        let lit = fa.iter().any(|&x| x > 1e-6);
+        let black = ga.iter().all(|&x| x == 0.0) || !gv.is_finite();
+        if lit && black {
+            c.black_but_lit += 1;
+        }
+        if why.is_empty() {
+            c.bounded_pixels += 1;
+            let outside = (0..3).any(|k| {
+                let d = (ga[k] as f64 - ca[k] as f64).abs();
+                !(d <= ba[k].ec + ba[k].eg) && !(ga[k].to_bits() == ca[k].to_bits())
+            });
+            if outside {
+                c.outside_bound += 1;
+            }
+        } else {
+            let mut seen: Vec<String> = Vec::new();
+            for r in why {
+                let key = format!("{}: {} at {}:{}", if r.ambiguous { "ambiguous" } else { "out of domain" }, r.why, r.file, r.line);
+                if seen.contains(&key) {
+                    continue;
+                }
+                match reasons.iter_mut().find(|(k, _)| *k == key) {
+                    Some(e) => e.1 += 1,
+                    None => reasons.push((key.clone(), 1)),
+                }
+                seen.push(key);
+            }
+        }
+        for k in 0..3 {
+            if ga[k].is_finite() && ca[k].is_finite() {
+                gc[k].push(ulp_distance(ga[k], ca[k]) as f64);
+            }
+            if fa[k].is_finite() {
+                if ga[k].is_finite() {
+                    gf[k].push(ulps_from_reference(ga[k] as f64, fa[k]));
+                }
+                if ca[k].is_finite() {
+                    cf[k].push(ulps_from_reference(ca[k] as f64, fa[k]));
+                }
+            }
+        }
+        for k in 0..3 {
+            let d = (gpu.srgb[i][k] as i16 - srgb8(ca[k]) as i16).unsigned_abs() as u8;
+            c.gpu_cpu_max_8bit = c.gpu_cpu_max_8bit.max(d);
+        }
+    }
+    reasons.sort_by_key(|r| std::cmp::Reverse(r.1));
+    c.unbounded = reasons;
+    c.gpu_cpu = stats(gc);
+    c.gpu_f64 = stats(gf);
+    c.cpu_f64 = stats(cf);
+    c
+}
