@@ -57,7 +57,9 @@ fn parse(args: &[String]) -> Result<Args, String> {
                     v.parse::<u32>()
                         .ok()
                         .filter(|&v| (1..=4096).contains(&v))
-                        .ok_or_else(|| format!("--size `{s}`: sides must be whole numbers from 1 to 4096"))
+                        .ok_or_else(|| {
+                            format!("--size `{s}`: sides must be whole numbers from 1 to 4096")
+                        })
                 };
                 a.width = parse(w)?;
                 a.height = parse(h)?;
@@ -76,7 +78,8 @@ fn write_png(path: &Path, width: u32, height: u32, rgba: &[[u8; 4]]) -> Result<(
     enc.set_depth(png::BitDepth::Eight);
     enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
     let mut w = enc.write_header().map_err(|e| e.to_string())?;
-    w.write_image_data(bytemuck_flat(rgba)).map_err(|e| e.to_string())
+    w.write_image_data(bytemuck_flat(rgba))
+        .map_err(|e| e.to_string())
 }
 
 fn bytemuck_flat(rgba: &[[u8; 4]]) -> &[u8] {
@@ -99,7 +102,11 @@ fn diff_image(gpu: &Image, cpu: &[Vec3]) -> (Vec<[u8; 4]>, f32) {
             }
         })
         .collect();
-    let max = d.iter().copied().filter(|x| x.is_finite()).fold(0.0f32, f32::max);
+    let max = d
+        .iter()
+        .copied()
+        .filter(|x| x.is_finite())
+        .fold(0.0f32, f32::max);
     let img = d
         .iter()
         .map(|&x| {
@@ -138,7 +145,14 @@ fn num(x: f64) -> String {
     }
 }
 
-fn figures_json(c: &Comparison, wgsl_bytes: usize, gpu_ms: f64, cpu_ms: f64, adapter: &str, diff_scale: f32) -> String {
+fn figures_json(
+    c: &Comparison,
+    wgsl_bytes: usize,
+    gpu_ms: f64,
+    cpu_ms: f64,
+    adapter: &str,
+    diff_scale: f32,
+) -> String {
     let reasons: Vec<String> = c
         .unbounded
         .iter()
@@ -202,7 +216,14 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
     let (diff, scale) = diff_image(&gpu, &cpu.cpu);
     write_png(&dir.join("diff.png"), width, height, &diff)?;
     std::fs::write(dir.join("shader.wgsl"), &shading.wgsl).map_err(|e| e.to_string())?;
-    let json = figures_json(&c, shading.wgsl.len(), gpu.frame_ms, cpu.frame_ms, &ctx.describe(), scale);
+    let json = figures_json(
+        &c,
+        shading.wgsl.len(),
+        gpu.frame_ms,
+        cpu.frame_ms,
+        &ctx.describe(),
+        scale,
+    );
     std::fs::write(dir.join("figures.json"), json).map_err(|e| e.to_string())?;
     println!("{name} ({width}x{height}): {}", presets::description(name));
     for (k, l) in s.lights.iter().enumerate() {
@@ -212,7 +233,11 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
         "  pixels {} (surface), {} held to a derived bound, {} outside it",
         c.pixels, c.bounded_pixels, c.outside_bound
     );
-    for (pair, st) in [("GPU vs CPU", &c.gpu_cpu), ("GPU vs f64", &c.gpu_f64), ("CPU vs f64", &c.cpu_f64)] {
+    for (pair, st) in [
+        ("GPU vs CPU", &c.gpu_cpu),
+        ("GPU vs f64", &c.gpu_f64),
+        ("CPU vs f64", &c.cpu_f64),
+    ] {
         println!(
             "  {pair}: max ULP R {} G {} B {}, p99 {}",
             fmt(st.max_ulp[0]),

@@ -1047,3 +1047,24 @@ pub mod deep_blocks {
         { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { { x } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } } }
     }
 }
+
+/// A user's own shading model for the scene renderer: any function
+/// `fn(position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3`.
+#[light_model]
+pub mod user_shading {
+    use lighting_core::glam::Vec3;
+
+    pub const LAMP: Vec3 = Vec3::new(1.0, 3.0, 2.0);
+
+    /// A half-Lambert lamp with a Blinn highlight and inverse-square falloff.
+    pub fn shade(position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3 {
+        let to_lamp = LAMP - position;
+        let d2 = to_lamp.length_squared().max(1.0e-4);
+        let l = to_lamp.normalize_or_zero();
+        let v = (eye - position).normalize_or_zero();
+        let h = (l + v).normalize_or_zero();
+        let wrap = normal.dot(l) * 0.5 + 0.5;
+        let spec = normal.dot(h).max(0.0).powf(24.0);
+        (albedo * (wrap * wrap) + Vec3::splat(spec)) * (8.0 / d2)
+    }
+}

@@ -140,7 +140,11 @@ pub enum SceneError {
     /// source (constant below 1) and the scene did not ask for that.
     Amplifying { light: usize, gain: f32 },
     /// The material, the camera or an object has a bad `field`.
-    Other { part: String, field: &'static str, problem: String },
+    Other {
+        part: String,
+        field: &'static str,
+        problem: String,
+    },
     /// More lights than the device's bindings hold.
     TooManyLights { lights: usize, max: usize },
 }
@@ -148,7 +152,11 @@ pub enum SceneError {
 impl std::fmt::Display for SceneError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SceneError::Light { light, field, error } => {
+            SceneError::Light {
+                light,
+                field,
+                error,
+            } => {
                 write!(f, "light {light}: `{field}`: {error}")
             }
             SceneError::Amplifying { light, gain } => write!(
@@ -156,7 +164,11 @@ impl std::fmt::Display for SceneError {
                 "light {light}: `falloff`: the attenuation exceeds 1 near the light (up to {gain}x \
                  its colour); use a constant >= 1, a clamped falloff, or Scene::allow_amplifying"
             ),
-            SceneError::Other { part, field, problem } => write!(f, "{part}: `{field}`: {problem}"),
+            SceneError::Other {
+                part,
+                field,
+                problem,
+            } => write!(f, "{part}: `{field}`: {problem}"),
             SceneError::TooManyLights { lights, max } => write!(
                 f,
                 "the scene has {lights} lights; this device's storage binding holds at most {max}"
@@ -168,14 +180,22 @@ impl std::fmt::Display for SceneError {
 impl std::error::Error for SceneError {}
 
 fn light_err(light: usize, field: &'static str) -> impl Fn(LightError) -> SceneError {
-    move |error| SceneError::Light { light, field, error }
+    move |error| SceneError::Light {
+        light,
+        field,
+        error,
+    }
 }
 
 fn check_vec(light: usize, field: &'static str, v: Vec3) -> Result<(), SceneError> {
     if v.is_finite() {
         Ok(())
     } else {
-        let bad = v.to_array().into_iter().find(|c| !c.is_finite()).unwrap_or(f32::NAN);
+        let bad = v
+            .to_array()
+            .into_iter()
+            .find(|c| !c.is_finite())
+            .unwrap_or(f32::NAN);
         Err(SceneError::Light {
             light,
             field,
@@ -189,10 +209,16 @@ fn check_vec(light: usize, field: &'static str, v: Vec3) -> Result<(), SceneErro
 
 fn check_scalar(light: usize, field: &'static str, x: f32) -> Result<(), SceneError> {
     if !x.is_finite() {
-        return Err(light_err(light, field)(LightError::NonFinite { parameter: field, value: x }));
+        return Err(light_err(light, field)(LightError::NonFinite {
+            parameter: field,
+            value: x,
+        }));
     }
     if x < 0.0 {
-        return Err(light_err(light, field)(LightError::Negative { parameter: field, value: x }));
+        return Err(light_err(light, field)(LightError::Negative {
+            parameter: field,
+            value: x,
+        }));
     }
     Ok(())
 }
@@ -200,7 +226,9 @@ fn check_scalar(light: usize, field: &'static str, x: f32) -> Result<(), SceneEr
 fn check_direction(light: usize, field: &'static str, v: Vec3) -> Result<(), SceneError> {
     check_vec(light, field, v)?;
     if v.length_squared() == 0.0 {
-        return Err(light_err(light, field)(LightError::ZeroDirection { parameter: field }));
+        return Err(light_err(light, field)(LightError::ZeroDirection {
+            parameter: field,
+        }));
     }
     Ok(())
 }
@@ -208,7 +236,8 @@ fn check_direction(light: usize, field: &'static str, v: Vec3) -> Result<(), Sce
 fn check_falloff(light: usize, f: &Falloff, allow_amplifying: bool) -> Result<(), SceneError> {
     match f {
         Falloff::Lecture(a) | Falloff::Clamped(a) | Falloff::Horner(a) => {
-            Attenuation::new(a.constant, a.linear, a.quadratic).map_err(light_err(light, "falloff"))?;
+            Attenuation::new(a.constant, a.linear, a.quadratic)
+                .map_err(light_err(light, "falloff"))?;
             if let (Falloff::Lecture(_) | Falloff::Horner(_), Some(gain), false) =
                 (f, a.amplification(), allow_amplifying)
             {
@@ -220,9 +249,9 @@ fn check_falloff(light: usize, f: &Falloff, allow_amplifying: bool) -> Result<()
         | Falloff::GltfRange { range } => {
             check_scalar(light, "falloff.range", *range)?;
             if *range <= 0.0 {
-                return Err(light_err(light, "falloff.range")(LightError::RangeNotPositive {
-                    value: *range,
-                }));
+                return Err(light_err(light, "falloff.range")(
+                    LightError::RangeNotPositive { value: *range },
+                ));
             }
         }
     }
@@ -283,7 +312,9 @@ impl Scene {
             check_scalar(i, "ambient_intensity", l.ambient_intensity)?;
             check_scalar(i, "diffuse_intensity", l.diffuse_intensity)?;
             match &l.kind {
-                LightKind::Directional { direction } => check_direction(i, "direction", *direction)?,
+                LightKind::Directional { direction } => {
+                    check_direction(i, "direction", *direction)?
+                }
                 LightKind::Point { position, falloff } => {
                     check_vec(i, "position", *position)?;
                     check_falloff(i, falloff, allow_amplifying)?;
@@ -298,7 +329,10 @@ impl Scene {
                     check_direction(i, "direction", *direction)?;
                     check_falloff(i, falloff, allow_amplifying)?;
                     if let Edge::Hard(c) | Edge::LectureSoft(c) | Edge::StableSoft(c) = edge {
-                        if !(c.one_minus_cos > 0.0 && c.one_minus_cos.is_finite() && c.scale.is_finite()) {
+                        if !(c.one_minus_cos > 0.0
+                            && c.one_minus_cos.is_finite()
+                            && c.scale.is_finite())
+                        {
                             return Err(light_err(i, "edge")(LightError::CutoffOutOfRange {
                                 parameter: "cutoff",
                                 degrees: f64::NAN,
@@ -314,7 +348,11 @@ impl Scene {
             problem: problem.to_string(),
         };
         if !(material.specular_intensity.is_finite() && material.specular_intensity >= 0.0) {
-            return Err(other("material", "specular_intensity", "must be finite and >= 0"));
+            return Err(other(
+                "material",
+                "specular_intensity",
+                "must be finite and >= 0",
+            ));
         }
         if !(material.shininess.is_finite() && material.shininess > 0.0) {
             return Err(other("material", "shininess", "must be finite and > 0"));
@@ -327,7 +365,11 @@ impl Scene {
             return Err(other("camera", "target", "the target is at the eye"));
         }
         if (c.target - c.eye).cross(c.up).length_squared() == 0.0 {
-            return Err(other("camera", "up", "`up` is parallel to the view direction"));
+            return Err(other(
+                "camera",
+                "up",
+                "`up` is parallel to the view direction",
+            ));
         }
         if !(c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {
             return Err(other("camera", "fov_y_degrees", "must lie in (0, 180)"));
@@ -336,15 +378,26 @@ impl Scene {
             let part = format!("object {k}");
             let ok = match o {
                 Object::Floor { height, albedo } => height.is_finite() && albedo.is_finite(),
-                Object::Sphere { centre, radius, albedo } => {
+                Object::Sphere {
+                    centre,
+                    radius,
+                    albedo,
+                } => {
                     centre.is_finite() && radius.is_finite() && *radius > 0.0 && albedo.is_finite()
                 }
                 Object::Cuboid { min, max, albedo } => {
-                    min.is_finite() && max.is_finite() && min.cmplt(*max).all() && albedo.is_finite()
+                    min.is_finite()
+                        && max.is_finite()
+                        && min.cmplt(*max).all()
+                        && albedo.is_finite()
                 }
             };
             if !ok {
-                return Err(other(&part, "shape", "must be finite, with a positive size"));
+                return Err(other(
+                    &part,
+                    "shape",
+                    "must be finite, with a positive size",
+                ));
             }
         }
         Ok(Scene {

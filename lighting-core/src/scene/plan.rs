@@ -69,7 +69,10 @@ fn geometry_fns(g: Geometry) -> (&'static str, &'static str) {
 
 fn falloff_call(f: &Falloff, d: &str, w3: &str) -> (&'static str, String) {
     match f {
-        Falloff::Lecture(_) => ("attenuation", format!("attenuation({d}, {w3}.x, {w3}.y, {w3}.z)")),
+        Falloff::Lecture(_) => (
+            "attenuation",
+            format!("attenuation({d}, {w3}.x, {w3}.y, {w3}.z)"),
+        ),
         Falloff::Clamped(_) => (
             "attenuation_clamped",
             format!("attenuation_clamped({d}, {w3}.x, {w3}.y, {w3}.z)"),
@@ -188,9 +191,21 @@ pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
     for (k, l) in scene.lights.iter().enumerate() {
         let b = k * WORDS_PER_LIGHT;
         let w = |i: usize| format!("entry_lights[{}u]", b + i);
-        let ai = if l.terms.ambient { format!("{}.w", w(0)) } else { "0.0f".into() };
-        let di = if l.terms.diffuse { format!("{}.w", w(1)) } else { "0.0f".into() };
-        let mat = if l.terms.specular { "mat" } else { "mat_nospec" };
+        let ai = if l.terms.ambient {
+            format!("{}.w", w(0))
+        } else {
+            "0.0f".into()
+        };
+        let di = if l.terms.diffuse {
+            format!("{}.w", w(1))
+        } else {
+            "0.0f".into()
+        };
+        let mat = if l.terms.specular {
+            "mat"
+        } else {
+            "mat_nospec"
+        };
         let to_eye = format!("to_eye_{}", geom_tag(l.geometry));
         let (distf, dirf) = geometry_fns(l.geometry);
         body.push_str(&format!("    // light {k}: {}\n", describe_light(l)));
@@ -216,7 +231,8 @@ pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
             }
             LightKind::Spot { falloff, edge, .. } => {
                 used.extend([distf, dirf, "scene_light"]);
-                let (ef, ecall) = edge_call(edge, &format!("ray_{k}"), &format!("{}.xyz", w(2)), &w(4));
+                let (ef, ecall) =
+                    edge_call(edge, &format!("ray_{k}"), &format!("{}.xyz", w(2)), &w(4));
                 used.extend(ef.iter().copied());
                 let (ff, fcall) = falloff_call(falloff, &format!("d_{k}"), &w(3));
                 used.push(ff);
@@ -261,7 +277,11 @@ pub fn describe_light(l: &Light) -> String {
     let kind = match &l.kind {
         LightKind::Directional { .. } => "directional".to_string(),
         LightKind::Point { falloff: f, .. } => format!("point, {}", falloff(f)),
-        LightKind::Spot { falloff: f, edge: e, .. } => format!("spot, {}, {}", falloff(f), edge(e)),
+        LightKind::Spot {
+            falloff: f,
+            edge: e,
+            ..
+        } => format!("spot, {}, {}", falloff(f), edge(e)),
     };
     let t = l.terms;
     format!(

@@ -143,9 +143,12 @@ pub fn default_scene() -> Scene {
                 position: Vec3::new(-3.5, 4.0, -1.5),
                 direction: Vec3::new(0.6, -1.0, 0.3).normalize(),
                 falloff: Falloff::GltfRange { range: 12.0 },
-                edge: Edge::SmoothCone(
-                    SmoothCone::from_degrees(10.0, 20.0).unwrap_or(SmoothCone { scale: 1.0, offset: 0.0 }),
-                ),
+                edge: Edge::SmoothCone(SmoothCone::from_degrees(10.0, 20.0).unwrap_or(
+                    SmoothCone {
+                        scale: 1.0,
+                        offset: 0.0,
+                    },
+                )),
             },
             Vec3::new(6.0, 2.0, 8.0),
             Geometry::Stable,
@@ -196,7 +199,11 @@ pub fn by_name(name: &str, width: u32, height: u32) -> Option<Scene> {
         fov_y_degrees: 30.0,
     };
     let (camera, lights) = if name.starts_with("spot-") {
-        let deg = if name.starts_with("spot-0.5deg") { 0.5 } else { 0.05 };
+        let deg = if name.starts_with("spot-0.5deg") {
+            0.5
+        } else {
+            0.05
+        };
         let (g, f) = formulas(stable, att(1.0, 0.0, 0.0));
         let spot = light(
             LightKind::Spot {

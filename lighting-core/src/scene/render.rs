@@ -21,7 +21,11 @@ pub enum RenderError {
     /// The shader did not validate (naga, at run time, before wgpu sees it).
     Shader(String),
     /// A width or height of zero, or larger than the device's textures.
-    Size { width: u32, height: u32, max: u32 },
+    Size {
+        width: u32,
+        height: u32,
+        max: u32,
+    },
 }
 
 impl std::fmt::Display for RenderError {
@@ -177,7 +181,11 @@ const TIMED_FRAMES: usize = 5;
 /// Renders the G-buffer with `shading`'s shader through a wgpu render
 /// pipeline on `ctx`'s device, to a float target and an sRGB target, and
 /// reads both back.
-pub fn render_gpu(ctx: &GpuContext, shading: &Shading<'_>, g: &GBuffer) -> Result<Image, RenderError> {
+pub fn render_gpu(
+    ctx: &GpuContext,
+    shading: &Shading<'_>,
+    g: &GBuffer,
+) -> Result<Image, RenderError> {
     let device = ctx.device();
     let max = device.limits().max_texture_dimension_2d;
     if g.width == 0 || g.height == 0 || g.width > max || g.height > max {
@@ -224,7 +232,11 @@ pub fn render_gpu(ctx: &GpuContext, shading: &Shading<'_>, g: &GBuffer) -> Resul
     let ro = wgpu::BufferBindingType::Storage { read_only: true };
     let group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("scene bindings"),
-        entries: &[entry(0, ro), entry(1, ro), entry(2, wgpu::BufferBindingType::Uniform)],
+        entries: &[
+            entry(0, ro),
+            entry(1, ro),
+            entry(2, wgpu::BufferBindingType::Uniform),
+        ],
     });
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("scene"),
@@ -272,7 +284,12 @@ pub fn render_gpu(ctx: &GpuContext, shading: &Shading<'_>, g: &GBuffer) -> Resul
     let e = shading.eye;
     let frame_words: [[f32; 4]; 2] = [
         [e.x, e.y, e.z, shading.material.shininess],
-        [shading.material.specular_intensity, g.width as f32, g.height as f32, 0.0],
+        [
+            shading.material.specular_intensity,
+            g.width as f32,
+            g.height as f32,
+            0.0,
+        ],
     ];
     let frame = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("frame"),
@@ -391,7 +408,8 @@ fn read_texture(
 ) -> Result<Vec<u8>, GpuError> {
     let device = ctx.device();
     let row = size.width * texel_bytes;
-    let padded = row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let padded =
+        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("texture readback"),
         size: (padded * size.height) as u64,
@@ -462,12 +480,17 @@ fn rows_in_parallel<T: Send + Clone>(
     f: &(dyn Fn(&Texel) -> T + Sync),
     progress: &(dyn Fn(usize) + Sync),
 ) -> Vec<T> {
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).max(1);
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .max(1);
     let w = g.width as usize;
     let rows_per = (g.height as usize).div_ceil(threads).max(1);
     let mut out = vec![background.clone(); g.texels.len()];
     std::thread::scope(|s| {
-        for (chunk, texels) in out.chunks_mut(rows_per * w).zip(g.texels.chunks(rows_per * w)) {
+        for (chunk, texels) in out
+            .chunks_mut(rows_per * w)
+            .zip(g.texels.chunks(rows_per * w))
+        {
             let bg = background.clone();
             s.spawn(move || {
                 for (row, (o, t)) in chunk.chunks_mut(w).zip(texels.chunks(w)).enumerate() {
@@ -576,7 +599,11 @@ pub struct Comparison {
 /// The 8-bit sRGB encoding of a linear value in [0, 1] (what the sRGB
 /// render target stores), for CPU images.
 pub fn srgb8(linear: f32) -> u8 {
-    let x = if linear.is_nan() { 0.0 } else { linear.clamp(0.0, 1.0) };
+    let x = if linear.is_nan() {
+        0.0
+    } else {
+        linear.clamp(0.0, 1.0)
+    };
     let s = if x <= 0.003_130_8 {
         12.92 * x
     } else {
@@ -635,7 +662,17 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         } else {
             let mut seen: Vec<String> = Vec::new();
             for r in why {
-                let key = format!("{}: {} at {}:{}", if r.ambiguous { "ambiguous" } else { "out of domain" }, r.why, r.file, r.line);
+                let key = format!(
+                    "{}: {} at {}:{}",
+                    if r.ambiguous {
+                        "ambiguous"
+                    } else {
+                        "out of domain"
+                    },
+                    r.why,
+                    r.file,
+                    r.line
+                );
                 if seen.contains(&key) {
                     continue;
                 }

@@ -1,0 +1,288 @@
+//! Scenes rendered on the GPU (a real render pipeline on the adapter
+//! present) and on the CPU, against the f64 twin: every preset, the bounds,
+//! the stable presets' freedom from lost light, a user's own model, and a
+//! typed error for every kind of bad scene.
+
+use lighting_core::glam::Vec3;
+use lighting_core::gpu::{test_context, GpuContext, GpuOptions};
+use lighting_core::scene::{
+    self, presets, Edge, Falloff, GBuffer, Geometry, Light, LightKind, RenderError, Scene,
+    SceneError, Shading, Terms,
+};
+use lighting_core::{Attenuation, LightError, SpotCone};
+
+fn gpu() -> Option<GpuContext> {
+    test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
+}
+
+const W: u32 = 64;
+const H: u32 = 48;
+
+fn render(ctx: &GpuContext, s: &Scene) -> scene::Comparison {
+    let g = GBuffer::of(s, W, H);
+    let shading = Shading::of_scene(s).unwrap();
+    scene::validate_wgsl(&shading.wgsl).unwrap();
+    let gpu = scene::render_gpu(ctx, &shading, &g).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    scene::compare(&g, &gpu, &cpu)
+}
+
+#[test]
+fn every_preset_renders_and_every_bounded_pixel_is_within_its_bound() {
+    let Some(ctx) = gpu() else { return };
+    for name in presets::NAMES {
+        let s = presets::by_name(name, W, H).unwrap_or_else(|| panic!("preset {name}"));
+        let c = render(&ctx, &s);
+        assert_eq!(
+            c.pixels,
+            (W * H) as usize,
+            "{name}: the floor fills the view"
+        );
+        assert_eq!(c.outside_bound, 0, "{name}: {c:?}");
+        if name == "default" {
+            assert!(
+                c.bounded_pixels * 10 >= c.pixels * 9,
+                "default: only {} of {} pixels bounded: {:?}",
+                c.bounded_pixels,
+                c.pixels,
+                c.unbounded
+            );
+        }
+        if name.ends_with("-stable") {
+            assert_eq!(c.non_finite, [0, 0, 0], "{name}");
+            assert_eq!(c.black_but_lit, 0, "{name}: light lost where f64 is lit");
+        }
+    }
+}
+
+#[test]
+fn the_lecture_spot_at_a_twentieth_of_a_degree_is_ill_conditioned_and_the_stable_one_is_not() {
+    let Some(ctx) = gpu() else { return };
+    let lecture = render(
+        &ctx,
+        &presets::by_name("spot-0.05deg-lecture", W, H).unwrap(),
+    );
+    let stable = render(
+        &ctx,
+        &presets::by_name("spot-0.05deg-stable", W, H).unwrap(),
+    );
+    // The stable edge holds every pixel to its bound; the lecture's leaves
+    // the pixels of the spot to chance (reported, not bounded).
+    assert_eq!(stable.bounded_pixels, stable.pixels, "{stable:?}");
+    assert!(lecture.bounded_pixels < lecture.pixels, "{lecture:?}");
+    assert!(
+        lecture.cpu_f64.max() > 1000.0 * stable.cpu_f64.max().max(1.0),
+        "{lecture:?} {stable:?}"
+    );
+}
+
+#[test]
+fn a_user_model_renders_through_the_same_pipeline() {
+    use lighting_tests::user_shading as u;
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, W, H);
+    let shading = Shading::of_model(u::WGSL, u::kernels::shade, s.camera.eye);
+    scene::validate_wgsl(&shading.wgsl).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    let centre = (H / 2 * W + W / 2) as usize;
+    let t = g.texels[centre].unwrap();
+    assert_eq!(
+        cpu.cpu[centre],
+        u::shade(t.position, t.normal, t.albedo, s.camera.eye)
+    );
+    let Some(ctx) = gpu() else { return };
+    let gpu = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    let c = scene::compare(&g, &gpu, &cpu);
+    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.bounded_pixels > 0, "{c:?}");
+    assert!(
+        gpu.linear.iter().any(|p| p.max_element() > 0.01),
+        "the image is lit"
+    );
+}
+
+#[test]
+fn the_specialised_shader_holds_only_what_the_scene_uses_and_is_the_same_twice() {
+    let s = presets::by_name("far-light-stable", W, H).unwrap();
+    let a = Shading::of_scene(&s).unwrap().wgsl;
+    let b = Shading::of_scene(&s).unwrap().wgsl;
+    assert_eq!(a, b);
+    let module = scene::validate_wgsl(&a).unwrap();
+    let fns: Vec<String> = module
+        .functions
+        .iter()
+        .filter_map(|(_, f)| f.name.clone())
+        .collect();
+    for absent in [
+        "spot_light",
+        "smooth_cone",
+        "stable_spot_edge",
+        "attenuation",
+        "point_light",
+    ] {
+        assert!(!fns.iter().any(|f| f == absent), "{absent} in {fns:?}");
+    }
+    for present in [
+        "attenuation_horner",
+        "stable_distance",
+        "scene_light",
+        "scene_directional",
+    ] {
+        assert!(
+            fns.iter().any(|f| f == present),
+            "{present} missing from {fns:?}"
+        );
+    }
+}
+
+fn base() -> Scene {
+    presets::default_scene()
+}
+
+fn point(position: Vec3, falloff: Falloff) -> Light {
+    Light {
+        kind: LightKind::Point { position, falloff },
+        colour: Vec3::ONE,
+        ambient_intensity: 0.1,
+        diffuse_intensity: 1.0,
+        terms: Terms::ALL,
+        geometry: Geometry::Stable,
+    }
+}
+
+fn build(lights: Vec<Light>) -> Result<Scene, SceneError> {
+    let b = base();
+    Scene::new("bad", lights, b.material, b.camera, b.objects)
+}
+
+#[test]
+fn a_nan_position_names_the_light_and_the_field() {
+    let ok = point(Vec3::ONE, Falloff::Linear { range: 5.0 });
+    let bad = point(
+        Vec3::new(0.0, f32::NAN, 0.0),
+        Falloff::Linear { range: 5.0 },
+    );
+    match build(vec![ok, bad]) {
+        Err(SceneError::Light {
+            light: 1,
+            field: "position",
+            error: LightError::NonFinite { .. },
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_infinite_colour_is_a_typed_error() {
+    let mut l = point(Vec3::ONE, Falloff::Linear { range: 5.0 });
+    l.colour = Vec3::new(1.0, f32::INFINITY, 0.0);
+    assert!(matches!(
+        build(vec![l]),
+        Err(SceneError::Light {
+            light: 0,
+            field: "colour",
+            ..
+        })
+    ));
+}
+
+#[test]
+fn a_zero_length_direction_is_a_typed_error() {
+    let l = Light {
+        kind: LightKind::Directional {
+            direction: Vec3::ZERO,
+        },
+        ..point(Vec3::ONE, Falloff::Linear { range: 1.0 })
+    };
+    match build(vec![l]) {
+        Err(SceneError::Light {
+            light: 0,
+            field: "direction",
+            error: LightError::ZeroDirection { .. },
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_cutoff_outside_zero_to_ninety_degrees_is_a_typed_error() {
+    assert!(matches!(
+        SpotCone::from_degrees(0.0),
+        Err(LightError::CutoffOutOfRange { .. })
+    ));
+    assert!(matches!(
+        SpotCone::from_degrees(90.5),
+        Err(LightError::CutoffOutOfRange { .. })
+    ));
+    // A cone built by hand with no opening is refused by the scene too.
+    let closed = SpotCone {
+        cos_cutoff: 1.0,
+        one_minus_cos: 0.0,
+        scale: f32::INFINITY,
+        offset: 0.0,
+    };
+    let l = Light {
+        kind: LightKind::Spot {
+            position: Vec3::Y,
+            direction: Vec3::NEG_Y,
+            falloff: Falloff::Linear { range: 5.0 },
+            edge: Edge::StableSoft(closed),
+        },
+        ..point(Vec3::ONE, Falloff::Linear { range: 1.0 })
+    };
+    match build(vec![l]) {
+        Err(SceneError::Light {
+            light: 0,
+            field: "edge",
+            error: LightError::CutoffOutOfRange { .. },
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_amplifying_attenuation_is_refused_unless_asked_for() {
+    let a = Attenuation::new(0.25, 0.1, 0.1).unwrap();
+    let l = point(Vec3::ONE, Falloff::Lecture(a));
+    match build(vec![l]) {
+        Err(SceneError::Amplifying { light: 0, gain }) => assert_eq!(gain, 4.0),
+        other => panic!("{other:?}"),
+    }
+    let b = base();
+    assert!(
+        Scene::allow_amplifying("ok", vec![l], b.material, b.camera, b.objects.clone()).is_ok()
+    );
+    // Clamped, it cannot amplify.
+    assert!(build(vec![point(Vec3::ONE, Falloff::Clamped(a))]).is_ok());
+}
+
+#[test]
+fn more_lights_than_the_device_binds_is_a_typed_error_before_any_dispatch() {
+    if gpu().is_none() {
+        return;
+    }
+    // 1 KiB storage bindings hold 12 lights of 80 bytes.
+    let ctx = GpuContext::with_options(GpuOptions {
+        max_storage_binding_bytes: Some(1024),
+        ..GpuOptions::default()
+    })
+    .unwrap();
+    let lights: Vec<Light> = (0..13)
+        .map(|i| {
+            point(
+                Vec3::new(i as f32, 2.0, 0.0),
+                Falloff::Linear { range: 4.0 },
+            )
+        })
+        .collect();
+    let s = build(lights).unwrap();
+    let g = GBuffer::of(&s, 8, 8);
+    let shading = Shading::of_scene(&s).unwrap();
+    match scene::render_gpu(&ctx, &shading, &g) {
+        Err(RenderError::Scene(SceneError::TooManyLights {
+            lights: 13,
+            max: 12,
+        })) => {}
+        other => panic!("{other:?}"),
+    }
+}
