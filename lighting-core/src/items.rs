@@ -15,6 +15,8 @@ pub enum ItemKind {
 /// One item of a light model: its WGSL text and what it depends on.
 #[derive(Clone, Copy, Debug)]
 pub struct Item {
+    /// The light-model module it belongs to (its Rust name, e.g. `light`).
+    pub module: &'static str,
     /// The Rust name (helpers: their WGSL name).
     pub name: &'static str,
     /// The WGSL name (differs from `name` only for WGSL reserved words).

@@ -39,12 +39,16 @@ pub use wgpu;
 
 pub mod bound;
 pub mod buffers;
+mod compose;
 pub mod domains;
 pub mod gpu;
 mod items;
 mod lights;
 mod model;
+#[cfg(feature = "naga_oil")]
+pub mod naga_oil;
 pub mod parity;
+pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
 mod value;
 

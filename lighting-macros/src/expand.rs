@@ -642,7 +642,9 @@ fn emit(
     let (wgsl, table, kernels) = match g {
         Some(g) => {
             let wgsl = &g.wgsl;
+            let module_name = ident.unraw().to_string();
             let entries = g.items.iter().map(|i| {
+                let module_name = &module_name;
                 let name = &i.name;
                 let wname = &i.wgsl_name;
                 let kind = format_ident!("{}", i.kind);
@@ -650,6 +652,7 @@ fn emit(
                 let deps = &i.deps;
                 quote! {
                     ::lighting_core::Item {
+                        module: #module_name,
                         name: #name,
                         wgsl_name: #wname,
                         kind: ::lighting_core::ItemKind::#kind,

@@ -1068,3 +1068,45 @@ pub mod user_shading {
         (albedo * (wrap * wrap) + Vec3::splat(spec)) * (8.0 / d2)
     }
 }
+
+/// A user model whose struct shares its name with lighting-core's.
+#[light_model]
+pub mod user_lights {
+    use lighting_core::glam::Vec3;
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct PointLight {
+        pub position: Vec3,
+        pub power: f32,
+    }
+
+    pub fn intensity_at(l: PointLight, p: Vec3) -> f32 {
+        l.power / (l.position - p).length_squared().max(1.0e-4)
+    }
+
+    pub fn round_power(l: PointLight) -> f32 {
+        l.power.round()
+    }
+}
+
+/// Two models of the same module name with different items of the same
+/// name: a real conflict for `compose`.
+pub mod conflict_a {
+    use lighting_core::light_model;
+    #[light_model]
+    pub mod m {
+        pub fn k(x: f32) -> f32 {
+            x * 2.0
+        }
+    }
+}
+
+pub mod conflict_b {
+    use lighting_core::light_model;
+    #[light_model]
+    pub mod m {
+        pub fn k(x: f32) -> f32 {
+            x * 3.0
+        }
+    }
+}

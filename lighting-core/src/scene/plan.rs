@@ -323,6 +323,8 @@ pub(crate) fn model_wgsl(model_wgsl: &str, wgsl_name: &str) -> String {
 /// the world of one twin of the model (f32, f64 or the error bounds).
 macro_rules! scene_eval {
     ($name:ident, $($m:ident)::+, $V:ty, $s:expr, $v:expr) => {
+        // `total = total + x`, as the shader writes it.
+        #[allow(clippy::assign_op_pattern)]
         pub(crate) fn $name(
             scene: &Scene,
             words: &[[f32; 4]],

@@ -654,7 +654,9 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
             c.bounded_pixels += 1;
             let outside = (0..3).any(|k| {
                 let d = (ga[k] as f64 - ca[k] as f64).abs();
-                !(d <= ba[k].ec + ba[k].eg) && !(ga[k].to_bits() == ca[k].to_bits())
+                // NaN differences are outside too (a bounded pixel has none).
+                let inside = d <= ba[k].ec + ba[k].eg;
+                !inside && ga[k].to_bits() != ca[k].to_bits()
             });
             if outside {
                 c.outside_bound += 1;
@@ -696,8 +698,8 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
                 }
             }
         }
-        for k in 0..3 {
-            let d = (gpu.srgb[i][k] as i16 - srgb8(ca[k]) as i16).unsigned_abs() as u8;
+        for (g8, cv) in gpu.srgb[i].iter().zip(ca) {
+            let d = (*g8 as i16 - srgb8(cv) as i16).unsigned_abs() as u8;
             c.gpu_cpu_max_8bit = c.gpu_cpu_max_8bit.max(d);
         }
     }

@@ -1,0 +1,274 @@
+//! Composing selections of several light models into one WGSL source.
+//!
+//! Each selection is an item table and root names; each brings its roots and
+//! exactly their dependencies, once. Items of different models that share a
+//! WGSL name are resolved predictably:
+//!
+//! - identical declarations (the same helper, the same struct written the
+//!   same way) are emitted once;
+//! - different declarations are all renamed to `{module}_{name}` (for
+//!   example `light_PointLight` and `mine_PointLight`), in their own text and
+//!   in every selected item of their model that refers to them;
+//! - a name that two different declarations would still share after that
+//!   (two models of the same module name) is [`ComposeError::Conflict`].
+//!
+//! [`compose_with_names`] also returns the mapping, so callers know what to
+//! call. The result is validated by naga.
+
+use crate::items::{find, Item};
+
+/// Why models could not be composed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ComposeError {
+    /// A root name is not in its table.
+    NotFound { module: String, name: String },
+    /// Two different items would have the same WGSL name.
+    Conflict {
+        name: String,
+        first: String,
+        second: String,
+    },
+    /// The composed WGSL does not validate.
+    Invalid(String),
+}
+
+impl std::fmt::Display for ComposeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ComposeError::NotFound { module, name } => {
+                write!(f, "light model `{module}` has no item named `{name}`")
+            }
+            ComposeError::Conflict {
+                name,
+                first,
+                second,
+            } => write!(
+                f,
+                "`{first}` and `{second}` are different items that both need the WGSL name `{name}`"
+            ),
+            ComposeError::Invalid(m) => write!(f, "the composed WGSL does not validate: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for ComposeError {}
+
+/// Where an item ended up in the composed source.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ComposedName {
+    pub module: &'static str,
+    /// The Rust name (helpers: their WGSL name).
+    pub name: &'static str,
+    /// Its WGSL name in the model's own WGSL.
+    pub wgsl_name: &'static str,
+    /// Its WGSL name in the composed source.
+    pub composed: String,
+}
+
+/// One WGSL source holding each selection with its dependencies, once,
+/// naga-validated. See the [module docs](self) for how shared names resolve.
+///
+/// ```
+/// use lighting_core::{compose, light, light_model};
+/// #[light_model]
+/// mod mine {
+///     use lighting_core::glam::Vec3;
+///     #[derive(Clone, Copy, Debug)]
+///     pub struct PointLight { pub position: Vec3, pub power: f32 }
+///     pub fn reach(l: PointLight) -> f32 { l.power.sqrt() }
+/// }
+/// let wgsl = compose(&[
+///     (light::ITEMS, &["spot_light_stable"][..]),
+///     (mine::ITEMS, &["reach"][..]),
+/// ])
+/// .unwrap();
+/// assert!(wgsl.contains("struct light_PointLight") && wgsl.contains("struct mine_PointLight"));
+/// assert!(wgsl.contains("fn reach(l: mine_PointLight)"));
+/// ```
+pub fn compose(selections: &[(&'static [Item], &[&str])]) -> Result<String, ComposeError> {
+    compose_with_names(selections).map(|(wgsl, _)| wgsl)
+}
+
+/// As [`compose`], with the name every selected item has in the result.
+pub fn compose_with_names(
+    selections: &[(&'static [Item], &[&str])],
+) -> Result<(String, Vec<ComposedName>), ComposeError> {
+    // The selected items of each table, in table order.
+    let mut chosen: Vec<(usize, &'static Item)> = Vec::new();
+    for (t, (items, roots)) in selections.iter().enumerate() {
+        let mut keep = vec![false; items.len()];
+        let mut stack: Vec<&str> = Vec::new();
+        for r in *roots {
+            let Some(root) = find(items, r) else {
+                return Err(ComposeError::NotFound {
+                    module: items.first().map_or("?", |i| i.module).to_string(),
+                    name: r.to_string(),
+                });
+            };
+            stack.push(root.wgsl_name);
+        }
+        while let Some(n) = stack.pop() {
+            if let Some(i) = items.iter().position(|x| x.wgsl_name == n) {
+                if !keep[i] {
+                    keep[i] = true;
+                    stack.extend(items[i].deps.iter().copied());
+                }
+            }
+        }
+        chosen.extend(
+            items
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| keep[*i])
+                .map(|(_, it)| (t, it)),
+        );
+    }
+    // Names shared by different declarations get module-qualified names.
+    let mut renamed: Vec<(usize, &'static str, String)> = Vec::new();
+    for (k, (t, a)) in chosen.iter().enumerate() {
+        let clash = chosen
+            .iter()
+            .enumerate()
+            .any(|(j, (u, b))| j != k && u != t && b.wgsl_name == a.wgsl_name && b.wgsl != a.wgsl);
+        if clash {
+            renamed.push((*t, a.wgsl_name, format!("{}_{}", a.module, a.wgsl_name)));
+        }
+    }
+    let new_name = |t: usize, n: &str| -> Option<&str> {
+        renamed
+            .iter()
+            .find(|(u, m, _)| *u == t && *m == n)
+            .map(|(_, _, q)| q.as_str())
+    };
+    let mut out = String::from("// Composed light models.\n");
+    let mut emitted: Vec<(String, &'static Item)> = Vec::new();
+    let mut names = Vec::new();
+    for (t, item) in &chosen {
+        let composed = new_name(*t, item.wgsl_name)
+            .unwrap_or(item.wgsl_name)
+            .to_string();
+        let text = rename_idents(item.wgsl, &|id| new_name(*t, id).map(str::to_string));
+        names.push(ComposedName {
+            module: item.module,
+            name: item.name,
+            wgsl_name: item.wgsl_name,
+            composed: composed.clone(),
+        });
+        match emitted.iter().find(|(n, _)| *n == composed) {
+            Some((_, other)) if other.wgsl == item.wgsl => continue,
+            Some((_, other)) => {
+                return Err(ComposeError::Conflict {
+                    name: composed,
+                    first: format!("{}::{}", other.module, other.name),
+                    second: format!("{}::{}", item.module, item.name),
+                })
+            }
+            None => {}
+        }
+        emitted.push((composed, item));
+        out.push('\n');
+        out.push_str(&text);
+    }
+    let module = naga::front::wgsl::parse_str(&out)
+        .map_err(|e| ComposeError::Invalid(e.emit_to_string(&out)))?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .map_err(|e| ComposeError::Invalid(e.emit_to_string(&out)))?;
+    Ok((out, names))
+}
+
+/// Rewrites the identifiers `rename` maps, in WGSL text the macro wrote:
+/// comments are left alone, and so are member names (after `.`, and the
+/// `name:` declarations inside a struct body), which are not module names.
+pub(crate) fn rename_idents(text: &str, rename: &dyn Fn(&str) -> Option<String>) -> String {
+    let b = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    let mut in_struct = false;
+    let mut depth = 0usize;
+    let mut struct_depth = 0usize;
+    let mut prev_significant = b' ';
+    let mut last_word = String::new();
+    while i < b.len() {
+        let c = b[i];
+        if c == b'/' && b.get(i + 1) == Some(&b'/') {
+            let end = text[i..].find('\n').map_or(b.len(), |e| i + e);
+            out.push_str(&text[i..end]);
+            i = end;
+            continue;
+        }
+        if c.is_ascii_alphabetic() || c == b'_' || c >= 0x80 {
+            let start = i;
+            while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_' || b[i] >= 0x80) {
+                i += 1;
+            }
+            let word = &text[start..i];
+            let rest = text[i..].trim_start();
+            let member_decl = in_struct
+                && depth == struct_depth + 1
+                && rest.starts_with(':')
+                && !rest.starts_with("::");
+            let member_use = prev_significant == b'.';
+            match rename(word) {
+                Some(n) if !member_decl && !member_use => out.push_str(&n),
+                _ => out.push_str(word),
+            }
+            last_word = word.to_string();
+            prev_significant = b'a';
+            continue;
+        }
+        match c {
+            b'{' => {
+                if last_word_is_struct_name(&out, &last_word) {
+                    in_struct = true;
+                    struct_depth = depth;
+                }
+                depth += 1;
+            }
+            b'}' => {
+                depth = depth.saturating_sub(1);
+                if in_struct && depth == struct_depth {
+                    in_struct = false;
+                }
+            }
+            _ => {}
+        }
+        if !c.is_ascii_whitespace() {
+            prev_significant = c;
+        }
+        out.push(c as char);
+        i += 1;
+    }
+    out
+}
+
+/// Whether the text written so far ends with `struct NAME` (before `{`).
+fn last_word_is_struct_name(out: &str, _last: &str) -> bool {
+    let t = out.trim_end();
+    let mut words = t
+        .rsplit(|c: char| c.is_whitespace())
+        .filter(|w| !w.is_empty());
+    let _name = words.next();
+    words.next() == Some("struct")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rename_idents;
+
+    #[test]
+    fn renames_module_names_but_not_members_or_comments() {
+        let text = "// PointLight in a comment\nstruct PointLight {\n    PointLight: f32,\n    b: vec3<f32>,\n}\nfn f(l: PointLight) -> f32 {\n    let PointLight_2 = 1.0f;\n    return l.PointLight + PointLight_2;\n}\n";
+        let r = rename_idents(text, &|n| {
+            (n == "PointLight").then(|| "m_PointLight".to_string())
+        });
+        assert!(r.contains("// PointLight in a comment"), "{r}");
+        assert!(r.contains("struct m_PointLight {"), "{r}");
+        assert!(r.contains("    PointLight: f32,"), "{r}");
+        assert!(r.contains("fn f(l: m_PointLight)"), "{r}");
+        assert!(r.contains("l.PointLight + PointLight_2"), "{r}");
+    }
+}

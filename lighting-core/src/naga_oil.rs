@@ -1,0 +1,69 @@
+//! A light model as a composable module for naga_oil's `Composer` (the
+//! shader composer Bevy uses), so a shader can `#import` its items:
+//!
+//! ```
+//! use lighting_core::{light, naga_oil::descriptor};
+//! use naga_oil::compose::{Composer, NagaModuleDescriptor};
+//! let mut composer = Composer::default();
+//! composer.add_composable_module(descriptor(light::ITEMS, "lighting::light")).unwrap();
+//! let shader = "
+//! #import lighting::light::{spot_fade_stable, attenuation_horner, stable_direction, SpotLight}
+//! @group(0) @binding(0) var<uniform> spot: SpotLight;
+//! @fragment
+//! fn main(@location(0) p: vec3<f32>) -> @location(0) vec4<f32> {
+//!     let ray = stable_direction(p, spot.point.position);
+//!     let d = distance(spot.point.position, p);
+//!     let a = attenuation_horner(d, spot.point.constant, spot.point.linear, spot.point.quadratic);
+//!     let f = spot_fade_stable(ray, spot.direction, spot.fade_scale);
+//!     return vec4<f32>(spot.point.colour * (a * f), 1.0);
+//! }";
+//! let module = composer
+//!     .make_naga_module(NagaModuleDescriptor { source: shader, file_path: "shade.wgsl", ..Default::default() })
+//!     .unwrap();
+//! assert!(module.functions.iter().any(|(_, f)| f.name.as_deref().is_some_and(|n| n.contains("spot_fade_stable"))));
+//! ```
+//!
+//! A limitation of naga_oil 0.23, not of the model: it writes each imported
+//! module's header back with naga's WGSL writer, which drops `@align` and
+//! `@size`. A struct whose layout attributes change its natural WGSL layout
+//! (`Material`: two `f32` padded to 16 bytes for uniform arrays) then has a
+//! different type in the header than in the module's functions, and naga
+//! rejects passing one as the other. Structs whose attributes only restate
+//! their natural layout (`PointLight`, `SpotLight`, `DirectionalLight`:
+//! they hold `vec3`s) import and pass as values; for the others, import the
+//! functions and pass fields.
+
+use std::sync::Mutex;
+
+pub use naga_oil as upstream;
+use naga_oil::compose::{ComposableModuleDescriptor, ShaderLanguage};
+
+use crate::Item;
+
+/// Texts made for `'static` descriptors, one per table and name (a table's
+/// text is made once, however often it is asked for).
+static SOURCES: Mutex<Vec<(usize, String, &'static str, &'static str)>> = Mutex::new(Vec::new());
+
+/// The model's items (all of them, in table order) as a naga_oil module
+/// named `name`, whose items a shader imports with `#import name::{..}`.
+pub fn descriptor(items: &'static [Item], name: &str) -> ComposableModuleDescriptor<'static> {
+    let key = items.as_ptr() as usize;
+    let mut cache = SOURCES.lock().unwrap_or_else(|p| p.into_inner());
+    let (source, path) = match cache.iter().find(|(k, n, _, _)| *k == key && n == name) {
+        Some((_, _, s, p)) => (*s, *p),
+        None => {
+            let text: String = items.iter().map(|i| i.wgsl).collect::<Vec<_>>().join("\n");
+            let source: &'static str = Box::leak(text.into_boxed_str());
+            let path: &'static str = Box::leak(format!("{name}.wgsl").into_boxed_str());
+            cache.push((key, name.to_string(), source, path));
+            (source, path)
+        }
+    };
+    ComposableModuleDescriptor {
+        source,
+        file_path: path,
+        language: ShaderLanguage::Wgsl,
+        as_name: Some(name.to_string()),
+        ..Default::default()
+    }
+}
