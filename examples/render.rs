@@ -196,6 +196,10 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
     let g = GBuffer::of(&s, width, height);
     let shading = Shading::of_scene(&s).map_err(|e| e.to_string())?;
     let gpu = scene::render_gpu(ctx, &shading, &g).map_err(|e| e.to_string())?;
+    // The general (über) shader of the same scene, for comparison.
+    let general = Shading::general(&s).map_err(|e| e.to_string())?;
+    let uber = scene::render_gpu(ctx, &general, &g).map_err(|e| e.to_string())?;
+    let (uber_ulps, uber_differ) = scene::image_ulps(&gpu, &uber);
     let bar = ProgressBar::new(3 * height as u64);
     bar.set_style(
         ProgressStyle::with_template("  CPU {bar:30} {pos}/{len} rows ({elapsed})")
@@ -216,7 +220,8 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
     let (diff, scale) = diff_image(&gpu, &cpu.cpu);
     write_png(&dir.join("diff.png"), width, height, &diff)?;
     std::fs::write(dir.join("shader.wgsl"), &shading.wgsl).map_err(|e| e.to_string())?;
-    let json = figures_json(
+    std::fs::write(dir.join("uber.wgsl"), &general.wgsl).map_err(|e| e.to_string())?;
+    let mut json = figures_json(
         &c,
         shading.wgsl.len(),
         gpu.frame_ms,
@@ -224,6 +229,16 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
         &ctx.describe(),
         scale,
     );
+    // Drop the closing brace and add the general shader's figures.
+    json.truncate(json.trim_end().len() - 1);
+    json.truncate(json.trim_end().len());
+    json.push_str(&format!(
+        ",\n  \"uber_wgsl_bytes\": {},\n  \"uber_frame_ms\": {},\n  \"specialised_frame_ms\": {},\n  \
+         \"specialised_vs_uber_max_ulp\": {uber_ulps},\n  \"specialised_vs_uber_pixels_differing\": {uber_differ}\n}}\n",
+        general.wgsl.len(),
+        num(uber.frame_ms),
+        num(gpu.frame_ms)
+    ));
     std::fs::write(dir.join("figures.json"), json).map_err(|e| e.to_string())?;
     println!("{name} ({width}x{height}): {}", presets::description(name));
     for (k, l) in s.lights.iter().enumerate() {
@@ -262,6 +277,14 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
         gpu.frame_ms,
         cpu.frame_ms,
         shading.wgsl.len()
+    );
+    println!(
+        "  general (uber) shader: {} bytes ({:.2}x), {:.2} ms a frame; specialised vs general: max {} ULP, {} pixel(s) differ",
+        general.wgsl.len(),
+        general.wgsl.len() as f64 / shading.wgsl.len() as f64,
+        uber.frame_ms,
+        uber_ulps,
+        uber_differ
     );
     println!("  wrote {}", dir.display());
     Ok(())

@@ -170,7 +170,14 @@ pub struct GpuContext {
     lost: Arc<Mutex<Option<String>>>,
     layouts: Layouts,
     pipelines: Mutex<PipelineCache>,
+    /// Render pipelines of scene shaders, by shader text (see
+    /// [`crate::scene`]), least recently used first, at most
+    /// [`RENDER_PIPELINE_CACHE_CAPACITY`].
+    render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
 }
+
+/// How many scene render pipelines a context keeps.
+pub const RENDER_PIPELINE_CACHE_CAPACITY: usize = 16;
 
 /// The bind group layouts every kernel and round-trip shader uses, declared
 /// rather than derived from the shader: a kernel that reads none of its
@@ -566,6 +573,7 @@ impl GpuContext {
             lost,
             layouts,
             pipelines: Mutex::new(PipelineCache::default()),
+            render_pipelines: Mutex::new(Vec::new()),
         }
     }
 
@@ -664,6 +672,31 @@ impl GpuContext {
         }
         lock(&self.pipelines).insert(shader, entry, pipeline.clone());
         Ok(pipeline)
+    }
+
+    /// The render pipeline (and its bind group layout) built for `wgsl`:
+    /// from the cache when the same text was built before, else `make`'s.
+    pub(crate) fn render_pipeline<E>(
+        &self,
+        wgsl: &str,
+        make: impl FnOnce() -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), E>,
+    ) -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout, bool), E> {
+        {
+            let mut cache = lock(&self.render_pipelines);
+            if let Some(i) = cache.iter().position(|(k, _, _)| k == wgsl) {
+                let hit = cache.remove(i);
+                let out = (hit.1.clone(), hit.2.clone(), true);
+                cache.push(hit);
+                return Ok(out);
+            }
+        }
+        let (p, l) = make()?;
+        let mut cache = lock(&self.render_pipelines);
+        if cache.len() >= RENDER_PIPELINE_CACHE_CAPACITY {
+            cache.remove(0);
+        }
+        cache.push((wgsl.to_string(), p.clone(), l.clone()));
+        Ok((p, l, false))
     }
 
     /// How many pipelines the cache holds now (at most

@@ -286,3 +286,82 @@ fn more_lights_than_the_device_binds_is_a_typed_error_before_any_dispatch() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn specialised_and_general_shaders_validate_and_render_the_same_images() {
+    let Some(ctx) = gpu() else { return };
+    for name in presets::NAMES {
+        let s = presets::by_name(name, W, H).unwrap();
+        let g = GBuffer::of(&s, W, H);
+        let spec = Shading::of_scene(&s).unwrap();
+        let general = Shading::general(&s).unwrap();
+        scene::validate_wgsl(&spec.wgsl).unwrap();
+        scene::validate_wgsl(&general.wgsl).unwrap();
+        assert!(general.wgsl.len() > spec.wgsl.len(), "{name}");
+        let a = scene::render_gpu(&ctx, &spec, &g).unwrap();
+        let b = scene::render_gpu(&ctx, &general, &g).unwrap();
+        // The same calls in the same order: bit for bit on this adapter.
+        assert_eq!(scene::image_ulps(&a, &b), (0, 0), "{name}");
+    }
+}
+
+#[test]
+fn a_point_only_scene_has_no_spot_directional_or_cone_item_and_pipelines_are_cached() {
+    let lights = vec![
+        point(Vec3::new(1.0, 2.0, 1.0), Falloff::Linear { range: 6.0 }),
+        point(Vec3::new(-1.0, 2.0, 0.0), Falloff::Linear { range: 6.0 }),
+    ];
+    let s = build(lights).unwrap();
+    let spec = Shading::of_scene(&s).unwrap();
+    let general = Shading::general(&s).unwrap();
+    assert!(
+        spec.wgsl.len() * 2 <= general.wgsl.len(),
+        "{} vs {}",
+        spec.wgsl.len(),
+        general.wgsl.len()
+    );
+    let module = scene::validate_wgsl(&spec.wgsl).unwrap();
+    let fns: Vec<String> = module
+        .functions
+        .iter()
+        .filter_map(|(_, f)| f.name.clone())
+        .collect();
+    for absent in [
+        "scene_directional",
+        "hard_cutoff",
+        "lecture_spot_edge",
+        "stable_spot_edge",
+        "smooth_cone",
+        "angle_to_fragment",
+        "spot_fade",
+        "attenuation",
+        "attenuation_horner",
+        "inverse_square_windowed",
+        "gltf_range_attenuation",
+        "lecture_distance",
+    ] {
+        assert!(!fns.iter().any(|f| f == absent), "{absent} in {fns:?}");
+        // Through the item table too: the shader holds exactly the selection.
+        let item = lighting_core::light::ITEMS
+            .iter()
+            .find(|i| i.name == absent)
+            .unwrap();
+        assert!(
+            !spec.wgsl.contains(item.wgsl),
+            "{absent}'s declaration is in the shader"
+        );
+    }
+    assert!(fns.iter().any(|f| f == "linear_falloff"), "{fns:?}");
+    // No branch on a light kind or formula at run time, no light codes read.
+    assert!(!spec
+        .wgsl
+        .lines()
+        .any(|l| l.trim_start().starts_with("switch ")));
+    assert!(!spec.wgsl.contains("entry_codes"));
+    let Some(ctx) = gpu() else { return };
+    let g = GBuffer::of(&s, 16, 12);
+    let first = scene::GpuFrame::new(&ctx, &spec, &g).unwrap();
+    let again = scene::GpuFrame::new(&ctx, &Shading::of_scene(&s).unwrap(), &g).unwrap();
+    assert!(!first.cached_pipeline || again.cached_pipeline);
+    assert!(again.cached_pipeline, "the same text reuses its pipeline");
+}

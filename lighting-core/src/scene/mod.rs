@@ -33,8 +33,8 @@ pub use describe::{
     Terms,
 };
 pub use gbuffer::{GBuffer, Texel};
-pub use plan::{describe_light, light_words, scene_light_words, WORDS_PER_LIGHT};
+pub use plan::{describe_light, light_codes, light_words, scene_light_words, WORDS_PER_LIGHT};
 pub use render::{
-    compare, render_cpu, render_gpu, srgb8, validate_wgsl, ChannelStats, Comparison, CpuImages,
-    Image, RenderError, Shading,
+    compare, image_ulps, render_cpu, render_gpu, srgb8, validate_wgsl, ChannelStats, Comparison,
+    CpuImages, GpuFrame, Image, RenderError, Shading,
 };

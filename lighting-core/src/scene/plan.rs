@@ -163,6 +163,97 @@ fn fragment_tail(colour: &str) -> String {
     )
 }
 
+/// Lights in a row with the same choices this many or more share a loop.
+pub const LOOP_MIN: usize = 2;
+
+/// Whether two lights make the same calls (their parameters aside).
+fn same_choices(a: &Light, b: &Light) -> bool {
+    use std::mem::discriminant as d;
+    let kinds = match (&a.kind, &b.kind) {
+        (LightKind::Directional { .. }, LightKind::Directional { .. }) => true,
+        (LightKind::Point { falloff: fa, .. }, LightKind::Point { falloff: fb, .. }) => {
+            d(fa) == d(fb)
+        }
+        (
+            LightKind::Spot {
+                falloff: fa,
+                edge: ea,
+                ..
+            },
+            LightKind::Spot {
+                falloff: fb,
+                edge: eb,
+                ..
+            },
+        ) => d(fa) == d(fb) && d(ea) == d(eb),
+        _ => false,
+    };
+    kinds && a.terms == b.terms && a.geometry == b.geometry
+}
+
+/// One light's calls; `w(i)` is its `i`th parameter word, `sfx` keeps the
+/// names of written-out lights apart.
+fn light_code(
+    l: &Light,
+    w: &dyn Fn(usize) -> String,
+    sfx: &str,
+    used: &mut Vec<&'static str>,
+) -> String {
+    let ai = if l.terms.ambient {
+        format!("{}.w", w(0))
+    } else {
+        "0.0f".into()
+    };
+    let di = if l.terms.diffuse {
+        format!("{}.w", w(1))
+    } else {
+        "0.0f".into()
+    };
+    let mat = if l.terms.specular {
+        "mat"
+    } else {
+        "mat_nospec"
+    };
+    let to_eye = format!("to_eye_{}", geom_tag(l.geometry));
+    let (distf, dirf) = geometry_fns(l.geometry);
+    match &l.kind {
+        LightKind::Directional { .. } => {
+            used.push("scene_directional");
+            format!(
+                "    total = total + scene_directional({}.xyz, {ai}, {di}, {}.xyz, {mat}, n, {to_eye});\n",
+                w(0),
+                w(2)
+            )
+        }
+        LightKind::Point { falloff, .. } => {
+            used.extend([distf, dirf, "scene_light"]);
+            let (ff, call) = falloff_call(falloff, &format!("d{sfx}"), &w(3));
+            used.push(ff);
+            format!(
+                "    let d{sfx} = {distf}({pos}.xyz, p);\n    let l{sfx} = {dirf}({pos}.xyz, p);\n    let f{sfx} = {call};\n    \
+                 total = total + scene_light({c}.xyz, {ai}, {di}, l{sfx}, {mat}, n, {to_eye}, f{sfx}, 1.0f);\n",
+                pos = w(1),
+                c = w(0)
+            )
+        }
+        LightKind::Spot { falloff, edge, .. } => {
+            used.extend([distf, dirf, "scene_light"]);
+            let (ef, ecall) =
+                edge_call(edge, &format!("ray{sfx}"), &format!("{}.xyz", w(2)), &w(4));
+            used.extend(ef.iter().copied());
+            let (ff, fcall) = falloff_call(falloff, &format!("d{sfx}"), &w(3));
+            used.push(ff);
+            format!(
+                "    let ray{sfx} = {dirf}(p, {pos}.xyz);\n    let e{sfx} = {ecall};\n    if e{sfx} > 0.0f {{\n        \
+                 let d{sfx} = {distf}({pos}.xyz, p);\n        let l{sfx} = {dirf}({pos}.xyz, p);\n        let f{sfx} = {fcall};\n        \
+                 total = total + scene_light({c}.xyz, {ai}, {di}, l{sfx}, {mat}, n, {to_eye}, f{sfx}, e{sfx});\n    }}\n",
+                pos = w(1),
+                c = w(0)
+            )
+        }
+    }
+}
+
 /// The body of a scene's fragment shader and the model items it calls: one
 /// group of calls per light, in the scene's order, each with the formulas
 /// the light chose; switched-off terms are constant zeros.
@@ -188,63 +279,36 @@ pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
         }
     }
     body.push_str("    var total = vec3<f32>(0.0f);\n");
-    for (k, l) in scene.lights.iter().enumerate() {
-        let b = k * WORDS_PER_LIGHT;
-        let w = |i: usize| format!("entry_lights[{}u]", b + i);
-        let ai = if l.terms.ambient {
-            format!("{}.w", w(0))
-        } else {
-            "0.0f".into()
-        };
-        let di = if l.terms.diffuse {
-            format!("{}.w", w(1))
-        } else {
-            "0.0f".into()
-        };
-        let mat = if l.terms.specular {
-            "mat"
-        } else {
-            "mat_nospec"
-        };
-        let to_eye = format!("to_eye_{}", geom_tag(l.geometry));
-        let (distf, dirf) = geometry_fns(l.geometry);
-        body.push_str(&format!("    // light {k}: {}\n", describe_light(l)));
-        match &l.kind {
-            LightKind::Directional { .. } => {
-                used.push("scene_directional");
-                body.push_str(&format!(
-                    "    total = total + scene_directional({}.xyz, {ai}, {di}, {}.xyz, {mat}, n, {to_eye});\n",
-                    w(0),
-                    w(2)
-                ));
-            }
-            LightKind::Point { falloff, .. } => {
-                used.extend([distf, dirf, "scene_light"]);
-                let (ff, call) = falloff_call(falloff, &format!("d_{k}"), &w(3));
-                used.push(ff);
-                body.push_str(&format!(
-                    "    let d_{k} = {distf}({pos}.xyz, p);\n    let l_{k} = {dirf}({pos}.xyz, p);\n    let f_{k} = {call};\n    \
-                     total = total + scene_light({c}.xyz, {ai}, {di}, l_{k}, {mat}, n, {to_eye}, f_{k}, 1.0f);\n",
-                    pos = w(1),
-                    c = w(0)
-                ));
-            }
-            LightKind::Spot { falloff, edge, .. } => {
-                used.extend([distf, dirf, "scene_light"]);
-                let (ef, ecall) =
-                    edge_call(edge, &format!("ray_{k}"), &format!("{}.xyz", w(2)), &w(4));
-                used.extend(ef.iter().copied());
-                let (ff, fcall) = falloff_call(falloff, &format!("d_{k}"), &w(3));
-                used.push(ff);
-                body.push_str(&format!(
-                    "    let ray_{k} = {dirf}(p, {pos}.xyz);\n    let e_{k} = {ecall};\n    if e_{k} > 0.0f {{\n        \
-                     let d_{k} = {distf}({pos}.xyz, p);\n        let l_{k} = {dirf}({pos}.xyz, p);\n        let f_{k} = {fcall};\n        \
-                     total = total + scene_light({c}.xyz, {ai}, {di}, l_{k}, {mat}, n, {to_eye}, f_{k}, e_{k});\n    }}\n",
-                    pos = w(1),
-                    c = w(0)
-                ));
-            }
+    // Runs of lights with the same choices share one loop with constant
+    // bounds (the shader's size then does not grow with their number);
+    // a light on its own is written out.
+    let mut k = 0;
+    while k < scene.lights.len() {
+        let l = &scene.lights[k];
+        let mut end = k + 1;
+        while end < scene.lights.len() && same_choices(l, &scene.lights[end]) {
+            end += 1;
         }
+        if end - k >= LOOP_MIN {
+            body.push_str(&format!(
+                "    // lights {k}..{end}: {}\n    for (var k = {k}u; k < {end}u; k = k + 1u) {{\n        let b = k * {WORDS_PER_LIGHT}u;\n",
+                describe_light(l)
+            ));
+            let w = |i: usize| format!("entry_lights[b + {i}u]");
+            let code = light_code(l, &w, "", &mut used);
+            for line in code.lines() {
+                body.push_str("    ");
+                body.push_str(line);
+                body.push('\n');
+            }
+            body.push_str("    }\n");
+        } else {
+            let b = k * WORDS_PER_LIGHT;
+            let w = |i: usize| format!("entry_lights[{}u]", b + i);
+            body.push_str(&format!("    // light {k}: {}\n", describe_light(l)));
+            body.push_str(&light_code(l, &w, &format!("_{k}"), &mut used));
+        }
+        k = end;
     }
     used.sort_unstable();
     used.dedup();
@@ -302,6 +366,169 @@ pub(crate) fn scene_wgsl(scene: &Scene) -> Result<String, crate::SelectError> {
         "// Shader of scene `{}`: {} light(s), specialised.\n{model}\n{}{}{body}{}",
         scene.name,
         scene.lights.len(),
+        entry_prelude(),
+        fragment_head(),
+        fragment_tail("surface_colour(albedo, total)")
+    ))
+}
+
+/// Codes of a light for the general shader: `[kind, falloff, edge, bits]`,
+/// kind 0 directional, 1 point, 2 spot; falloff 0 lecture, 1 clamped, 2
+/// Horner, 3 linear, 4 windowed inverse square, 5 glTF range; edge 0 hard,
+/// 1 lecture soft, 2 stable soft, 3 smooth cone; bits: 1 stable geometry,
+/// 16 ambient, 32 diffuse, 64 specular.
+pub fn light_codes(l: &Light) -> [u32; 4] {
+    let falloff = |f: &Falloff| match f {
+        Falloff::Lecture(_) => 0,
+        Falloff::Clamped(_) => 1,
+        Falloff::Horner(_) => 2,
+        Falloff::Linear { .. } => 3,
+        Falloff::WindowedInverseSquare { .. } => 4,
+        Falloff::GltfRange { .. } => 5,
+    };
+    let edge = |e: &Edge| match e {
+        Edge::Hard(_) => 0,
+        Edge::LectureSoft(_) => 1,
+        Edge::StableSoft(_) => 2,
+        Edge::SmoothCone(_) => 3,
+    };
+    let (kind, f, e) = match &l.kind {
+        LightKind::Directional { .. } => (0, 0, 0),
+        LightKind::Point { falloff: f, .. } => (1, falloff(f), 0),
+        LightKind::Spot {
+            falloff: f,
+            edge: e,
+            ..
+        } => (2, falloff(f), edge(e)),
+    };
+    let t = l.terms;
+    let bits = (l.geometry == Geometry::Stable) as u32
+        | (t.ambient as u32) << 4
+        | (t.diffuse as u32) << 5
+        | (t.specular as u32) << 6;
+    [kind, f, e, bits]
+}
+
+/// Every item any light of any scene may call, for the general shader.
+const GENERAL_ITEMS: [&str; 20] = [
+    "surface_colour",
+    "Material",
+    "lecture_distance",
+    "lecture_direction",
+    "stable_distance",
+    "stable_direction",
+    "scene_light",
+    "scene_directional",
+    "attenuation",
+    "attenuation_clamped",
+    "attenuation_horner",
+    "linear_falloff",
+    "inverse_square_windowed",
+    "gltf_range_attenuation",
+    "hard_cutoff",
+    "angle_to_fragment",
+    "lecture_spot_edge",
+    "stable_spot_edge",
+    "smooth_cone",
+    "spot_fade",
+];
+
+/// The general shader (an über-shader, the baseline engines ship): every
+/// light kind and formula, chosen per light at run time from the codes at
+/// binding 3, the light count from the buffer's length. It makes the same
+/// calls as a specialised shader, in the same order, for each light.
+pub(crate) fn general_wgsl() -> Result<String, crate::SelectError> {
+    let model = crate::select(crate::light::ITEMS, &GENERAL_ITEMS)?;
+    let body = "    let mat = Material(entry_frame[1].x, entry_frame[0].w);
+    let mat_nospec = Material(0.0f, entry_frame[0].w);
+    let to_eye_lecture = lecture_direction(eye, p);
+    let to_eye_stable = stable_direction(eye, p);
+    var total = vec3<f32>(0.0f);
+    let count = arrayLength(&entry_codes);
+    for (var k = 0u; k < count; k = k + 1u) {
+        let code = entry_codes[k];
+        let b = k * 5u;
+        let w0 = entry_lights[b];
+        let w1 = entry_lights[b + 1u];
+        let w2 = entry_lights[b + 2u];
+        let w3 = entry_lights[b + 3u];
+        let w4 = entry_lights[b + 4u];
+        let stable = (code.w & 1u) != 0u;
+        let ai = select(0.0f, w0.w, (code.w & 16u) != 0u);
+        let di = select(0.0f, w1.w, (code.w & 32u) != 0u);
+        var mt = mat_nospec;
+        if (code.w & 64u) != 0u {
+            mt = mat;
+        }
+        var to_eye = to_eye_lecture;
+        if stable {
+            to_eye = to_eye_stable;
+        }
+        if code.x == 0u {
+            total = total + scene_directional(w0.xyz, ai, di, w2.xyz, mt, n, to_eye);
+            continue;
+        }
+        var edge = 1.0f;
+        if code.x == 2u {
+            var ray: vec3<f32>;
+            if stable {
+                ray = stable_direction(p, w1.xyz);
+            } else {
+                ray = lecture_direction(p, w1.xyz);
+            }
+            switch code.z {
+                case 0u: {
+                    edge = hard_cutoff(angle_to_fragment(ray, w2.xyz), w4.x);
+                }
+                case 1u: {
+                    edge = lecture_spot_edge(angle_to_fragment(ray, w2.xyz), w4.x);
+                }
+                case 2u: {
+                    edge = stable_spot_edge(ray, w2.xyz, w4.y, w4.z);
+                }
+                default: {
+                    edge = smooth_cone(angle_to_fragment(ray, w2.xyz), w4.z, w4.w);
+                }
+            }
+            if !(edge > 0.0f) {
+                continue;
+            }
+        }
+        var d: f32;
+        var l: vec3<f32>;
+        if stable {
+            d = stable_distance(w1.xyz, p);
+            l = stable_direction(w1.xyz, p);
+        } else {
+            d = lecture_distance(w1.xyz, p);
+            l = lecture_direction(w1.xyz, p);
+        }
+        var f: f32;
+        switch code.y {
+            case 0u: {
+                f = attenuation(d, w3.x, w3.y, w3.z);
+            }
+            case 1u: {
+                f = attenuation_clamped(d, w3.x, w3.y, w3.z);
+            }
+            case 2u: {
+                f = attenuation_horner(d, w3.x, w3.y, w3.z);
+            }
+            case 3u: {
+                f = linear_falloff(d, w3.w);
+            }
+            case 4u: {
+                f = inverse_square_windowed(d, w3.w);
+            }
+            default: {
+                f = gltf_range_attenuation(d, w3.w);
+            }
+        }
+        total = total + scene_light(w0.xyz, ai, di, l, mt, n, to_eye, f, edge);
+    }
+";
+    Ok(format!(
+        "// General shader: every light kind and formula, chosen per light at run time.\n{model}\n{}\n@group(0) @binding(3) var<storage, read> entry_codes: array<vec4<u32>>;\n{}{body}{}",
         entry_prelude(),
         fragment_head(),
         fragment_tail("surface_colour(albedo, total)")

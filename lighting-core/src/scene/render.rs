@@ -80,6 +80,10 @@ pub struct Shading<'a> {
     pub(crate) bound: Box<dyn Fn(&Texel) -> bound::BVec3 + Sync + 'a>,
     /// The light words the shader reads (binding 1).
     pub lights: Vec<[f32; 4]>,
+    /// Per light, what the general shader branches on (binding 3): kind,
+    /// falloff, edge, and geometry and terms as bits; empty for a
+    /// specialised shader, which reads none.
+    pub codes: Vec<[u32; 4]>,
     pub eye: Vec3,
     pub material: SurfaceMaterial,
 }
@@ -98,9 +102,27 @@ impl<'a> Shading<'a> {
             reference: Box::new(move |t| plan::shade_f64(scene, &w2, t, eye, &material)),
             bound: Box::new(move |t| plan::shade_bound(scene, &w3, t, eye, &material)),
             lights,
+            codes: Vec::new(),
             eye,
             material,
         })
+    }
+
+    /// The general (über) shading of the same scene: one shader for every
+    /// scene, each light's kind and formulas read from buffer data at run
+    /// time; the CPU side is the scene's own (the same calls in the same
+    /// order).
+    pub fn general(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
+        let mut s = Self::of_scene(scene)?;
+        s.wgsl = plan::general_wgsl().map_err(|e| RenderError::Shader(e.to_string()))?;
+        s.codes = scene.lights.iter().map(plan::light_codes).collect();
+        if s.codes.is_empty() {
+            return Err(RenderError::Shader(
+                "the general shader needs at least one light (a storage buffer may not be empty)"
+                    .into(),
+            ));
+        }
+        Ok(s)
     }
 
     /// A user model's shading function: any `#[light_model]` function
@@ -152,6 +174,7 @@ impl<'a> Shading<'a> {
                 ))
             }),
             lights: vec![[0.0; 4]],
+            codes: Vec::new(),
             eye,
             material: SurfaceMaterial {
                 specular_intensity: 0.0,
@@ -178,46 +201,227 @@ const VIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Frames timed after one warm-up frame; the median is reported.
 const TIMED_FRAMES: usize = 5;
 
-/// Renders the G-buffer with `shading`'s shader through a wgpu render
-/// pipeline on `ctx`'s device, to a float target and an sRGB target, and
-/// reads both back.
-pub fn render_gpu(
-    ctx: &GpuContext,
-    shading: &Shading<'_>,
-    g: &GBuffer,
-) -> Result<Image, RenderError> {
-    let device = ctx.device();
-    let max = device.limits().max_texture_dimension_2d;
-    if g.width == 0 || g.height == 0 || g.width > max || g.height > max {
-        return Err(RenderError::Size {
-            width: g.width,
-            height: g.height,
-            max,
-        });
-    }
-    validate_wgsl(&shading.wgsl)?;
-    let gwords = g.words();
-    let storage_max = device.limits().max_storage_buffer_binding_size as usize;
-    let light_bytes = shading.lights.len() * 16;
-    if light_bytes > storage_max {
-        return Err(SceneError::TooManyLights {
-            lights: shading.lights.len() / plan::WORDS_PER_LIGHT,
-            max: storage_max / (16 * plan::WORDS_PER_LIGHT),
+/// A scene ready to draw on a device: its pipeline (cached by shader text),
+/// bindings and targets. [`render_gpu`] draws and reads it once; benchmarks
+/// draw it many times.
+pub struct GpuFrame<'c> {
+    ctx: &'c GpuContext,
+    pipeline: wgpu::RenderPipeline,
+    bind: wgpu::BindGroup,
+    linear_tex: wgpu::Texture,
+    view_tex: wgpu::Texture,
+    linear_view: wgpu::TextureView,
+    view_view: wgpu::TextureView,
+    size: wgpu::Extent3d,
+    /// Whether the pipeline came from the context's cache.
+    pub cached_pipeline: bool,
+}
+
+impl<'c> GpuFrame<'c> {
+    /// Validates the shader with naga, checks the device's limits, builds
+    /// (or reuses) the pipeline and uploads the G-buffer and the lights.
+    pub fn new(
+        ctx: &'c GpuContext,
+        shading: &Shading<'_>,
+        g: &GBuffer,
+    ) -> Result<GpuFrame<'c>, RenderError> {
+        let device = ctx.device();
+        let max = device.limits().max_texture_dimension_2d;
+        if g.width == 0 || g.height == 0 || g.width > max || g.height > max {
+            return Err(RenderError::Size {
+                width: g.width,
+                height: g.height,
+                max,
+            });
         }
-        .into());
-    }
-    if gwords.len() * 16 > storage_max {
-        return Err(RenderError::Size {
+        validate_wgsl(&shading.wgsl)?;
+        let gwords = g.words();
+        let storage_max = device.limits().max_storage_buffer_binding_size as usize;
+        let light_bytes = shading.lights.len() * 16;
+        if light_bytes > storage_max {
+            return Err(SceneError::TooManyLights {
+                lights: shading.lights.len() / plan::WORDS_PER_LIGHT,
+                max: storage_max / (16 * plan::WORDS_PER_LIGHT),
+            }
+            .into());
+        }
+        if gwords.len() * 16 > storage_max {
+            return Err(RenderError::Size {
+                width: g.width,
+                height: g.height,
+                max: ((storage_max / 48) as f64).sqrt() as u32,
+            });
+        }
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        use wgpu::util::DeviceExt;
+        let (pipeline, group_layout, cached_pipeline) = ctx
+            .render_pipeline(&shading.wgsl, || {
+                Ok::<_, RenderError>(build_pipeline(device, &shading.wgsl))
+            })?;
+        let buffer = |label, contents: &[u8], usage| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage,
+            })
+        };
+        let gbuf = buffer(
+            "g-buffer",
+            bytemuck::cast_slice(&gwords),
+            wgpu::BufferUsages::STORAGE,
+        );
+        let lights = buffer(
+            "lights",
+            bytemuck::cast_slice(&shading.lights),
+            wgpu::BufferUsages::STORAGE,
+        );
+        let codes: Vec<[u32; 4]> = if shading.codes.is_empty() {
+            vec![[0; 4]]
+        } else {
+            shading.codes.clone()
+        };
+        let codes = buffer(
+            "light codes",
+            bytemuck::cast_slice(&codes),
+            wgpu::BufferUsages::STORAGE,
+        );
+        let e = shading.eye;
+        let frame_words: [[f32; 4]; 2] = [
+            [e.x, e.y, e.z, shading.material.shininess],
+            [
+                shading.material.specular_intensity,
+                g.width as f32,
+                g.height as f32,
+                0.0,
+            ],
+        ];
+        let frame = buffer(
+            "frame",
+            bytemuck::cast_slice(&frame_words),
+            wgpu::BufferUsages::UNIFORM,
+        );
+        let entries: Vec<wgpu::BindGroupEntry> = [&gbuf, &lights, &frame, &codes]
+            .iter()
+            .enumerate()
+            .map(|(i, b)| wgpu::BindGroupEntry {
+                binding: i as u32,
+                resource: b.as_entire_binding(),
+            })
+            .collect();
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("scene"),
+            layout: &group_layout,
+            entries: &entries,
+        });
+        let size = wgpu::Extent3d {
             width: g.width,
             height: g.height,
-            max: ((storage_max / 48) as f64).sqrt() as u32,
-        });
+            depth_or_array_layers: 1,
+        };
+        let texture = |format, label| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            })
+        };
+        let linear_tex = texture(LINEAR_FORMAT, "linear");
+        let view_tex = texture(VIEW_FORMAT, "view");
+        let linear_view = linear_tex.create_view(&Default::default());
+        let view_view = view_tex.create_view(&Default::default());
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Shader(e.to_string()));
+        }
+        Ok(GpuFrame {
+            ctx,
+            pipeline,
+            bind,
+            linear_tex,
+            view_tex,
+            linear_view,
+            view_view,
+            size,
+            cached_pipeline,
+        })
     }
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    use wgpu::util::DeviceExt;
+
+    /// Draws one frame and waits for it: the milliseconds from submission
+    /// to completion (lavapipe has no timestamp queries; on a CPU device this
+    /// is the shader's execution).
+    pub fn draw(&self) -> Result<f64, RenderError> {
+        let device = self.ctx.device();
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let attach = |view| {
+                Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })
+            };
+            let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[attach(&self.linear_view), attach(&self.view_view)],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            rp.set_pipeline(&self.pipeline);
+            rp.set_bind_group(0, &self.bind, &[]);
+            rp.draw(0..3, 0..1);
+        }
+        let t = Instant::now();
+        let index = self.ctx.queue().submit([encoder.finish()]);
+        device
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(index),
+                timeout: None,
+            })
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Shader(e.to_string()));
+        }
+        Ok(ms)
+    }
+
+    /// The last frame drawn, read back (`frame_ms` left 0).
+    pub fn read(&self) -> Result<Image, RenderError> {
+        let linear_bytes = read_texture(self.ctx, &self.linear_tex, self.size, 16)?;
+        let view_bytes = read_texture(self.ctx, &self.view_tex, self.size, 4)?;
+        let linear = bytemuck::cast_slice::<u8, [f32; 4]>(&linear_bytes)
+            .iter()
+            .map(|p| Vec3::new(p[0], p[1], p[2]))
+            .collect();
+        let srgb = bytemuck::cast_slice::<u8, [u8; 4]>(&view_bytes).to_vec();
+        Ok(Image {
+            width: self.size.width,
+            height: self.size.height,
+            linear,
+            srgb,
+            frame_ms: 0.0,
+        })
+    }
+}
+
+fn build_pipeline(
+    device: &wgpu::Device,
+    wgsl: &str,
+) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("scene"),
-        source: wgpu::ShaderSource::Wgsl(shading.wgsl.as_str().into()),
+        source: wgpu::ShaderSource::Wgsl(wgsl.into()),
     });
     let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
         binding,
@@ -230,12 +434,15 @@ pub fn render_gpu(
         count: None,
     };
     let ro = wgpu::BufferBindingType::Storage { read_only: true };
+    // Binding 3 (light codes) is read by the general shader only; a
+    // specialised shader leaves it unused.
     let group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("scene bindings"),
         entries: &[
             entry(0, ro),
             entry(1, ro),
             entry(2, wgpu::BufferBindingType::Uniform),
+            entry(3, ro),
         ],
     });
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -271,132 +478,27 @@ pub fn render_gpu(
         multiview_mask: None,
         cache: None,
     });
-    let gbuf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("g-buffer"),
-        contents: bytemuck::cast_slice(&gwords),
-        usage: wgpu::BufferUsages::STORAGE,
-    });
-    let lights = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("lights"),
-        contents: bytemuck::cast_slice(&shading.lights),
-        usage: wgpu::BufferUsages::STORAGE,
-    });
-    let e = shading.eye;
-    let frame_words: [[f32; 4]; 2] = [
-        [e.x, e.y, e.z, shading.material.shininess],
-        [
-            shading.material.specular_intensity,
-            g.width as f32,
-            g.height as f32,
-            0.0,
-        ],
-    ];
-    let frame = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("frame"),
-        contents: bytemuck::cast_slice(&frame_words),
-        usage: wgpu::BufferUsages::UNIFORM,
-    });
-    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("scene"),
-        layout: &group_layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: gbuf.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: lights.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 2,
-                resource: frame.as_entire_binding(),
-            },
-        ],
-    });
-    let size = wgpu::Extent3d {
-        width: g.width,
-        height: g.height,
-        depth_or_array_layers: 1,
-    };
-    let texture = |format, label| {
-        device.create_texture(&wgpu::TextureDescriptor {
-            label: Some(label),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        })
-    };
-    let linear_tex = texture(LINEAR_FORMAT, "linear");
-    let view_tex = texture(VIEW_FORMAT, "view");
-    let linear_view = linear_tex.create_view(&Default::default());
-    let view_view = view_tex.create_view(&Default::default());
-    let pass = |encoder: &mut wgpu::CommandEncoder| {
-        let attach = |view| {
-            Some(wgpu::RenderPassColorAttachment {
-                view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                    store: wgpu::StoreOp::Store,
-                },
-            })
-        };
-        let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("scene"),
-            color_attachments: &[attach(&linear_view), attach(&view_view)],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        rp.set_pipeline(&pipeline);
-        rp.set_bind_group(0, &bind, &[]);
-        rp.draw(0..3, 0..1);
-    };
-    let wait = |index| {
-        device
-            .poll(wgpu::PollType::Wait {
-                submission_index: Some(index),
-                timeout: None,
-            })
-            .map_err(|e| GpuError::Readback(e.to_string()))
-    };
+    (pipeline, group_layout)
+}
+
+/// Renders the G-buffer with `shading`'s shader through a wgpu render
+/// pipeline on `ctx`'s device, to a float target and an sRGB target, and
+/// reads both back; `frame_ms` is the median of 5 frames after one warm-up.
+pub fn render_gpu(
+    ctx: &GpuContext,
+    shading: &Shading<'_>,
+    g: &GBuffer,
+) -> Result<Image, RenderError> {
+    let frame = GpuFrame::new(ctx, shading, g)?;
+    frame.draw()?;
     let mut times = Vec::new();
-    for frame in 0..=TIMED_FRAMES {
-        let mut encoder = device.create_command_encoder(&Default::default());
-        pass(&mut encoder);
-        let t = Instant::now();
-        let index = ctx.queue().submit([encoder.finish()]);
-        wait(index)?;
-        if frame > 0 {
-            times.push(t.elapsed().as_secs_f64() * 1e3);
-        }
-    }
-    if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(RenderError::Shader(e.to_string()));
+    for _ in 0..TIMED_FRAMES {
+        times.push(frame.draw()?);
     }
     times.sort_by(|a, b| a.total_cmp(b));
-    let frame_ms = times[times.len() / 2];
-    let linear_bytes = read_texture(ctx, &linear_tex, size, 16)?;
-    let view_bytes = read_texture(ctx, &view_tex, size, 4)?;
-    let linear = bytemuck::cast_slice::<u8, [f32; 4]>(&linear_bytes)
-        .iter()
-        .map(|p| Vec3::new(p[0], p[1], p[2]))
-        .collect();
-    let srgb = bytemuck::cast_slice::<u8, [u8; 4]>(&view_bytes).to_vec();
-    Ok(Image {
-        width: g.width,
-        height: g.height,
-        linear,
-        srgb,
-        frame_ms,
-    })
+    let mut image = frame.read()?;
+    image.frame_ms = times[times.len() / 2];
+    Ok(image)
 }
 
 /// A texture's texels, rows unpadded.
@@ -594,6 +696,26 @@ pub struct Comparison {
     /// Why pixels were not held to a bound: reason and pixel count, most
     /// frequent first.
     pub unbounded: Vec<(String, usize)>,
+}
+
+/// The largest ULP distance between two images of the same size (over
+/// pixels finite in both) and how many pixels differ at all.
+pub fn image_ulps(a: &Image, b: &Image) -> (u64, usize) {
+    let mut max = 0;
+    let mut differ = 0;
+    for (p, q) in a.linear.iter().zip(&b.linear) {
+        let mut any = false;
+        for (x, y) in p.to_array().into_iter().zip(q.to_array()) {
+            if x.to_bits() != y.to_bits() {
+                any = true;
+                if x.is_finite() && y.is_finite() {
+                    max = max.max(ulp_distance(x, y));
+                }
+            }
+        }
+        differ += any as usize;
+    }
+    (max, differ)
 }
 
 /// The 8-bit sRGB encoding of a linear value in [0, 1] (what the sRGB
