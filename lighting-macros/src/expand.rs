@@ -626,17 +626,31 @@ fn emit(
     let vis = &module.vis;
     let ident = &module.ident;
     let unsafety = &module.unsafety;
+    // Model functions are called per pixel and per light from other crates:
+    // `#[inline]` lets them inline there as if written in place (the user's
+    // own inline attribute, if any, wins). Nothing else changes.
+    let items: Vec<syn::Item> = items
+        .iter()
+        .map(|i| match i {
+            syn::Item::Fn(f) if !f.attrs.iter().any(|a| a.path().is_ident("inline")) => {
+                let mut f = f.clone();
+                f.attrs.push(syn::parse_quote!(#[inline]));
+                syn::Item::Fn(f)
+            }
+            other => other.clone(),
+        })
+        .collect();
     // The twins are derived from code that translated; after an error they
     // would only add misleading errors about types the user never wrote.
     let (twin_items, bound_items) = match g {
-        Some(_) => (twin::twin(items), twin::bound_twin(items)),
+        Some(_) => (twin::twin(&items), twin::bound_twin(&items)),
         None => (Vec::new(), Vec::new()),
     };
     let compile_errors = errors.into_error().map(|e| e.to_compile_error());
     let mod_name = ident.to_string();
 
     let structs = match g {
-        Some(g) => struct_tokens(g, items, &mod_name),
+        Some(g) => struct_tokens(g, &items, &mod_name),
         None => quote!(),
     };
     let (wgsl, table, kernels) = match g {
