@@ -1,278 +1,191 @@
-//! Error against run time: every formula variant of a family (the lecture's,
-//! the stable rewrites, the physically based falloffs), on the CPU and on the
-//! GPU, measured against the f64 twin over the typical, stiff and extreme
-//! domains, beside its cost per evaluation.
+//! Error against run time for every formula family of lighting-core's light
+//! model (attenuation, range falloffs, point light, spot light, spot fade),
+//! on the CPU and on the GPU, against the f64 twin over the typical, stiff
+//! and extreme domains, through `lighting_core::report`; and the scene
+//! level: for each stiff preset, the image error against f64 against the
+//! frame time, lecture against stable.
 //!
 //! `cargo run -p lighting-examples --example error_vs_cost --release [-- N]`
 //!
-//! Costs are wall-clock times, reported as ratios to the lecture's form of the
-//! same family run side by side on the same inputs: the CPU time of one call
-//! (`N` inputs, repeated until 50 ms have passed, median of 5), and the GPU
-//! time of one `eval` of the whole batch (upload, dispatch and read-back
-//! included: on a software adapter that is mostly the CPU again). Errors are
-//! the p99 and max ULP distance to the f64 twin. Writes `table.md` and
-//! `plot.svg` (accuracy against cost) to `target/error-vs-cost/`.
+//! Writes `report.json`, `table.md`, `scenes.json` and one PNG and SVG plot
+//! per family to `target/error-vs-cost/`.
 
-use std::fmt::Write as _;
-use std::hint::black_box;
-use std::time::{Duration, Instant};
+use std::path::PathBuf;
 
+use indicatif::{ProgressBar, ProgressStyle};
 use lighting_core::domains::{self, Domain};
-use lighting_core::gpu::{GpuContext, KernelRef};
+use lighting_core::gpu::GpuContext;
 use lighting_core::light::kernels as k;
-use lighting_core::parity::{self, format_ulps as ulps};
-use lighting_core::{GpuArgs, GpuValue, Kernel};
+use lighting_core::parity::ulps_from_reference;
+use lighting_core::report::{self, Family, Runnable};
+use lighting_core::scene::{self, presets, GBuffer, Shading};
 
-/// One measured row.
-struct Row {
-    family: &'static str,
-    variant: &'static str,
-    domain: Domain,
-    cpu_ns: f64,
-    gpu_ns: Option<f64>,
-    cpu_p99: f64,
-    cpu_max: f64,
-    gpu_p99: Option<f64>,
-    gpu_max: Option<f64>,
-    bounded: Option<usize>,
-    inputs: usize,
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(|a, b| a.total_cmp(b));
-    v[v.len() / 2]
-}
-
-/// Nanoseconds per CPU evaluation: the batch repeated until 50 ms have
-/// passed, median of 5 such runs.
-fn cpu_ns<A: GpuArgs, O: GpuValue>(kernel: &Kernel<A, O>, args: &[A]) -> f64 {
-    // Warm-up: caches, branch predictors and the clock settle first.
-    let start = Instant::now();
-    while start.elapsed() < Duration::from_millis(20) {
-        for a in args {
-            black_box((kernel.cpu)(black_box(*a)));
-        }
+fn with_domains<A, O>(
+    mut f: Family<A, O>,
+    gen: impl Fn(Domain, usize) -> Vec<A>,
+    n: usize,
+) -> Family<A, O>
+where
+    A: lighting_core::GpuArgs,
+    O: lighting_core::GpuValue,
+{
+    for d in Domain::ALL {
+        f = f.domain(d.name(), gen(d, n));
     }
-    let runs = (0..5)
-        .map(|_| {
-            let start = Instant::now();
-            let mut n = 0usize;
-            while start.elapsed() < Duration::from_millis(50) {
-                for a in args {
-                    black_box((kernel.cpu)(black_box(*a)));
+    f
+}
+
+/// One stiff preset: image error against the f64 image, and frame time.
+struct SceneRow {
+    name: &'static str,
+    gpu_max_ulp: f64,
+    gpu_p99_ulp: f64,
+    wrong_8bit: usize,
+    pixels: usize,
+    frame_ms: f64,
+}
+
+fn scene_rows(ctx: &GpuContext, width: u32, height: u32) -> Result<Vec<SceneRow>, String> {
+    let mut rows = Vec::new();
+    for name in presets::NAMES.iter().filter(|n| **n != "default") {
+        let s = presets::by_name(name, width, height).ok_or("preset")?;
+        let g = GBuffer::of(&s, width, height);
+        let shading = Shading::of_scene(&s).map_err(|e| e.to_string())?;
+        let gpu = scene::render_gpu(ctx, &shading, &g).map_err(|e| e.to_string())?;
+        let cpu = scene::render_cpu(&shading, &g, &|_| {});
+        let mut ulps = Vec::new();
+        let mut wrong = 0;
+        for (i, t) in g.texels.iter().enumerate() {
+            if t.is_none() {
+                continue;
+            }
+            let (gv, fv) = (gpu.linear[i].to_array(), cpu.reference[i].to_array());
+            let mut visibly = false;
+            for c in 0..3 {
+                if gv[c].is_finite() && fv[c].is_finite() {
+                    ulps.push(ulps_from_reference(gv[c] as f64, fv[c]));
                 }
-                n += args.len();
+                let a = scene::srgb8(gv[c]) as i32;
+                let b = scene::srgb8(fv[c] as f32) as i32;
+                visibly |= (a - b).abs() > 1 || !gv[c].is_finite();
             }
-            start.elapsed().as_nanos() as f64 / n as f64
-        })
-        .collect();
-    median(runs)
-}
-
-/// Nanoseconds per input of one GPU `eval` of the whole batch, median of 5
-/// after one warm-up (which builds the pipeline).
-fn gpu_ns<K: KernelRef + Copy>(ctx: &GpuContext, kernel: K, args: &[K::Args]) -> Option<f64> {
-    ctx.eval(kernel, args).ok()?;
-    let mut runs = Vec::new();
-    for _ in 0..5 {
-        let start = Instant::now();
-        ctx.eval(kernel, args).ok()?;
-        runs.push(start.elapsed().as_nanos() as f64 / args.len() as f64);
+            wrong += visibly as usize;
+        }
+        ulps.sort_by(|a, b| a.total_cmp(b));
+        let p99 = ulps
+            .get(((ulps.len() as f64 * 0.99) as usize).min(ulps.len().saturating_sub(1)))
+            .copied()
+            .unwrap_or(0.0);
+        rows.push(SceneRow {
+            name,
+            gpu_max_ulp: ulps.last().copied().unwrap_or(0.0),
+            gpu_p99_ulp: p99,
+            wrong_8bit: wrong,
+            pixels: g.surface_pixels(),
+            frame_ms: gpu.frame_ms,
+        });
     }
-    Some(median(runs))
-}
-
-macro_rules! measure {
-    ($rows:expr, $ctx:expr, $n:expr, $family:expr, $( $kernel:ident => $gen:path ),* $(,)?) => {
-        $(
-            for d in Domain::ALL {
-                let args = $gen(d, $n);
-                let cpu = parity::check_cpu(&k::$kernel, &args);
-                let (gpu_ns, gpu_p99, gpu_max, bounded) = match $ctx {
-                    Some(ctx) => match parity::check(ctx, &k::$kernel, &args) {
-                        Ok(r) => (
-                            gpu_ns(ctx, &k::$kernel, &args),
-                            Some(r.gpu_vs_f64.p99_ulp),
-                            Some(r.gpu_vs_f64.max_ulp),
-                            Some(r.bounded),
-                        ),
-                        Err(e) => {
-                            eprintln!("{}: {e}", stringify!($kernel));
-                            (None, None, None, None)
-                        }
-                    },
-                    None => (None, None, None, None),
-                };
-                $rows.push(Row {
-                    family: $family,
-                    variant: stringify!($kernel),
-                    domain: d,
-                    cpu_ns: cpu_ns(&k::$kernel, &args),
-                    gpu_ns,
-                    cpu_p99: cpu.p99_ulp,
-                    cpu_max: cpu.max_ulp,
-                    gpu_p99,
-                    gpu_max,
-                    bounded,
-                    inputs: args.len(),
-                });
-            }
-        )*
-    };
-}
-
-fn opt(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
-    x.map(f).unwrap_or_else(|| "-".to_string())
-}
-
-fn table(rows: &[Row], adapter: &str) -> String {
-    let mut s = format!(
-        "Adapter: {adapter}\n\n| family | variant | domain | CPU ns/eval | CPU cost ratio | GPU ns/eval (batch) | GPU cost ratio | cpu-f64 p99 / max ULP | gpu-f64 p99 / max ULP | bounded inputs |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n"
-    );
-    for r in rows {
-        // The family's first variant, on the same domain, is the baseline.
-        let base = rows
-            .iter()
-            .find(|b| b.family == r.family && b.domain == r.domain)
-            .unwrap_or(r);
-        let cpu_ratio = r.cpu_ns / base.cpu_ns;
-        let gpu_ratio = match (r.gpu_ns, base.gpu_ns) {
-            (Some(a), Some(b)) => Some(a / b),
-            _ => None,
-        };
-        let _ = writeln!(
-            s,
-            "| {} | `{}` | {} | {:.2} | {:.2}x | {} | {} | {} / {} | {} / {} | {} |",
-            r.family,
-            r.variant,
-            r.domain.name(),
-            r.cpu_ns,
-            cpu_ratio,
-            opt(r.gpu_ns, |x| format!("{x:.1}")),
-            opt(gpu_ratio, |x| format!("{x:.2}x")),
-            ulps(r.cpu_p99),
-            ulps(r.cpu_max),
-            opt(r.gpu_p99, ulps),
-            opt(r.gpu_max, ulps),
-            r.bounded
-                .map(|b| format!("{b} / {}", r.inputs))
-                .unwrap_or_else(|| "-".to_string()),
-        );
-    }
-    s
-}
-
-/// Accuracy (p99 ULP to f64, log scale, GPU where measured, else CPU)
-/// against CPU cost (ns per evaluation, log scale), one point per variant
-/// and domain.
-fn plot(rows: &[Row]) -> String {
-    let (w, h, m) = (900.0, 560.0, 70.0);
-    let xs: Vec<f64> = rows.iter().map(|r| r.cpu_ns.max(1e-3).log10()).collect();
-    let ys: Vec<f64> = rows
-        .iter()
-        .map(|r| (1.0 + r.gpu_p99.unwrap_or(r.cpu_p99)).log10())
-        .collect();
-    let span = |v: &[f64]| {
-        let lo = v.iter().cloned().fold(f64::INFINITY, f64::min).floor();
-        let hi = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max).ceil();
-        (lo, if hi > lo { hi } else { lo + 1.0 })
-    };
-    let (x0, x1) = span(&xs);
-    let (y0, y1) = span(&ys);
-    let px = |x: f64| m + (x - x0) / (x1 - x0) * (w - 2.0 * m);
-    let py = |y: f64| h - m - (y - y0) / (y1 - y0) * (h - 2.0 * m);
-    let colour = |d: Domain| match d {
-        Domain::Typical => "#1b9e77",
-        Domain::Stiff => "#d95f02",
-        Domain::Extreme => "#7570b3",
-    };
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"11\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-         <line x1=\"{m}\" y1=\"{yb}\" x2=\"{xr}\" y2=\"{yb}\" stroke=\"black\"/>\n\
-         <line x1=\"{m}\" y1=\"{m}\" x2=\"{m}\" y2=\"{yb}\" stroke=\"black\"/>\n\
-         <text x=\"{cx}\" y=\"{xl}\" text-anchor=\"middle\">CPU cost, ns per evaluation (log)</text>\n\
-         <text x=\"16\" y=\"{cy}\" transform=\"rotate(-90 16 {cy})\" text-anchor=\"middle\">p99 error against f64, 1 + ULP (log; GPU)</text>\n",
-        yb = h - m,
-        xr = w - m,
-        cx = w / 2.0,
-        xl = h - 20.0,
-        cy = h / 2.0,
-    );
-    for e in (x0 as i32)..=(x1 as i32) {
-        let x = px(e as f64);
-        let _ = writeln!(
-            s,
-            "<text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">1e{e}</text>",
-            h - m + 16.0
-        );
-    }
-    for e in (y0 as i32)..=(y1 as i32) {
-        let y = py(e as f64);
-        let _ = writeln!(
-            s,
-            "<text x=\"{}\" y=\"{y}\" text-anchor=\"end\">1e{e}</text>",
-            m - 6.0
-        );
-    }
-    for ((r, x), y) in rows.iter().zip(&xs).zip(&ys) {
-        let (cx, cy) = (px(*x), py(*y));
-        let _ = writeln!(
-            s,
-            "<circle cx=\"{cx:.1}\" cy=\"{cy:.1}\" r=\"4\" fill=\"{}\"/><text x=\"{:.1}\" y=\"{:.1}\">{} ({})</text>",
-            colour(r.domain),
-            cx + 6.0,
-            cy - 4.0,
-            r.variant,
-            r.domain.name()
-        );
-    }
-    s.push_str("</svg>\n");
-    s
+    Ok(rows)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let n: usize = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(2048);
-    let ctx = match GpuContext::new() {
-        Ok(c) => Some(c),
-        Err(e) => {
-            eprintln!("no GPU ({e}); measuring the CPU only");
-            None
-        }
+    let n: usize = match std::env::args().nth(1) {
+        Some(a) => a
+            .parse()
+            .map_err(|_| format!("N must be a whole number of inputs per domain, not `{a}`"))?,
+        None => 2048,
     };
-    let adapter = ctx
-        .as_ref()
-        .map(|c| c.describe())
-        .unwrap_or_else(|| "none".to_string());
-    let c = ctx.as_ref();
-    let mut rows = Vec::new();
-    measure!(rows, c, n, "attenuation",
-        attenuation => domains::attenuation,
-        attenuation_horner => domains::attenuation,
-        attenuation_fma => domains::attenuation,
-        attenuation_clamped => domains::attenuation,
+    let ctx = GpuContext::new()?;
+    println!("adapter: {}", ctx.describe());
+    let attenuation = with_domains(
+        Family::new(
+            "attenuation",
+            vec![
+                k::attenuation,
+                k::attenuation_horner,
+                k::attenuation_fma,
+                k::attenuation_clamped,
+            ],
+        ),
+        domains::attenuation,
+        n,
     );
-    measure!(rows, c, n, "falloff (d, range)",
-        inverse_square_windowed => domains::distance_and_range,
-        gltf_range_attenuation => domains::distance_and_range,
+    let ranges = with_domains(
+        Family::new(
+            "range falloffs",
+            vec![
+                k::inverse_square_windowed,
+                k::gltf_range_attenuation,
+                k::linear_falloff,
+            ],
+        ),
+        domains::distance_and_range,
+        n,
     );
-    measure!(rows, c, n, "point light",
-        point_light => domains::point_light_args,
-        point_light_stable => domains::point_light_args,
+    let point = with_domains(
+        Family::new("point light", vec![k::point_light, k::point_light_stable]),
+        domains::point_light_args,
+        n,
     );
-    measure!(rows, c, n, "spot light",
-        spot_light => domains::spot_light_args,
-        spot_light_stable => domains::spot_light_args,
+    let spot = with_domains(
+        Family::new("spot light", vec![k::spot_light, k::spot_light_stable]),
+        domains::spot_light_args,
+        n,
     );
-    let t = table(&rows, &adapter);
-    println!("{n} inputs per row\n\n{t}");
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/error-vs-cost");
-    std::fs::create_dir_all(&dir)?;
-    std::fs::write(dir.join("table.md"), &t)?;
-    std::fs::write(dir.join("plot.svg"), plot(&rows))?;
-    println!("wrote {}", dir.display());
+    let fade = with_domains(
+        Family::new(
+            "spot fade",
+            vec![k::spot_fade, k::lecture_spot_edge, k::hard_cutoff],
+        ),
+        domains::angle_and_cutoff,
+        n,
+    );
+    let families: [&dyn Runnable; 5] = [&attenuation, &ranges, &point, &spot, &fade];
+    let steps: usize = families.iter().map(|f| f.steps()).sum::<usize>() + 1;
+    let bar = ProgressBar::new(steps as u64);
+    bar.set_style(ProgressStyle::with_template(
+        "{bar:30} {pos}/{len} {msg} ({elapsed})",
+    )?);
+    let r = report::run(&ctx, &families, &|what| {
+        bar.set_message(what.to_string());
+        bar.inc(1);
+    })?;
+    bar.finish_and_clear();
+    let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/error-vs-cost");
+    std::fs::create_dir_all(&out)?;
+    std::fs::write(out.join("report.json"), r.to_json())?;
+    let mut table = r.to_markdown();
+    let scenes = scene_rows(&ctx, 160, 120)?;
+    table.push_str("\n| stiff scene (160x120) | GPU vs f64 max ULP | p99 ULP | pixels visibly wrong in 8 bits | frame ms |\n|---|---:|---:|---:|---:|\n");
+    let mut sj = Vec::new();
+    for s in &scenes {
+        table.push_str(&format!(
+            "| {} | {} | {} | {} of {} | {:.2} |\n",
+            s.name,
+            lighting_core::parity::format_ulps(s.gpu_max_ulp),
+            lighting_core::parity::format_ulps(s.gpu_p99_ulp),
+            s.wrong_8bit,
+            s.pixels,
+            s.frame_ms
+        ));
+        sj.push(format!(
+            "  {{\"scene\": \"{}\", \"gpu_f64_max_ulp\": {}, \"gpu_f64_p99_ulp\": {}, \"wrong_8bit\": {}, \"pixels\": {}, \"frame_ms\": {}}}",
+            s.name, s.gpu_max_ulp, s.gpu_p99_ulp, s.wrong_8bit, s.pixels, s.frame_ms
+        ));
+    }
+    std::fs::write(
+        out.join("scenes.json"),
+        format!("[\n{}\n]\n", sj.join(",\n")),
+    )?;
+    std::fs::write(out.join("table.md"), &table)?;
+    match report::write_plots(&r, &out) {
+        Ok(files) => println!("plots: {}", files.len()),
+        Err(e) => eprintln!("no plots: {e}"),
+    }
+    println!("{table}");
+    if !r.calibration.ok {
+        eprintln!("the cost method failed its calibration: see table.md");
+    }
+    println!("wrote {}", out.display());
     Ok(())
 }

@@ -814,6 +814,109 @@ impl GpuContext {
         Ok(out)
     }
 
+    /// Times the kernel's benchmark entry over `args` (one invocation per
+    /// tuple, at most one dispatch): `reps` evaluations per invocation on
+    /// distinct inputs, with the call (`call`) or the same loop without it.
+    /// Returns the milliseconds from submission to completion, the least
+    /// of `samples` dispatches after one warm-up (noise only adds time).
+    pub fn time_kernel<K: KernelRef>(
+        &self,
+        kernel: K,
+        args: &[K::Args],
+        reps: u32,
+        call: bool,
+        samples: usize,
+    ) -> Result<f64, GpuError> {
+        self.check_lost()?;
+        let k = kernel.kernel();
+        let name = format!("benchmark of {}::{}", k.module, k.name);
+        let n = args.len();
+        if n == 0 || n > self.chunk_items(k.words_in, k.words_out) {
+            return Err(GpuError::TooManyItems {
+                kernel: name,
+                items: n,
+            });
+        }
+        let entry = if call {
+            k.bench_entry
+        } else {
+            k.bench_empty_entry
+        };
+        let pipeline = self.pipeline(&name, k.shader, entry, &self.layouts.kernel)?;
+        let mut words = Vec::with_capacity(n * k.words_in);
+        for a in args {
+            a.write_words(&mut words);
+        }
+        if words.is_empty() {
+            words.push(0);
+        }
+        let device = &self.device;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let src = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("benchmark input"),
+            contents: bytemuck::cast_slice(&words),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let count = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("benchmark count"),
+            contents: bytemuck::cast_slice(&[n as u32, reps, call as u32, 0]),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let dst = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("benchmark output"),
+            size: ((n * k.words_out).max(1) * 4) as u64,
+            usage: wgpu::BufferUsages::STORAGE,
+            mapped_at_creation: false,
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("benchmark bindings"),
+            layout: &self.layouts.kernel_group,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: src.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: dst.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: count.as_entire_binding(),
+                },
+            ],
+        });
+        let mut times = Vec::with_capacity(samples);
+        for s in 0..=samples.max(1) {
+            let mut encoder = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_compute_pass(&Default::default());
+                pass.set_pipeline(&pipeline);
+                pass.set_bind_group(0, &bind, &[]);
+                pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
+            }
+            let t = std::time::Instant::now();
+            let index = self.queue.submit([encoder.finish()]);
+            device
+                .poll(wgpu::PollType::Wait {
+                    submission_index: Some(index),
+                    timeout: None,
+                })
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
+            if s > 0 {
+                times.push(t.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Shader {
+                kernel: name,
+                message: e.to_string(),
+            });
+        }
+        self.check_lost()?;
+        Ok(times.into_iter().fold(f64::INFINITY, f64::min))
+    }
+
     fn dispatch(
         &self,
         name: &str,

@@ -132,6 +132,12 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     /// The name of the shader's `@compute` entry point (a fresh name, never
     /// found by searching the text, which holds the user's doc comments).
     pub entry: &'static str,
+    /// The benchmark entry point of the same shader: `count.y` evaluations
+    /// per invocation on distinct inputs, folded into one word per
+    /// invocation (differential timing in [`crate::report`]).
+    pub bench_entry: &'static str,
+    /// The same loop without the call: what differential timing subtracts.
+    pub bench_empty_entry: &'static str,
     pub words_in: usize,
     pub words_out: usize,
     pub ops: OpCounts,

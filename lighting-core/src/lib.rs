@@ -48,6 +48,7 @@ mod model;
 #[cfg(feature = "naga_oil")]
 pub mod naga_oil;
 pub mod parity;
+pub mod report;
 pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
 mod value;

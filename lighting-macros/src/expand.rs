@@ -48,6 +48,9 @@ pub struct KernelInfo {
     pub shader: String,
     /// The `@compute` entry point's name (fresh: never a user's name).
     pub entry: String,
+    /// The benchmark entry points' names (with the call, without it).
+    pub bench_entry: String,
+    pub bench_empty_entry: String,
     pub words_in: usize,
     pub words_out: usize,
     pub ops: OpCounts,
@@ -283,6 +286,9 @@ struct Place<'a> {
     /// Functions that read long arrays in a loop, emitted before the entry
     /// point (names start with `rs_`, which no user item keeps).
     helpers: &'a std::cell::RefCell<Vec<String>>,
+    /// `Some(acc)`: [`Place::store`] folds each word into `acc` with `^`
+    /// instead of writing it (the benchmark entry's sink).
+    xor: Option<&'a str>,
 }
 
 /// Arrays longer than this are read and written in WGSL loops, so a
@@ -412,7 +418,10 @@ impl Place<'_> {
                     Ty::Bool => format!("select(0u, 1u, {value})"),
                     _ => value.to_string(),
                 };
-                out.push_str(&format!("    {} = {v};\n", self.word(*off)));
+                match self.xor {
+                    Some(acc) => out.push_str(&format!("    {acc} = {acc} ^ {v};\n")),
+                    None => out.push_str(&format!("    {} = {v};\n", self.word(*off))),
+                }
                 *off += 1;
             }
             Ty::Vec(n) => {
@@ -543,6 +552,7 @@ fn kernel(
         base: base_in.clone(),
         depth: 0,
         helpers: &helpers,
+        xor: None,
     };
     for p in &f.params {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
@@ -567,9 +577,64 @@ fn kernel(
         base: base_out.clone(),
         depth: 0,
         helpers: &helpers,
+        xor: None,
     };
     dst.store(&f.ret, &result, &mut off, false, &mut shader);
     shader.push_str("}\n");
+    // The benchmark entries: `count.y` evaluations per invocation, each on
+    // another input (index `(i + r * 7919) % n`, unknown to the compiler),
+    // every result word folded into one word written at the end so none can
+    // be dropped; the empty entry runs the same loop and folds the argument
+    // words instead of calling the function (differential timing). Two
+    // entries, not a branch: a SIMD implementation may run both sides of a
+    // branch it cannot prove uniform.
+    let bench = fresh.name("kernel_bench");
+    let bench_empty = fresh.name("kernel_bench_empty");
+    let (acc, r, j) = (fresh.name("acc"), fresh.name("r"), fresh.name("j"));
+    let sink = Place {
+        xor: Some(&acc),
+        base: base_in.clone(),
+        ..src
+    };
+    for (entry, call) in [(&bench, true), (&bench_empty, false)] {
+        shader.push_str(&format!(
+            "\n// Benchmark entry of `{name}`{}: repeated evaluations, folded (see lighting_core::report).\n\
+             @compute @workgroup_size(64)\n\
+             fn {entry}(@builtin(global_invocation_id) {id}: vec3<u32>) {{\n    \
+             let {i} = {id}.x;\n    if {i} >= {count}.x {{\n        return;\n    }}\n    \
+             var {acc}: u32 = 0u;\n    \
+             for (var {r}: u32 = 0u; {r} < {count}.y; {r} = {r} + 1u) {{\n    \
+             let {j} = ({i} + {r} * 7919u) % {count}.x;\n    \
+             let {base_in} = {j} * {words_in}u;\n",
+            if call { "" } else { ", without the call" },
+            name = f.name
+        ));
+        let mut off = 0;
+        let mut folded = String::new();
+        for (p, a) in f.params.iter().zip(&args) {
+            let l = src.load(&p.ty, &mut off, false);
+            shader.push_str(&format!(
+                "    let {a}: {} = {l};\n",
+                back::wgsl_ty(&p.ty, model)
+            ));
+            if !call {
+                sink.store(&p.ty, a, &mut 0, false, &mut folded);
+            }
+        }
+        if call {
+            shader.push_str(&format!(
+                "    let {result}: {} = {}({});\n",
+                back::wgsl_ty(&f.ret, model),
+                f.wgsl_name,
+                args.join(", ")
+            ));
+            sink.store(&f.ret, &result, &mut 0, false, &mut folded);
+        }
+        shader.push_str(&folded);
+        shader.push_str(&format!(
+            "    }}\n    {output}[{i} * {words_out}u] = {acc};\n}}\n"
+        ));
+    }
     for h in helpers.borrow().iter() {
         shader.push('\n');
         shader.push_str(h);
@@ -578,6 +643,8 @@ fn kernel(
         func: fi,
         shader,
         entry: main,
+        bench_entry: bench,
+        bench_empty_entry: bench_empty,
         words_in,
         words_out,
         ops: total_ops(model, fi),
@@ -1094,6 +1161,7 @@ fn {main}() {{
             base: b.clone(),
             depth: 0,
             helpers: &helpers,
+            xor: None,
         };
         // Fields are read from the buffer in place: a copy of a struct with
         // a long array into a local makes lavapipe's compiler take minutes.
@@ -1142,6 +1210,8 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
     let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
     let shader = &k.shader;
     let entry = &k.entry;
+    let bench_entry = &k.bench_entry;
+    let bench_empty_entry = &k.bench_empty_entry;
     let fname = &f.name;
     let wgsl_name = &f.wgsl_name;
     let (wi, wo) = (k.words_in, k.words_out);
@@ -1162,6 +1232,8 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
             wgsl_name: #wgsl_name,
             shader: #shader,
             entry: #entry,
+            bench_entry: #bench_entry,
+            bench_empty_entry: #bench_empty_entry,
             words_in: #wi,
             words_out: #wo,
             ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },

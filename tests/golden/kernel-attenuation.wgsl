@@ -26,3 +26,47 @@ fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let base_out = i * 1u;
     kernel_out[base_out + 0u] = bitcast<u32>(result);
 }
+
+// Benchmark entry of `attenuation`: repeated evaluations, folded (see lighting_core::report).
+@compute @workgroup_size(64)
+fn kernel_bench(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= kernel_count.x {
+        return;
+    }
+    var acc: u32 = 0u;
+    for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
+    let j = (i + r * 7919u) % kernel_count.x;
+    let base_in = j * 4u;
+    let arg_distance_: f32 = bitcast<f32>(kernel_in[base_in + 0u]);
+    let arg_constant: f32 = bitcast<f32>(kernel_in[base_in + 1u]);
+    let arg_linear: f32 = bitcast<f32>(kernel_in[base_in + 2u]);
+    let arg_quadratic: f32 = bitcast<f32>(kernel_in[base_in + 3u]);
+    let result: f32 = attenuation(arg_distance_, arg_constant, arg_linear, arg_quadratic);
+    acc = acc ^ bitcast<u32>(result);
+    }
+    kernel_out[i * 1u] = acc;
+}
+
+// Benchmark entry of `attenuation`, without the call: repeated evaluations, folded (see lighting_core::report).
+@compute @workgroup_size(64)
+fn kernel_bench_empty(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    if i >= kernel_count.x {
+        return;
+    }
+    var acc: u32 = 0u;
+    for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
+    let j = (i + r * 7919u) % kernel_count.x;
+    let base_in = j * 4u;
+    let arg_distance_: f32 = bitcast<f32>(kernel_in[base_in + 0u]);
+    let arg_constant: f32 = bitcast<f32>(kernel_in[base_in + 1u]);
+    let arg_linear: f32 = bitcast<f32>(kernel_in[base_in + 2u]);
+    let arg_quadratic: f32 = bitcast<f32>(kernel_in[base_in + 3u]);
+    acc = acc ^ bitcast<u32>(arg_distance_);
+    acc = acc ^ bitcast<u32>(arg_constant);
+    acc = acc ^ bitcast<u32>(arg_linear);
+    acc = acc ^ bitcast<u32>(arg_quadratic);
+    }
+    kernel_out[i * 1u] = acc;
+}

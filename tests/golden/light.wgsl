@@ -394,3 +394,64 @@ fn smooth_cone(cos_angle: f32, scale: f32, offset: f32) -> f32 {
     let t: f32 = clamp((cos_angle * scale) + offset, 0.0f, 1.0f);
     return t * t;
 }
+
+// The lecture's distance between two points: `|a - b|`.
+fn lecture_distance(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return length(a - b);
+}
+
+// The lecture's unit direction from `b` to `a`: `normalize(a - b)` (NaN
+// when the points coincide).
+fn lecture_direction(a: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    return normalize(a - b);
+}
+
+// The distance between two points without overflow:
+// `2 |a/2 - b/2|`, scaled by the largest component, saturated at f32::MAX.
+fn stable_distance(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    return min(2.0f * stable_length(half_difference(a, b)), F32_MAX);
+}
+
+// The unit direction from `b` to `a` without overflow, zero when the
+// points coincide.
+fn stable_direction(a: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    return safe_normalize(half_difference(a, b));
+}
+
+// The lecture's soft edge as a factor: `spot_fade` inside the cut-off
+// (`angleToFragment > cos(cutOff)`), 0 outside.
+fn lecture_spot_edge(angle_to_fragment_1: f32, cos_cutoff: f32) -> f32 {
+    if angle_to_fragment_1 > cos_cutoff {
+        return spot_fade(angle_to_fragment_1, cos_cutoff);
+    } else {
+        return 0.0f;
+    }
+}
+
+// The stable soft edge as a factor: the stable cone test, then the
+// stable fade.
+fn stable_spot_edge(light_to_fragment: vec3<f32>, spot_direction: vec3<f32>, one_minus_cos_cutoff: f32, fade_scale: f32) -> f32 {
+    if hard_cutoff_stable(light_to_fragment, spot_direction, one_minus_cos_cutoff) > 0.0f {
+        return spot_fade_stable(light_to_fragment, spot_direction, fade_scale);
+    } else {
+        return 0.0f;
+    }
+}
+
+// One light's contribution to a scene: the Phong terms for a light
+// arriving along `to_light`, scaled by its falloff and its edge.
+// A term a scene switches off arrives here as a zero intensity.
+fn scene_light(colour: vec3<f32>, ambient_intensity: f32, diffuse_intensity: f32, to_light: vec3<f32>, material: Material, normal: vec3<f32>, to_eye: vec3<f32>, falloff: f32, edge: f32) -> vec3<f32> {
+    return phong(colour, ambient_intensity, diffuse_intensity, to_light, material, normal, to_eye) * (falloff * edge);
+}
+
+// A directional light in a scene: the Phong terms for the light
+// arriving against its direction of travel.
+fn scene_directional(colour: vec3<f32>, ambient_intensity: f32, diffuse_intensity: f32, direction: vec3<f32>, material: Material, normal: vec3<f32>, to_eye: vec3<f32>) -> vec3<f32> {
+    return phong(colour, ambient_intensity, diffuse_intensity, -direction, material, normal, to_eye);
+}
+
+// A surface's colour under the summed light: `albedo * light`.
+fn surface_colour(albedo: vec3<f32>, light: vec3<f32>) -> vec3<f32> {
+    return albedo * light;
+}

@@ -1110,3 +1110,19 @@ pub mod conflict_b {
         }
     }
 }
+
+/// A user's own family of variants for the error-against-cost report.
+#[light_model]
+pub mod user_falloffs {
+    pub fn naive(d: f32, q: f32) -> f32 {
+        1.0 / (1.0 + q * d * d)
+    }
+
+    pub fn horner(d: f32, q: f32) -> f32 {
+        1.0 / (q * d).mul_add(d, 1.0)
+    }
+
+    pub fn via_powi(d: f32, q: f32) -> f32 {
+        (1.0 + q * d.powi(2)).recip()
+    }
+}

@@ -1,0 +1,157 @@
+//! Error against cost as pictures (feature `plots`): per family, one panel
+//! per domain and side (CPU, GPU), mean bits of error against nanoseconds
+//! per evaluation, each variant labelled, the Pareto front drawn.
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::measure::{Report, Row};
+
+/// Fonts the labels are drawn with: `LIGHTING_FONT`, else DejaVu Sans
+/// where Debian and most distributions put it.
+fn font() -> Result<(), String> {
+    static DONE: OnceLock<Result<(), String>> = OnceLock::new();
+    DONE.get_or_init(|| {
+        let mut paths: Vec<PathBuf> = Vec::new();
+        if let Ok(p) = std::env::var("LIGHTING_FONT") {
+            paths.push(p.into());
+        }
+        paths.push("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf".into());
+        paths.push("/usr/share/fonts/TTF/DejaVuSans.ttf".into());
+        paths.push("/Library/Fonts/Arial.ttf".into());
+        paths.push("C:\\Windows\\Fonts\\arial.ttf".into());
+        for p in &paths {
+            if let Ok(bytes) = std::fs::read(p) {
+                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+                if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok() {
+                    return Ok(());
+                }
+            }
+        }
+        Err(format!(
+            "no font for the plots' labels (tried {}; set LIGHTING_FONT to a .ttf file)",
+            paths
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ))
+    })
+    .clone()
+}
+
+fn draw<DB: DrawingBackend>(
+    area: DrawingArea<DB, Shift>,
+    family: &str,
+    rows: &[&Row],
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+    area.fill(&WHITE).map_err(e)?;
+    let mut domains: Vec<&str> = Vec::new();
+    for r in rows {
+        if !domains.contains(&r.domain.as_str()) {
+            domains.push(&r.domain);
+        }
+    }
+    let (title, body) = area.split_vertically(36);
+    title
+        .titled(
+            &format!("{family}: error (mean bits) against cost (ns per evaluation)"),
+            ("sans-serif", 22),
+        )
+        .map_err(e)?;
+    let panels = body.split_evenly((domains.len().max(1), 2));
+    for (k, panel) in panels.iter().enumerate() {
+        let (d, gpu) = (domains[k / 2], k % 2 == 1);
+        let here: Vec<&&Row> = rows.iter().filter(|r| r.domain == d).collect();
+        let pts: Vec<(f64, f64, &str, bool)> = here
+            .iter()
+            .map(|r| {
+                if gpu {
+                    (r.gpu_ns, r.gpu.bits_mean, r.variant.as_str(), r.pareto_gpu)
+                } else {
+                    (r.cpu_ns, r.cpu.bits_mean, r.variant.as_str(), r.pareto_cpu)
+                }
+            })
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        let xmax = pts.iter().map(|p| p.0).fold(0.0f64, f64::max).max(1e-3) * 1.25;
+        let ymax = pts.iter().map(|p| p.1).fold(0.0f64, f64::max).max(0.5) * 1.25;
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!("{d}, {}", if gpu { "GPU" } else { "CPU" }),
+                ("sans-serif", 16),
+            )
+            .margin(8)
+            .x_label_area_size(30)
+            .y_label_area_size(40)
+            .build_cartesian_2d(0.0..xmax, 0.0..ymax)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("ns / evaluation")
+            .y_desc("mean bits of error")
+            .label_style(("sans-serif", 11))
+            .draw()
+            .map_err(e)?;
+        let mut front: Vec<(f64, f64)> = pts.iter().filter(|p| p.3).map(|p| (p.0, p.1)).collect();
+        front.sort_by(|a, b| a.0.total_cmp(&b.0));
+        chart
+            .draw_series(LineSeries::new(front, RED.stroke_width(2)))
+            .map_err(e)?;
+        chart
+            .draw_series(pts.iter().map(|p| {
+                let colour = if p.3 { RED } else { BLUE };
+                EmptyElement::at((p.0, p.1))
+                    + Circle::new((0, 0), 4, colour.filled())
+                    + Text::new(p.2.to_string(), (6, -6), ("sans-serif", 11))
+            }))
+            .map_err(e)?;
+    }
+    area.present().map_err(e)?;
+    Ok(())
+}
+
+/// Writes `<dir>/<family>.png` and `.svg` for every family of the report
+/// (the Pareto front in red) and returns the files written.
+pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> {
+    font()?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut families: Vec<&str> = Vec::new();
+    for r in &report.rows {
+        if !families.contains(&r.family.as_str()) {
+            families.push(&r.family);
+        }
+    }
+    let mut written = Vec::new();
+    for fam in families {
+        let rows: Vec<&Row> = report.rows.iter().filter(|r| r.family == fam).collect();
+        let domains = rows
+            .iter()
+            .map(|r| &r.domain)
+            .collect::<std::collections::BTreeSet<_>>()
+            .len();
+        let size = (1000, 60 + 300 * domains.max(1) as u32);
+        let stem: String = fam
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+            .collect();
+        let png = dir.join(format!("{stem}.png"));
+        let svg = dir.join(format!("{stem}.svg"));
+        draw(
+            BitMapBackend::new(&png, size).into_drawing_area(),
+            fam,
+            &rows,
+        )?;
+        draw(SVGBackend::new(&svg, size).into_drawing_area(), fam, &rows)?;
+        written.push(png);
+        written.push(svg);
+    }
+    Ok(written)
+}

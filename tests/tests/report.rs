@@ -1,0 +1,105 @@
+//! Error against cost for a user's own family: every figure is reported,
+//! the JSON has every field, the Pareto front is right on a constructed
+//! case. Timings are measured, never asserted.
+
+use lighting_core::gpu::test_context;
+use lighting_core::report::{self, pareto, Family};
+use lighting_tests::user_falloffs as u;
+
+#[test]
+fn the_pareto_front_leaves_out_what_is_both_slower_and_less_accurate() {
+    // (cost, error): b is slower and less accurate than a; c is slower but
+    // more accurate; d is dominated by c; e ties a on cost and is worse.
+    let pts = [(1.0, 2.0), (2.0, 3.0), (3.0, 1.0), (4.0, 1.5), (1.0, 2.5)];
+    assert_eq!(pareto(&pts), vec![true, false, true, false, false]);
+    // NaN costs (a failed measurement) are never on the front.
+    assert_eq!(pareto(&[(f64::NAN, 0.0), (1.0, 1.0)]), vec![false, true]);
+}
+
+#[test]
+fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    let inputs: Vec<(f32, f32)> = (1..=128).map(|i| (i as f32 * 0.37, 0.032)).collect();
+    let far: Vec<(f32, f32)> = (1..=128).map(|i| (1.0e3 * i as f32, 1.0e-3)).collect();
+    let family = Family::new(
+        "user falloff",
+        vec![u::kernels::naive, u::kernels::horner, u::kernels::via_powi],
+    )
+    .domain("near", inputs)
+    .domain("far", far)
+    .baseline(1);
+    let steps = std::cell::Cell::new(0);
+    let r = report::run(&ctx, &[&family], &|_| steps.set(steps.get() + 1)).unwrap();
+    assert_eq!(
+        steps.get(),
+        6 + 1,
+        "one step per variant and domain, and the calibration"
+    );
+    assert_eq!(r.rows.len(), 6);
+    for row in &r.rows {
+        assert_eq!(row.inputs, 128);
+        assert_eq!(row.baseline, row.variant == "horner");
+        assert!(row.cpu_ns.is_finite() && row.gpu_ns.is_finite(), "{row:?}");
+        assert!(row.bounded + row.ambiguous.min(row.inputs) <= row.inputs + row.ambiguous);
+        assert!(
+            row.cpu.ulp_p50 <= row.cpu.ulp_p99 && row.cpu.ulp_p99 <= row.cpu.ulp_max,
+            "{row:?}"
+        );
+        assert!(
+            (row.cpu.bits_max - (1.0 + row.cpu.ulp_max).log2()).abs() < 1e-9,
+            "{row:?}"
+        );
+        if row.baseline {
+            assert_eq!((row.cpu_ratio, row.gpu_ratio), (1.0, 1.0));
+        }
+    }
+    // Each domain has a non-empty front on each side.
+    for d in ["near", "far"] {
+        assert!(r.rows.iter().any(|x| x.domain == d && x.pareto_cpu));
+        assert!(r.rows.iter().any(|x| x.domain == d && x.pareto_gpu));
+    }
+    let json = r.to_json();
+    for key in [
+        "\"adapter\"",
+        "\"gpu_method\"",
+        "\"cpu_method\"",
+        "\"commit\"",
+        "\"calibration\"",
+        "\"cpu_ratio\"",
+        "\"gpu_ratio\"",
+        "\"ok\"",
+        "\"rows\"",
+        "\"family\"",
+        "\"variant\"",
+        "\"baseline\"",
+        "\"domain\"",
+        "\"inputs\"",
+        "\"cpu_ns\"",
+        "\"gpu_ns\"",
+        "\"ulp_p50\"",
+        "\"ulp_p99\"",
+        "\"ulp_max\"",
+        "\"bits_mean\"",
+        "\"bits_max\"",
+        "\"non_finite\"",
+        "\"bounded\"",
+        "\"ambiguous\"",
+        "\"out_of_domain\"",
+        "\"pareto_cpu\"",
+        "\"pareto_gpu\"",
+    ] {
+        assert!(json.contains(key), "{key} missing from {json}");
+    }
+    let md = r.to_markdown();
+    assert!(
+        md.contains("Calibration") && md.contains("`via_powi`"),
+        "{md}"
+    );
+    // The method is stated, and so is a failed calibration.
+    assert!(md.contains("differential timing"));
+    if !r.calibration.ok {
+        assert!(md.contains("THE COST METHOD FAILED"));
+    }
+}
