@@ -12,9 +12,11 @@
 //! let bytes = buffers::uniform_array_bytes(&[l, l], 8).unwrap();
 //! assert_eq!(bytes.len(), 8 * buffers::stride::<DirectionalLight>());
 //! assert_eq!(
-//!     buffers::uniform_array_wgsl::<DirectionalLight>(0, 1, "lights", 8),
+//!     buffers::uniform_array_wgsl::<DirectionalLight>(0, 1, "lights", 8).unwrap(),
 //!     "@group(0) @binding(1) var<uniform> lights: array<DirectionalLight, 8>;"
 //! );
+//! // A name is a WGSL identifier, never text that could change the shader:
+//! assert!(buffers::uniform_array_wgsl::<DirectionalLight>(0, 1, "x: f32; fn f(", 8).is_err());
 //! assert!(buffers::uniform_array_bytes(&[l, l], 1).is_err());
 //! ```
 
@@ -26,6 +28,8 @@ pub const MAX_UNIFORM_BYTES: usize = 65536;
 /// Why an array of lights does not fit.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ArrayError {
+    /// A binding name that is not a plain WGSL identifier (or is reserved).
+    InvalidName { name: String },
     /// More lights than the array's declared length.
     TooMany { lights: usize, capacity: usize },
     /// `array<T, 0>` is not valid WGSL.
@@ -40,6 +44,11 @@ impl std::fmt::Display for ArrayError {
             ArrayError::TooMany { lights, capacity } => {
                 write!(f, "{lights} lights do not fit an array of {capacity}")
             }
+            ArrayError::InvalidName { name } => write!(
+                f,
+                "`{name}` is not a WGSL identifier one may declare: use ASCII letters, digits \
+                 and `_`, not starting with a digit or `__`, and not a WGSL keyword or reserved word"
+            ),
             ArrayError::ZeroCapacity => write!(f, "a uniform array needs a length of at least 1"),
             ArrayError::TooLarge { bytes, max } => write!(
                 f,
@@ -99,17 +108,38 @@ pub fn storage_array_bytes<T: GpuStruct>(lights: &[T]) -> Vec<u8> {
     out
 }
 
+/// Checks that `name` is a plain WGSL identifier a declaration may use:
+/// user text goes into the shader only as an identifier.
+pub fn check_name(name: &str) -> Result<&str, ArrayError> {
+    let mut chars = name.chars();
+    let ok = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && name != "_"
+        && !name.starts_with("__")
+        && !crate::items::WGSL_RESERVED.contains(&name);
+    if ok {
+        Ok(name)
+    } else {
+        Err(ArrayError::InvalidName {
+            name: name.to_string(),
+        })
+    }
+}
+
 /// `@group(g) @binding(b) var<uniform> name: array<T, capacity>;`
 pub fn uniform_array_wgsl<T: GpuStruct>(
     group: u32,
     binding: u32,
     name: &str,
     capacity: usize,
-) -> String {
-    format!(
+) -> Result<String, ArrayError> {
+    let name = check_name(name)?;
+    Ok(format!(
         "@group({group}) @binding({binding}) var<uniform> {name}: array<{}, {capacity}>;",
         T::WGSL_NAME
-    )
+    ))
 }
 
 /// `@group(g) @binding(b) var<storage, read> name: array<T>;`
@@ -117,13 +147,128 @@ pub fn uniform_array_wgsl<T: GpuStruct>(
 /// ```
 /// use lighting_core::{buffers, light::SpotLight};
 /// assert_eq!(
-///     buffers::storage_array_wgsl::<SpotLight>(1, 0, "spots"),
+///     buffers::storage_array_wgsl::<SpotLight>(1, 0, "spots").unwrap(),
 ///     "@group(1) @binding(0) var<storage, read> spots: array<SpotLight>;"
 /// );
 /// ```
-pub fn storage_array_wgsl<T: GpuStruct>(group: u32, binding: u32, name: &str) -> String {
-    format!(
+pub fn storage_array_wgsl<T: GpuStruct>(
+    group: u32,
+    binding: u32,
+    name: &str,
+) -> Result<String, ArrayError> {
+    let name = check_name(name)?;
+    Ok(format!(
         "@group({group}) @binding({binding}) var<storage, read> {name}: array<{}>;",
         T::WGSL_NAME
-    )
+    ))
+}
+
+/// Where a binding lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BindingKind {
+    /// `var<uniform>`: one struct, or `array<T, N>` of at most 64 KiB.
+    Uniform,
+    /// `var<storage, read>`: one struct, or a runtime-sized `array<T>`.
+    Storage,
+}
+
+/// One binding of a light struct or an array of them, from one call: the
+/// WGSL declaration, the matching `wgpu` layout entry and the buffer's bytes,
+/// so declaration, layout and data cannot drift apart.
+///
+/// ```
+/// use lighting_core::{buffers::{self, BindingKind}, glam::Vec3, light::{self, DirectionalLight}, wgpu};
+/// let l = DirectionalLight::new(Vec3::ONE, 0.1, Vec3::NEG_Y, 0.8).unwrap();
+/// let b = buffers::Binding::of_struct(&l, "sun", 0, 2, BindingKind::Uniform, wgpu::ShaderStages::FRAGMENT).unwrap();
+/// assert_eq!(b.wgsl, "@group(0) @binding(2) var<uniform> sun: DirectionalLight;");
+/// assert_eq!(b.layout.binding, 2);
+/// assert_eq!(b.bytes.len(), buffers::stride::<DirectionalLight>());
+/// let many = buffers::Binding::of_array(&[l, l, l], "suns", 0, 3, BindingKind::Storage, wgpu::ShaderStages::FRAGMENT).unwrap();
+/// assert_eq!(many.wgsl, "@group(0) @binding(3) var<storage, read> suns: array<DirectionalLight>;");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Binding {
+    pub wgsl: String,
+    pub layout: wgpu::BindGroupLayoutEntry,
+    pub bytes: Vec<u8>,
+}
+
+fn layout_entry(
+    binding: u32,
+    kind: BindingKind,
+    visibility: wgpu::ShaderStages,
+    min_bytes: usize,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty: match kind {
+                BindingKind::Uniform => wgpu::BufferBindingType::Uniform,
+                BindingKind::Storage => wgpu::BufferBindingType::Storage { read_only: true },
+            },
+            has_dynamic_offset: false,
+            min_binding_size: std::num::NonZeroU64::new(min_bytes as u64),
+        },
+        count: None,
+    }
+}
+
+impl Binding {
+    /// One struct.
+    pub fn of_struct<T: GpuStruct>(
+        value: &T,
+        name: &str,
+        group: u32,
+        binding: u32,
+        kind: BindingKind,
+        visibility: wgpu::ShaderStages,
+    ) -> Result<Binding, ArrayError> {
+        let name = check_name(name)?;
+        let space = match kind {
+            BindingKind::Uniform => "uniform",
+            BindingKind::Storage => "storage, read",
+        };
+        let bytes = bytemuck::bytes_of(&value.to_gpu()).to_vec();
+        Ok(Binding {
+            wgsl: format!(
+                "@group({group}) @binding({binding}) var<{space}> {name}: {};",
+                T::WGSL_NAME
+            ),
+            layout: layout_entry(binding, kind, visibility, bytes.len()),
+            bytes,
+        })
+    }
+
+    /// An array: `array<T, len>` in a uniform buffer (its length is the
+    /// slice's), a runtime-sized `array<T>` in a storage buffer.
+    pub fn of_array<T: GpuStruct>(
+        values: &[T],
+        name: &str,
+        group: u32,
+        binding: u32,
+        kind: BindingKind,
+        visibility: wgpu::ShaderStages,
+    ) -> Result<Binding, ArrayError> {
+        let (wgsl, bytes) = match kind {
+            BindingKind::Uniform => (
+                uniform_array_wgsl::<T>(group, binding, name, values.len())?,
+                uniform_array_bytes(values, values.len())?,
+            ),
+            BindingKind::Storage => {
+                if values.is_empty() {
+                    return Err(ArrayError::ZeroCapacity);
+                }
+                (
+                    storage_array_wgsl::<T>(group, binding, name)?,
+                    storage_array_bytes(values),
+                )
+            }
+        };
+        Ok(Binding {
+            wgsl,
+            layout: layout_entry(binding, kind, visibility, stride::<T>()),
+            bytes,
+        })
+    }
 }

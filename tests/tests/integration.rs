@@ -91,3 +91,145 @@ fn a_device_without_room_for_the_kernels_is_a_typed_error() {
         other => panic!("expected Unsuitable, got {other:?}"),
     }
 }
+
+#[test]
+fn a_struct_and_an_array_bound_through_generated_declarations_read_back_bit_for_bit() {
+    use lighting_core::buffers::{ArrayError, Binding, BindingKind};
+    use lighting_core::domains::{self, Domain};
+    use lighting_core::light::{PointLight, SpotLight};
+    use wgpu::util::DeviceExt;
+    let Some(ctx) =
+        lighting_core::gpu::test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
+    else {
+        return;
+    };
+    let p: PointLight = domains::point_light_args(Domain::Typical, 1)[0].0;
+    let spots: Vec<SpotLight> = domains::spot_light_args(Domain::Typical, 3)
+        .iter()
+        .map(|a| a.0)
+        .collect();
+    let stage = wgpu::ShaderStages::COMPUTE;
+    let one = Binding::of_struct(&p, "lamp", 0, 0, BindingKind::Uniform, stage).unwrap();
+    let many = Binding::of_array(&spots, "spots", 0, 1, BindingKind::Storage, stage).unwrap();
+    assert!(matches!(
+        Binding::of_struct(&p, "lamp; fn x(", 0, 0, BindingKind::Uniform, stage),
+        Err(ArrayError::InvalidName { .. })
+    ));
+    let wgsl = format!(
+        "{}\n{}\n{}\n@group(0) @binding(2) var<storage, read_write> out: array<u32>;\n\
+         @compute @workgroup_size(1) fn main() {{\n\
+         out[0] = bitcast<u32>(lamp.position.x); out[1] = bitcast<u32>(lamp.position.z);\n\
+         out[2] = bitcast<u32>(lamp.quadratic); out[3] = lamp.clamp_to_one;\n\
+         for (var i = 0u; i < 3u; i++) {{\n\
+           out[4u + 3u * i] = bitcast<u32>(spots[i].direction.y);\n\
+           out[5u + 3u * i] = bitcast<u32>(spots[i].fade_scale);\n\
+           out[6u + 3u * i] = bitcast<u32>(spots[i].point.colour.z);\n\
+         }}\n}}\n",
+        lighting_core::select(lighting_core::light::ITEMS, &["PointLight", "SpotLight"]).unwrap(),
+        one.wgsl,
+        many.wgsl
+    );
+    let device = ctx.device();
+    let out_entry = wgpu::BindGroupLayoutEntry {
+        binding: 2,
+        visibility: stage,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: false },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    };
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: None,
+        entries: &[one.layout, many.layout, out_entry],
+    });
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: None,
+        source: wgpu::ShaderSource::Wgsl(wgsl.into()),
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: None,
+        layout: Some(
+            &device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: None,
+                bind_group_layouts: &[Some(&layout)],
+                immediate_size: 0,
+            }),
+        ),
+        module: &module,
+        entry_point: Some("main"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let buf = |bytes: &[u8], usage| {
+        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: None,
+            contents: bytes,
+            usage,
+        })
+    };
+    let ub = buf(&one.bytes, wgpu::BufferUsages::UNIFORM);
+    let sb = buf(&many.bytes, wgpu::BufferUsages::STORAGE);
+    let ob = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: 13 * 4,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let rb = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: 13 * 4,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: ub.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: sb.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: ob.as_entire_binding(),
+            },
+        ],
+    });
+    let mut enc = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = enc.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.dispatch_workgroups(1, 1, 1);
+    }
+    enc.copy_buffer_to_buffer(&ob, 0, &rb, 0, 13 * 4);
+    let idx = ctx.queue().submit([enc.finish()]);
+    rb.slice(..).map_async(wgpu::MapMode::Read, |_| {});
+    device
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(idx),
+            timeout: None,
+        })
+        .unwrap();
+    let got: Vec<u32> = bytemuck::cast_slice(&rb.get_mapped_range(..).unwrap()).to_vec();
+    let mut want = vec![
+        p.position.x.to_bits(),
+        p.position.z.to_bits(),
+        p.quadratic.to_bits(),
+        p.clamp_to_one,
+    ];
+    for s in &spots {
+        want.extend([
+            s.direction.y.to_bits(),
+            s.fade_scale.to_bits(),
+            s.point.colour.z.to_bits(),
+        ]);
+    }
+    assert_eq!(got, want);
+}

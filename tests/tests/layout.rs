@@ -166,8 +166,8 @@ fn array_declarations_validate_with_the_struct() {
     let wgsl = format!(
         "{}\n{}\n{}\n@compute @workgroup_size(1) fn main() {{ let a = points[0].position; let b = spots[1].direction; _ = a + b; }}\n",
         lighting_core::select(light::ITEMS, &["PointLight", "SpotLight"]).unwrap(),
-        buffers::uniform_array_wgsl::<PointLight>(0, 0, "points", 8),
-        buffers::storage_array_wgsl::<SpotLight>(0, 1, "spots"),
+        buffers::uniform_array_wgsl::<PointLight>(0, 0, "points", 8).unwrap(),
+        buffers::storage_array_wgsl::<SpotLight>(0, 1, "spots").unwrap(),
     );
     let module = naga::front::wgsl::parse_str(&wgsl)
         .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&wgsl)));
