@@ -37,6 +37,8 @@ pub use lighting_macros::light_model;
 /// [`gpu::GpuContext::from_wgpu`] without a second wgpu dependency.
 pub use wgpu;
 
+#[cfg(feature = "backends")]
+pub mod backends;
 pub mod bound;
 pub mod buffers;
 mod compose;

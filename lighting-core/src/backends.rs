@@ -1,0 +1,215 @@
+//! The same shaders for other APIs (feature `backends`): GLSL for OpenGL
+//! (the lecture's own audience), HLSL, MSL and SPIR-V, written by naga from
+//! the validated WGSL at run time. GLSL is read back by naga's GLSL front
+//! end and SPIR-V by its SPIR-V front end, and both are validated again; a
+//! shader a back end cannot express is a [`BackendError`].
+//!
+//! ```
+//! use lighting_core::{backends, light};
+//! let k = light::kernels::spot_light_stable;
+//! let glsl = backends::glsl(k.shader, k.entry, lighting_core::backends::Stage::Compute).unwrap();
+//! assert!(glsl.contains("#version 450") && glsl.contains("void main()"));
+//! let spirv = backends::spirv(k.shader).unwrap();
+//! assert_eq!(spirv[0], 0x0723_0203); // the SPIR-V magic number
+//! assert!(backends::hlsl(k.shader).unwrap().contains("[numthreads(64, 1, 1)]"));
+//! assert!(backends::msl(k.shader).unwrap().contains("kernel void"));
+//! ```
+
+pub use naga::ShaderStage as Stage;
+
+/// Why a shader could not be written for a back end, or read back.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum BackendError {
+    /// The WGSL itself does not parse or validate.
+    Wgsl(String),
+    /// The back end cannot express the shader.
+    Write {
+        backend: &'static str,
+        message: String,
+    },
+    /// The back end's output did not read back or validate.
+    ReadBack {
+        backend: &'static str,
+        message: String,
+    },
+}
+
+impl std::fmt::Display for BackendError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BackendError::Wgsl(m) => write!(f, "the WGSL does not validate: {m}"),
+            BackendError::Write { backend, message } => {
+                write!(f, "{backend} cannot express this shader: {message}")
+            }
+            BackendError::ReadBack { backend, message } => {
+                write!(f, "the {backend} output does not read back: {message}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for BackendError {}
+
+fn validator() -> naga::valid::Validator {
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+}
+
+fn module(wgsl: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), BackendError> {
+    let m = naga::front::wgsl::parse_str(wgsl)
+        .map_err(|e| BackendError::Wgsl(e.emit_to_string(wgsl)))?;
+    let info = validator()
+        .validate(&m)
+        .map_err(|e| BackendError::Wgsl(e.emit_to_string(wgsl)))?;
+    Ok((m, info))
+}
+
+/// GLSL 4.50 (core) for one entry point, read back and validated. naga's
+/// GLSL front end lacks some of what its writer emits (`gl_VertexID` for a
+/// vertex shader's `vertex_index`): such a shader is
+/// [`BackendError::ReadBack`], not returned unchecked.
+pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendError> {
+    use naga::back::glsl;
+    let (m, info) = module(wgsl)?;
+    // Explicit binding slots (group * 16 + binding), so the output states
+    // its bindings as WGSL does.
+    let mut binding_map = glsl::BindingMap::default();
+    for (_, g) in m.global_variables.iter() {
+        if let Some(rb) = &g.binding {
+            binding_map.insert(rb.clone(), (rb.group * 16 + rb.binding) as u8);
+        }
+    }
+    let options = glsl::Options {
+        version: glsl::Version::Desktop(450),
+        binding_map,
+        ..Default::default()
+    };
+    let pipeline = glsl::PipelineOptions {
+        shader_stage: stage,
+        entry_point: entry.to_string(),
+        multiview: None,
+    };
+    let write = |e: glsl::Error| BackendError::Write {
+        backend: "GLSL",
+        message: e.to_string(),
+    };
+    let mut out = String::new();
+    glsl::Writer::new(&mut out, &m, &info, &options, &pipeline, Default::default())
+        .map_err(write)?
+        .write()
+        .map_err(write)?;
+    let back = naga::front::glsl::Frontend::default()
+        .parse(&naga::front::glsl::Options::from(stage), &out)
+        .map_err(|e| BackendError::ReadBack {
+            backend: "GLSL",
+            message: e.emit_to_string(&out),
+        })?;
+    validator()
+        .validate(&back)
+        .map_err(|e| BackendError::ReadBack {
+            backend: "GLSL",
+            message: e.to_string(),
+        })?;
+    Ok(out)
+}
+
+/// HLSL (shader model 5.1), every entry point.
+pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
+    use naga::back::hlsl;
+    let (m, info) = module(wgsl)?;
+    let options = hlsl::Options {
+        shader_model: hlsl::ShaderModel::V5_1,
+        ..Default::default()
+    };
+    let pipeline = hlsl::PipelineOptions::default();
+    let mut out = String::new();
+    hlsl::Writer::new(&mut out, &options, &pipeline)
+        .write(&m, &info, None)
+        .map_err(|e| BackendError::Write {
+            backend: "HLSL",
+            message: e.to_string(),
+        })?;
+    Ok(out)
+}
+
+/// MSL (Metal 2.0), every entry point.
+pub fn msl(wgsl: &str) -> Result<String, BackendError> {
+    use naga::back::msl;
+    let (m, info) = module(wgsl)?;
+    let options = msl::Options {
+        lang_version: (2, 0),
+        ..Default::default()
+    };
+    msl::write_string(&m, &info, &options, &msl::PipelineOptions::default())
+        .map(|(s, _)| s)
+        .map_err(|e| BackendError::Write {
+            backend: "MSL",
+            message: e.to_string(),
+        })
+}
+
+/// SPIR-V words, read back by naga's SPIR-V front end and validated. A
+/// module without entry points (a bare light model) becomes a SPIR-V
+/// linkage module, which naga's front end cannot read back: that is
+/// [`BackendError::ReadBack`]; give it a shader with entry points.
+pub fn spirv(wgsl: &str) -> Result<Vec<u32>, BackendError> {
+    use naga::back::spv;
+    let (m, info) = module(wgsl)?;
+    let words = spv::write_vec(&m, &info, &spv::Options::default(), None).map_err(|e| {
+        BackendError::Write {
+            backend: "SPIR-V",
+            message: e.to_string(),
+        }
+    })?;
+    let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    let back = naga::front::spv::parse_u8_slice(&bytes, &Default::default()).map_err(|e| {
+        BackendError::ReadBack {
+            backend: "SPIR-V",
+            message: e.to_string(),
+        }
+    })?;
+    validator()
+        .validate(&back)
+        .map_err(|e| BackendError::ReadBack {
+            backend: "SPIR-V",
+            message: e.to_string(),
+        })?;
+    Ok(words)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_light_model_and_a_scene_shader_in_every_back_end() {
+        let wgsl = crate::light::WGSL;
+        assert!(!hlsl(wgsl).unwrap().is_empty());
+        assert!(!msl(wgsl).unwrap().is_empty());
+        // Without an entry point naga writes a SPIR-V linkage module, which
+        // its own SPIR-V front end does not read: a typed error, not a panic.
+        assert!(matches!(spirv(wgsl), Err(BackendError::ReadBack { .. })));
+        assert_eq!(
+            spirv(crate::light::kernels::spot_light.shader).unwrap()[0],
+            0x0723_0203
+        );
+        let s = crate::scene::presets::default_scene();
+        let shader = crate::scene::Shading::of_scene(&s).unwrap().wgsl;
+        let g = glsl(&shader, "entry_fs", Stage::Fragment).unwrap_or_else(|e| panic!("{e}"));
+        assert!(g.contains("void main()"));
+        // naga's GLSL front end does not know desktop GL's `gl_VertexID`,
+        // which its GLSL writer emits for `vertex_index`: not read back.
+        match glsl(&shader, "entry_vs", Stage::Vertex) {
+            Err(BackendError::ReadBack { message, .. }) => assert!(message.contains("gl_VertexID")),
+            other => panic!("{other:?}"),
+        }
+        assert!(spirv(&shader).is_ok());
+        assert!(hlsl(&shader).unwrap().contains("entry_fs"));
+        let k = crate::light::kernels::point_light_stable;
+        assert!(glsl(k.shader, k.entry, Stage::Compute).is_ok());
+        // A shader that does not validate is a typed error, not a panic.
+        assert!(matches!(spirv("fn f( {"), Err(BackendError::Wgsl(_))));
+    }
+}
