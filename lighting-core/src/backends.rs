@@ -78,7 +78,7 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
     let mut binding_map = glsl::BindingMap::default();
     for (_, g) in m.global_variables.iter() {
         if let Some(rb) = &g.binding {
-            binding_map.insert(rb.clone(), (rb.group * 16 + rb.binding) as u8);
+            binding_map.insert(*rb, (rb.group * 16 + rb.binding) as u8);
         }
     }
     let options = glsl::Options {

@@ -357,7 +357,7 @@ pub fn run(
                      `reps` times per invocation on distinct inputs ((i + 7919 r) mod n), folding \
                      every result word into one output word; the same loop without the call is \
                      subtracted; wall time from submission to completion, repetitions doubled \
-                     until a dispatch takes 20 ms, median of 3, rounds until two agree within 15 %"
+                     until a dispatch takes 20 ms, the least of 3 dispatches, rounds until two agree within 15 %"
             .to_string(),
         cpu_method: "the CPU function over the domain's inputs through black_box, rounds of at \
                      least 2 ms, minus the same loop without the call, median of 5"
