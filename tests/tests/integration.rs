@@ -66,6 +66,14 @@ fn an_apps_own_device_runs_eval_and_parity() {
     });
     ctx.queue().write_buffer(&buf, 0, &[0u8; 16]);
     ctx.queue().submit([]);
+    // And a render, on the same device.
+    use lighting_core::scene::{self, presets, GBuffer, Shading};
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, 32, 24);
+    let shading = Shading::of_scene(&s).unwrap();
+    let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    assert_eq!(scene::compare(&g, &image, &cpu).outside_bound, 0);
 }
 
 #[test]
