@@ -95,6 +95,7 @@ where
             .map_err(e)?;
         chart
             .configure_mesh()
+            .light_line_style(TRANSPARENT)
             .x_desc("ns / evaluation")
             .y_desc("mean bits of error")
             .label_style(("sans-serif", 11))
@@ -137,7 +138,7 @@ pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> 
             .map(|r| &r.domain)
             .collect::<std::collections::BTreeSet<_>>()
             .len();
-        let size = (1000, 60 + 300 * domains.max(1) as u32);
+        let size = (900, 40 + 260 * domains.max(1) as u32);
         let stem: String = fam
             .chars()
             .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
