@@ -302,6 +302,11 @@ fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
     }
 }
 
+/// Whether a `let` declares its type `usize`.
+fn ty_annot_is_usize(l: &syn::Local) -> bool {
+    matches!(&l.pat, syn::Pat::Type(pt) if is_usize(&pt.ty))
+}
+
 fn docs(attrs: &[syn::Attribute]) -> Vec<String> {
     let mut out = Vec::new();
     for a in attrs {
@@ -930,6 +935,8 @@ struct FnCx<'a> {
     /// Blocks open around the current one (the function body is 1): WGSL
     /// allows 127 nested braces in a function.
     blocks: usize,
+    /// Locals declared `usize` or initialised from a `usize` expression.
+    usize_locals: Vec<usize>,
     /// Locals that are function parameters (never `usize` in a light model).
     param_locals: Vec<usize>,
 }
@@ -977,6 +984,7 @@ impl<'a> FnCx<'a> {
             ops: OpCounts::default(),
             nesting: 0,
             blocks: 0,
+            usize_locals: Vec::new(),
             param_locals: Vec::new(),
         }
     }
@@ -1219,6 +1227,11 @@ impl<'a> FnCx<'a> {
         };
         let wgsl_name = self.fresh.name(&names::wgsl_ident(&name));
         let local = self.locals.len();
+        let is_usize_local =
+            ty_annot_is_usize(l) || l.init.as_ref().is_some_and(|i| self.is_usize_expr(&i.expr));
+        if is_usize_local {
+            self.usize_locals.push(local);
+        }
         self.locals.push(Local {
             wgsl_name,
             ty,
@@ -1750,6 +1763,17 @@ impl<'a> FnCx<'a> {
                 )
             }
         };
+        // `usize` is 64 bits on the CPU and 32 on the GPU. A product is what
+        // takes values of `u32` range past 2^32 (`a as usize * 1000000`),
+        // where the two disagree; `/`, `%` and bit operations cannot
+        // enlarge them, and sums of indices stay far below.
+        if op == BinOp::Mul && (self.is_usize_expr(&b.left) || self.is_usize_expr(&b.right)) {
+            return self.err(
+                Sp::of(&b.op),
+                "`*` on `usize` can exceed 2^32, where the CPU's 64-bit usize and the GPU's \
+                 32-bit one disagree; multiply in `u32` and convert the result with `as usize`",
+            );
+        }
         if assign {
             let place = self.place(&b.left);
             let rhs = self.operand(&b.right, None);
@@ -1769,6 +1793,30 @@ impl<'a> FnCx<'a> {
             kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
             ty,
             sp,
+        }
+    }
+
+    /// Whether `e` is a `usize` by its syntax: a cast to `usize`, a
+    /// `usize` literal, a local declared or initialised as one, or a sum or
+    /// difference of such.
+    fn is_usize_expr(&self, e: &syn::Expr) -> bool {
+        match e {
+            syn::Expr::Cast(c) => is_usize(&c.ty),
+            syn::Expr::Paren(p) => self.is_usize_expr(&p.expr),
+            syn::Expr::Group(g) => self.is_usize_expr(&g.expr),
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Int(i),
+                ..
+            }) => i.suffix() == "usize",
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+                let name = p.path.segments[0].ident.unraw().to_string();
+                self.lookup(&name)
+                    .is_some_and(|l| self.usize_locals.contains(&l))
+            }
+            syn::Expr::Binary(b) if matches!(b.op, syn::BinOp::Add(_) | syn::BinOp::Sub(_)) => {
+                self.is_usize_expr(&b.left) || self.is_usize_expr(&b.right)
+            }
+            _ => false,
         }
     }
 

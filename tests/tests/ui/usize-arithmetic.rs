@@ -1,0 +1,24 @@
+use lighting_core::light_model;
+
+#[light_model]
+mod m {
+    pub fn h(a: u32) -> u32 {
+        let n = a as usize * 1000000;
+        (n / 1000) as u32
+    }
+
+    pub fn g(a: u32) -> u32 {
+        let k: usize = a as usize;
+        let mut m = k + 1;
+        m *= 3;
+        m as u32
+    }
+
+    /// Sums, differences, remainders and comparisons of indices agree: accepted.
+    pub fn ok(v: [f32; 4], a: u32) -> f32 {
+        let i = a as usize % 4;
+        v[3 - i]
+    }
+}
+
+fn main() {}
