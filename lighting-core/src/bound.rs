@@ -866,6 +866,10 @@ impl Rem for B {
     type Output = B;
     #[track_caller]
     fn rem(self, o: B) -> B {
+        // A finite x % an infinite y is x, on both sides (the helper).
+        if o.v.is_infinite() && self.v.is_finite() {
+            return self;
+        }
         // Rust's % is exact (fmod); WGSL's is x - y * trunc(x / y).
         let q = self / o;
         q.discontinuity(f64::trunc);

@@ -1780,6 +1780,20 @@ impl<'a> FnCx<'a> {
             let pt = place.ty.clone();
             let result = self.binary_ty(op, &pt, &rhs.ty.clone(), sp);
             self.unify(&result, &pt, sp);
+            if op == BinOp::Rem && self.resolve(&result) == Ty::F32 {
+                // `x %= y` as `x = rs_rem(x, y)`: places have no side effects.
+                self.deps_helpers.insert(Helper::Rem);
+                let value = Expr {
+                    kind: ExprKind::Helper(Helper::Rem, vec![place.clone(), rhs]),
+                    ty: Ty::F32,
+                    sp,
+                };
+                return Expr {
+                    kind: ExprKind::Assign(Box::new(place), None, Box::new(value)),
+                    ty: Ty::Unit,
+                    sp,
+                };
+            }
             return Expr {
                 kind: ExprKind::Assign(Box::new(place), Some(op), Box::new(rhs)),
                 ty: Ty::Unit,
@@ -1789,6 +1803,14 @@ impl<'a> FnCx<'a> {
         let lhs = self.operand(&b.left, None);
         let rhs = self.operand(&b.right, None);
         let ty = self.binary_ty(op, &lhs.ty.clone(), &rhs.ty.clone(), sp);
+        if op == BinOp::Rem && self.resolve(&ty) == Ty::F32 {
+            self.deps_helpers.insert(Helper::Rem);
+            return Expr {
+                kind: ExprKind::Helper(Helper::Rem, vec![lhs, rhs]),
+                ty,
+                sp,
+            };
+        }
         Expr {
             kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
             ty,

@@ -368,6 +368,8 @@ pub enum Helper {
     /// `f32::atan2`: IEEE atan2's values at zeros and infinities (outside
     /// WGSL's accuracy domain).
     Atan2,
+    /// `f32 % f32`: `x % inf == x` (WGSL's `x - y * trunc(x / y)` is NaN there).
+    Rem,
     /// `f32 as i32`: saturating.
     F32ToI32,
     /// `f32 as u32`: saturating.
@@ -459,6 +461,7 @@ impl Helper {
             Helper::Powi => "rs_powi".into(),
             Helper::Powf => "rs_powf".into(),
             Helper::Atan2 => "rs_atan2".into(),
+            Helper::Rem => "rs_rem".into(),
             Helper::F32ToI32 => "rs_f32_to_i32".into(),
             Helper::F32ToU32 => "rs_f32_to_u32".into(),
             Helper::NormalizeOrZero(n) => format!("rs_normalize_or_zero_vec{n}"),
@@ -548,6 +551,13 @@ impl Helper {
                  }} else if ay == 0x7f800000u {{\n        r = 1.57079637f;\n    }}\n    \
                  r = bitcast<f32>(bitcast<u32>(r) | (by & 0x80000000u));\n    \
                  return select(r, y + x, ax > 0x7f800000u || ay > 0x7f800000u);\n}}\n"
+            ),
+            Helper::Rem => format!(
+                "// Rust `f32 % f32` (fmod): a finite x % an infinite y is x; WGSL's x - y * trunc(x / y) otherwise.\n\
+                 fn {name}(x: f32, y: f32) -> f32 {{\n    \
+                 let inf_y = (bitcast<u32>(y) & 0x7fffffffu) == 0x7f800000u;\n    \
+                 let finite_x = (bitcast<u32>(x) & 0x7fffffffu) < 0x7f800000u;\n    \
+                 return select(x % y, x, inf_y && finite_x);\n}}\n"
             ),
             Helper::F32ToI32 => format!(
                 "// Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).\n\

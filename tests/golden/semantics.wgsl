@@ -34,6 +34,13 @@ fn rs_powi(x: f32, n: i32) -> f32 {
     return select(r, 1.0f / r, n < 0);
 }
 
+// Rust `f32 % f32` (fmod): a finite x % an infinite y is x; WGSL's x - y * trunc(x / y) otherwise.
+fn rs_rem(x: f32, y: f32) -> f32 {
+    let inf_y = (bitcast<u32>(y) & 0x7fffffffu) == 0x7f800000u;
+    let finite_x = (bitcast<u32>(x) & 0x7fffffffu) < 0x7f800000u;
+    return select(x % y, x, inf_y && finite_x);
+}
+
 // Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).
 fn rs_f32_to_i32(x: f32) -> i32 {
     let b = bitcast<u32>(x);
@@ -71,7 +78,7 @@ fn signum(x: f32) -> f32 {
 }
 
 fn rem(a: f32, b: f32) -> f32 {
-    return a % b;
+    return rs_rem(a, b);
 }
 
 fn to_i32(x: f32) -> i32 {

@@ -91,6 +91,13 @@ fn rs_atan2(y: f32, x: f32) -> f32 {
     return select(r, y + x, ax > 0x7f800000u || ay > 0x7f800000u);
 }
 
+// Rust `f32 % f32` (fmod): a finite x % an infinite y is x; WGSL's x - y * trunc(x / y) otherwise.
+fn rs_rem(x: f32, y: f32) -> f32 {
+    let inf_y = (bitcast<u32>(y) & 0x7fffffffu) == 0x7f800000u;
+    let finite_x = (bitcast<u32>(x) & 0x7fffffffu) < 0x7f800000u;
+    return select(x % y, x, inf_y && finite_x);
+}
+
 // Rust `f32 as i32`: NaN gives 0, out of range saturates (2^31 is 0x4f000000).
 fn rs_f32_to_i32(x: f32) -> i32 {
     let b = bitcast<u32>(x);
@@ -246,7 +253,7 @@ fn lets_and_assignments(a: f32, b: f32) -> vec3<f32> {
     d -= 0.25f;
     d *= 2.0f;
     d /= 4.0f;
-    b_1 %= 3.0f;
+    b_1 = rs_rem(b_1, 3.0f);
     var v: vec3<f32> = vec3<f32>(a, b_1, c);
     v += vec3<f32>(1.0f, 1.0f, 1.0f);
     v *= 2.0f;
@@ -312,7 +319,7 @@ fn operators(a: f32, b: f32, i: i32, u: u32, p: bool) -> f32 {
     let w: vec3<f32> = vec3<f32>(b, a, 2.0f);
     let s: f32 = (v + w).x + (v - w).y + (v * w).z + (v / w).x + (v % w).y;
     let t: f32 = (v * 2.0f).x + (2.0f * v).y + (v / 2.0f).z + (2.0f / v).x + (-v).y;
-    let q: f32 = (a % b) + f32(i % 3i) + f32(u % 4u) + f32(i / 2i) + f32(u / 2u);
+    let q: f32 = rs_rem(a, b) + f32(i % 3i) + f32(u % 4u) + f32(i / 2i) + f32(u / 2u);
     let logic: bool = ((a < b) && p) || (!(a >= b)) || (a == b) || ((a != b) && (a <= b)) || (a > b);
     let bits: u32 = (u & 3u) | (u ^ 1u);
     let vector_eq: bool = all(v == w) || any(v != w);

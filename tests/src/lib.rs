@@ -692,6 +692,12 @@ pub mod hardening {
         y.atan2(x)
     }
 
+    pub fn remainder(x: f32, y: f32) -> f32 {
+        let mut r = x % y;
+        r %= y;
+        r
+    }
+
     pub fn sign_of_product(x: f32) -> f32 {
         (x * -0.0).signum()
     }

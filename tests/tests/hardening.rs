@@ -445,3 +445,24 @@ fn unbounded_inputs_are_explained_by_operation_source_line_and_operand() {
         assert!(text.contains("not bounded, 2 input(s)"), "{text}");
     }
 }
+
+#[test]
+fn a_finite_float_remainder_by_infinity_is_the_dividend_on_the_gpu_too() {
+    let cases = [
+        (3.0f32, f32::INFINITY),
+        (-2.5, f32::NEG_INFINITY),
+        (7.5, 2.0),
+        (-7.5, 2.0),
+        (0.25, 1.0e-3),
+    ];
+    assert_eq!(h::remainder(3.0, f32::INFINITY), 3.0);
+    if let Some(ctx) = gpu() {
+        let g = ctx.eval(h::kernels::remainder, &cases).unwrap();
+        for (k, &(x, y)) in cases.iter().take(4).enumerate() {
+            assert_eq!(g[k].to_bits(), h::remainder(x, y).to_bits(), "{x} % {y}");
+        }
+        let r = parity::check(&ctx, h::kernels::remainder, &cases).unwrap();
+        assert!(r.violations.is_empty(), "{r}");
+        assert_eq!(r.out_of_domain, 0, "{r}");
+    }
+}
