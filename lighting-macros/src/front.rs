@@ -937,6 +937,9 @@ struct FnCx<'a> {
     blocks: usize,
     /// Locals declared `usize` or initialised from a `usize` expression.
     usize_locals: Vec<usize>,
+    /// Locals that are `u32` by their syntax (declared so, initialised from a
+    /// `u32` cast or literal, or counting over such a range): never an index.
+    u32_locals: Vec<usize>,
     /// Locals that are function parameters (never `usize` in a light model).
     param_locals: Vec<usize>,
 }
@@ -985,6 +988,7 @@ impl<'a> FnCx<'a> {
             nesting: 0,
             blocks: 0,
             usize_locals: Vec::new(),
+            u32_locals: Vec::new(),
             param_locals: Vec::new(),
         }
     }
@@ -1000,7 +1004,9 @@ impl<'a> FnCx<'a> {
         }
         let ty = self.resolve(&index.ty);
         let bad = match &index.kind {
-            ExprKind::Local(l) => self.param_locals.contains(l) && ty != Ty::Error,
+            ExprKind::Local(l) => {
+                (self.param_locals.contains(l) || self.u32_locals.contains(l)) && ty != Ty::Error
+            }
             _ => false,
         } || ty == Ty::I32;
         if bad {
@@ -1231,6 +1237,11 @@ impl<'a> FnCx<'a> {
             ty_annot_is_usize(l) || l.init.as_ref().is_some_and(|i| self.is_usize_expr(&i.expr));
         if is_usize_local {
             self.usize_locals.push(local);
+        }
+        let is_u32_local = matches!(&l.pat, syn::Pat::Type(pt) if matches!(&*pt.ty, syn::Type::Path(p) if p.path.is_ident("u32")))
+            || l.init.as_ref().is_some_and(|i| self.is_u32_expr(&i.expr));
+        if is_u32_local {
+            self.u32_locals.push(local);
         }
         self.locals.push(Local {
             wgsl_name,
@@ -1818,6 +1829,26 @@ impl<'a> FnCx<'a> {
         }
     }
 
+    /// Whether `e` is a `u32` by its syntax: a cast to `u32`, a `u32`
+    /// literal, or a local known to be one.
+    fn is_u32_expr(&self, e: &syn::Expr) -> bool {
+        match e {
+            syn::Expr::Cast(c) => matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")),
+            syn::Expr::Paren(p) => self.is_u32_expr(&p.expr),
+            syn::Expr::Group(g) => self.is_u32_expr(&g.expr),
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Int(i),
+                ..
+            }) => i.suffix() == "u32",
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+                let name = p.path.segments[0].ident.unraw().to_string();
+                self.lookup(&name)
+                    .is_some_and(|l| self.u32_locals.contains(&l))
+            }
+            _ => false,
+        }
+    }
+
     /// Whether `e` is a `usize` by its syntax: a cast to `usize`, a
     /// `usize` literal, a local declared or initialised as one, or a sum or
     /// difference of such.
@@ -2143,6 +2174,7 @@ impl<'a> FnCx<'a> {
                 "inclusive ranges are not supported in a light model; write `a..b + 1`",
             );
         }
+        let counts_u32 = self.is_u32_expr(start) || self.is_u32_expr(end);
         let start = self.operand(start, None);
         let end = self.operand(end, None);
         let t = self.unify(&start.ty.clone(), &end.ty.clone(), Sp::of(range));
@@ -2168,6 +2200,9 @@ impl<'a> FnCx<'a> {
         });
         if name != "_" {
             self.bind(&name, var);
+        }
+        if counts_u32 {
+            self.u32_locals.push(var);
         }
         self.loops.push(false);
         let body = self.block(&f.body, Some(&Ty::Unit));
