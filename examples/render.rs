@@ -254,11 +254,13 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
         ("CPU vs f64", &c.cpu_f64),
     ] {
         println!(
-            "  {pair}: max ULP R {} G {} B {}, p99 {}",
+            "  {pair}: max ULP R {} G {} B {}; p99 ULP R {} G {} B {}",
             fmt(st.max_ulp[0]),
             fmt(st.max_ulp[1]),
             fmt(st.max_ulp[2]),
-            fmt(st.p99())
+            fmt(st.p99_ulp[0]),
+            fmt(st.p99_ulp[1]),
+            fmt(st.p99_ulp[2])
         );
     }
     println!(

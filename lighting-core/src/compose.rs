@@ -66,7 +66,12 @@ pub struct ComposedName {
 }
 
 /// One WGSL source holding each selection with its dependencies, once,
-/// naga-validated. See the [module docs](self) for how shared names resolve.
+/// naga-validated. Items of different models that share a WGSL name:
+/// identical declarations are emitted once; different ones are all renamed
+/// `{module}_{name}`, in their own text and in every selected item of their
+/// model that refers to them; a name two different declarations would still
+/// share after that is [`ComposeError::Conflict`]. [`compose_with_names`]
+/// also returns the mapping.
 ///
 /// ```
 /// use lighting_core::{compose, light, light_model};
