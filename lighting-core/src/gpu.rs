@@ -379,7 +379,8 @@ impl GpuContext {
 
     async fn new_async(options: GpuOptions) -> Result<GpuContext, GpuError> {
         // Without WGPU_BACKEND, try the primary backends (Vulkan, Metal, DX12)
-        // first and fall back to every backend (GL) only if none has an adapter.
+        // first and fall back to every backend (GL, with the `gles` feature)
+        // only if none has an adapter.
         let explicit = std::env::var("WGPU_BACKEND")
             .map(|v| !v.is_empty())
             .unwrap_or(false);
