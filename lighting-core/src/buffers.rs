@@ -136,6 +136,16 @@ pub fn uniform_array_wgsl<T: GpuStruct>(
     capacity: usize,
 ) -> Result<String, ArrayError> {
     let name = check_name(name)?;
+    if capacity == 0 {
+        return Err(ArrayError::ZeroCapacity);
+    }
+    let bytes = capacity * stride::<T>();
+    if bytes > MAX_UNIFORM_BYTES {
+        return Err(ArrayError::TooLarge {
+            bytes,
+            max: MAX_UNIFORM_BYTES,
+        });
+    }
     Ok(format!(
         "@group({group}) @binding({binding}) var<uniform> {name}: array<{}, {capacity}>;",
         T::WGSL_NAME
@@ -265,9 +275,15 @@ impl Binding {
                 )
             }
         };
+        // A uniform `array<T, N>` needs all N elements bound; a runtime
+        // array at least one.
+        let min = match kind {
+            BindingKind::Uniform => bytes.len(),
+            BindingKind::Storage => stride::<T>(),
+        };
         Ok(Binding {
             wgsl,
-            layout: layout_entry(binding, kind, visibility, stride::<T>()),
+            layout: layout_entry(binding, kind, visibility, min),
             bytes,
         })
     }

@@ -129,39 +129,54 @@ pub fn compose_with_names(
         );
     }
     // Names shared by different declarations get module-qualified names.
+    // Renaming one item changes the text of the items that use it, which
+    // may make two formerly identical declarations differ: repeat until no
+    // new clash appears.
     let mut renamed: Vec<(usize, &'static str, String)> = Vec::new();
-    for (k, (t, a)) in chosen.iter().enumerate() {
-        let clash = chosen
-            .iter()
-            .enumerate()
-            .any(|(j, (u, b))| j != k && u != t && b.wgsl_name == a.wgsl_name && b.wgsl != a.wgsl);
-        if clash {
-            renamed.push((*t, a.wgsl_name, format!("{}_{}", a.module, a.wgsl_name)));
-        }
-    }
-    let new_name = |t: usize, n: &str| -> Option<&str> {
+    let lookup = |renamed: &[(usize, &'static str, String)], t: usize, n: &str| -> Option<String> {
         renamed
             .iter()
             .find(|(u, m, _)| *u == t && *m == n)
-            .map(|(_, _, q)| q.as_str())
+            .map(|(_, _, q)| q.clone())
     };
+    loop {
+        let texts: Vec<String> = chosen
+            .iter()
+            .map(|(t, it)| rename_idents(it.wgsl, &|id| lookup(&renamed, *t, id)))
+            .collect();
+        let mut added = Vec::new();
+        for (k, (t, a)) in chosen.iter().enumerate() {
+            if lookup(&renamed, *t, a.wgsl_name).is_some() {
+                continue;
+            }
+            let clash = chosen.iter().enumerate().any(|(j, (u, b))| {
+                j != k && u != t && b.wgsl_name == a.wgsl_name && texts[j] != texts[k]
+            });
+            if clash {
+                added.push((*t, a.wgsl_name, format!("{}_{}", a.module, a.wgsl_name)));
+            }
+        }
+        if added.is_empty() {
+            break;
+        }
+        renamed.extend(added);
+    }
     let mut out = String::from("// Composed light models.\n");
-    let mut emitted: Vec<(String, &'static Item)> = Vec::new();
+    let mut emitted: Vec<(String, &'static Item, String)> = Vec::new();
     let mut names = Vec::new();
     for (t, item) in &chosen {
-        let composed = new_name(*t, item.wgsl_name)
-            .unwrap_or(item.wgsl_name)
-            .to_string();
-        let text = rename_idents(item.wgsl, &|id| new_name(*t, id).map(str::to_string));
+        let composed =
+            lookup(&renamed, *t, item.wgsl_name).unwrap_or_else(|| item.wgsl_name.to_string());
+        let text = rename_idents(item.wgsl, &|id| lookup(&renamed, *t, id));
         names.push(ComposedName {
             module: item.module,
             name: item.name,
             wgsl_name: item.wgsl_name,
             composed: composed.clone(),
         });
-        match emitted.iter().find(|(n, _)| *n == composed) {
-            Some((_, other)) if other.wgsl == item.wgsl => continue,
-            Some((_, other)) => {
+        match emitted.iter().find(|(n, _, _)| *n == composed) {
+            Some((_, _, other_text)) if *other_text == text => continue,
+            Some((_, other, _)) => {
                 return Err(ComposeError::Conflict {
                     name: composed,
                     first: format!("{}::{}", other.module, other.name),
@@ -170,7 +185,7 @@ pub fn compose_with_names(
             }
             None => {}
         }
-        emitted.push((composed, item));
+        emitted.push((composed, item, text.clone()));
         out.push('\n');
         out.push_str(&text);
     }

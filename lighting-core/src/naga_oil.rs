@@ -42,12 +42,13 @@ use crate::Item;
 
 /// Texts made for `'static` descriptors, one per table and name (a table's
 /// text is made once, however often it is asked for).
-static SOURCES: Mutex<Vec<(usize, String, &'static str, &'static str)>> = Mutex::new(Vec::new());
+static SOURCES: Mutex<Vec<((usize, usize), String, &'static str, &'static str)>> =
+    Mutex::new(Vec::new());
 
 /// The model's items (all of them, in table order) as a naga_oil module
 /// named `name`, whose items a shader imports with `#import name::{..}`.
 pub fn descriptor(items: &'static [Item], name: &str) -> ComposableModuleDescriptor<'static> {
-    let key = items.as_ptr() as usize;
+    let key = (items.as_ptr() as usize, items.len());
     let mut cache = SOURCES.lock().unwrap_or_else(|p| p.into_inner());
     let (source, path) = match cache.iter().find(|(k, n, _, _)| *k == key && n == name) {
         Some((_, _, s, p)) => (*s, *p),

@@ -1132,3 +1132,18 @@ pub mod user_falloffs {
         (1.0 + q * d.powi(2)).recip()
     }
 }
+
+/// Another model with its own `PointLight` and a function written exactly
+/// as `user_lights::round_power`: after renaming, the two differ.
+#[light_model]
+pub mod user_lights_b {
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct PointLight {
+        pub power: f32,
+        pub range: f32,
+    }
+
+    pub fn round_power(l: PointLight) -> f32 {
+        l.power.round()
+    }
+}

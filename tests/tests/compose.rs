@@ -68,3 +68,22 @@ fn two_different_items_that_would_share_a_name_are_a_typed_error() {
         Err(ComposeError::NotFound { .. })
     ));
 }
+
+#[test]
+fn identical_text_over_differently_renamed_types_is_kept_twice() {
+    use lighting_tests::user_lights_b;
+    let (wgsl, names) = compose_with_names(&[
+        (user_lights::ITEMS, &["round_power"][..]),
+        (user_lights_b::ITEMS, &["round_power"][..]),
+    ])
+    .unwrap();
+    assert!(
+        wgsl.contains("fn user_lights_round_power(l: user_lights_PointLight)"),
+        "{wgsl}"
+    );
+    assert!(
+        wgsl.contains("fn user_lights_b_round_power(l: user_lights_b_PointLight)"),
+        "{wgsl}"
+    );
+    assert_eq!(names.iter().filter(|n| n.name == "round_power").count(), 2);
+}

@@ -123,6 +123,16 @@ fn a_struct_and_an_array_bound_through_generated_declarations_read_back_bit_for_
         Binding::of_struct(&p, "lamp; fn x(", 0, 0, BindingKind::Uniform, stage),
         Err(ArrayError::InvalidName { .. })
     ));
+    // A uniform array binds all its elements: the layout says so.
+    let uniform = Binding::of_array(&spots, "u", 0, 5, BindingKind::Uniform, stage).unwrap();
+    assert!(
+        matches!(uniform.layout.ty, wgpu::BindingType::Buffer { min_binding_size: Some(m), .. }
+        if m.get() as usize == uniform.bytes.len())
+    );
+    assert_eq!(
+        lighting_core::buffers::uniform_array_wgsl::<SpotLight>(0, 0, "u", 0),
+        Err(ArrayError::ZeroCapacity)
+    );
     let wgsl = format!(
         "{}\n{}\n{}\n@group(0) @binding(2) var<storage, read_write> out: array<u32>;\n\
          @compute @workgroup_size(1) fn main() {{\n\

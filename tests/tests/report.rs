@@ -17,6 +17,18 @@ fn the_pareto_front_leaves_out_what_is_both_slower_and_less_accurate() {
 }
 
 #[test]
+fn a_baseline_past_the_last_variant_keeps_the_first() {
+    let f = Family::new("f", vec![u::kernels::naive, u::kernels::horner]).baseline(7);
+    assert_eq!(f.baseline, 0);
+    assert_eq!(
+        Family::new("f", vec![u::kernels::naive, u::kernels::horner])
+            .baseline(1)
+            .baseline,
+        1
+    );
+}
+
+#[test]
 fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
     let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
         return;

@@ -365,3 +365,63 @@ fn a_point_only_scene_has_no_spot_directional_or_cone_item_and_pipelines_are_cac
     assert!(!first.cached_pipeline || again.cached_pipeline);
     assert!(again.cached_pipeline, "the same text reuses its pipeline");
 }
+
+#[test]
+fn user_text_and_degenerate_scenes_neither_change_the_shader_nor_panic() {
+    // A scene name with WGSL line breaks stays inside its comment.
+    let b = base();
+    let s = Scene::new(
+        "evil\u{2028}fn injected() {}\nalso\u{85}",
+        b.lights.clone(),
+        b.material,
+        b.camera,
+        b.objects.clone(),
+    )
+    .unwrap();
+    let wgsl = Shading::of_scene(&s).unwrap().wgsl;
+    let module = scene::validate_wgsl(&wgsl).unwrap();
+    assert!(!module
+        .functions
+        .iter()
+        .any(|(_, f)| f.name.as_deref() == Some("injected")));
+    // A direction whose length overflows f32 cannot be normalised: refused.
+    let huge = Light {
+        kind: LightKind::Directional {
+            direction: Vec3::new(1e20, 1e20, 0.0),
+        },
+        ..point(Vec3::ONE, Falloff::Linear { range: 1.0 })
+    };
+    assert!(matches!(
+        build(vec![huge]),
+        Err(SceneError::Light {
+            field: "direction",
+            ..
+        })
+    ));
+    // A smooth cone with a NaN scale is refused.
+    let nan_cone = Light {
+        kind: LightKind::Spot {
+            position: Vec3::Y,
+            direction: Vec3::NEG_Y,
+            falloff: Falloff::Linear { range: 5.0 },
+            edge: Edge::SmoothCone(lighting_core::SmoothCone {
+                scale: f32::NAN,
+                offset: 0.0,
+            }),
+        },
+        ..point(Vec3::ONE, Falloff::Linear { range: 1.0 })
+    };
+    assert!(matches!(
+        build(vec![nan_cone]),
+        Err(SceneError::Light { field: "edge", .. })
+    ));
+    // No lights, no pixels: no panic, and a dark image.
+    let dark = build(vec![]).unwrap();
+    let shading = Shading::of_scene(&dark).unwrap();
+    let empty = GBuffer::of(&dark, 0, 4);
+    assert!(scene::render_cpu(&shading, &empty, &|_| {}).cpu.is_empty());
+    let Some(ctx) = gpu() else { return };
+    let g = GBuffer::of(&dark, 8, 6);
+    let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    assert!(image.linear.iter().all(|p| *p == Vec3::ZERO));
+}

@@ -38,7 +38,12 @@ impl<A: GpuArgs, O: GpuValue> Family<A, O> {
 
     /// Marks variant `index` as the baseline costs are compared with.
     pub fn baseline(mut self, index: usize) -> Self {
-        self.baseline = index;
+        // An index past the last variant keeps the first.
+        self.baseline = if index < self.variants.len() {
+            index
+        } else {
+            0
+        };
         self
     }
 }
@@ -289,8 +294,15 @@ impl<A: GpuArgs, O: GpuValue> Runnable for Family<A, O> {
                 for r in &mut here {
                     // A cost below the method's resolution measures 0: its
                     // ratios are then unknown (NaN), the baseline's own 1.
-                    r.cpu_ratio = if r.baseline { 1.0 } else { r.cpu_ns / bc };
-                    r.gpu_ratio = if r.baseline { 1.0 } else { r.gpu_ns / bg };
+                    let ratio = |x: f64, base: f64| {
+                        if x > 0.0 && base > 0.0 {
+                            x / base
+                        } else {
+                            f64::NAN
+                        }
+                    };
+                    r.cpu_ratio = if r.baseline { 1.0 } else { ratio(r.cpu_ns, bc) };
+                    r.gpu_ratio = if r.baseline { 1.0 } else { ratio(r.gpu_ns, bg) };
                 }
             }
             let front_cpu = super::pareto(

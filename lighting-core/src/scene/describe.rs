@@ -225,7 +225,8 @@ fn check_scalar(light: usize, field: &'static str, x: f32) -> Result<(), SceneEr
 
 fn check_direction(light: usize, field: &'static str, v: Vec3) -> Result<(), SceneError> {
     check_vec(light, field, v)?;
-    if v.length_squared() == 0.0 {
+    // Also a direction too long to normalise in f32 (its length overflows).
+    if v.normalize_or_zero() == Vec3::ZERO {
         return Err(light_err(light, field)(LightError::ZeroDirection {
             parameter: field,
         }));
@@ -328,11 +329,25 @@ impl Scene {
                     check_vec(i, "position", *position)?;
                     check_direction(i, "direction", *direction)?;
                     check_falloff(i, falloff, allow_amplifying)?;
+                    if let Edge::SmoothCone(c) = edge {
+                        if !(c.scale.is_finite() && c.offset.is_finite()) {
+                            return Err(light_err(i, "edge")(LightError::NonFinite {
+                                parameter: "smooth cone scale/offset",
+                                value: if c.scale.is_finite() {
+                                    c.offset
+                                } else {
+                                    c.scale
+                                },
+                            }));
+                        }
+                    }
                     if let Edge::Hard(c) | Edge::LectureSoft(c) | Edge::StableSoft(c) = edge {
-                        if !(c.one_minus_cos > 0.0
+                        let ok = c.one_minus_cos > 0.0
                             && c.one_minus_cos.is_finite()
-                            && c.scale.is_finite())
-                        {
+                            && c.scale.is_finite()
+                            && c.offset.is_finite()
+                            && (0.0..=1.0).contains(&c.cos_cutoff);
+                        if !ok {
                             return Err(light_err(i, "edge")(LightError::CutoffOutOfRange {
                                 parameter: "cutoff",
                                 degrees: f64::NAN,

@@ -362,9 +362,22 @@ pub fn describe_light(l: &Light) -> String {
 pub(crate) fn scene_wgsl(scene: &Scene) -> Result<String, crate::SelectError> {
     let (body, used) = scene_body(scene);
     let model = crate::select(crate::light::ITEMS, &used)?;
+    // The scene's name is user text: only its printable characters go into
+    // the comment (a WGSL line break would end it).
+    let name: String = scene
+        .name
+        .chars()
+        .map(|c| {
+            if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}') {
+                ' '
+            } else {
+                c
+            }
+        })
+        .collect();
     Ok(format!(
         "// Shader of scene `{}`: {} light(s), specialised.\n{model}\n{}{}{body}{}",
-        scene.name,
+        name,
         scene.lights.len(),
         entry_prelude(),
         fragment_head(),

@@ -93,9 +93,15 @@ impl<'a> Shading<'a> {
     /// use, each light's formulas fixed in the shader.
     pub fn of_scene(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
         let wgsl = plan::scene_wgsl(scene).map_err(|e| RenderError::Shader(e.to_string()))?;
-        let lights = plan::scene_light_words(scene);
+        let mut lights = plan::scene_light_words(scene);
+        // A storage binding may not be empty: a scene without lights binds
+        // one unused word.
+        let words = lights.clone();
+        if lights.is_empty() {
+            lights.push([0.0; 4]);
+        }
         let (eye, material) = (scene.camera.eye, scene.material);
-        let (w1, w2, w3) = (lights.clone(), lights.clone(), lights.clone());
+        let (w1, w2, w3) = (words.clone(), words.clone(), words);
         Ok(Shading {
             wgsl,
             cpu: Box::new(move |t| plan::shade_f32(scene, &w1, t, eye, &material)),
@@ -586,6 +592,9 @@ fn rows_in_parallel<T: Send + Clone>(
         .map_or(1, |n| n.get())
         .max(1);
     let w = g.width as usize;
+    if w == 0 || g.texels.is_empty() {
+        return Vec::new();
+    }
     let rows_per = (g.height as usize).div_ceil(threads).max(1);
     let mut out = vec![background.clone(); g.texels.len()];
     std::thread::scope(|s| {
@@ -752,8 +761,16 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         if t.is_none() {
             continue;
         }
-        let (gv, cv, fv) = (gpu.linear[i], cpu.cpu[i], cpu.reference[i]);
-        let (b, why) = &cpu.bounds[i];
+        // Images of another size than the G-buffer compare only where both exist.
+        let (Some(&gv), Some(&cv), Some(&fv), Some((b, why)), Some(g8)) = (
+            gpu.linear.get(i),
+            cpu.cpu.get(i),
+            cpu.reference.get(i),
+            cpu.bounds.get(i),
+            gpu.srgb.get(i),
+        ) else {
+            continue;
+        };
         let ga = gv.to_array();
         let ca = cv.to_array();
         let fa = fv.to_array();
@@ -820,7 +837,7 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
                 }
             }
         }
-        for (g8, cv) in gpu.srgb[i].iter().zip(ca) {
+        for (g8, cv) in g8.iter().zip(ca) {
             let d = (*g8 as i16 - srgb8(cv) as i16).unsigned_abs() as u8;
             c.gpu_cpu_max_8bit = c.gpu_cpu_max_8bit.max(d);
         }
