@@ -1,6 +1,7 @@
-//! Benchmark: frame time of each scene's specialised shader against the
-//! general (über) shader, on the same adapter in one run, interleaved
-//! frame by frame, median of 15 frames after 3 warm-up frames, 1024x1024.
+//! Benchmark: frame time of each scene's specialised shader (equal lights in
+//! loops), the same with every light written out, and the general (über)
+//! shader, on the same adapter in one run, interleaved frame by frame,
+//! median of 15 frames after 3 warm-up frames, 1024x1024.
 //!
 //! ```text
 //! cargo run -p lighting-examples --example specialise --release
@@ -71,36 +72,44 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         with_lights("2 spot lights (stable edge)", vec![spot(-1.5), spot(1.5)]),
         presets::default_scene(),
     ];
-    println!("| scene | specialised ms | general ms | general / specialised time | specialised WGSL bytes | general WGSL bytes | WGSL ratio | images |");
-    println!("|---|---:|---:|---:|---:|---:|---:|---|");
+    println!("| scene | specialised ms | unrolled ms | general ms | general / specialised time | specialised WGSL bytes | unrolled bytes | general WGSL bytes | WGSL ratio | images |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
     for s in &scenes {
         let g = GBuffer::of(s, SIZE, SIZE);
         let spec = Shading::of_scene(s)?;
+        let unrolled = Shading::of_scene_unrolled(s)?;
         let general = Shading::general(s)?;
         let fs = GpuFrame::new(&ctx, &spec, &g)?;
+        let fu = GpuFrame::new(&ctx, &unrolled, &g)?;
         let fg = GpuFrame::new(&ctx, &general, &g)?;
         for _ in 0..WARM_UP {
             fs.draw()?;
+            fu.draw()?;
             fg.draw()?;
         }
-        let (mut ts, mut tg) = (Vec::new(), Vec::new());
+        let (mut ts, mut tu, mut tg) = (Vec::new(), Vec::new(), Vec::new());
         for _ in 0..FRAMES {
             ts.push(fs.draw()?);
+            tu.push(fu.draw()?);
             tg.push(fg.draw()?);
         }
         let (a, b) = (fs.read()?, fg.read()?);
         let (ulps, differ) = scene::image_ulps(&a, &b);
-        let (ms, mg) = (median(ts), median(tg));
+        let (ulps_u, differ_u) = scene::image_ulps(&a, &fu.read()?);
+        let differ = differ + differ_u;
+        let ulps = ulps.max(ulps_u);
+        let (ms, mu, mg) = (median(ts), median(tu), median(tg));
         let same = if differ == 0 {
             "bit for bit".to_string()
         } else {
             format!("{differ} px differ, max {ulps} ULP")
         };
         println!(
-            "| {} | {ms:.2} | {mg:.2} | {:.2}x | {} | {} | {:.2} | {same} |",
+            "| {} | {ms:.2} | {mu:.2} | {mg:.2} | {:.2}x | {} | {} | {} | {:.2} | {same} |",
             s.name,
             mg / ms,
             spec.wgsl.len(),
+            unrolled.wgsl.len(),
             general.wgsl.len(),
             spec.wgsl.len() as f64 / general.wgsl.len() as f64
         );

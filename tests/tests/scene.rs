@@ -302,6 +302,10 @@ fn specialised_and_general_shaders_validate_and_render_the_same_images() {
         let b = scene::render_gpu(&ctx, &general, &g).unwrap();
         // The same calls in the same order: bit for bit on this adapter.
         assert_eq!(scene::image_ulps(&a, &b), (0, 0), "{name}");
+        let unrolled = Shading::of_scene_unrolled(&s).unwrap();
+        scene::validate_wgsl(&unrolled.wgsl).unwrap();
+        let c = scene::render_gpu(&ctx, &unrolled, &g).unwrap();
+        assert_eq!(scene::image_ulps(&a, &c), (0, 0), "{name}: unrolled");
     }
 }
 
@@ -312,6 +316,12 @@ fn a_point_only_scene_has_no_spot_directional_or_cone_item_and_pipelines_are_cac
         point(Vec3::new(-1.0, 2.0, 0.0), Falloff::Linear { range: 6.0 }),
     ];
     let s = build(lights).unwrap();
+    // Written out, both lights are there (a loop covers both otherwise).
+    let unrolled = Shading::of_scene_unrolled(&s).unwrap().wgsl;
+    assert!(
+        unrolled.contains("// light 0:") && unrolled.contains("// light 1:"),
+        "{unrolled}"
+    );
     let spec = Shading::of_scene(&s).unwrap();
     let general = Shading::general(&s).unwrap();
     assert!(

@@ -257,7 +257,7 @@ fn light_code(
 /// The body of a scene's fragment shader and the model items it calls: one
 /// group of calls per light, in the scene's order, each with the formulas
 /// the light chose; switched-off terms are constant zeros.
-pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
+pub(crate) fn scene_body(scene: &Scene, loop_min: usize) -> (String, Vec<&'static str>) {
     let mut used: Vec<&'static str> = vec!["surface_colour", "Material"];
     let mut body = String::new();
     let spec_on = scene.lights.iter().any(|l| l.terms.specular);
@@ -289,7 +289,7 @@ pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
         while end < scene.lights.len() && same_choices(l, &scene.lights[end]) {
             end += 1;
         }
-        if end - k >= LOOP_MIN {
+        if end - k >= loop_min {
             body.push_str(&format!(
                 "    // lights {k}..{end}: {}\n    for (var k = {k}u; k < {end}u; k = k + 1u) {{\n        let b = k * {WORDS_PER_LIGHT}u;\n",
                 describe_light(l)
@@ -303,10 +303,12 @@ pub(crate) fn scene_body(scene: &Scene) -> (String, Vec<&'static str>) {
             }
             body.push_str("    }\n");
         } else {
-            let b = k * WORDS_PER_LIGHT;
-            let w = |i: usize| format!("entry_lights[{}u]", b + i);
-            body.push_str(&format!("    // light {k}: {}\n", describe_light(l)));
-            body.push_str(&light_code(l, &w, &format!("_{k}"), &mut used));
+            for (j, l) in scene.lights.iter().enumerate().take(end).skip(k) {
+                let b = j * WORDS_PER_LIGHT;
+                let w = |i: usize| format!("entry_lights[{}u]", b + i);
+                body.push_str(&format!("    // light {j}: {}\n", describe_light(l)));
+                body.push_str(&light_code(l, &w, &format!("_{j}"), &mut used));
+            }
         }
         k = end;
     }
@@ -359,8 +361,10 @@ pub fn describe_light(l: &Light) -> String {
 
 /// The scene's fragment shader: the model items its lights use (through the
 /// item table, with their dependencies), the bindings and the entry points.
-pub(crate) fn scene_wgsl(scene: &Scene) -> Result<String, crate::SelectError> {
-    let (body, used) = scene_body(scene);
+/// `loop_min`: runs of at least this many equal lights share a loop
+/// ([`LOOP_MIN`]; `usize::MAX` writes every light out).
+pub(crate) fn scene_wgsl(scene: &Scene, loop_min: usize) -> Result<String, crate::SelectError> {
+    let (body, used) = scene_body(scene, loop_min);
     let model = crate::select(crate::light::ITEMS, &used)?;
     // The scene's name is user text: only its printable characters go into
     // the comment (a WGSL line break would end it).

@@ -92,7 +92,18 @@ impl<'a> Shading<'a> {
     /// A scene's specialised shading: exactly the model items its lights
     /// use, each light's formulas fixed in the shader.
     pub fn of_scene(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
-        let wgsl = plan::scene_wgsl(scene).map_err(|e| RenderError::Shader(e.to_string()))?;
+        Self::specialised(scene, plan::LOOP_MIN)
+    }
+
+    /// As [`Shading::of_scene`] with every light written out, no loops: the
+    /// same calls in the same order (for measuring loops against unrolling).
+    pub fn of_scene_unrolled(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
+        Self::specialised(scene, usize::MAX)
+    }
+
+    fn specialised(scene: &'a Scene, loop_min: usize) -> Result<Shading<'a>, RenderError> {
+        let wgsl =
+            plan::scene_wgsl(scene, loop_min).map_err(|e| RenderError::Shader(e.to_string()))?;
         let mut lights = plan::scene_light_words(scene);
         // A storage binding may not be empty: a scene without lights binds
         // one unused word.
