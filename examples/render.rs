@@ -13,6 +13,7 @@ use std::process::ExitCode;
 use indicatif::{ProgressBar, ProgressStyle};
 use lighting_core::glam::Vec3;
 use lighting_core::gpu::GpuContext;
+use lighting_core::report::{json_str, num};
 use lighting_core::scene::{self, presets, Comparison, GBuffer, Image, Shading};
 
 const USAGE: &str = "usage: render [--list] [--scene NAME|all] [--size WxH]
@@ -121,28 +122,6 @@ fn diff_image(gpu: &Image, cpu: &[Vec3]) -> (Vec<[u8; 4]>, f32) {
         })
         .collect();
     (img, max)
-}
-
-fn json_str(s: &str) -> String {
-    let mut out = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
-
-fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x}")
-    } else {
-        "null".to_string()
-    }
 }
 
 fn figures_json(

@@ -80,6 +80,18 @@ pub fn uniform_array_bytes<T: GpuStruct>(
             capacity,
         });
     }
+    let bytes = uniform_array_size::<T>(capacity)?;
+    let mut out = storage_array_bytes(lights);
+    out.resize(bytes, 0);
+    Ok(out)
+}
+
+/// The bytes of a uniform `array<T, capacity>`: at least one element and at
+/// most the 64 KiB WebGPU guarantees.
+fn uniform_array_size<T: GpuStruct>(capacity: usize) -> Result<usize, ArrayError> {
+    if capacity == 0 {
+        return Err(ArrayError::ZeroCapacity);
+    }
     let bytes = capacity * stride::<T>();
     if bytes > MAX_UNIFORM_BYTES {
         return Err(ArrayError::TooLarge {
@@ -87,9 +99,7 @@ pub fn uniform_array_bytes<T: GpuStruct>(
             max: MAX_UNIFORM_BYTES,
         });
     }
-    let mut out = storage_array_bytes(lights);
-    out.resize(bytes, 0);
-    Ok(out)
+    Ok(bytes)
 }
 
 /// The bytes of a runtime-sized `array<T>` for a storage buffer.
@@ -111,21 +121,23 @@ pub fn storage_array_bytes<T: GpuStruct>(lights: &[T]) -> Vec<u8> {
 /// Checks that `name` is a plain WGSL identifier a declaration may use:
 /// user text goes into the shader only as an identifier.
 pub fn check_name(name: &str) -> Result<&str, ArrayError> {
-    let mut chars = name.chars();
-    let ok = chars
+    let invalid = || ArrayError::InvalidName {
+        name: name.to_string(),
+    };
+    let plain = name
+        .chars()
         .next()
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-        && name != "_"
-        && !name.starts_with("__")
-        && !crate::items::WGSL_RESERVED.contains(&name);
-    if ok {
-        Ok(name)
-    } else {
-        Err(ArrayError::InvalidName {
-            name: name.to_string(),
-        })
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !plain {
+        return Err(invalid());
     }
+    // Keywords, reserved words and the `__` prefix: naga, which knows
+    // WGSL's lists, decides (the name is a plain identifier by now, so it
+    // cannot change what the probe means).
+    let probe = format!("const {name}: i32 = 0;");
+    naga::front::wgsl::parse_str(&probe).map_err(|_| invalid())?;
+    Ok(name)
 }
 
 /// `@group(g) @binding(b) var<uniform> name: array<T, capacity>;`
@@ -136,16 +148,7 @@ pub fn uniform_array_wgsl<T: GpuStruct>(
     capacity: usize,
 ) -> Result<String, ArrayError> {
     let name = check_name(name)?;
-    if capacity == 0 {
-        return Err(ArrayError::ZeroCapacity);
-    }
-    let bytes = capacity * stride::<T>();
-    if bytes > MAX_UNIFORM_BYTES {
-        return Err(ArrayError::TooLarge {
-            bytes,
-            max: MAX_UNIFORM_BYTES,
-        });
-    }
+    uniform_array_size::<T>(capacity)?;
     Ok(format!(
         "@group({group}) @binding({binding}) var<uniform> {name}: array<{}, {capacity}>;",
         T::WGSL_NAME
@@ -203,25 +206,37 @@ pub struct Binding {
     pub bytes: Vec<u8>,
 }
 
-fn layout_entry(
+/// A buffer binding's layout entry, without dynamic offsets or arrays of
+/// bindings: what every binding of this crate is.
+pub(crate) fn buffer_entry(
     binding: u32,
-    kind: BindingKind,
     visibility: wgpu::ShaderStages,
+    ty: wgpu::BufferBindingType,
     min_bytes: usize,
 ) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility,
         ty: wgpu::BindingType::Buffer {
-            ty: match kind {
-                BindingKind::Uniform => wgpu::BufferBindingType::Uniform,
-                BindingKind::Storage => wgpu::BufferBindingType::Storage { read_only: true },
-            },
+            ty,
             has_dynamic_offset: false,
             min_binding_size: std::num::NonZeroU64::new(min_bytes as u64),
         },
         count: None,
     }
+}
+
+fn layout_entry(
+    binding: u32,
+    kind: BindingKind,
+    visibility: wgpu::ShaderStages,
+    min_bytes: usize,
+) -> wgpu::BindGroupLayoutEntry {
+    let ty = match kind {
+        BindingKind::Uniform => wgpu::BufferBindingType::Uniform,
+        BindingKind::Storage => wgpu::BufferBindingType::Storage { read_only: true },
+    };
+    buffer_entry(binding, visibility, ty, min_bytes)
 }
 
 impl Binding {

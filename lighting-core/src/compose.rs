@@ -15,7 +15,7 @@
 //! [`compose_with_names`] also returns the mapping, so callers know what to
 //! call. The result is validated by naga.
 
-use crate::items::{find, Item};
+use crate::items::{closure, Item};
 
 /// Why models could not be composed.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -101,25 +101,10 @@ pub fn compose_with_names(
     // The selected items of each table, in table order.
     let mut chosen: Vec<(usize, &'static Item)> = Vec::new();
     for (t, (items, roots)) in selections.iter().enumerate() {
-        let mut keep = vec![false; items.len()];
-        let mut stack: Vec<&str> = Vec::new();
-        for r in *roots {
-            let Some(root) = find(items, r) else {
-                return Err(ComposeError::NotFound {
-                    module: items.first().map_or("?", |i| i.module).to_string(),
-                    name: r.to_string(),
-                });
-            };
-            stack.push(root.wgsl_name);
-        }
-        while let Some(n) = stack.pop() {
-            if let Some(i) = items.iter().position(|x| x.wgsl_name == n) {
-                if !keep[i] {
-                    keep[i] = true;
-                    stack.extend(items[i].deps.iter().copied());
-                }
-            }
-        }
+        let keep = closure(items, roots).map_err(|e| ComposeError::NotFound {
+            module: items.first().map_or("?", |i| i.module).to_string(),
+            name: e.name,
+        })?;
         chosen.extend(
             items
                 .iter()
@@ -211,7 +196,6 @@ pub(crate) fn rename_idents(text: &str, rename: &dyn Fn(&str) -> Option<String>)
     let mut depth = 0usize;
     let mut struct_depth = 0usize;
     let mut prev_significant = b' ';
-    let mut last_word = String::new();
     while i < b.len() {
         let c = b[i];
         if c == b'/' && b.get(i + 1) == Some(&b'/') {
@@ -236,13 +220,12 @@ pub(crate) fn rename_idents(text: &str, rename: &dyn Fn(&str) -> Option<String>)
                 Some(n) if !member_decl && !member_use => out.push_str(&n),
                 _ => out.push_str(word),
             }
-            last_word = word.to_string();
             prev_significant = b'a';
             continue;
         }
         match c {
             b'{' => {
-                if last_word_is_struct_name(&out, &last_word) {
+                if ends_with_struct_name(&out) {
                     in_struct = true;
                     struct_depth = depth;
                 }
@@ -266,7 +249,7 @@ pub(crate) fn rename_idents(text: &str, rename: &dyn Fn(&str) -> Option<String>)
 }
 
 /// Whether the text written so far ends with `struct NAME` (before `{`).
-fn last_word_is_struct_name(out: &str, _last: &str) -> bool {
+fn ends_with_struct_name(out: &str) -> bool {
     let t = out.trim_end();
     let mut words = t
         .rsplit(|c: char| c.is_whitespace())

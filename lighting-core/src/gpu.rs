@@ -192,16 +192,8 @@ struct Layouts {
 
 impl Layouts {
     fn new(device: &wgpu::Device) -> Layouts {
-        let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
+        let entry =
+            |binding, ty| crate::buffers::buffer_entry(binding, wgpu::ShaderStages::COMPUTE, ty, 0);
         let storage = |read_only| wgpu::BufferBindingType::Storage { read_only };
         let uniform = wgpu::BufferBindingType::Uniform;
         let group = |label, entries: &[wgpu::BindGroupLayoutEntry]| {

@@ -43,23 +43,9 @@ impl std::fmt::Display for SelectError {
 
 impl std::error::Error for SelectError {}
 
-/// The WGSL of the items named in `roots` and everything they depend on, in
-/// table order, and nothing else.
-///
-/// ```
-/// use lighting_core::light_model;
-/// #[light_model]
-/// mod m {
-///     pub const K: f32 = 2.0;
-///     pub fn twice(x: f32) -> f32 { x * K }
-///     pub fn unused(x: f32) -> f32 { x.round() }
-/// }
-/// let wgsl = lighting_core::select(m::ITEMS, &["twice"]).unwrap();
-/// assert!(wgsl.contains("const K") && wgsl.contains("fn twice"));
-/// assert!(!wgsl.contains("unused") && !wgsl.contains("rs_round"));
-/// assert!(lighting_core::select(m::ITEMS, &["nope"]).is_err());
-/// ```
-pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
+/// Marks the items named in `roots` (Rust names) and everything they depend
+/// on (by WGSL name); the first unknown root is the error.
+pub(crate) fn closure(items: &[Item], roots: &[&str]) -> Result<Vec<bool>, SelectError> {
     let mut keep = vec![false; items.len()];
     let mut stack: Vec<&str> = Vec::new();
     for r in roots {
@@ -78,6 +64,27 @@ pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
             }
         }
     }
+    Ok(keep)
+}
+
+/// The WGSL of the items named in `roots` and everything they depend on, in
+/// table order, and nothing else.
+///
+/// ```
+/// use lighting_core::light_model;
+/// #[light_model]
+/// mod m {
+///     pub const K: f32 = 2.0;
+///     pub fn twice(x: f32) -> f32 { x * K }
+///     pub fn unused(x: f32) -> f32 { x.round() }
+/// }
+/// let wgsl = lighting_core::select(m::ITEMS, &["twice"]).unwrap();
+/// assert!(wgsl.contains("const K") && wgsl.contains("fn twice"));
+/// assert!(!wgsl.contains("unused") && !wgsl.contains("rs_round"));
+/// assert!(lighting_core::select(m::ITEMS, &["nope"]).is_err());
+/// ```
+pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
+    let keep = closure(items, roots)?;
     let mut out = String::new();
     for (i, item) in items.iter().enumerate() {
         if keep[i] {
@@ -89,183 +96,6 @@ pub fn select(items: &[Item], roots: &[&str]) -> Result<String, SelectError> {
     }
     Ok(out)
 }
-
-/// WGSL keywords and reserved words (WGSL spec, "Keywords" and "Reserved
-/// Words"): names a declaration may not take.
-pub const WGSL_RESERVED: &[&str] = &[
-    "alias",
-    "break",
-    "case",
-    "const",
-    "const_assert",
-    "continue",
-    "continuing",
-    "default",
-    "diagnostic",
-    "discard",
-    "else",
-    "enable",
-    "false",
-    "fn",
-    "for",
-    "if",
-    "let",
-    "loop",
-    "override",
-    "requires",
-    "return",
-    "struct",
-    "switch",
-    "true",
-    "var",
-    "while",
-    "NULL",
-    "Self",
-    "abstract",
-    "active",
-    "alignas",
-    "alignof",
-    "as",
-    "asm",
-    "asm_fragment",
-    "async",
-    "attribute",
-    "auto",
-    "await",
-    "become",
-    "cast",
-    "catch",
-    "class",
-    "co_await",
-    "co_return",
-    "co_yield",
-    "coherent",
-    "column_major",
-    "common",
-    "compile",
-    "compile_fragment",
-    "concept",
-    "const_cast",
-    "consteval",
-    "constexpr",
-    "constinit",
-    "crate",
-    "debugger",
-    "decltype",
-    "delete",
-    "demote",
-    "demote_to_helper",
-    "do",
-    "dynamic_cast",
-    "enum",
-    "explicit",
-    "export",
-    "extends",
-    "extern",
-    "external",
-    "fallthrough",
-    "filter",
-    "final",
-    "finally",
-    "friend",
-    "from",
-    "fxgroup",
-    "get",
-    "goto",
-    "groupshared",
-    "highp",
-    "impl",
-    "implements",
-    "import",
-    "inline",
-    "instanceof",
-    "interface",
-    "layout",
-    "lowp",
-    "macro",
-    "macro_rules",
-    "match",
-    "mediump",
-    "meta",
-    "mod",
-    "module",
-    "move",
-    "mut",
-    "mutable",
-    "namespace",
-    "new",
-    "nil",
-    "noexcept",
-    "noinline",
-    "nointerpolation",
-    "non_coherent",
-    "noncoherent",
-    "noperspective",
-    "null",
-    "nullptr",
-    "of",
-    "operator",
-    "package",
-    "packoffset",
-    "partition",
-    "pass",
-    "patch",
-    "pixelfragment",
-    "precise",
-    "precision",
-    "premerge",
-    "priv",
-    "protected",
-    "pub",
-    "public",
-    "readonly",
-    "ref",
-    "regardless",
-    "register",
-    "reinterpret_cast",
-    "require",
-    "resource",
-    "restrict",
-    "self",
-    "set",
-    "shared",
-    "sizeof",
-    "smooth",
-    "snorm",
-    "static",
-    "static_assert",
-    "static_cast",
-    "std",
-    "subroutine",
-    "super",
-    "target",
-    "template",
-    "this",
-    "thread_local",
-    "throw",
-    "trait",
-    "try",
-    "type",
-    "typedef",
-    "typeid",
-    "typename",
-    "typeof",
-    "union",
-    "unless",
-    "unorm",
-    "unsafe",
-    "unsized",
-    "use",
-    "using",
-    "varying",
-    "virtual",
-    "volatile",
-    "wgsl",
-    "where",
-    "with",
-    "writeonly",
-    "yield",
-];
 
 /// The item a user asks for by its Rust name: the module's own item before a
 /// helper of the same name.

@@ -384,7 +384,12 @@ pub fn run(
     })
 }
 
-fn json_str(s: &str) -> String {
+/// `s` as a JSON string (quotes, backslashes and control characters escaped).
+///
+/// ```
+/// assert_eq!(lighting_core::report::json_str("a\"b\n"), r#""a\"b\u000a""#);
+/// ```
+pub fn json_str(s: &str) -> String {
     let mut out = String::from("\"");
     for c in s.chars() {
         match c {
@@ -398,7 +403,8 @@ fn json_str(s: &str) -> String {
     out
 }
 
-fn num(x: f64) -> String {
+/// `x` as a JSON number, `null` where it is NaN or infinite (JSON has neither).
+pub fn num(x: f64) -> String {
     if x.is_finite() {
         format!("{x}")
     } else {

@@ -35,7 +35,7 @@ mod measure;
 #[cfg(feature = "plots")]
 mod plot;
 
-pub use measure::{run, Calibration, ErrorStats, Family, Report, Row, Runnable};
+pub use measure::{json_str, num, run, Calibration, ErrorStats, Family, Report, Row, Runnable};
 #[cfg(feature = "plots")]
 pub use plot::write_plots;
 

@@ -440,16 +440,8 @@ fn build_pipeline(
         label: Some("scene"),
         source: wgpu::ShaderSource::Wgsl(wgsl.into()),
     });
-    let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty,
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    };
+    let entry =
+        |binding, ty| crate::buffers::buffer_entry(binding, wgpu::ShaderStages::FRAGMENT, ty, 0);
     let ro = wgpu::BufferBindingType::Storage { read_only: true };
     // Binding 3 (light codes) is read by the general shader only; a
     // specialised shader leaves it unused.
