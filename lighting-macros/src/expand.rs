@@ -142,6 +142,16 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
         .chain(fns.iter().flat_map(|(_, h)| h.iter().copied()))
         .chain(model.structs.iter().flat_map(back::struct_helpers))
         .collect();
+    // Helpers written with other helpers bring them along.
+    let mut i = 0;
+    while i < helpers.len() {
+        for d in helpers[i].deps() {
+            if !helpers.contains(&d) {
+                helpers.push(d);
+            }
+        }
+        i += 1;
+    }
     helpers.sort();
     helpers.dedup();
     let mut infos = Vec::new();

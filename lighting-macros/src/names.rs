@@ -393,6 +393,41 @@ pub enum Helper {
     Unpad(Pad, u32),
     /// `array<E, N>` to `array<rs_pad_E, N>`: writing a padded field whole.
     Repad(Pad, u32),
+    /// A glam component-wise method whose scalar is a helper: the scalar
+    /// helper applied to each lane (`Vec3::round` is `f32::round` per lane).
+    Lanes(Lane, u8),
+}
+
+/// The scalar helpers glam applies lane by lane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Lane {
+    Round,
+    Fract,
+    Signum,
+    /// `powf(self, n: f32)`: one exponent for every lane.
+    Powf,
+}
+
+impl Lane {
+    /// The method's Rust name.
+    pub fn rust_name(self) -> &'static str {
+        match self {
+            Lane::Round => "round",
+            Lane::Fract => "fract",
+            Lane::Signum => "signum",
+            Lane::Powf => "powf",
+        }
+    }
+
+    /// The scalar helper applied to each lane.
+    pub fn scalar(self) -> Helper {
+        match self {
+            Lane::Round => Helper::Round,
+            Lane::Fract => Helper::Fract,
+            Lane::Signum => Helper::Signum,
+            Lane::Powf => Helper::Powf,
+        }
+    }
 }
 
 /// Element types whose arrays are padded inside structs: their natural
@@ -473,6 +508,7 @@ impl Helper {
             Helper::PadElem(p) => p.struct_name(),
             Helper::Unpad(p, n) => format!("rs_unpad_{}_x{n}", p.suffix()),
             Helper::Repad(p, n) => format!("rs_repad_{}_x{n}", p.suffix()),
+            Helper::Lanes(l, n) => format!("{}_vec{n}", l.scalar().wgsl_name()),
         }
     }
 
@@ -480,6 +516,7 @@ impl Helper {
     pub fn deps(self) -> Vec<Helper> {
         match self {
             Helper::Unpad(p, _) | Helper::Repad(p, _) => vec![Helper::PadElem(p)],
+            Helper::Lanes(l, _) => vec![l.scalar()],
             _ => Vec::new(),
         }
     }
@@ -619,6 +656,24 @@ impl Helper {
                 format!(
                     "// glam `{f}_element`: `if a {op} b {{ a }} else {{ b }}`, folded from the last lane.\n\
                      fn {name}(v: {t}) -> f32 {{\n{body}    return m;\n}}\n"
+                )
+            }
+            Helper::Lanes(l, n) => {
+                let t = vec_ty(n);
+                let f = l.scalar().wgsl_name();
+                let (params, extra) = match l {
+                    Lane::Powf => (format!("v: {t}, y: f32"), ", y"),
+                    _ => (format!("v: {t}"), ""),
+                };
+                let lanes: Vec<String> = components(n)
+                    .iter()
+                    .map(|c| format!("{f}(v.{c}{extra})"))
+                    .collect();
+                format!(
+                    "// glam's component-wise `{}`: Rust's scalar meaning in every lane.\n\
+                     fn {name}({params}) -> {t} {{\n    return {t}({});\n}}\n",
+                    l.rust_name(),
+                    lanes.join(", ")
                 )
             }
             Helper::PadElem(p) => format!(

@@ -1147,3 +1147,88 @@ pub mod user_lights_b {
         l.power.round()
     }
 }
+
+/// glam's component-wise vector methods and swizzles, each on its own so a
+/// parity failure names the method.
+#[light_model]
+pub mod vector_methods {
+    use lighting_core::glam::{Vec2, Vec2Swizzles, Vec3, Vec3Swizzles, Vec4, Vec4Swizzles};
+
+    pub fn floor4(v: Vec4) -> Vec4 {
+        v.floor()
+    }
+    pub fn ceil3(v: Vec3) -> Vec3 {
+        v.ceil()
+    }
+    pub fn trunc2(v: Vec2) -> Vec2 {
+        v.trunc()
+    }
+    pub fn round3(v: Vec3) -> Vec3 {
+        v.round()
+    }
+    pub fn round4(v: Vec4) -> Vec4 {
+        v.round()
+    }
+    pub fn fract3(v: Vec3) -> Vec3 {
+        v.fract()
+    }
+    pub fn fract_gl3(v: Vec3) -> Vec3 {
+        v.fract_gl()
+    }
+    pub fn signum4(v: Vec4) -> Vec4 {
+        v.signum()
+    }
+    pub fn signum2(v: Vec2) -> Vec2 {
+        v.signum()
+    }
+    pub fn recip3(v: Vec3) -> Vec3 {
+        v.recip()
+    }
+    pub fn recip4(v: Vec4) -> Vec4 {
+        v.recip()
+    }
+    pub fn exp3(v: Vec3) -> Vec3 {
+        v.exp()
+    }
+    pub fn exp2_4(v: Vec4) -> Vec4 {
+        v.exp2()
+    }
+    pub fn ln3(v: Vec3) -> Vec3 {
+        v.ln()
+    }
+    pub fn log2_3(v: Vec3) -> Vec3 {
+        v.log2()
+    }
+    pub fn powf3(v: Vec3, n: f32) -> Vec3 {
+        v.powf(n)
+    }
+    pub fn powf4(v: Vec4, n: f32) -> Vec4 {
+        v.powf(n)
+    }
+    /// sRGB-style gamma: the use that asked for `Vec3::powf`.
+    pub fn gamma(c: Vec3) -> Vec3 {
+        c.max(Vec3::ZERO).powf(1.0 / 2.2)
+    }
+    pub fn abs_min_max_clamp(v: Vec3, lo: Vec3) -> Vec3 {
+        v.abs()
+            .min(Vec3::splat(4.0))
+            .max(lo)
+            .clamp(Vec3::splat(-8.0), Vec3::splat(8.0))
+    }
+    pub fn lerp4(a: Vec4, b: Vec4, s: f32) -> Vec4 {
+        a.lerp(b, s)
+    }
+    pub fn swizzle4(v: Vec4) -> Vec4 {
+        v.wzyx() + v.xxyy() * 2.0 + v.xyz().zxy().extend(v.w)
+    }
+    pub fn swizzle3(v: Vec3) -> Vec2 {
+        v.xz() - v.zy()
+    }
+    pub fn swizzle2(v: Vec2) -> Vec4 {
+        v.yxyx() + v.xy().yy().xxyy()
+    }
+    /// A swizzle of a call's result, as a light-space projection would use.
+    pub fn ground_distance(light: Vec3, p: Vec3) -> f32 {
+        (light - p).xz().length()
+    }
+}

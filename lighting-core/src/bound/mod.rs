@@ -29,6 +29,8 @@
 //! evaluation the other way, or outside an operation's WGSL domain, the lane
 //! is flagged and reported instead of asserted.
 
+mod swizzles;
+
 use std::cell::Cell;
 use std::ops::{
     Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
@@ -628,6 +630,20 @@ impl B {
     pub fn round(self) -> B {
         self.piecewise(f64::round)
     }
+    /// glam's SIMD `Vec4::round` (SSE2, NEON, wasm): halfway cases to even,
+    /// as WGSL's `round`. glam's scalar build (`scalar-math`, or a target
+    /// without SIMD) rounds them away from zero, as `f32::round`: an exact
+    /// halfway input is ambiguous.
+    #[track_caller]
+    pub fn round_simd(self) -> B {
+        if (self.v - self.v.trunc()).abs() == 0.5 {
+            flag_ambiguous(
+                "Vec4::round of a halfway value (to even in glam's SIMD builds, away from zero in its scalar build)",
+                self.v,
+            );
+        }
+        self.piecewise(f64::round_ties_even)
+    }
     #[track_caller]
     pub fn signum(self) -> B {
         if self.v == 0.0 {
@@ -1010,7 +1026,7 @@ impl Cast for bool {
 }
 
 macro_rules! bvec {
-    ($name:ident, $ctor:ident, $n:expr, [$($c:ident),*], $dvec:ty, $vec:ty) => {
+    ($name:ident, $ctor:ident, $n:expr, [$($c:ident),*], $dvec:ty, $vec:ty, $round:path) => {
         /// A glam vector with error bounds on every lane.
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
         pub struct $name { $(pub $c: B),* }
@@ -1117,6 +1133,34 @@ macro_rules! bvec {
             pub fn max(self, o: $name) -> $name { self.zip(o, B::max) }
             #[track_caller]
             pub fn clamp(self, lo: $name, hi: $name) -> $name { self.max(lo).min(hi) }
+            // glam's component-wise methods: the f32 method in every lane.
+            #[track_caller]
+            pub fn floor(self) -> $name { self.each(B::floor) }
+            #[track_caller]
+            pub fn ceil(self) -> $name { self.each(B::ceil) }
+            #[track_caller]
+            pub fn trunc(self) -> $name { self.each(B::trunc) }
+            #[track_caller]
+            pub fn round(self) -> $name { self.each($round) }
+            #[track_caller]
+            pub fn fract(self) -> $name { self.each(B::fract) }
+            /// `self - self.floor()`: WGSL's `fract`.
+            #[track_caller]
+            pub fn fract_gl(self) -> $name { self - self.floor() }
+            #[track_caller]
+            pub fn signum(self) -> $name { self.each(B::signum) }
+            #[track_caller]
+            pub fn recip(self) -> $name { self.each(B::recip) }
+            #[track_caller]
+            pub fn exp(self) -> $name { self.each(B::exp) }
+            #[track_caller]
+            pub fn exp2(self) -> $name { self.each(B::exp2) }
+            #[track_caller]
+            pub fn ln(self) -> $name { self.each(B::ln) }
+            #[track_caller]
+            pub fn log2(self) -> $name { self.each(B::log2) }
+            #[track_caller]
+            pub fn powf(self, n: B) -> $name { self.each(|a| a.powf(n)) }
             #[track_caller]
             pub fn min_element(self) -> B {
                 let l = [$(self.$c),*];
@@ -1153,9 +1197,26 @@ macro_rules! bvec {
     };
 }
 
-bvec!(BVec2, bvec2, 2, [x, y], glam::DVec2, glam::Vec2);
-bvec!(BVec3, bvec3, 3, [x, y, z], glam::DVec3, glam::Vec3);
-bvec!(BVec4, bvec4, 4, [x, y, z, w], glam::DVec4, glam::Vec4);
+bvec!(BVec2, bvec2, 2, [x, y], glam::DVec2, glam::Vec2, B::round);
+bvec!(
+    BVec3,
+    bvec3,
+    3,
+    [x, y, z],
+    glam::DVec3,
+    glam::Vec3,
+    B::round
+);
+// SIMD glam's Vec4 rounds halfway cases to even.
+bvec!(
+    BVec4,
+    bvec4,
+    4,
+    [x, y, z, w],
+    glam::DVec4,
+    glam::Vec4,
+    B::round_simd
+);
 
 impl BVec2 {
     pub const X: BVec2 = BVec2::lanes([1.0, 0.0]);

@@ -1,0 +1,497 @@
+//! Front end: syn's tree becomes the typed IR.
+//!
+//! Checks that the module stays inside the translatable subset, resolves
+//! names and types (with Rust's integer-literal inference), and reports every
+//! problem under the Rust tokens responsible. Errors are collected; lowering
+//! goes on after an error so one build shows all of them.
+
+use std::collections::{BTreeSet, HashMap};
+
+use quote::ToTokens;
+use syn::ext::IdentExt;
+use syn::spanned::Spanned;
+
+use crate::ir::*;
+use crate::names::{self, Fresh, Helper, Lane};
+use crate::span::{Errors, Sp};
+
+mod body;
+mod builtins;
+mod infer;
+mod items;
+mod types;
+
+use body::FnCx;
+use items::*;
+use types::*;
+
+/// The most parameters a function may take: its kernel's argument tuple
+/// implements `GpuArgs` (and `Debug`) up to 12 elements.
+const MAX_PARAMS: usize = 12;
+
+/// WGSL's limit on brace-enclosed statements nested in a function.
+const MAX_BLOCK_NESTING: usize = 127;
+
+/// Names the attribute adds to the module; user items may not take them.
+pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
+
+const SUPPORTED_TYPES: &str =
+    "f32, i32, u32, bool, Vec2, Vec3, Vec4, a struct of this module, or an array `[T; N]` of them";
+
+const F32_METHODS: &str = "abs sqrt recip powf powi exp exp2 ln log2 sin cos tan asin acos atan \
+     atan2 sinh cosh tanh floor ceil round trunc fract signum min max clamp mul_add to_radians \
+     to_degrees";
+
+const VEC_METHODS: &str = "dot cross length length_squared distance distance_squared normalize \
+     normalize_or_zero lerp reflect abs min max clamp min_element max_element extend truncate \
+     floor ceil trunc round fract fract_gl signum recip powf exp exp2 ln log2, and swizzles \
+     (`v.xz()`, `v.zyx()`, with `glam::Vec3Swizzles` imported)";
+
+/// A signature, known before any body is lowered so functions may call each
+/// other in any order of definition.
+#[derive(Clone, Debug)]
+struct Sig {
+    params: Vec<Ty>,
+    ret: Ty,
+}
+
+/// What a name at module scope refers to.
+#[derive(Clone, Debug)]
+enum Glam {
+    /// `Vec2`/`Vec3`/`Vec4`.
+    VecType(u8),
+    /// `vec2`/`vec3`/`vec4`.
+    VecFn(u8),
+    /// `Vec2Swizzles`/`Vec3Swizzles`/`Vec4Swizzles`: traits, in scope for
+    /// the CPU code's swizzle methods; no name of their own in the model.
+    Swizzles,
+}
+
+struct ModuleCx {
+    glam: HashMap<String, Glam>,
+    std_consts: HashMap<String, f32>,
+    fns: HashMap<String, usize>,
+    sigs: Vec<Sig>,
+    consts: HashMap<String, usize>,
+    const_tys: Vec<Ty>,
+    structs: HashMap<String, usize>,
+    struct_fields: Vec<Vec<(String, Ty)>>,
+    /// Every WGSL name at module scope: locals must not shadow them.
+    module_names: Vec<String>,
+    /// Module `const`s with an integer literal value: usable as array lengths.
+    int_consts: HashMap<String, u128>,
+}
+
+/// Lowers an inline module. Returns the model; errors go to `errors`.
+pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
+    let mut cx = ModuleCx {
+        glam: HashMap::new(),
+        std_consts: HashMap::new(),
+        fns: HashMap::new(),
+        sigs: Vec::new(),
+        consts: HashMap::new(),
+        const_tys: Vec::new(),
+        structs: HashMap::new(),
+        struct_fields: Vec::new(),
+        module_names: Vec::new(),
+        int_consts: HashMap::new(),
+    };
+    let mut model = Model::default();
+    let mut taken: HashMap<String, Sp> = HashMap::new();
+    let mut claim = |name: &syn::Ident, errors: &mut Errors| {
+        let s = name.to_string();
+        if GENERATED.contains(&s.as_str()) {
+            errors.at(
+                Sp::of(name),
+                format!("`{s}` is added to every light model by #[light_model]; rename this item"),
+            );
+        }
+        if let Some(_prev) = taken.get(&s) {
+            errors.at(
+                Sp::of(name),
+                format!("`{s}` is defined more than once in this light model"),
+            );
+        }
+        taken.insert(s, Sp::of(name));
+    };
+
+    // Pass 1: names, imports, and the shapes of structs, consts and functions.
+    let mut fn_items = Vec::new();
+    let mut const_items = Vec::new();
+    let mut struct_items = Vec::new();
+    for item in items {
+        match item {
+            syn::Item::Use(u) => {
+                check_attrs(&u.attrs, errors);
+                collect_use(&u.tree, &mut Vec::new(), &mut cx, errors);
+            }
+            syn::Item::Fn(f) => {
+                claim(&f.sig.ident, errors);
+                fn_items.push(f);
+            }
+            syn::Item::Const(c) => {
+                claim(&c.ident, errors);
+                const_items.push(c);
+            }
+            syn::Item::Struct(s) => {
+                claim(&s.ident, errors);
+                struct_items.push(s);
+            }
+            other => reject_item(other, errors),
+        }
+    }
+
+    for (i, s) in struct_items.iter().enumerate() {
+        cx.structs.insert(s.ident.unraw().to_string(), i);
+    }
+    // Rust takes array lengths of type `usize` only.
+    for c in &const_items {
+        if let syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) = &*c.expr
+        {
+            if is_usize(&c.ty) && matches!(i.suffix(), "" | "usize") {
+                if let Ok(v) = i.base10_parse::<u128>() {
+                    cx.int_consts.insert(c.ident.unraw().to_string(), v);
+                }
+            }
+        }
+    }
+    // Struct fields (may refer to other structs of the module).
+    for s in &struct_items {
+        model.structs.push(lower_struct(s, &cx, errors));
+        cx.struct_fields.push(
+            model
+                .structs
+                .last()
+                .map(|st| {
+                    st.fields
+                        .iter()
+                        .map(|f| (f.name.clone(), f.ty.clone()))
+                        .collect()
+                })
+                .unwrap_or_default(),
+        );
+    }
+    check_struct_cycles(&model, errors);
+
+    for (i, c) in const_items.iter().enumerate() {
+        cx.consts.insert(c.ident.unraw().to_string(), i);
+        let ty = lower_type(&c.ty, &cx, errors, TypeUse::Value);
+        cx.const_tys.push(ty);
+    }
+    for (i, f) in fn_items.iter().enumerate() {
+        cx.fns.insert(f.sig.ident.unraw().to_string(), i);
+        if let Some(extra) = f.sig.inputs.iter().nth(MAX_PARAMS) {
+            errors.at(
+                Sp::of(extra),
+                format!(
+                    "a light-model function takes at most {MAX_PARAMS} parameters (its kernel's \
+                     argument tuple); group the others in a struct of the module"
+                ),
+            );
+        }
+        let sig_type = |t: &syn::Type, errors: &mut Errors| -> Ty {
+            if is_type_param(t, &f.sig.generics) {
+                return Ty::Error;
+            }
+            lower_type(t, &cx, errors, TypeUse::Param)
+        };
+        let params = f
+            .sig
+            .inputs
+            .iter()
+            .map(|arg| match arg {
+                syn::FnArg::Typed(pt) => sig_type(&pt.ty, errors),
+                syn::FnArg::Receiver(r) => {
+                    errors.at(
+                        Sp::of(r),
+                        "`self` parameters are not supported: a light model has only free \
+                         functions; take the value as an ordinary parameter",
+                    );
+                    Ty::Error
+                }
+            })
+            .collect();
+        let ret = match &f.sig.output {
+            syn::ReturnType::Default => Ty::Unit,
+            syn::ReturnType::Type(_, t) => sig_type(t, errors),
+        };
+        cx.sigs.push(Sig { params, ret });
+    }
+    cx.module_names = model
+        .structs
+        .iter()
+        .map(|s| s.wgsl_name.clone())
+        .chain(
+            const_items
+                .iter()
+                .map(|c| names::wgsl_ident(&c.ident.unraw().to_string())),
+        )
+        .chain(
+            fn_items
+                .iter()
+                .map(|f| names::wgsl_ident(&f.sig.ident.unraw().to_string())),
+        )
+        .collect();
+
+    // Pass 2: values and bodies.
+    for (i, c) in const_items.iter().enumerate() {
+        model
+            .consts
+            .push(lower_const(c, cx.const_tys[i].clone(), &cx, errors));
+    }
+    let mut call_sites = Vec::new();
+    for (i, f) in fn_items.iter().enumerate() {
+        let (func, calls) = lower_fn(f, i, &cx, errors);
+        model.fns.push(func);
+        call_sites.push(calls);
+    }
+    check_recursion(&model, &call_sites, errors);
+    model
+}
+
+/// The longest array a light model may declare.
+const MAX_ARRAY_LEN: u32 = 1024;
+
+fn reject_item(item: &syn::Item, errors: &mut Errors) {
+    let (what, hint) = match item {
+        syn::Item::Static(_) => (
+            "`static` items",
+            "use a `const`; WGSL has no mutable module-scope state in a light model",
+        ),
+        syn::Item::Impl(_) => (
+            "`impl` blocks",
+            "write free functions that take the struct as a parameter",
+        ),
+        syn::Item::Enum(_) => ("enums", "use `u32` constants or a `bool`"),
+        syn::Item::Trait(_) => ("traits", "write free functions"),
+        syn::Item::Type(_) => ("type aliases", "write the type itself"),
+        syn::Item::Mod(_) => (
+            "nested modules",
+            "put each light model in its own #[light_model] module",
+        ),
+        syn::Item::Macro(_) => (
+            "macros",
+            "write the items out; the translator sees only plain items",
+        ),
+        syn::Item::Union(_) => ("unions", "use a struct"),
+        syn::Item::ExternCrate(_) | syn::Item::ForeignMod(_) => (
+            "extern items",
+            "a light model can call only its own functions",
+        ),
+        _ => (
+            "this item",
+            "a light model holds `use` of glam, `const`, `struct` and `fn` items",
+        ),
+    };
+    errors.at(
+        Sp::of(item),
+        format!("{what} are not supported in a light model; {hint}"),
+    );
+}
+
+const ALLOWED_ATTRS: &[&str] = &[
+    "doc", "inline", "allow", "warn", "deny", "expect", "must_use", "derive", "rustfmt",
+];
+
+fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
+    for a in attrs {
+        let name = a
+            .path()
+            .segments
+            .first()
+            .map(|s| s.ident.unraw().to_string())
+            .unwrap_or_default();
+        if !ALLOWED_ATTRS.contains(&name.as_str()) {
+            errors.at(
+                Sp::of(a),
+                format!(
+                    "attribute `{name}` is not supported in a light model (the CPU and the GPU \
+                     must see the same items); allowed: {}",
+                    ALLOWED_ATTRS.join(", ")
+                ),
+            );
+        }
+    }
+}
+
+/// Whether a `let` declares its type `usize`.
+fn ty_annot_is_usize(l: &syn::Local) -> bool {
+    matches!(&l.pat, syn::Pat::Type(pt) if is_usize(&pt.ty))
+}
+
+fn docs(attrs: &[syn::Attribute]) -> Vec<String> {
+    let mut out = Vec::new();
+    for a in attrs {
+        if let syn::Meta::NameValue(nv) = &a.meta {
+            if nv.path.is_ident("doc") {
+                if let syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(s),
+                    ..
+                }) = &nv.value
+                {
+                    for line in s.value().lines() {
+                        out.push(
+                            line.strip_prefix(' ')
+                                .unwrap_or(line)
+                                .trim_end()
+                                .to_string(),
+                        );
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+fn f32_const(name: &str) -> Option<f32> {
+    use std::f32::consts as c;
+    Some(match name {
+        "PI" => c::PI,
+        "TAU" => c::TAU,
+        "E" => c::E,
+        "FRAC_PI_2" => c::FRAC_PI_2,
+        "FRAC_PI_3" => c::FRAC_PI_3,
+        "FRAC_PI_4" => c::FRAC_PI_4,
+        "FRAC_PI_6" => c::FRAC_PI_6,
+        "FRAC_PI_8" => c::FRAC_PI_8,
+        "FRAC_1_PI" => c::FRAC_1_PI,
+        "FRAC_2_PI" => c::FRAC_2_PI,
+        "FRAC_2_SQRT_PI" => c::FRAC_2_SQRT_PI,
+        "SQRT_2" => c::SQRT_2,
+        "FRAC_1_SQRT_2" => c::FRAC_1_SQRT_2,
+        "LN_2" => c::LN_2,
+        "LN_10" => c::LN_10,
+        "LOG2_E" => c::LOG2_E,
+        "LOG10_E" => c::LOG10_E,
+        "LOG2_10" => c::LOG2_10,
+        "LOG10_2" => c::LOG10_2,
+        _ => return None,
+    })
+}
+
+/// The type a block evaluates to.
+pub fn block_ty(b: &Block) -> Ty {
+    if let Some(t) = &b.tail {
+        return t.ty.clone();
+    }
+    if b.stmts
+        .iter()
+        .any(|s| matches!(s, Stmt::Expr(e) if e.ty == Ty::Never))
+    {
+        return Ty::Never;
+    }
+    Ty::Unit
+}
+
+fn pattern_idents(p: &syn::Pat, out: &mut Vec<String>) {
+    match p {
+        syn::Pat::Ident(i) => out.push(i.ident.unraw().to_string()),
+        syn::Pat::Tuple(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
+        syn::Pat::TupleStruct(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
+        syn::Pat::Struct(s) => s.fields.iter().for_each(|f| pattern_idents(&f.pat, out)),
+        syn::Pat::Slice(s) => s.elems.iter().for_each(|e| pattern_idents(e, out)),
+        syn::Pat::Type(t) => pattern_idents(&t.pat, out),
+        syn::Pat::Reference(r) => pattern_idents(&r.pat, out),
+        syn::Pat::Paren(p) => pattern_idents(&p.pat, out),
+        _ => {}
+    }
+}
+
+fn is_usize(t: &syn::Type) -> bool {
+    matches!(t, syn::Type::Path(p) if p.path.is_ident("usize"))
+}
+
+fn macro_msg(m: &syn::Macro) -> String {
+    let name = m
+        .path
+        .segments
+        .last()
+        .map(|s| s.ident.unraw().to_string())
+        .unwrap_or_default();
+    format!(
+        "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
+         code out with the supported subset"
+    )
+}
+
+/// Whether `t` is a bare type parameter of `generics`. Generics have their
+/// own error; a parameter is not reported again at every use.
+fn is_type_param(t: &syn::Type, generics: &syn::Generics) -> bool {
+    match t {
+        syn::Type::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+            let name = &p.path.segments[0].ident;
+            generics.type_params().any(|g| &g.ident == name)
+        }
+        _ => false,
+    }
+}
+
+/// An array length: an integer literal, or a `usize` module `const` with a
+/// literal value (`const N: usize = 4;`).
+fn array_len(e: &syn::Expr, cx: &ModuleCx) -> Option<u32> {
+    match e {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) => i.base10_parse::<u32>().ok(),
+        syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => cx
+            .int_consts
+            .get(&p.path.segments[0].ident.unraw().to_string())
+            .and_then(|v| u32::try_from(*v).ok()),
+        _ => None,
+    }
+}
+
+/// Whether a loop body holds a `break value` for this loop (not for a
+/// nested one, and not inside a closure).
+fn body_breaks_with_value(body: &syn::Block) -> bool {
+    struct Finder(bool);
+    impl<'ast> syn::visit::Visit<'ast> for Finder {
+        fn visit_expr_break(&mut self, b: &'ast syn::ExprBreak) {
+            if b.expr.is_some() && b.label.is_none() {
+                self.0 = true;
+            }
+        }
+        fn visit_expr_loop(&mut self, _: &'ast syn::ExprLoop) {}
+        fn visit_expr_while(&mut self, _: &'ast syn::ExprWhile) {}
+        fn visit_expr_for_loop(&mut self, _: &'ast syn::ExprForLoop) {}
+        fn visit_expr_closure(&mut self, _: &'ast syn::ExprClosure) {}
+    }
+    let mut f = Finder(false);
+    syn::visit::Visit::visit_block(&mut f, body);
+    f.0
+}
+
+struct AssignFinder(bool);
+
+impl<'ast> syn::visit::Visit<'ast> for AssignFinder {
+    fn visit_expr_assign(&mut self, _: &'ast syn::ExprAssign) {
+        self.0 = true;
+    }
+    fn visit_expr_binary(&mut self, b: &'ast syn::ExprBinary) {
+        use syn::BinOp as B;
+        if matches!(
+            b.op,
+            B::AddAssign(_)
+                | B::SubAssign(_)
+                | B::MulAssign(_)
+                | B::DivAssign(_)
+                | B::RemAssign(_)
+                | B::BitAndAssign(_)
+                | B::BitOrAssign(_)
+                | B::BitXorAssign(_)
+        ) {
+            self.0 = true;
+        }
+        syn::visit::visit_expr_binary(self, b);
+    }
+}
+
+#[allow(dead_code)]
+fn span_of<T: Spanned>(t: &T) -> proc_macro2::Span {
+    t.span()
+}
