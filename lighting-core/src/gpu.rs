@@ -787,6 +787,12 @@ impl GpuContext {
             });
         }
         let pipeline = self.pipeline(name, shader, entry, &self.layouts.kernel)?;
+        if items <= chunk {
+            // One dispatch: its words are the result, no copy.
+            let out = self.dispatch(name, &pipeline, input, items, words_out)?;
+            self.check_lost()?;
+            return Ok(out);
+        }
         let mut out = Vec::with_capacity(items * words_out);
         let mut start = 0;
         while start < items {
@@ -922,14 +928,11 @@ impl GpuContext {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         // Bindings may not be empty: pad to one word.
-        let mut inp = input.to_vec();
-        if inp.is_empty() {
-            inp.push(0);
-        }
+        let inp = if input.is_empty() { &[0u32][..] } else { input };
         let out_bytes = ((items * words_out).max(1) * 4) as u64;
         let src = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("kernel input"),
-            contents: bytemuck::cast_slice(&inp),
+            contents: bytemuck::cast_slice(inp),
             usage: wgpu::BufferUsages::STORAGE,
         });
         let count = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -977,16 +980,17 @@ impl GpuContext {
         if let Some(e) = pollster::block_on(oom.pop()) {
             return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
         }
-        let words = self.read_back(name, encoder, &dst, out_bytes, scope)?;
+        let mut words = self.read_back(name, encoder, &dst, out_bytes, scope)?;
         let n = items * words_out;
-        match words.get(..n) {
-            Some(w) => Ok(w.to_vec()),
-            None => Err(GpuError::ShapeMismatch {
+        if words.len() < n {
+            return Err(GpuError::ShapeMismatch {
                 kernel: name.to_string(),
                 expected: n,
                 got: words.len(),
-            }),
+            });
         }
+        words.truncate(n);
+        Ok(words)
     }
 }
 

@@ -1032,6 +1032,16 @@ pub mod long_arrays {
         out
     }
 
+    /// An array result read and written in loops, at a length lavapipe
+    /// builds quickly (`reversed` at 1024 takes minutes there; see the test).
+    pub fn reversed_16(a: [f32; 16]) -> [f32; 16] {
+        let mut out = a;
+        for i in 0..16 {
+            out[i] = a[15 - i];
+        }
+        out
+    }
+
     pub fn last_lane(v: [Vec4; 1024]) -> f32 {
         v[1023].w
     }
