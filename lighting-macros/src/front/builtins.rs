@@ -142,30 +142,7 @@ impl FnCx<'_> {
         match rt {
             Ty::Error => recv,
             Ty::F32 => {
-                let f = |s: &str| -> Option<&'static str> {
-                    Some(match s {
-                        "abs" => "abs",
-                        "sqrt" => "sqrt",
-                        "exp" => "exp",
-                        "exp2" => "exp2",
-                        "ln" => "log",
-                        "log2" => "log2",
-                        "sin" => "sin",
-                        "cos" => "cos",
-                        "tan" => "tan",
-                        "asin" => "asin",
-                        "acos" => "acos",
-                        "atan" => "atan",
-                        "sinh" => "sinh",
-                        "cosh" => "cosh",
-                        "tanh" => "tanh",
-                        "floor" => "floor",
-                        "ceil" => "ceil",
-                        "trunc" => "trunc",
-                        _ => return None,
-                    })
-                };
-                if let Some(w) = f(name) {
+                if let Some(w) = f32_builtin(name) {
                     if !arity(self, 0) {
                         return self.err(sp, "wrong number of arguments");
                     }
@@ -335,7 +312,8 @@ impl FnCx<'_> {
                     "floor" | "ceil" | "trunc" | "exp" | "exp2" | "ln" | "log2" | "fract_gl" => {
                         if !arity(self, 0) { return self.err(sp, "wrong number of arguments"); }
                         if matches!(name, "exp" | "exp2" | "ln" | "log2") { self.ops.exp_log += n as u32; }
-                        let w = match name { "ln" => "log", "fract_gl" => "fract", "floor" => "floor", "ceil" => "ceil", "trunc" => "trunc", "exp" => "exp", "exp2" => "exp2", _ => "log2" };
+                        // `fract_gl` (v - floor(v)) is WGSL's `fract`; the rest are the f32 built-ins.
+                        let w = f32_builtin(name).unwrap_or("fract");
                         builtin(w, vec![], v)
                     }
                     // glam's SIMD Vec4 (SSE2, NEON, wasm) rounds halfway
@@ -409,4 +387,30 @@ impl FnCx<'_> {
 /// letters of the first `n` of `xyzw`).
 fn is_swizzle(name: &str, n: u8) -> bool {
     (2..=4).contains(&name.len()) && name.chars().all(|c| "xyzw"[..n as usize].contains(c))
+}
+
+/// The f32 methods whose WGSL built-in has Rust's meaning (glam's vector
+/// methods of the same name apply them per lane): the WGSL name.
+fn f32_builtin(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "abs" => "abs",
+        "sqrt" => "sqrt",
+        "exp" => "exp",
+        "exp2" => "exp2",
+        "ln" => "log",
+        "log2" => "log2",
+        "sin" => "sin",
+        "cos" => "cos",
+        "tan" => "tan",
+        "asin" => "asin",
+        "acos" => "acos",
+        "atan" => "atan",
+        "sinh" => "sinh",
+        "cosh" => "cosh",
+        "tanh" => "tanh",
+        "floor" => "floor",
+        "ceil" => "ceil",
+        "trunc" => "trunc",
+        _ => return None,
+    })
 }
