@@ -176,6 +176,44 @@ pub struct GpuContext {
     render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
 }
 
+/// How a context times a dispatch ([`GpuContext::timing`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GpuTiming {
+    /// Timestamp queries written at the start and end of the compute pass;
+    /// `period_ns` is the length of one tick.
+    Timestamps { period_ns: f32 },
+    /// Wall time from submission to completion (the device has no
+    /// `TIMESTAMP_QUERY`): it includes the submission's own overhead, which
+    /// differential timing subtracts.
+    WallClock,
+}
+
+impl GpuTiming {
+    /// The method in words, for reports.
+    pub fn describe(&self) -> &'static str {
+        match self {
+            GpuTiming::Timestamps { .. } => {
+                "timestamp queries at the start and end of the compute pass"
+            }
+            GpuTiming::WallClock => {
+                "wall time from submission to completion (the device has no timestamp queries)"
+            }
+        }
+    }
+}
+
+/// Milliseconds between two raw timestamps of `period_ns` nanoseconds a
+/// tick; a counter that went backwards (a reset between the two) is `None`.
+///
+/// ```
+/// use lighting_core::gpu::timestamp_ms;
+/// assert_eq!(timestamp_ms(1_000, 3_000_000, 1.0), Some(2.999));
+/// assert_eq!(timestamp_ms(5, 4, 1.0), None);
+/// ```
+pub fn timestamp_ms(start: u64, end: u64, period_ns: f32) -> Option<f64> {
+    (end >= start).then(|| (end - start) as f64 * period_ns as f64 * 1e-6)
+}
+
 /// How many scene render pipelines a context keeps.
 pub const RENDER_PIPELINE_CACHE_CAPACITY: usize = 16;
 
@@ -438,7 +476,9 @@ impl GpuContext {
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("lighting-core"),
-                required_features: wgpu::Features::empty(),
+                // Timestamp queries where the adapter has them: the
+                // report then times the compute pass itself.
+                required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
                 required_limits: wgpu::Limits {
                     max_storage_buffer_binding_size: storage,
                     max_buffer_size: limits.max_buffer_size,
@@ -579,6 +619,36 @@ impl GpuContext {
     /// The queue this context submits to.
     pub fn queue(&self) -> &wgpu::Queue {
         &self.queue
+    }
+
+    /// How [`GpuContext::time_kernel`] measures a dispatch on this device:
+    /// timestamp queries around the compute pass where the device has
+    /// `TIMESTAMP_QUERY` (a context from [`GpuContext::new`] asks for it
+    /// wherever the adapter offers it; one from [`GpuContext::from_wgpu`]
+    /// uses it when the app's device was opened with it), wall time from
+    /// submission to completion elsewhere.
+    ///
+    /// ```no_run
+    /// use lighting_core::gpu::{GpuContext, GpuTiming};
+    /// let ctx = GpuContext::new()?;
+    /// match ctx.timing() {
+    ///     GpuTiming::Timestamps { period_ns } => println!("timestamps, {period_ns} ns a tick"),
+    ///     GpuTiming::WallClock => println!("wall time"),
+    /// }
+    /// # Ok::<(), lighting_core::gpu::GpuError>(())
+    /// ```
+    pub fn timing(&self) -> GpuTiming {
+        if self
+            .device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            GpuTiming::Timestamps {
+                period_ns: self.queue.get_timestamp_period(),
+            }
+        } else {
+            GpuTiming::WallClock
+        }
     }
 
     /// The adapter's name, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
@@ -885,14 +955,24 @@ impl GpuContext {
                 },
             ],
         });
+        let stamps = match self.timing() {
+            GpuTiming::Timestamps { period_ns } => Some((Timestamps::new(device), period_ns)),
+            GpuTiming::WallClock => None,
+        };
         let mut times = Vec::with_capacity(samples);
         for s in 0..=samples.max(1) {
             let mut encoder = device.create_command_encoder(&Default::default());
             {
-                let mut pass = encoder.begin_compute_pass(&Default::default());
+                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some("benchmark"),
+                    timestamp_writes: stamps.as_ref().map(|(t, _)| t.writes()),
+                });
                 pass.set_pipeline(&pipeline);
                 pass.set_bind_group(0, &bind, &[]);
                 pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
+            }
+            if let Some((t, _)) = &stamps {
+                t.resolve(&mut encoder);
             }
             let t = std::time::Instant::now();
             let index = self.queue.submit([encoder.finish()]);
@@ -902,8 +982,18 @@ impl GpuContext {
                     timeout: None,
                 })
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
+            let wall = t.elapsed().as_secs_f64() * 1e3;
+            let ms = match &stamps {
+                // A counter reset between the two stamps: fall back to the
+                // wall time of that dispatch (it only adds time).
+                Some((t, period)) => {
+                    let (a, b) = t.read(device)?;
+                    timestamp_ms(a, b, *period).unwrap_or(wall)
+                }
+                None => wall,
+            };
             if s > 0 {
-                times.push(t.elapsed().as_secs_f64() * 1e3);
+                times.push(ms);
             }
         }
         if let Some(e) = pollster::block_on(scope.pop()) {
@@ -1136,6 +1226,89 @@ impl GpuContext {
         };
         readback.unmap();
         Ok(words)
+    }
+}
+
+/// The two timestamps of a benchmark's compute pass: the query set, the
+/// buffer it resolves into and the buffer read back.
+pub(crate) struct Timestamps {
+    set: wgpu::QuerySet,
+    resolved: wgpu::Buffer,
+    readback: wgpu::Buffer,
+}
+
+impl Timestamps {
+    pub(crate) fn new(device: &wgpu::Device) -> Timestamps {
+        let buffer = |label, usage| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: 16,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        Timestamps {
+            set: device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("benchmark timestamps"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolved: buffer(
+                "benchmark timestamps, resolved",
+                wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+            ),
+            readback: buffer(
+                "benchmark timestamps, read back",
+                wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            ),
+        }
+    }
+
+    fn writes(&self) -> wgpu::ComputePassTimestampWrites<'_> {
+        wgpu::ComputePassTimestampWrites {
+            query_set: &self.set,
+            beginning_of_pass_write_index: Some(0),
+            end_of_pass_write_index: Some(1),
+        }
+    }
+
+    pub(crate) fn render_writes(&self) -> wgpu::RenderPassTimestampWrites<'_> {
+        wgpu::RenderPassTimestampWrites {
+            query_set: &self.set,
+            beginning_of_pass_write_index: Some(0),
+            end_of_pass_write_index: Some(1),
+        }
+    }
+
+    pub(crate) fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.resolve_query_set(&self.set, 0..2, &self.resolved, 0);
+        encoder.copy_buffer_to_buffer(&self.resolved, 0, &self.readback, 0, 16);
+    }
+
+    /// The two raw timestamps, after the submission that resolved them completed.
+    pub(crate) fn read(&self, device: &wgpu::Device) -> Result<(u64, u64), GpuError> {
+        let (tx, rx) = std::sync::mpsc::channel();
+        self.readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = tx.send(r);
+            });
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let stamps = {
+            let view = self
+                .readback
+                .get_mapped_range(..)
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
+            let words: &[u64] = bytemuck::cast_slice(&view);
+            (words[0], words[1])
+        };
+        self.readback.unmap();
+        Ok(stamps)
     }
 }
 

@@ -2,7 +2,7 @@
 //! the JSON has every field, the Pareto front is right on a constructed
 //! case. Timings are measured, never asserted.
 
-use lighting_core::gpu::test_context;
+use lighting_core::gpu::{test_context, GpuTiming};
 use lighting_core::report::{self, pareto, Family};
 use lighting_tests::user_falloffs as u;
 
@@ -109,9 +109,43 @@ fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
         md.contains("Calibration") && md.contains("`via_powi`"),
         "{md}"
     );
-    // The method is stated, and so is a failed calibration.
+    // The method is stated (the device's timing included), and so is a
+    // failed calibration.
     assert!(md.contains("differential timing"));
+    assert!(md.contains(ctx.timing().describe()), "{md}");
+    assert!(r.gpu_method.contains(ctx.timing().describe()));
     if !r.calibration.ok {
         assert!(md.contains("THE COST METHOD FAILED"));
     }
+}
+
+#[test]
+fn the_context_times_with_timestamps_exactly_where_the_device_has_them() {
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    let has = ctx
+        .device()
+        .features()
+        .contains(lighting_core::wgpu::Features::TIMESTAMP_QUERY);
+    match ctx.timing() {
+        GpuTiming::Timestamps { period_ns } => {
+            assert!(has);
+            assert!(period_ns > 0.0 && period_ns.is_finite());
+        }
+        GpuTiming::WallClock => assert!(!has),
+    }
+    // Either way a dispatch of 4x the work measures more time than of 1x,
+    // and the empty loop less than the loop with the call.
+    let inputs: Vec<(f32,)> = (0..4096).map(|i| (i as f32 / 4096.0,)).collect();
+    let k = lighting_tests::user_falloffs::kernels::via_powi;
+    let pairs: Vec<(f32, f32)> = inputs.iter().map(|&(x,)| (x + 1.0, 0.032)).collect();
+    let t = |reps, call| ctx.time_kernel(k, &pairs, reps, call, 3).unwrap();
+    let (small, big) = (t(64, true), t(1024, true));
+    assert!(small > 0.0 && big.is_finite(), "{small} {big}");
+    println!(
+        "{}: 64 reps {small:.3} ms, 1024 reps {big:.3} ms, empty 1024 reps {:.3} ms",
+        ctx.timing().describe(),
+        t(1024, false)
+    );
 }

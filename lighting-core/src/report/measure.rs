@@ -365,12 +365,14 @@ pub fn run(
     let ok = (2.0..=8.0).contains(&cpu_ratio) && (2.0..=8.0).contains(&gpu_ratio);
     Ok(Report {
         adapter: ctx.describe(),
-        gpu_method: "differential timing: each kernel's benchmark entry evaluates the function \
-                     `reps` times per invocation on distinct inputs ((i + 7919 r) mod n), folding \
-                     every result word into one output word; the same loop without the call is \
-                     subtracted; wall time from submission to completion, repetitions doubled \
-                     until a dispatch takes 20 ms, the least of 3 dispatches, rounds until two agree within 15 %"
-            .to_string(),
+        gpu_method: format!(
+            "differential timing: each kernel's benchmark entry evaluates the function `reps` \
+             times per invocation on distinct inputs ((i + 7919 r) mod n), folding every result \
+             word into one output word; the same loop without the call is subtracted; each \
+             dispatch timed by {}, repetitions doubled until a dispatch takes 20 ms, the least \
+             of 3 dispatches, rounds until two agree within 15 %",
+            ctx.timing().describe()
+        ),
         cpu_method: "the CPU function over the domain's inputs through black_box, rounds of at \
                      least 2 ms, minus the same loop without the call, median of 5"
             .to_string(),

@@ -7,7 +7,8 @@
 //! Costs measure the formula, not the harness: on the GPU by differential
 //! timing (each kernel's benchmark entry evaluates the function many times
 //! per invocation on distinct inputs; the same loop without the call is
-//! subtracted; lavapipe has no timestamp queries, and none are requested);
+//! subtracted; each dispatch timed by timestamp queries where the device
+//! has them (lavapipe does), else by wall time, see `GpuContext::timing`);
 //! on the CPU the same subtraction of the harness loop. Every report carries
 //! a calibration row, a kernel doing 4x the work of another, and says
 //! plainly when its cost method failed to measure that ratio (2x to 8x).

@@ -9,7 +9,7 @@ use super::describe::{Scene, SceneError, SurfaceMaterial};
 use super::gbuffer::{GBuffer, Texel};
 use super::plan;
 use crate::glam::{DVec3, Vec3};
-use crate::gpu::{GpuContext, GpuError};
+use crate::gpu::{timestamp_ms, GpuContext, GpuError, GpuTiming, Timestamps};
 use crate::parity::{ulp_distance, ulps_from_reference};
 use crate::{bound, Kernel};
 
@@ -367,12 +367,17 @@ impl<'c> GpuFrame<'c> {
         })
     }
 
-    /// Draws one frame and waits for it: the milliseconds from submission
-    /// to completion (lavapipe has no timestamp queries; on a CPU device this
-    /// is the shader's execution).
+    /// Draws one frame and waits for it: the milliseconds of the render
+    /// pass, from timestamp queries at its start and end where the device
+    /// has them ([`GpuContext::timing`]), otherwise from submission to
+    /// completion.
     pub fn draw(&self) -> Result<f64, RenderError> {
         let device = self.ctx.device();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let stamps = match self.ctx.timing() {
+            GpuTiming::Timestamps { period_ns } => Some((Timestamps::new(device), period_ns)),
+            GpuTiming::WallClock => None,
+        };
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let attach = |view| {
@@ -390,13 +395,16 @@ impl<'c> GpuFrame<'c> {
                 label: Some("scene"),
                 color_attachments: &[attach(&self.linear_view), attach(&self.view_view)],
                 depth_stencil_attachment: None,
-                timestamp_writes: None,
+                timestamp_writes: stamps.as_ref().map(|(t, _)| t.render_writes()),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
             rp.set_pipeline(&self.pipeline);
             rp.set_bind_group(0, &self.bind, &[]);
             rp.draw(0..3, 0..1);
+        }
+        if let Some((t, _)) = &stamps {
+            t.resolve(&mut encoder);
         }
         let t = Instant::now();
         let index = self.ctx.queue().submit([encoder.finish()]);
@@ -406,7 +414,14 @@ impl<'c> GpuFrame<'c> {
                 timeout: None,
             })
             .map_err(|e| GpuError::Readback(e.to_string()))?;
-        let ms = t.elapsed().as_secs_f64() * 1e3;
+        let wall = t.elapsed().as_secs_f64() * 1e3;
+        let ms = match &stamps {
+            Some((t, period)) => {
+                let (a, b) = t.read(device)?;
+                timestamp_ms(a, b, *period).unwrap_or(wall)
+            }
+            None => wall,
+        };
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Shader(e.to_string()));
         }
