@@ -207,11 +207,12 @@ impl GpuTiming {
 ///
 /// ```
 /// use lighting_core::gpu::timestamp_ms;
-/// assert_eq!(timestamp_ms(1_000, 3_000_000, 1.0), Some(2.999));
+/// assert_eq!(timestamp_ms(1_000_000, 3_000_000, 1.0), Some(2.0));
+/// assert_eq!(timestamp_ms(0, 1_000, 0.5), Some(0.0005));
 /// assert_eq!(timestamp_ms(5, 4, 1.0), None);
 /// ```
 pub fn timestamp_ms(start: u64, end: u64, period_ns: f32) -> Option<f64> {
-    (end >= start).then(|| (end - start) as f64 * period_ns as f64 * 1e-6)
+    (end >= start).then(|| (end - start) as f64 * period_ns as f64 / 1e6)
 }
 
 /// How many scene render pipelines a context keeps.

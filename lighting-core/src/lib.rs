@@ -62,7 +62,7 @@ pub use lights::{
 pub use model::light;
 
 pub use items::{select, Item, ItemKind, Kernel, OpCounts, SelectError};
-pub use value::{GpuArgs, GpuValue, Lane};
+pub use value::{mat3_from_struct_words, GpuArgs, GpuValue, Lane};
 
 /// A struct declared in a light model: it has a GPU twin with WGSL's layout.
 ///

@@ -1,8 +1,8 @@
 //! Values that cross to the GPU in kernel buffers, flattened to 32-bit words.
 
-use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
+use glam::{DMat2, DMat3, DMat4, DVec2, DVec3, DVec4, Mat2, Mat3, Mat4, Vec2, Vec3, Vec4};
 
-use crate::bound::{BVec2, BVec3, BVec4, B};
+use crate::bound::{BMat2, BMat3, BMat4, BVec2, BVec3, BVec4, B};
 
 /// Word `i` of `w`, or 0 past its end.
 #[doc(hidden)]
@@ -214,6 +214,74 @@ impl AsDVec<DVec4> for Vec4 {
 vec_value!(Vec2, DVec2, BVec2, 2, [x, y]);
 vec_value!(Vec3, DVec3, BVec3, 3, [x, y, z]);
 vec_value!(Vec4, DVec4, BVec4, 4, [x, y, z, w]);
+
+/// Matrices: column after column (`to_cols_array`), as the kernel reads
+/// them outside a struct.
+macro_rules! mat_value {
+    ($m:ty, $d:ty, $b:ty, $col:ty, $n:expr, $widen:ident, [$($c:ident),*]) => {
+        impl GpuValue for $m {
+            type Wide = $d;
+            const WORDS: usize = $n * $n;
+            fn write_words(&self, out: &mut Vec<u32>) {
+                out.extend(self.to_cols_array().iter().map(|x| x.to_bits()));
+            }
+            fn read_words(w: &[u32]) -> Self {
+                let a: [f32; $n * $n] = std::array::from_fn(|i| f32::from_bits(word(w, i)));
+                <$m>::from_cols_array(&a)
+            }
+            fn widen(&self) -> $d {
+                self.$widen()
+            }
+            fn lanes(&self, out: &mut Vec<Lane>) {
+                out.extend(self.to_cols_array().iter().map(|x| Lane::F32(*x)));
+            }
+            fn wide_lanes(w: &$d, out: &mut Vec<f64>) {
+                out.extend_from_slice(&w.to_cols_array());
+            }
+            type Bound = $b;
+            fn to_bound(&self) -> $b {
+                <$b>::input(*self)
+            }
+            fn bound_lanes(b: &$b, out: &mut Vec<B>) {
+                $(<$col as GpuValue>::bound_lanes(&b.$c, out);)*
+            }
+        }
+    };
+}
+
+/// A `Mat3` field read from a struct's words: WGSL puts its columns 16 bytes
+/// apart (each `vec3` padded to 16).
+///
+/// ```
+/// use lighting_core::{glam::Vec3, mat3_from_struct_words};
+/// let w: Vec<u32> = [1.0f32, 2.0, 3.0, 0.0, 4.0, 5.0, 6.0, 0.0, 7.0, 8.0, 9.0, 0.0]
+///     .iter().map(|x| x.to_bits()).collect();
+/// assert_eq!(mat3_from_struct_words(&w).y_axis, Vec3::new(4.0, 5.0, 6.0));
+/// ```
+pub fn mat3_from_struct_words(w: &[u32]) -> Mat3 {
+    let col = |k: usize| Vec3::read_words(w.get(4 * k..).unwrap_or(&[]));
+    Mat3::from_cols(col(0), col(1), col(2))
+}
+
+mat_value!(Mat2, DMat2, BMat2, Vec2, 2, as_dmat2, [x_axis, y_axis]);
+mat_value!(
+    Mat3,
+    DMat3,
+    BMat3,
+    Vec3,
+    3,
+    as_dmat3,
+    [x_axis, y_axis, z_axis]
+);
+mat_value!(
+    Mat4,
+    DMat4,
+    BMat4,
+    Vec4,
+    4,
+    as_dmat4,
+    [x_axis, y_axis, z_axis, w_axis]
+);
 
 impl<T: GpuValue, const N: usize> GpuValue for [T; N] {
     type Wide = [T::Wide; N];

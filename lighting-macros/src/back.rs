@@ -42,6 +42,7 @@ pub fn wgsl_ty(t: &Ty, model: &Model) -> String {
         Ty::U32 => "u32".into(),
         Ty::F32 => "f32".into(),
         Ty::Vec(n) => format!("vec{n}<f32>"),
+        Ty::Mat(n) => format!("mat{n}x{n}<f32>"),
         Ty::Struct(i) => model.structs[*i].wgsl_name.clone(),
         Ty::Array(e, n) => format!("array<{}, {n}>", wgsl_ty(e, model)),
         Ty::Unit | Ty::Never | Ty::Error => "i32".into(),

@@ -270,6 +270,7 @@ pub fn words(t: &Ty, layouts: &[StructLayout]) -> usize {
     match t {
         Ty::Bool | Ty::I32 | Ty::U32 | Ty::F32 | Ty::IntVar(_) => 1,
         Ty::Vec(n) => *n as usize,
+        Ty::Mat(n) => (*n as usize).pow(2),
         Ty::Struct(i) => layouts.get(*i).map_or(0, |l| l.size as usize / 4),
         Ty::Array(e, n) => words(e, layouts) * *n as usize,
         Ty::Unit | Ty::Never | Ty::Error => 0,
@@ -281,7 +282,17 @@ pub fn words(t: &Ty, layouts: &[StructLayout]) -> usize {
 fn stride_in_struct(e: &Ty, layouts: &[StructLayout]) -> usize {
     match e {
         Ty::Struct(j) => layouts.get(*j).map_or(0, |l| l.size as usize / 4),
+        Ty::Mat(n) => *n as usize * column_stride(*n, true),
         _ => 4,
+    }
+}
+
+/// Words between the columns of a `MatN`: in a struct WGSL's (a `Mat3`
+/// column is a `vec3` aligned to 16 bytes), elsewhere packed.
+fn column_stride(n: u8, in_struct: bool) -> usize {
+    match (n, in_struct) {
+        (3, true) => 4,
+        _ => n as usize,
     }
 }
 
@@ -339,6 +350,18 @@ impl Place<'_> {
                     .map(|_| format!("bitcast<f32>({})", next()))
                     .collect();
                 format!("vec{n}<f32>({})", lanes.join(", "))
+            }
+            Ty::Mat(n) => {
+                let start = *off;
+                let cs = column_stride(*n, in_struct);
+                let cols: Vec<String> = (0..*n as usize)
+                    .map(|c| {
+                        let mut co = start + c * cs;
+                        self.load(&Ty::Vec(*n), &mut co, in_struct)
+                    })
+                    .collect();
+                *off = start + *n as usize * cs;
+                format!("mat{n}x{n}<f32>({})", cols.join(", "))
             }
             Ty::Struct(i) => {
                 let s = &self.model.structs[*i];
@@ -438,6 +461,21 @@ impl Place<'_> {
                 for c in ["x", "y", "z", "w"].iter().take(*n as usize) {
                     self.store(&Ty::F32, &format!("{value}.{c}"), off, in_struct, out);
                 }
+            }
+            Ty::Mat(n) => {
+                let start = *off;
+                let cs = column_stride(*n, in_struct);
+                for c in 0..*n as usize {
+                    let mut co = start + c * cs;
+                    self.store(
+                        &Ty::Vec(*n),
+                        &format!("{value}[{c}]"),
+                        &mut co,
+                        in_struct,
+                        out,
+                    );
+                }
+                *off = start + *n as usize * cs;
             }
             Ty::Struct(i) => {
                 let start = *off;
@@ -671,6 +709,9 @@ fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
         Ty::Vec(2) => quote!(::lighting_core::glam::Vec2),
         Ty::Vec(3) => quote!(::lighting_core::glam::Vec3),
         Ty::Vec(_) => quote!(::lighting_core::glam::Vec4),
+        Ty::Mat(2) => quote!(::lighting_core::glam::Mat2),
+        Ty::Mat(3) => quote!(::lighting_core::glam::Mat3),
+        Ty::Mat(_) => quote!(::lighting_core::glam::Mat4),
         Ty::Struct(i) => {
             let n = names::rust_ident(&model.structs[*i].name, Span::call_site());
             quote!(super::#n)
@@ -969,6 +1010,20 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             .map(|(k, (f, fty))| {
                 let o = l.offsets.get(k).copied().unwrap_or(0) as usize / 4;
                 match (&f.ty, strip_type(fty)) {
+                    // A Mat3's columns are 16 bytes apart in a struct.
+                    (Ty::Mat(3), _) => quote! {
+                        ::lighting_core::mat3_from_struct_words(words.get(#o..).unwrap_or(&[]))
+                    },
+                    (Ty::Array(e, _), _) if **e == Ty::Mat(3) => {
+                        let stride = stride_in_struct(e, &g.layouts);
+                        quote! {
+                            ::core::array::from_fn(|__k| {
+                                ::lighting_core::mat3_from_struct_words(
+                                    words.get(#o + __k * #stride..).unwrap_or(&[]),
+                                )
+                            })
+                        }
+                    }
                     (Ty::Array(e, _), syn::Type::Array(arr)) => {
                         let ety = &arr.elem;
                         let stride = stride_in_struct(e, &g.layouts);
@@ -1062,6 +1117,14 @@ fn gpu_field(
             let n = *n as usize;
             (quote!([f32; #n]), 4 * n as u32, quote!(#value.to_array()))
         }
+        // WGSL's columns: a Mat3 column is a vec3 padded to 16 bytes.
+        Ty::Mat(2) => (quote!([[f32; 2]; 2]), 16, quote!(#value.to_cols_array_2d())),
+        Ty::Mat(3) => (
+            quote!([[f32; 4]; 3]),
+            48,
+            quote!(#value.to_cols_array_2d().map(|c| [c[0], c[1], c[2], 0.0])),
+        ),
+        Ty::Mat(_) => (quote!([[f32; 4]; 4]), 64, quote!(#value.to_cols_array_2d())),
         Ty::Struct(i) => {
             let name = names::rust_ident(&model.structs[*i].name, Span::call_site());
             let size = layouts.get(*i).map(|l| l.size).unwrap_or(0);
@@ -1096,6 +1159,14 @@ fn gpu_field(
                         quote!([[#lane; 4]; #n]),
                         16 * n as u32,
                         quote!(::core::array::from_fn(|i| { let v = #value[i]; #elem })),
+                    )
+                }
+                e @ Ty::Mat(_) => {
+                    let (t, size, conv) = gpu_field(e, model, layouts, quote!(#value[i]));
+                    (
+                        quote!([#t; #n]),
+                        size * n as u32,
+                        quote!(::core::array::from_fn(|i| #conv)),
                     )
                 }
                 Ty::Struct(j) => {

@@ -17,6 +17,8 @@ pub enum Ty {
     F32,
     /// `Vec2`, `Vec3`, `Vec4` (f32 components).
     Vec(u8),
+    /// `Mat2`, `Mat3`, `Mat4`: square, column-major, f32 (WGSL `matNxN<f32>`).
+    Mat(u8),
     /// An integer literal whose type is not yet known; index into the
     /// function's inference table. Defaults to `i32`, as in Rust.
     IntVar(usize),

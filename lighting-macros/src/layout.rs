@@ -124,7 +124,7 @@ fn check_array(ty: &Ty, model: &Model) -> Result<(), String> {
         match &**elem {
             // Scalars and Vec2 are padded to 16 bytes per element
             // (`names::Pad`); the rest already have a 16-byte stride.
-            Ty::Vec(_) | Ty::Struct(_) | Ty::F32 | Ty::I32 | Ty::U32 | Ty::IntVar(_) => Ok(()),
+            Ty::Vec(_) | Ty::Mat(_) | Ty::Struct(_) | Ty::F32 | Ty::I32 | Ty::U32 | Ty::IntVar(_) => Ok(()),
             Ty::Array(..) => Err("arrays of arrays are not supported in a light-model struct; use an array of a struct that holds the inner array".to_string()),
             other => Err(format!(
                 "this struct cannot be laid out for a uniform buffer: an array of `{}` has an element \

@@ -17,6 +17,9 @@ fn glam_f64(name: &str) -> Option<&'static str> {
         "vec2" => "dvec2",
         "vec3" => "dvec3",
         "vec4" => "dvec4",
+        "Mat2" => "DMat2",
+        "Mat3" => "DMat3",
+        "Mat4" => "DMat4",
         _ => return None,
     })
 }
@@ -286,6 +289,10 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                         aliases.insert(alias.clone(), ident.clone());
                         format!("::lighting_core::bound::{b}")
                     }
+                    "Mat2" | "Mat3" | "Mat4" => {
+                        aliases.insert(alias.clone(), ident.clone());
+                        format!("::lighting_core::bound::BMat{}", &ident[3..])
+                    }
                     _ if prefix.iter().any(|s| s == "consts") => {
                         format!("::lighting_core::bound::consts::{ident}")
                     }
@@ -438,6 +445,7 @@ fn rewrite_path(path: &mut syn::Path) {
             let b = match item.as_str() {
                 "Vec2" | "Vec3" | "Vec4" => format!("BVec{}", &item[3..]),
                 "vec2" | "vec3" | "vec4" => format!("bvec{}", &item[3..]),
+                "Mat2" | "Mat3" | "Mat4" => format!("BMat{}", &item[3..]),
                 _ => return,
             };
             let mut s = format!("::lighting_core::bound::{b}");

@@ -1242,3 +1242,79 @@ pub mod vector_methods {
         (light - p).xz().length()
     }
 }
+
+/// glam's matrices: constructors, products by vectors, matrices and
+/// scalars, sums, transpose, determinant and columns, each on its own so a
+/// parity failure names the operation; and a light transformed by them.
+#[light_model]
+pub mod matrices {
+    use lighting_core::glam::{Mat2, Mat3, Mat4, Vec2, Vec3, Vec4};
+
+    /// A light struct holding matrices (the layout test covers them).
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Transformed {
+        pub scale: f32,
+        pub normal_matrix: Mat3,
+        pub rotation: Mat2,
+        pub light_space: Mat4,
+        pub tint: Vec3,
+        pub cascades: [Mat4; 2],
+    }
+
+    pub fn mat2_vec(m: Mat2, v: Vec2) -> Vec2 {
+        m * v
+    }
+    pub fn mat3_vec(m: Mat3, v: Vec3) -> Vec3 {
+        m * v
+    }
+    pub fn mat4_vec(m: Mat4, v: Vec4) -> Vec4 {
+        m.mul_vec4(v)
+    }
+    pub fn mat3_mat(a: Mat3, b: Mat3) -> Mat3 {
+        a * b
+    }
+    pub fn mat4_mat(a: Mat4, b: Mat4) -> Mat4 {
+        a * b
+    }
+    pub fn mat2_mat(a: Mat2, b: Mat2) -> Mat2 {
+        a * b
+    }
+    pub fn mat3_scaled(m: Mat3, s: f32) -> Mat3 {
+        m * s - s * m.transpose()
+    }
+    pub fn mat4_sum(a: Mat4, b: Mat4) -> Mat4 {
+        let mut m = a + b;
+        m -= Mat4::IDENTITY;
+        m += -a;
+        m
+    }
+    pub fn transpose4(m: Mat4) -> Mat4 {
+        m.transpose()
+    }
+    pub fn det2(m: Mat2) -> f32 {
+        m.determinant()
+    }
+    pub fn det3(m: Mat3) -> f32 {
+        m.determinant()
+    }
+    pub fn det4(m: Mat4) -> f32 {
+        m.determinant()
+    }
+    pub fn columns(m: Mat4) -> Vec4 {
+        m.x_axis + m.col(1) * 2.0 + m.z_axis + m.w_axis * -1.0
+    }
+    pub fn built(a: Vec3, b: Vec3, c: Vec3) -> Mat3 {
+        let mut m = Mat3::from_cols(a, b, c);
+        m.y_axis += Vec3::X;
+        m.z_axis.z = 2.0;
+        m * Mat3::from_diagonal(Vec3::new(1.0, 2.0, 3.0)) + Mat3::ZERO
+    }
+    /// A point light's position taken to light space and a normal through
+    /// the normal matrix.
+    pub fn transformed(t: Transformed, p: Vec3, n: Vec3) -> Vec4 {
+        let ls = t.light_space * p.extend(1.0);
+        let nn = (t.normal_matrix * n).normalize();
+        let r = t.rotation * Vec2::new(nn.x, nn.z);
+        ls * t.scale + t.cascades[1] * Vec4::new(r.x, r.y, nn.y, 0.0) + t.tint.extend(0.0)
+    }
+}

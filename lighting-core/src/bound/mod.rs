@@ -29,7 +29,10 @@
 //! evaluation the other way, or outside an operation's WGSL domain, the lane
 //! is flagged and reported instead of asserted.
 
+mod mat;
 mod swizzles;
+
+pub use mat::{BMat2, BMat3, BMat4};
 
 use std::cell::Cell;
 use std::ops::{

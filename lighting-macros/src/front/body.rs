@@ -304,6 +304,12 @@ impl<'a> FnCx<'a> {
                 let t = self.resolve(&operand.ty);
                 match u.op {
                     syn::UnOp::Neg(_) => match t {
+                        // WGSL has no unary minus on matrices: `m * -1.0`
+                        // is the same exact negation, lane by lane.
+                        Ty::Mat(_) => {
+                            let k = self.float(-1.0, sp);
+                            mk(ExprKind::Binary(BinOp::Mul, Box::new(operand), Box::new(k)), t)
+                        }
                         Ty::F32 | Ty::Vec(_) | Ty::I32 | Ty::IntVar(_) | Ty::Error => {
                             self.ops.arith += 0;
                             mk(ExprKind::Unary(UnOp::Neg, Box::new(operand)), t)
@@ -666,6 +672,9 @@ impl<'a> FnCx<'a> {
         if let Some(n) = self.vec_owner(&segs[..segs.len() - 1]) {
             return self.vec_const(n, &last, sp);
         }
+        if let Some(n) = self.mat_owner(&segs[..segs.len() - 1]) {
+            return self.mat_const(n, &last, sp);
+        }
         match (owner.as_str(), last.as_str()) {
             ("f32", "MAX") => return self.float(f32::MAX, sp),
             ("f32", "MIN") => return self.float(f32::MIN, sp),
@@ -867,6 +876,39 @@ impl<'a> FnCx<'a> {
                     self.ops.arith += 1;
                 }
                 match (&l, &r) {
+                    // glam's matrix operators: products by a vector, a
+                    // matrix and a scalar, sums and differences.
+                    (Ty::Mat(a), Ty::Vec(b)) if a == b && op == BinOp::Mul => {
+                        let n = *a as u32;
+                        self.ops.arith += 2 * n * n - n - 1;
+                        r.clone()
+                    }
+                    (Ty::Mat(a), Ty::Mat(b)) if a == b && op == BinOp::Mul => {
+                        let n = *a as u32;
+                        self.ops.arith += n * (2 * n * n - n) - 1;
+                        l.clone()
+                    }
+                    (Ty::Mat(a), Ty::Mat(b)) if a == b && matches!(op, BinOp::Add | BinOp::Sub) => {
+                        self.ops.arith += (*a as u32).pow(2) - 1;
+                        l.clone()
+                    }
+                    (Ty::Mat(n), Ty::F32) | (Ty::F32, Ty::Mat(n)) if op == BinOp::Mul => {
+                        self.ops.arith += (*n as u32).pow(2) - 1;
+                        Ty::Mat(*n)
+                    }
+                    (Ty::Mat(n), _) | (_, Ty::Mat(n)) => {
+                        let (a, b) = (self.tyname(&l), self.tyname(&r));
+                        let hint = match (op, &l, &r) {
+                            (BinOp::Mul, Ty::Vec(_), Ty::Mat(_)) => "; glam multiplies a column vector on the right: write `m * v`, or `m.transpose() * v` for the row-vector product".to_string(),
+                            (BinOp::Div, Ty::Mat(_), Ty::F32) => "; WGSL has no matrix division: multiply by `1.0 / s`".to_string(),
+                            _ => format!("; Mat{n} supports `*` by a Vec{n}, a Mat{n} or an f32, and `+` and `-` of two Mat{n}"),
+                        };
+                        self.errors.at(
+                            sp,
+                            format!("operator `{}` is not defined for `{a}` and `{b}` in a light model{hint}", op.wgsl()),
+                        );
+                        Ty::Error
+                    }
                     (Ty::Vec(a), Ty::Vec(b)) if a == b => l.clone(),
                     (Ty::Vec(_), Ty::F32) => l.clone(),
                     (Ty::F32, Ty::Vec(_)) => r.clone(),
@@ -962,6 +1004,12 @@ impl<'a> FnCx<'a> {
                     },
                     _ => self.err(sp, format!("`Vec{n}` has no field `{name}`")),
                 }
+            }
+            Ty::Mat(n) => {
+                let k = ["x_axis", "y_axis", "z_axis", "w_axis"]
+                    .iter()
+                    .position(|c| *c == name);
+                self.mat_column(n, base, k, &format!("field `{name}`"), sp)
             }
             Ty::Struct(s) => {
                 let found = self.cx.struct_fields[s]
@@ -1245,6 +1293,9 @@ impl<'a> FnCx<'a> {
         // `Vec3::new`, `Vec3::splat`, `f32::sqrt(x)`, `Vec3::dot(a, b)`, `i32::max(a, b)`.
         let last = segs.last().cloned().unwrap_or_default();
         let owner_segs = &segs[..segs.len() - 1];
+        if let Some(n) = self.mat_owner(owner_segs) {
+            return self.mat_call(n, &last, &c.args, sp, Sp::of(&p.path));
+        }
         if let Some(n) = self.vec_owner(owner_segs) {
             match last.as_str() {
                 "new" => return self.vec_ctor(n, &c.args, sp),

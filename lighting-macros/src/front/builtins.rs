@@ -23,6 +23,154 @@ impl FnCx<'_> {
         None
     }
 
+    /// `Mat3` (imported) or `glam::Mat3` as a path prefix.
+    pub(super) fn mat_owner(&self, segs: &[String]) -> Option<u8> {
+        let last = segs.last()?;
+        if segs.len() == 1 {
+            return match self.cx.glam.get(last) {
+                Some(Glam::MatType(n)) => Some(*n),
+                _ => None,
+            };
+        }
+        if segs.iter().any(|s| s == "glam") {
+            return match last.as_str() {
+                "Mat2" => Some(2),
+                "Mat3" => Some(3),
+                "Mat4" => Some(4),
+                _ => None,
+            };
+        }
+        None
+    }
+
+    /// A column of `n` lanes, `lane` set to `v` and the rest zero.
+    fn axis(&self, n: u8, lane: usize, v: Expr, sp: Sp) -> Expr {
+        let lanes = (0..n as usize)
+            .map(|k| {
+                if k == lane {
+                    v.clone()
+                } else {
+                    self.float(0.0, sp)
+                }
+            })
+            .collect();
+        Expr {
+            kind: ExprKind::Construct(Ty::Vec(n), lanes),
+            ty: Ty::Vec(n),
+            sp,
+        }
+    }
+
+    /// `Mat3::IDENTITY`, `Mat3::ZERO`.
+    pub(super) fn mat_const(&mut self, n: u8, name: &str, sp: Sp) -> Expr {
+        if self.const_mode {
+            return self.err(sp, MAT_CONST);
+        }
+        let diag =
+            match name {
+                "IDENTITY" => 1.0,
+                "ZERO" => 0.0,
+                _ => return self.err(
+                    sp,
+                    format!(
+                        "`Mat{n}::{name}` is not supported in a light model; use IDENTITY or ZERO"
+                    ),
+                ),
+            };
+        let cols = (0..n as usize)
+            .map(|k| self.axis(n, k, self.float(diag, sp), sp))
+            .collect();
+        Expr {
+            kind: ExprKind::Construct(Ty::Mat(n), cols),
+            ty: Ty::Mat(n),
+            sp,
+        }
+    }
+
+    /// `Mat3::from_cols(a, b, c)`, `Mat3::from_diagonal(v)`, and the methods
+    /// called through the type (`Mat3::transpose(m)`).
+    pub(super) fn mat_call(
+        &mut self,
+        n: u8,
+        name: &str,
+        args: &syn::punctuated::Punctuated<syn::Expr, syn::token::Comma>,
+        sp: Sp,
+        name_sp: Sp,
+    ) -> Expr {
+        if self.const_mode {
+            return self.err(sp, MAT_CONST);
+        }
+        let col = Ty::Vec(n);
+        match name {
+            "from_cols" => {
+                if args.len() != n as usize {
+                    return self.err(sp, format!("`Mat{n}::from_cols` takes {n} Vec{n} columns, {} given", args.len()));
+                }
+                let cols = args.iter().map(|a| self.operand(a, Some(&col))).collect();
+                Expr { kind: ExprKind::Construct(Ty::Mat(n), cols), ty: Ty::Mat(n), sp }
+            }
+            "from_diagonal" => {
+                if args.len() != 1 {
+                    return self.err(sp, format!("`Mat{n}::from_diagonal` takes one Vec{n}"));
+                }
+                let d = self.operand(&args[0], Some(&col));
+                let cols = (0..n as usize)
+                    .map(|k| {
+                        let lane = ["x", "y", "z", "w"][k].to_string();
+                        let v = Expr { kind: ExprKind::Field(Box::new(d.clone()), lane), ty: Ty::F32, sp };
+                        self.axis(n, k, v, sp)
+                    })
+                    .collect();
+                Expr { kind: ExprKind::Construct(Ty::Mat(n), cols), ty: Ty::Mat(n), sp }
+            }
+            "from_cols_array" | "from_cols_array_2d" | "from_cols_slice" => self.err(
+                name_sp,
+                format!("`Mat{n}::{name}` is not supported in a light model (arrays of columns are not matrices in WGSL); use `Mat{n}::from_cols` with Vec{n} columns"),
+            ),
+            _ => {
+                let mut it = args.iter();
+                let Some(recv) = it.next() else {
+                    return self.err(sp, format!("`Mat{n}::{name}` is not supported in a light model; supported: IDENTITY ZERO from_cols from_diagonal, and the methods {MAT_METHODS}"));
+                };
+                let recv = self.operand(recv, Some(&Ty::Mat(n)));
+                let rest: Vec<&syn::Expr> = it.collect();
+                self.method(recv, name, &rest, sp, name_sp)
+            }
+        }
+    }
+
+    /// `m.x_axis` ... `m.w_axis`: the column, as WGSL's `m[k]`.
+    pub(super) fn mat_column(
+        &mut self,
+        n: u8,
+        base: Expr,
+        k: Option<usize>,
+        what: &str,
+        sp: Sp,
+    ) -> Expr {
+        match k {
+            Some(k) if k < n as usize => Expr {
+                kind: ExprKind::Index(
+                    Box::new(base),
+                    Box::new(Expr {
+                        kind: ExprKind::Lit(Lit::Int(k as i128)),
+                        ty: Ty::U32,
+                        sp,
+                    }),
+                ),
+                ty: Ty::Vec(n),
+                sp,
+            },
+            _ => self.err(
+                sp,
+                format!(
+                    "`Mat{n}` has no {what}; its columns are {}",
+                    ["x_axis", "y_axis", "z_axis", "w_axis"][..n as usize].join(", ")
+                ),
+            ),
+        }
+    }
+
     pub(super) fn vec_const(&mut self, n: u8, name: &str, sp: Sp) -> Expr {
         let lanes: Option<Vec<f32>> = match name {
             "ZERO" => Some(vec![0.0; n as usize]),
@@ -354,6 +502,47 @@ impl FnCx<'_> {
                     _ => self.err(name_sp, format!("method `{name}` is not supported on Vec{n} in a light model; supported: {VEC_METHODS}")),
                 }
             }
+            Ty::Mat(n) => match name {
+                "transpose" | "determinant" => {
+                    if !arity(self, 0) { return self.err(sp, "wrong number of arguments"); }
+                    if name == "transpose" {
+                        builtin("transpose", vec![], Ty::Mat(n))
+                    } else {
+                        self.ops.arith += [0, 0, 3, 14, 40][n as usize];
+                        builtin("determinant", vec![], Ty::F32)
+                    }
+                }
+                "col" => {
+                    if !arity(self, 1) { return self.err(sp, "wrong number of arguments"); }
+                    // glam panics on an index past the last column, WGSL
+                    // clamps it: only a literal index keeps one meaning.
+                    let k = match args[0] {
+                        syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) => i.base10_parse::<usize>().ok(),
+                        _ => None,
+                    };
+                    match k {
+                        Some(k) => self.mat_column(n, recv, Some(k), &format!("column {k}"), sp),
+                        None => self.err(Sp::of(args[0]), format!("`col` takes an integer literal in a light model (glam panics on an index past the last column, WGSL clamps it); write `m.col(0)` ... `m.col({})`, or the fields `x_axis` ...", n - 1)),
+                    }
+                }
+                "mul_vec2" | "mul_vec3" | "mul_vec4" | "mul_scalar" => {
+                    if !arity(self, 1) { return self.err(sp, "wrong number of arguments"); }
+                    let want = if name == "mul_scalar" { Ty::F32 } else { Ty::Vec(name.as_bytes()[7] - b'0') };
+                    if want != Ty::F32 && want != Ty::Vec(n) {
+                        return self.err(name_sp, format!("`{name}` is not a method of Mat{n}; use `mul_vec{n}`"));
+                    }
+                    let a = argv(self, std::slice::from_ref(&want));
+                    let ty = self.binary_ty(BinOp::Mul, &Ty::Mat(n), &want, sp);
+                    let rhs = a.into_iter().next().unwrap_or_else(|| self.float(0.0, sp));
+                    Expr { kind: ExprKind::Binary(BinOp::Mul, Box::new(recv), Box::new(rhs)), ty, sp }
+                }
+                "inverse" => self.err(name_sp, format!("`inverse` is not supported in a light model (WGSL has no matrix inverse, and its accuracy has no WGSL bound); compute the inverse on the CPU and pass it in, e.g. a normal matrix as `model.inverse().transpose()` in a Mat{n} parameter")),
+                "mul_mat2" | "mul_mat3" | "mul_mat4" | "add_mat2" | "add_mat3" | "add_mat4" | "sub_mat2" | "sub_mat3" | "sub_mat4" => {
+                    let op = &name[..3];
+                    self.err(name_sp, format!("`{name}` takes a reference, which a light model does not have; write the operator: `a {} b`", match op { "mul" => "*", "add" => "+", _ => "-" }))
+                }
+                _ => self.err(name_sp, format!("method `{name}` is not supported on Mat{n} in a light model; supported: {MAT_METHODS}")),
+            },
             other => {
                 let n = self.tyname(&other);
                 let hint = match (&other, name) {
@@ -382,6 +571,9 @@ impl FnCx<'_> {
         }
     }
 }
+
+pub(super) const MAT_CONST: &str = "matrix constants are not supported in a light model; write a \
+     function that returns the matrix, e.g. `fn basis() -> Mat3 { Mat3::from_cols(..) }`";
 
 /// `xy`, `zyx`, `wwww`: a glam swizzle of a vector with `n` lanes (2 to 4
 /// letters of the first `n` of `xyzw`).

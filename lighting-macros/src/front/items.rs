@@ -45,6 +45,9 @@ pub(super) fn use_leaf(
         "Vec2" => Some(Glam::VecType(2)),
         "Vec3" => Some(Glam::VecType(3)),
         "Vec4" => Some(Glam::VecType(4)),
+        "Mat2" => Some(Glam::MatType(2)),
+        "Mat3" => Some(Glam::MatType(3)),
+        "Mat4" => Some(Glam::MatType(4)),
         "vec2" => Some(Glam::VecFn(2)),
         "vec3" => Some(Glam::VecFn(3)),
         "vec4" => Some(Glam::VecFn(4)),
@@ -60,8 +63,8 @@ pub(super) fn use_leaf(
                 Sp::of(ident),
                 format!(
                     "glam's `{name}` is not supported in a light model; the glam items it \
-                     translates are Vec2, Vec3, Vec4, vec2, vec3, vec4 and the swizzle traits \
-                     Vec2Swizzles, Vec3Swizzles and Vec4Swizzles"
+                     translates are Vec2, Vec3, Vec4, vec2, vec3, vec4, Mat2, Mat3, Mat4 and the \
+                     swizzle traits Vec2Swizzles, Vec3Swizzles and Vec4Swizzles"
                 ),
             ),
         }
@@ -219,7 +222,12 @@ pub(super) fn check_struct_cycles(model: &Model, errors: &mut Errors) {
 pub(super) fn lower_const(c: &syn::ItemConst, ty: Ty, cx: &ModuleCx, errors: &mut Errors) -> Const {
     check_attrs(&c.attrs, errors);
     let mut f = FnCx::new(cx, Ty::Unit, errors, true);
-    let value = f.expr(&c.expr, Some(&ty));
+    // A type already reported wrong: its value would only repeat the error.
+    let value = if ty == Ty::Error {
+        f.float(0.0, Sp::of(&c.expr))
+    } else {
+        f.expr(&c.expr, Some(&ty))
+    };
     let consts = f.deps_consts.iter().copied().collect();
     collect_struct_refs(&ty, &mut f.deps_structs);
     let structs = f.deps_structs.iter().copied().collect();

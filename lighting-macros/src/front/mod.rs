@@ -36,7 +36,11 @@ const MAX_BLOCK_NESTING: usize = 127;
 pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
 
 const SUPPORTED_TYPES: &str =
-    "f32, i32, u32, bool, Vec2, Vec3, Vec4, a struct of this module, or an array `[T; N]` of them";
+    "f32, i32, u32, bool, Vec2, Vec3, Vec4, Mat2, Mat3, Mat4, a struct of this module, or an \
+     array `[T; N]` of them";
+
+const MAT_METHODS: &str = "transpose determinant col (with a literal index), the fields x_axis \
+     y_axis z_axis w_axis, `*` by a vector, a matrix or an f32, `+` and `-` of matrices";
 
 const F32_METHODS: &str = "abs sqrt recip powf powi exp exp2 ln log2 sin cos tan asin acos atan \
      atan2 sinh cosh tanh floor ceil round trunc fract signum min max clamp mul_add to_radians \
@@ -46,6 +50,14 @@ const VEC_METHODS: &str = "dot cross length length_squared distance distance_squ
      normalize_or_zero lerp reflect abs min max clamp min_element max_element extend truncate \
      floor ceil trunc round fract fract_gl signum recip powf exp exp2 ln log2, and swizzles \
      (`v.xz()`, `v.zyx()`, with `glam::Vec3Swizzles` imported)";
+
+fn has_mat(t: &Ty) -> bool {
+    match t {
+        Ty::Mat(_) => true,
+        Ty::Array(e, _) => has_mat(e),
+        _ => false,
+    }
+}
 
 /// A signature, known before any body is lowered so functions may call each
 /// other in any order of definition.
@@ -60,6 +72,8 @@ struct Sig {
 enum Glam {
     /// `Vec2`/`Vec3`/`Vec4`.
     VecType(u8),
+    /// `Mat2`/`Mat3`/`Mat4`.
+    MatType(u8),
     /// `vec2`/`vec3`/`vec4`.
     VecFn(u8),
     /// `Vec2Swizzles`/`Vec3Swizzles`/`Vec4Swizzles`: traits, in scope for
@@ -178,7 +192,11 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
 
     for (i, c) in const_items.iter().enumerate() {
         cx.consts.insert(c.ident.unraw().to_string(), i);
-        let ty = lower_type(&c.ty, &cx, errors, TypeUse::Value);
+        let mut ty = lower_type(&c.ty, &cx, errors, TypeUse::Value);
+        if has_mat(&ty) {
+            errors.at(Sp::of(&c.ty), builtins::MAT_CONST);
+            ty = Ty::Error;
+        }
         cx.const_tys.push(ty);
     }
     for (i, f) in fn_items.iter().enumerate() {

@@ -81,6 +81,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                     "usize" => Some(Ty::U32),
                     _ => match cx.glam.get(&last) {
                         Some(Glam::VecType(n)) => Some(Ty::Vec(*n)),
+                        Some(Glam::MatType(n)) => Some(Ty::Mat(*n)),
                         _ => cx.structs.get(&last).map(|i| Ty::Struct(*i)),
                     },
                 }
@@ -89,6 +90,9 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                     "Vec2" => Some(Ty::Vec(2)),
                     "Vec3" => Some(Ty::Vec(3)),
                     "Vec4" => Some(Ty::Vec(4)),
+                    "Mat2" => Some(Ty::Mat(2)),
+                    "Mat3" => Some(Ty::Mat(3)),
+                    "Mat4" => Some(Ty::Mat(4)),
                     _ => None,
                 }
             } else {
@@ -135,7 +139,20 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                         "i8" | "i16" | "i64" | "i128" | "u8" | "u16" | "u64" | "u128" | "isize" => {
                             format!("`{last}` has no WGSL counterpart; use `i32` or `u32`")
                         }
-                        "Vec2" | "Vec3" | "Vec4" => format!(
+                        "DMat2" | "DMat3" | "DMat4" => {
+                            "f64 matrices are not available in WGSL's baseline; use Mat2/Mat3/Mat4"
+                                .to_string()
+                        }
+                        "Mat3A" | "Vec3A" => format!(
+                            "`{last}` is glam's 16-byte-aligned SIMD variant; use `{}` (its WGSL \
+                             layout is the same: the struct twin pads it)",
+                            &last[..4]
+                        ),
+                        "Affine2" | "Affine3A" | "Quat" | "DQuat" | "DAffine3" => format!(
+                            "`{last}` is not supported in a light model; use Mat2/Mat3/Mat4 \
+                             (for an affine transform, a Mat4 or a Mat3 and a Vec3)"
+                        ),
+                        "Vec2" | "Vec3" | "Vec4" | "Mat2" | "Mat3" | "Mat4" => format!(
                             "`{last}` is not imported in this light model: add `use lighting_core::glam::{last};` (glob imports are not supported)"
                         ),
                         _ => format!(
@@ -167,6 +184,7 @@ pub(super) fn ty_name(t: &Ty, cx: &ModuleCx) -> String {
         Ty::U32 => "u32".into(),
         Ty::F32 => "f32".into(),
         Ty::Vec(n) => format!("Vec{n}"),
+        Ty::Mat(n) => format!("Mat{n}"),
         Ty::IntVar(_) => "{integer}".into(),
         Ty::Struct(i) => cx
             .structs
