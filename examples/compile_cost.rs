@@ -1,11 +1,14 @@
 //! Compile-cost benchmark: the incremental rebuild of a crate holding a
-//! ~1000-line light model, with and without `#[light_model]`, side by side.
+//! light model of 10 to 120 functions, with and without `#[light_model]`, side by side.
 //!
-//! `cargo run -p lighting-examples --example compile_cost --release [-- ROUNDS]`
+//! `cargo run -p lighting-examples --example compile_cost --release [-- ROUNDS [FUNCTIONS...]]`
 //!
-//! It writes two small crates under `target/compile-cost/`, builds each once,
-//! then edits one literal and rebuilds, ROUNDS times (default 5), and reports
-//! the median rebuild time of each and their difference.
+//! For each model size (default 10, 60 and 120 functions) it writes two
+//! small crates under `target/compile-cost/`, builds each once, then edits
+//! one literal and rebuilds both, interleaved, ROUNDS times (default 5), and
+//! reports the median rebuild time of each and their ratio. With
+//! `COMPILE_COST_BASELINE=<another checkout>/lighting-core`, a third crate
+//! built against that version runs in the same rounds.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -79,51 +82,77 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn main() {
-    let rounds: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(5);
+    let mut args = std::env::args().skip(1);
+    let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(5);
+    let mut sizes: Vec<usize> = args.filter_map(|s| s.parse().ok()).collect();
+    if sizes.is_empty() {
+        sizes = vec![10, 60, 120];
+    }
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let core = root
         .join("lighting-core")
         .canonicalize()
         .expect("lighting-core path");
+    // Another checkout's lighting-core, measured in the same rounds (an A/B
+    // of two versions of the attribute).
+    let baseline = std::env::var("COMPILE_COST_BASELINE").ok().map(|p| {
+        PathBuf::from(p)
+            .canonicalize()
+            .expect("COMPILE_COST_BASELINE path")
+    });
     let base = root.join("target/compile-cost");
-    let target = base.join("target");
-    let functions = 60;
-    let lines = model(functions, 0).lines().count();
-    println!(
-        "light model of {lines} lines ({functions} functions); {rounds} incremental rebuilds each"
-    );
-    let mut results = Vec::new();
-    for with in [false, true] {
-        let dir = base.join(if with { "with" } else { "without" });
-        write_crate(&dir, &core, &model(functions, 0), with);
-        let first = build(&dir, &target);
-        let mut times = Vec::new();
-        for r in 1..=rounds {
-            write_crate(&dir, &core, &model(functions, r), with);
-            times.push(build(&dir, &target));
-        }
-        let m = median(times.clone());
-        println!(
-            "{:<28} first build {first:>6.2} s, incremental median {m:.3} s (runs: {})",
-            if with {
-                "with #[light_model]"
-            } else {
-                "without the attribute"
-            },
-            times
-                .iter()
-                .map(|t| format!("{t:.3}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-        results.push(m);
+    // (directory, lighting-core, with the attribute, target directory)
+    let mut crates = vec![
+        (
+            base.join("without"),
+            core.clone(),
+            false,
+            base.join("target"),
+        ),
+        (base.join("with"), core.clone(), true, base.join("target")),
+    ];
+    if let Some(b) = &baseline {
+        crates.push((
+            base.join("baseline"),
+            b.clone(),
+            true,
+            base.join("target-baseline"),
+        ));
     }
+    println!("{rounds} incremental rebuilds per crate, the crates interleaved\n");
+    let extra = if baseline.is_some() {
+        " baseline s | baseline ratio |"
+    } else {
+        ""
+    };
+    println!("| functions | lines | plain module s | with #[light_model] s | ratio |{extra}");
     println!(
-        "the attribute adds {:.3} s per incremental rebuild ({:.2}x the plain rebuild)",
-        results[1] - results[0],
-        results[1] / results[0]
+        "|---:|---:|---:|---:|---:|{}",
+        if baseline.is_some() { "---:|---:|" } else { "" }
     );
+    for functions in sizes {
+        let lines = model(functions, 0).lines().count();
+        for (dir, core, with, target) in &crates {
+            write_crate(dir, core, &model(functions, 0), *with);
+            build(dir, target);
+        }
+        let mut times = vec![Vec::new(); crates.len()];
+        for r in 1..=rounds {
+            for (k, (dir, core, with, target)) in crates.iter().enumerate() {
+                write_crate(dir, core, &model(functions, r), *with);
+                times[k].push(build(dir, target));
+            }
+        }
+        let m: Vec<f64> = times.into_iter().map(median).collect();
+        let mut row = format!(
+            "| {functions} | {lines} | {:.3} | {:.3} | {:.2}x |",
+            m[0],
+            m[1],
+            m[1] / m[0]
+        );
+        if let Some(b) = m.get(2) {
+            row.push_str(&format!(" {b:.3} | {:.2}x |", b / m[0]));
+        }
+        println!("{row}");
+    }
 }

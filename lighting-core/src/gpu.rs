@@ -283,9 +283,40 @@ pub const PIPELINE_CACHE_CAPACITY: usize = 64;
 #[derive(Default)]
 struct PipelineCache {
     entries: Vec<(&'static str, &'static str, wgpu::ComputePipeline)>,
+    /// Shader modules by text, least recently used first, at most
+    /// [`MODULE_CACHE_CAPACITY`]: a model's kernels share one shader, parsed
+    /// once per context.
+    modules: Vec<(&'static str, wgpu::ShaderModule)>,
 }
 
+/// How many compute shader modules a context keeps (one per light model
+/// whose kernels it runs).
+pub const MODULE_CACHE_CAPACITY: usize = 16;
+
 impl PipelineCache {
+    fn module(
+        &mut self,
+        shader: &'static str,
+        make: impl FnOnce() -> wgpu::ShaderModule,
+    ) -> wgpu::ShaderModule {
+        let found = self
+            .modules
+            .iter()
+            .position(|(s, _)| std::ptr::eq(*s, shader) || *s == shader);
+        let entry = match found {
+            Some(i) => self.modules.remove(i),
+            None => {
+                if self.modules.len() >= MODULE_CACHE_CAPACITY {
+                    self.modules.remove(0);
+                }
+                (shader, make())
+            }
+        };
+        let m = entry.1.clone();
+        self.modules.push(entry);
+        m
+    }
+
     fn get(&mut self, shader: &str, entry: &str) -> Option<wgpu::ComputePipeline> {
         let i = self
             .entries
@@ -712,12 +743,13 @@ impl GpuContext {
             return Ok(p);
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = self
-            .device
-            .create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(name),
-                source: wgpu::ShaderSource::Wgsl(shader.into()),
-            });
+        let module = lock(&self.pipelines).module(shader, || {
+            self.device
+                .create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(name),
+                    source: wgpu::ShaderSource::Wgsl(shader.into()),
+                })
+        });
         let pipeline = self
             .device
             .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {

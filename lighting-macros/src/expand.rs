@@ -45,6 +45,8 @@ pub struct Generated {
 
 pub struct KernelInfo {
     pub func: usize,
+    /// The kernel's own shader: the items it needs, the bindings, its entry
+    /// points and helpers.
     pub shader: String,
     /// The `@compute` entry point's name (fresh: never a user's name).
     pub entry: String,
@@ -107,15 +109,58 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
             errors.push(e);
         }
     }
+    // Every kernel's entry points in one module beside the model's items:
+    // one parse and one validation for all of them. Each kernel ships its
+    // own shader (the items it needs, the bindings, its entry points and
+    // helpers: the same text, piece for piece), so a pipeline compiles only
+    // what its function uses.
+    let taken: Vec<String> = infos.iter().map(|i| i.wgsl_name.clone()).collect();
+    let mut module_names = Fresh::with_taken(&taken);
+    let io = KernelIo {
+        input: module_names.name("kernel_in"),
+        output: module_names.name("kernel_out"),
+        count: module_names.name("kernel_count"),
+    };
+    let bindings = format!(
+        "\n// Kernel bindings: arguments and results as 32-bit words.\n\
+         @group(0) @binding(0) var<storage, read> {}: array<u32>;\n\
+         @group(0) @binding(1) var<storage, read_write> {}: array<u32>;\n\
+         @group(0) @binding(2) var<uniform> {}: vec4<u32>;\n",
+        io.input, io.output, io.count
+    );
+    let mut all = wgsl.clone();
+    all.push_str(&bindings);
+    let helpers = std::cell::RefCell::new(Vec::new());
+    let mut kernel_spans = Vec::new();
     let mut kernels = Vec::new();
     for (fi, f) in model.fns.iter().enumerate() {
-        if let Some(k) = kernel(&model, &layouts, &infos, fi) {
-            if let Err(e) = valid::validate(&k.shader, &[], f.name_sp) {
-                errors.push(e);
-                continue;
+        let first_helper = helpers.borrow().len();
+        let mut chunk = String::new();
+        if let Some(mut k) = kernel(
+            &model,
+            &layouts,
+            fi,
+            &mut module_names,
+            &io,
+            &helpers,
+            &mut chunk,
+        ) {
+            for h in &helpers.borrow()[first_helper..] {
+                chunk.push('\n');
+                chunk.push_str(h);
             }
+            kernel_spans.push((all.len(), all.len() + chunk.len(), f.name_sp));
+            all.push_str(&chunk);
+            let keep = closure(&infos, &f.wgsl_name);
+            let (mut shader, _) = join(&format!("kernel {}", f.name), &infos, Some(&keep));
+            shader.push_str(&bindings);
+            shader.push_str(&chunk);
+            k.shader = shader;
             kernels.push(k);
         }
+    }
+    if let Err(e) = valid::validate(&all, &kernel_spans, Sp::call_site()) {
+        errors.push(e);
     }
     if !errors.is_empty() {
         return None;
@@ -551,27 +596,38 @@ fn total_ops(model: &Model, fi: usize) -> OpCounts {
     total
 }
 
-/// The compute shader that evaluates function `fi` over a batch: arguments
-/// come from a storage buffer (never constants, which naga would fold), one
-/// invocation per argument tuple.
+/// The bindings every kernel of a model shares.
+struct KernelIo {
+    input: String,
+    output: String,
+    count: String,
+}
+
+/// Appends to `shader` the entry point that evaluates function `fi` over a
+/// batch (arguments come from a storage buffer, never constants, which naga
+/// would fold; one invocation per argument tuple) and its two benchmark
+/// entries. Entry points and helpers take module-scope names from
+/// `module_names`; long-array helpers go to `helpers`, written once after
+/// every kernel.
 fn kernel(
     model: &Model,
     layouts: &[StructLayout],
-    infos: &[ItemInfo],
     fi: usize,
+    module_names: &mut Fresh,
+    io: &KernelIo,
+    helpers: &std::cell::RefCell<Vec<String>>,
+    shader: &mut String,
 ) -> Option<KernelInfo> {
     let f = &model.fns[fi];
     if matches!(f.ret, Ty::Unit | Ty::Never | Ty::Error) {
         return None;
     }
-    let keep = closure(infos, &f.wgsl_name);
-    let (mut shader, _) = join(&format!("kernel {}", f.name), infos, Some(&keep));
-    let taken: Vec<String> = infos.iter().map(|i| i.wgsl_name.clone()).collect();
-    let mut fresh = Fresh::with_taken(&taken);
-    let input = fresh.name("kernel_in");
-    let output = fresh.name("kernel_out");
-    let count = fresh.name("kernel_count");
-    let main = fresh.name("kernel_main");
+    let main = module_names.name(&format!("kernel_{}", f.wgsl_name));
+    let bench = module_names.name(&format!("kernel_bench_{}", f.wgsl_name));
+    let bench_empty = module_names.name(&format!("kernel_bench_empty_{}", f.wgsl_name));
+    // Locals: never the name of a module-scope item they could shadow.
+    let mut fresh = module_names.clone();
+    let (input, output, count) = (&io.input, &io.output, &io.count);
     let id = fresh.name("id");
     let i = fresh.name("i");
     let base_in = fresh.name("base_in");
@@ -581,9 +637,6 @@ fn kernel(
     let words_out = words(&f.ret, layouts);
     shader.push_str(&format!(
         "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
-         @group(0) @binding(0) var<storage, read> {input}: array<u32>;\n\
-         @group(0) @binding(1) var<storage, read_write> {output}: array<u32>;\n\
-         @group(0) @binding(2) var<uniform> {count}: vec4<u32>;\n\n\
          @compute @workgroup_size(64)\n\
          fn {main}(@builtin(global_invocation_id) {id}: vec3<u32>) {{\n    \
          let {i} = {id}.x;\n    if {i} >= {count}.x {{\n        return;\n    }}\n    \
@@ -592,14 +645,13 @@ fn kernel(
     ));
     let mut off = 0;
     let mut args = Vec::new();
-    let helpers = std::cell::RefCell::new(Vec::new());
     let src = Place {
         model,
         layouts,
-        buf: &input,
+        buf: input,
         base: base_in.clone(),
         depth: 0,
-        helpers: &helpers,
+        helpers,
         xor: None,
     };
     for p in &f.params {
@@ -621,13 +673,13 @@ fn kernel(
     let dst = Place {
         model,
         layouts,
-        buf: &output,
+        buf: output,
         base: base_out.clone(),
         depth: 0,
-        helpers: &helpers,
+        helpers,
         xor: None,
     };
-    dst.store(&f.ret, &result, &mut off, false, &mut shader);
+    dst.store(&f.ret, &result, &mut off, false, shader);
     shader.push_str("}\n");
     // The benchmark entries: `count.y` evaluations per invocation, each on
     // another input (index `(i + r * 7919) % n`, unknown to the compiler),
@@ -636,8 +688,6 @@ fn kernel(
     // words instead of calling the function (differential timing). Two
     // entries, not a branch: a SIMD implementation may run both sides of a
     // branch it cannot prove uniform.
-    let bench = fresh.name("kernel_bench");
-    let bench_empty = fresh.name("kernel_bench_empty");
     let (acc, r, j) = (fresh.name("acc"), fresh.name("r"), fresh.name("j"));
     let sink = Place {
         xor: Some(&acc),
@@ -683,13 +733,9 @@ fn kernel(
             "    }}\n    {output}[{i} * {words_out}u] = {acc};\n}}\n"
         ));
     }
-    for h in helpers.borrow().iter() {
-        shader.push('\n');
-        shader.push_str(h);
-    }
     Some(KernelInfo {
         func: fi,
-        shader,
+        shader: String::new(),
         entry: main,
         bench_entry: bench,
         bench_empty_entry: bench_empty,
@@ -1328,15 +1374,20 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
                 && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo,
             "kernel words differ from the argument and result types' words"
         );
+        // `#[inline]`: compiled where a kernel is used, not in every crate
+        // that defines a model (the twins they call are `#[inline]` too).
         #[allow(non_snake_case, unused_variables)]
+        #[inline]
         fn #cpu(a: #args_ty) -> #ret_ty {
             super::#name(#(a.#idx),*)
         }
         #[allow(non_snake_case, unused_variables)]
+        #[inline]
         fn #reference(a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
             super::f64::#name(#(a.#idx),*)
         }
         #[allow(non_snake_case, unused_variables)]
+        #[inline]
         fn #bound(a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
             super::__bound::#name(#(a.#idx),*)
         }

@@ -6,13 +6,14 @@ fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f3
     return 1.0f / ((quadratic * distance_ * distance_) + (linear * distance_) + constant);
 }
 
-// Evaluates `attenuation` once per invocation: 4 argument word(s) in, 1 result word(s) out.
+// Kernel bindings: arguments and results as 32-bit words.
 @group(0) @binding(0) var<storage, read> kernel_in: array<u32>;
 @group(0) @binding(1) var<storage, read_write> kernel_out: array<u32>;
 @group(0) @binding(2) var<uniform> kernel_count: vec4<u32>;
 
+// Evaluates `attenuation` once per invocation: 4 argument word(s) in, 1 result word(s) out.
 @compute @workgroup_size(64)
-fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
+fn kernel_attenuation(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if i >= kernel_count.x {
         return;
@@ -29,7 +30,7 @@ fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
 
 // Benchmark entry of `attenuation`: repeated evaluations, folded (see lighting_core::report).
 @compute @workgroup_size(64)
-fn kernel_bench(@builtin(global_invocation_id) id: vec3<u32>) {
+fn kernel_bench_attenuation(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if i >= kernel_count.x {
         return;
@@ -50,7 +51,7 @@ fn kernel_bench(@builtin(global_invocation_id) id: vec3<u32>) {
 
 // Benchmark entry of `attenuation`, without the call: repeated evaluations, folded (see lighting_core::report).
 @compute @workgroup_size(64)
-fn kernel_bench_empty(@builtin(global_invocation_id) id: vec3<u32>) {
+fn kernel_bench_empty_attenuation(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if i >= kernel_count.x {
         return;

@@ -146,13 +146,14 @@ fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal:
     }
 }
 
-// Evaluates `spot_light` once per invocation: 33 argument word(s) in, 3 result word(s) out.
+// Kernel bindings: arguments and results as 32-bit words.
 @group(0) @binding(0) var<storage, read> kernel_in: array<u32>;
 @group(0) @binding(1) var<storage, read_write> kernel_out: array<u32>;
 @group(0) @binding(2) var<uniform> kernel_count: vec4<u32>;
 
+// Evaluates `spot_light` once per invocation: 33 argument word(s) in, 3 result word(s) out.
 @compute @workgroup_size(64)
-fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
+fn kernel_spot_light(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if i >= kernel_count.x {
         return;
@@ -172,7 +173,7 @@ fn kernel_main(@builtin(global_invocation_id) id: vec3<u32>) {
 
 // Benchmark entry of `spot_light`: repeated evaluations, folded (see lighting_core::report).
 @compute @workgroup_size(64)
-fn kernel_bench(@builtin(global_invocation_id) id: vec3<u32>) {
+fn kernel_bench_spot_light(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if i >= kernel_count.x {
         return;
@@ -196,7 +197,7 @@ fn kernel_bench(@builtin(global_invocation_id) id: vec3<u32>) {
 
 // Benchmark entry of `spot_light`, without the call: repeated evaluations, folded (see lighting_core::report).
 @compute @workgroup_size(64)
-fn kernel_bench_empty(@builtin(global_invocation_id) id: vec3<u32>) {
+fn kernel_bench_empty_spot_light(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     if i >= kernel_count.x {
         return;

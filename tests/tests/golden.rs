@@ -93,3 +93,39 @@ fn every_golden_file_validates_with_naga() {
         cases().len()
     );
 }
+
+/// Each kernel ships its own shader, assembled from pieces the macro
+/// validated together in one module (the model's items, every kernel's
+/// entry points): each of them also validates alone.
+#[test]
+fn kernel_shaders_validate_alone() {
+    use lighting_core::light::kernels as k;
+    let shaders = [
+        ("attenuation", k::attenuation.shader),
+        ("spot_light", k::spot_light.shader),
+        ("spot_light_stable", k::spot_light_stable.shader),
+        ("shade", k::shade.shader),
+        ("scene_light", k::scene_light.shader),
+        ("cull_radius", k::cull_radius.shader),
+        (
+            "mat4_mat",
+            lighting_tests::matrices::kernels::mat4_mat.shader,
+        ),
+        (
+            "transformed",
+            lighting_tests::matrices::kernels::transformed.shader,
+        ),
+    ];
+    for (name, text) in shaders {
+        let module = naga::front::wgsl::parse_str(text)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(text)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(text)));
+        // Only what the function needs: no other kernel's entry points.
+        assert_eq!(module.entry_points.len(), 3, "{name}");
+    }
+}

@@ -110,7 +110,7 @@ fn doc_comments_stay_comments_whatever_line_breaks_they_hold() {
     ] {
         assert!(!h::WGSL.contains(c), "{c:?} reached the WGSL");
     }
-    assert_eq!(h::kernels::documented.entry, "kernel_main");
+    assert_eq!(h::kernels::documented.entry, "kernel_documented");
     if let Some(ctx) = gpu() {
         assert_eq!(
             ctx.eval(h::kernels::documented, &[(1.0,)]).unwrap(),

@@ -66,17 +66,18 @@ impl FnCx<'_> {
         if self.const_mode {
             return self.err(sp, MAT_CONST);
         }
-        let diag =
-            match name {
-                "IDENTITY" => 1.0,
-                "ZERO" => 0.0,
-                _ => return self.err(
+        let diag = match name {
+            "IDENTITY" => 1.0,
+            "ZERO" => 0.0,
+            _ => {
+                return self.err(
                     sp,
                     format!(
                         "`Mat{n}::{name}` is not supported in a light model; use IDENTITY or ZERO"
                     ),
-                ),
-            };
+                )
+            }
+        };
         let cols = (0..n as usize)
             .map(|k| self.axis(n, k, self.float(diag, sp), sp))
             .collect();
