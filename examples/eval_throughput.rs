@@ -128,7 +128,7 @@ where
     K::Out: PartialEq + std::fmt::Debug,
 {
     let kd = kernel.kernel();
-    let minimal = Minimal::new(ctx, kd.shader, kd.entry);
+    let minimal = Minimal::new(ctx, &kd.shader(), kd.entry);
     // Warm-up: both pipelines built, results equal.
     let a = ctx.eval(kernel, args).expect("eval");
     let b = minimal.eval::<K>(ctx, args);

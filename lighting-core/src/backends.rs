@@ -7,12 +7,12 @@
 //! ```
 //! use lighting_core::{backends, light};
 //! let k = light::kernels::spot_light_stable;
-//! let glsl = backends::glsl(k.shader, k.entry, lighting_core::backends::Stage::Compute).unwrap();
+//! let glsl = backends::glsl(&k.shader(), k.entry, lighting_core::backends::Stage::Compute).unwrap();
 //! assert!(glsl.contains("#version 450") && glsl.contains("void main()"));
-//! let spirv = backends::spirv(k.shader).unwrap();
+//! let spirv = backends::spirv(&k.shader()).unwrap();
 //! assert_eq!(spirv[0], 0x0723_0203); // the SPIR-V magic number
-//! assert!(backends::hlsl(k.shader).unwrap().contains("[numthreads(64, 1, 1)]"));
-//! assert!(backends::msl(k.shader).unwrap().contains("kernel void"));
+//! assert!(backends::hlsl(&k.shader()).unwrap().contains("[numthreads(64, 1, 1)]"));
+//! assert!(backends::msl(&k.shader()).unwrap().contains("kernel void"));
 //! ```
 
 pub use naga::ShaderStage as Stage;
@@ -192,7 +192,7 @@ mod tests {
         // its own SPIR-V front end does not read: a typed error, not a panic.
         assert!(matches!(spirv(wgsl), Err(BackendError::ReadBack { .. })));
         assert_eq!(
-            spirv(crate::light::kernels::spot_light.shader).unwrap()[0],
+            spirv(&crate::light::kernels::spot_light.shader()).unwrap()[0],
             0x0723_0203
         );
         let s = crate::scene::presets::default_scene();
@@ -208,7 +208,7 @@ mod tests {
         assert!(spirv(&shader).is_ok());
         assert!(hlsl(&shader).unwrap().contains("entry_fs"));
         let k = crate::light::kernels::point_light_stable;
-        assert!(glsl(k.shader, k.entry, Stage::Compute).is_ok());
+        assert!(glsl(&k.shader(), k.entry, Stage::Compute).is_ok());
         // A shader that does not validate is a typed error, not a panic.
         assert!(matches!(spirv("fn f( {"), Err(BackendError::Wgsl(_))));
     }

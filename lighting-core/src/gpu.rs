@@ -289,6 +289,15 @@ struct PipelineCache {
     modules: Vec<(&'static str, wgpu::ShaderModule)>,
 }
 
+/// A compute shader for [`GpuContext::pipeline`]: the key it is cached
+/// under (a static text unique to it: the shader itself, or a kernel's
+/// [`crate::Kernel::kernel_wgsl`]) and how to get its text.
+#[derive(Clone, Copy)]
+struct Source<'a> {
+    key: &'static str,
+    text: &'a dyn Fn() -> String,
+}
+
 /// How many compute shader modules a context keeps (one per light model
 /// whose kernels it runs).
 pub const MODULE_CACHE_CAPACITY: usize = 16;
@@ -735,19 +744,19 @@ impl GpuContext {
     fn pipeline(
         &self,
         name: &str,
-        shader: &'static str,
+        shader: Source<'_>,
         entry: &'static str,
         layout: &wgpu::PipelineLayout,
     ) -> Result<wgpu::ComputePipeline, GpuError> {
-        if let Some(p) = lock(&self.pipelines).get(shader, entry) {
+        if let Some(p) = lock(&self.pipelines).get(shader.key, entry) {
             return Ok(p);
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = lock(&self.pipelines).module(shader, || {
+        let module = lock(&self.pipelines).module(shader.key, || {
             self.device
                 .create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(name),
-                    source: wgpu::ShaderSource::Wgsl(shader.into()),
+                    source: wgpu::ShaderSource::Wgsl((shader.text)().into()),
                 })
         });
         let pipeline = self
@@ -766,7 +775,7 @@ impl GpuContext {
                 message: e.to_string(),
             });
         }
-        lock(&self.pipelines).insert(shader, entry, pipeline.clone());
+        lock(&self.pipelines).insert(shader.key, entry, pipeline.clone());
         Ok(pipeline)
     }
 
@@ -831,9 +840,13 @@ impl GpuContext {
         for a in args {
             a.write_words(&mut words);
         }
-        let out = self.run_words(
+        let text = || k.shader();
+        let out = self.run_source(
             &name,
-            k.shader,
+            Source {
+                key: k.kernel_wgsl,
+                text: &text,
+            },
             k.entry,
             &words,
             args.len(),
@@ -850,12 +863,31 @@ impl GpuContext {
     /// and returns `items * words_out` words. Splits the batch into chunks
     /// that fit the device's dispatch and binding limits. `entry` names the
     /// shader's `@compute` entry point; its bindings are those of
-    /// [`Kernel::shader`].
+    /// [`Kernel::kernel_wgsl`].
     #[allow(clippy::too_many_arguments)]
     pub fn run_words(
         &self,
         name: &str,
         shader: &'static str,
+        entry: &'static str,
+        input: &[u32],
+        items: usize,
+        words_in: usize,
+        words_out: usize,
+    ) -> Result<Vec<u32>, GpuError> {
+        let text = || shader.to_string();
+        let source = Source {
+            key: shader,
+            text: &text,
+        };
+        self.run_source(name, source, entry, input, items, words_in, words_out)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn run_source(
+        &self,
+        name: &str,
+        shader: Source<'_>,
         entry: &'static str,
         input: &[u32],
         items: usize,
@@ -944,7 +976,12 @@ impl GpuContext {
         } else {
             k.bench_empty_entry
         };
-        let pipeline = self.pipeline(&name, k.shader, entry, &self.layouts.kernel)?;
+        let text = || k.shader();
+        let source = Source {
+            key: k.kernel_wgsl,
+            text: &text,
+        };
+        let pipeline = self.pipeline(&name, source, entry, &self.layouts.kernel)?;
         let mut words = Vec::with_capacity(n * k.words_in);
         for a in args {
             a.write_words(&mut words);
@@ -1143,9 +1180,13 @@ impl GpuContext {
     ) -> Result<(Vec<u32>, Vec<u32>), GpuError> {
         self.check_lost()?;
         let name = format!("round trip of {}", T::WGSL_NAME);
+        let text = || T::ROUND_TRIP_SHADER.to_string();
         let pipeline = self.pipeline(
             &name,
-            T::ROUND_TRIP_SHADER,
+            Source {
+                key: T::ROUND_TRIP_SHADER,
+                text: &text,
+            },
             T::ROUND_TRIP_ENTRY,
             &self.layouts.round_trip,
         )?;

@@ -132,10 +132,14 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub name: &'static str,
     pub module: &'static str,
     pub wgsl_name: &'static str,
-    /// A complete compute shader (validated by naga at compile time) that
-    /// reads argument tuples from binding 0, writes results to binding 1 and
-    /// takes the count from the uniform at binding 2.
-    pub shader: &'static str,
+    /// The model's item table: [`Kernel::shader`] takes the items this
+    /// function needs from it.
+    pub items: &'static [Item],
+    /// The kernel's own WGSL: the bindings (argument tuples from binding 0,
+    /// results to binding 1, the count from the uniform at binding 2), its
+    /// entry points and their helpers. Validated by naga at compile time
+    /// together with the model's items and every other kernel's entry points.
+    pub kernel_wgsl: &'static str,
     /// The name of the shader's `@compute` entry point (a fresh name, never
     /// found by searching the text, which holds the user's doc comments).
     pub entry: &'static str,
@@ -154,6 +158,28 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub reference: fn(A::Wide) -> O::Wide,
     /// The error-bound twin (see [`crate::bound`]).
     pub bound: fn(A::Bound) -> O::Bound,
+}
+
+impl<A: GpuArgs, O: GpuValue> Kernel<A, O> {
+    /// The complete compute shader: the items the function needs (by
+    /// [`select`]) and [`Kernel::kernel_wgsl`], assembled on demand (the
+    /// evaluator builds it once per context and pipeline).
+    ///
+    /// ```
+    /// let k = lighting_core::light::kernels::attenuation;
+    /// let shader = k.shader();
+    /// assert!(shader.contains("fn attenuation(") && shader.contains(k.entry));
+    /// assert!(!shader.contains("fn spot_light(")); // only what it needs
+    /// ```
+    pub fn shader(&self) -> String {
+        // The macro writes the item table the kernel names; a hand-built
+        // descriptor that names a missing function gets its entry points
+        // alone, which the evaluator reports as a shader error.
+        let mut text = select(self.items, &[self.name]).unwrap_or_default();
+        text.push('\n');
+        text.push_str(self.kernel_wgsl);
+        text
+    }
 }
 
 impl<A: GpuArgs, O: GpuValue> std::fmt::Debug for Kernel<A, O> {

@@ -45,9 +45,9 @@ pub struct Generated {
 
 pub struct KernelInfo {
     pub func: usize,
-    /// The kernel's own shader: the items it needs, the bindings, its entry
-    /// points and helpers.
-    pub shader: String,
+    /// The kernel's own WGSL: the bindings, its entry points and helpers
+    /// (the items it needs come from the item table at run time).
+    pub kernel_wgsl: String,
     /// The `@compute` entry point's name (fresh: never a user's name).
     pub entry: String,
     /// The benchmark entry points' names (with the call, without it).
@@ -151,11 +151,9 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
             }
             kernel_spans.push((all.len(), all.len() + chunk.len(), f.name_sp));
             all.push_str(&chunk);
-            let keep = closure(&infos, &f.wgsl_name);
-            let (mut shader, _) = join(&format!("kernel {}", f.name), &infos, Some(&keep));
-            shader.push_str(&bindings);
-            shader.push_str(&chunk);
-            k.shader = shader;
+            // The runtime assembles the shader: the items the function
+            // needs (`lighting_core::select`) and this text.
+            k.kernel_wgsl = format!("{bindings}{chunk}");
             kernels.push(k);
         }
     }
@@ -735,7 +733,7 @@ fn kernel(
     }
     Some(KernelInfo {
         func: fi,
-        shader: String::new(),
+        kernel_wgsl: String::new(),
         entry: main,
         bench_entry: bench,
         bench_empty_entry: bench_empty,
@@ -911,6 +909,9 @@ fn emit(
             }
         },
     );
+    // The kernels name the item table: without it (a user item took the
+    // name, an error already) they are left out too.
+    let kernels = unless_taken("ITEMS", kernels);
     let kernels_item = unless_taken(
         "kernels",
         quote! {
@@ -1335,7 +1336,7 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
     let args_ty = quote!((#(#arg_tys,)*));
     let ret_ty = rust_ty(&f.ret, model);
     let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
-    let shader = &k.shader;
+    let kernel_wgsl = &k.kernel_wgsl;
     let entry = &k.entry;
     let bench_entry = &k.bench_entry;
     let bench_empty_entry = &k.bench_empty_entry;
@@ -1357,7 +1358,8 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
             name: #fname,
             module: #module,
             wgsl_name: #wgsl_name,
-            shader: #shader,
+            items: super::ITEMS,
+            kernel_wgsl: #kernel_wgsl,
             entry: #entry,
             bench_entry: #bench_entry,
             bench_empty_entry: #bench_empty_entry,

@@ -1,10 +1,9 @@
-// WGSL of light model `kernel attenuation`, generated from its Rust source by #[light_model].
-
 // The lecture's attenuation factor:
 // `1 / (quadratic * distance^2 + linear * distance + constant)`.
 fn attenuation(distance_: f32, constant: f32, linear: f32, quadratic: f32) -> f32 {
     return 1.0f / ((quadratic * distance_ * distance_) + (linear * distance_) + constant);
 }
+
 
 // Kernel bindings: arguments and results as 32-bit words.
 @group(0) @binding(0) var<storage, read> kernel_in: array<u32>;

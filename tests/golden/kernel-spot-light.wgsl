@@ -1,5 +1,3 @@
-// WGSL of light model `kernel spot_light`, generated from its Rust source by #[light_model].
-
 // Rust `f32::powf` (IEEE pow): zeros, infinities, 1, NaN and negative bases decided on the bits;
 // WGSL's pow (exp2(y * log2(x))) only for |x|^y with finite x != 0 and finite y.
 fn rs_powf(x: f32, y: f32) -> f32 {
@@ -145,6 +143,7 @@ fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal:
         return vec3<f32>(0.0f, 0.0f, 0.0f);
     }
 }
+
 
 // Kernel bindings: arguments and results as 32-bit words.
 @group(0) @binding(0) var<storage, read> kernel_in: array<u32>;

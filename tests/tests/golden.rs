@@ -11,24 +11,24 @@ fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("golden")
 }
 
-fn cases() -> Vec<(&'static str, &'static str)> {
+fn cases() -> Vec<(&'static str, String)> {
     vec![
-        ("light", lighting_core::light::WGSL),
-        ("subset", subset::WGSL),
-        ("semantics", semantics::WGSL),
-        ("shapes", shapes::WGSL),
-        ("falloff", falloff::WGSL),
+        ("light", lighting_core::light::WGSL.to_string()),
+        ("subset", subset::WGSL.to_string()),
+        ("semantics", semantics::WGSL.to_string()),
+        ("shapes", shapes::WGSL.to_string()),
+        ("falloff", falloff::WGSL.to_string()),
         (
             "kernel-attenuation",
-            lighting_core::light::kernels::attenuation.shader,
+            lighting_core::light::kernels::attenuation.shader(),
         ),
         (
             "kernel-spot-light",
-            lighting_core::light::kernels::spot_light.shader,
+            lighting_core::light::kernels::spot_light.shader(),
         ),
         (
             "round-trip-nested",
-            <shapes::Nested as GpuStruct>::ROUND_TRIP_SHADER,
+            <shapes::Nested as GpuStruct>::ROUND_TRIP_SHADER.to_string(),
         ),
     ]
 }
@@ -94,29 +94,30 @@ fn every_golden_file_validates_with_naga() {
     );
 }
 
-/// Each kernel ships its own shader, assembled from pieces the macro
-/// validated together in one module (the model's items, every kernel's
-/// entry points): each of them also validates alone.
+/// Each kernel's shader is assembled at run time from pieces the macro
+/// validated together in one module (the items the function needs, by
+/// `select`, and the kernel's own bindings and entry points): each of them
+/// also validates alone, and holds only that kernel's entry points.
 #[test]
 fn kernel_shaders_validate_alone() {
     use lighting_core::light::kernels as k;
     let shaders = [
-        ("attenuation", k::attenuation.shader),
-        ("spot_light", k::spot_light.shader),
-        ("spot_light_stable", k::spot_light_stable.shader),
-        ("shade", k::shade.shader),
-        ("scene_light", k::scene_light.shader),
-        ("cull_radius", k::cull_radius.shader),
+        ("attenuation", k::attenuation.shader()),
+        ("spot_light", k::spot_light.shader()),
+        ("spot_light_stable", k::spot_light_stable.shader()),
+        ("shade", k::shade.shader()),
+        ("scene_light", k::scene_light.shader()),
+        ("cull_radius", k::cull_radius.shader()),
         (
             "mat4_mat",
-            lighting_tests::matrices::kernels::mat4_mat.shader,
+            lighting_tests::matrices::kernels::mat4_mat.shader(),
         ),
         (
             "transformed",
-            lighting_tests::matrices::kernels::transformed.shader,
+            lighting_tests::matrices::kernels::transformed.shader(),
         ),
     ];
-    for (name, text) in shaders {
+    for (name, text) in &shaders {
         let module = naga::front::wgsl::parse_str(text)
             .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(text)));
         naga::valid::Validator::new(

@@ -97,7 +97,8 @@ fn input_words_that_do_not_match_the_items_are_a_typed_error() {
     let k = &light::kernels::attenuation;
     match ctx.run_words(
         "attenuation",
-        k.shader,
+        // `run_words` takes a shader of its own (a static text).
+        Box::leak(k.shader().into_boxed_str()),
         k.entry,
         &[0; 7],
         2,

@@ -408,7 +408,8 @@ fn the_strict_tier_sees_a_wrong_translation_the_spec_bound_allows() {
     if let Some(ctx) = gpu() {
         // sin(x) on the CPU, x on the GPU: within WGSL's absolute 2^-11.
         let wrong = lighting_core::Kernel {
-            shader: h::kernels::ident.shader,
+            name: h::kernels::ident.name,
+            kernel_wgsl: h::kernels::ident.kernel_wgsl,
             entry: h::kernels::ident.entry,
             ..h::kernels::sine
         };
