@@ -1025,23 +1025,20 @@ impl GpuContext {
                 },
             ],
         });
-        let stamps = match self.timing() {
-            GpuTiming::Timestamps { period_ns } => Some((Timestamps::new(device), period_ns)),
-            GpuTiming::WallClock => None,
-        };
+        let stamps = Timestamps::of(self);
         let mut times = Vec::with_capacity(samples);
         for s in 0..=samples.max(1) {
             let mut encoder = device.create_command_encoder(&Default::default());
             {
                 let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                     label: Some("benchmark"),
-                    timestamp_writes: stamps.as_ref().map(|(t, _)| t.writes()),
+                    timestamp_writes: stamps.as_ref().map(|t| t.writes()),
                 });
                 pass.set_pipeline(&pipeline);
                 pass.set_bind_group(0, &bind, &[]);
                 pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
             }
-            if let Some((t, _)) = &stamps {
+            if let Some(t) = &stamps {
                 t.resolve(&mut encoder);
             }
             let t = std::time::Instant::now();
@@ -1054,12 +1051,7 @@ impl GpuContext {
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
             let wall = t.elapsed().as_secs_f64() * 1e3;
             let ms = match &stamps {
-                // A counter reset between the two stamps: fall back to the
-                // wall time of that dispatch (it only adds time).
-                Some((t, period)) => {
-                    let (a, b) = t.read(device)?;
-                    timestamp_ms(a, b, *period).unwrap_or(wall)
-                }
+                Some(t) => t.ms(device, wall)?,
                 None => wall,
             };
             if s > 0 {
@@ -1303,16 +1295,27 @@ impl GpuContext {
     }
 }
 
-/// The two timestamps of a benchmark's compute pass: the query set, the
-/// buffer it resolves into and the buffer read back.
+/// The two timestamps of a timed pass (a benchmark's compute pass, a scene's
+/// render pass): the query set, the buffer it resolves into, the buffer read
+/// back, and the length of a tick.
 pub(crate) struct Timestamps {
+    period_ns: f32,
     set: wgpu::QuerySet,
     resolved: wgpu::Buffer,
     readback: wgpu::Buffer,
 }
 
 impl Timestamps {
-    pub(crate) fn new(device: &wgpu::Device) -> Timestamps {
+    /// Timestamps for a pass on `ctx`'s device, where it has them
+    /// ([`GpuContext::timing`]).
+    pub(crate) fn of(ctx: &GpuContext) -> Option<Timestamps> {
+        match ctx.timing() {
+            GpuTiming::Timestamps { period_ns } => Some(Timestamps::new(ctx.device(), period_ns)),
+            GpuTiming::WallClock => None,
+        }
+    }
+
+    fn new(device: &wgpu::Device, period_ns: f32) -> Timestamps {
         let buffer = |label, usage| {
             device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(label),
@@ -1322,6 +1325,7 @@ impl Timestamps {
             })
         };
         Timestamps {
+            period_ns,
             set: device.create_query_set(&wgpu::QuerySetDescriptor {
                 label: Some("benchmark timestamps"),
                 ty: wgpu::QueryType::Timestamp,
@@ -1359,8 +1363,16 @@ impl Timestamps {
         encoder.copy_buffer_to_buffer(&self.resolved, 0, &self.readback, 0, 16);
     }
 
+    /// The pass's milliseconds, after the submission that resolved the
+    /// stamps completed; `wall`, the submission's wall time, if the counter
+    /// was reset between the two stamps (it only adds time).
+    pub(crate) fn ms(&self, device: &wgpu::Device, wall: f64) -> Result<f64, GpuError> {
+        let (a, b) = self.read(device)?;
+        Ok(timestamp_ms(a, b, self.period_ns).unwrap_or(wall))
+    }
+
     /// The two raw timestamps, after the submission that resolved them completed.
-    pub(crate) fn read(&self, device: &wgpu::Device) -> Result<(u64, u64), GpuError> {
+    fn read(&self, device: &wgpu::Device) -> Result<(u64, u64), GpuError> {
         let (tx, rx) = std::sync::mpsc::channel();
         self.readback
             .slice(..)

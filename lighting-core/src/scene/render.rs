@@ -9,7 +9,7 @@ use super::describe::{Scene, SceneError, SurfaceMaterial};
 use super::gbuffer::{GBuffer, Texel};
 use super::plan;
 use crate::glam::{DVec3, Vec3};
-use crate::gpu::{timestamp_ms, GpuContext, GpuError, GpuTiming, Timestamps};
+use crate::gpu::{GpuContext, GpuError, Timestamps};
 use crate::parity::{ulp_distance, ulps_from_reference};
 use crate::{bound, Kernel};
 
@@ -374,10 +374,7 @@ impl<'c> GpuFrame<'c> {
     pub fn draw(&self) -> Result<f64, RenderError> {
         let device = self.ctx.device();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let stamps = match self.ctx.timing() {
-            GpuTiming::Timestamps { period_ns } => Some((Timestamps::new(device), period_ns)),
-            GpuTiming::WallClock => None,
-        };
+        let stamps = Timestamps::of(self.ctx);
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let attach = |view| {
@@ -395,7 +392,7 @@ impl<'c> GpuFrame<'c> {
                 label: Some("scene"),
                 color_attachments: &[attach(&self.linear_view), attach(&self.view_view)],
                 depth_stencil_attachment: None,
-                timestamp_writes: stamps.as_ref().map(|(t, _)| t.render_writes()),
+                timestamp_writes: stamps.as_ref().map(|t| t.render_writes()),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -403,7 +400,7 @@ impl<'c> GpuFrame<'c> {
             rp.set_bind_group(0, &self.bind, &[]);
             rp.draw(0..3, 0..1);
         }
-        if let Some((t, _)) = &stamps {
+        if let Some(t) = &stamps {
             t.resolve(&mut encoder);
         }
         let t = Instant::now();
@@ -416,10 +413,7 @@ impl<'c> GpuFrame<'c> {
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         let wall = t.elapsed().as_secs_f64() * 1e3;
         let ms = match &stamps {
-            Some((t, period)) => {
-                let (a, b) = t.read(device)?;
-                timestamp_ms(a, b, *period).unwrap_or(wall)
-            }
+            Some(t) => t.ms(device, wall)?,
             None => wall,
         };
         if let Some(e) = pollster::block_on(scope.pop()) {

@@ -3,44 +3,33 @@
 use super::*;
 
 impl FnCx<'_> {
-    /// `Vec3` (imported) or `glam::Vec3` / `lighting_core::glam::Vec3` as a path prefix.
-    pub(super) fn vec_owner(&self, segs: &[String]) -> Option<u8> {
+    /// The glam item a path names: an imported name (`Vec3`, `Mat3`) or a
+    /// full path (`glam::Vec3`, `lighting_core::glam::Mat3`).
+    fn glam_path(&self, segs: &[String]) -> Option<Glam> {
         let last = segs.last()?;
         if segs.len() == 1 {
-            if let Some(Glam::VecType(n)) = self.cx.glam.get(last) {
-                return Some(*n);
-            }
-            return None;
+            self.cx.glam.get(last).cloned()
+        } else if segs.iter().any(|s| s == "glam") {
+            glam_item(last)
+        } else {
+            None
         }
-        if segs.iter().any(|s| s == "glam") {
-            return match last.as_str() {
-                "Vec2" => Some(2),
-                "Vec3" => Some(3),
-                "Vec4" => Some(4),
-                _ => None,
-            };
+    }
+
+    /// `Vec3` (imported) or `glam::Vec3` / `lighting_core::glam::Vec3` as a path prefix.
+    pub(super) fn vec_owner(&self, segs: &[String]) -> Option<u8> {
+        match self.glam_path(segs)? {
+            Glam::VecType(n) => Some(n),
+            _ => None,
         }
-        None
     }
 
     /// `Mat3` (imported) or `glam::Mat3` as a path prefix.
     pub(super) fn mat_owner(&self, segs: &[String]) -> Option<u8> {
-        let last = segs.last()?;
-        if segs.len() == 1 {
-            return match self.cx.glam.get(last) {
-                Some(Glam::MatType(n)) => Some(*n),
-                _ => None,
-            };
+        match self.glam_path(segs)? {
+            Glam::MatType(n) => Some(n),
+            _ => None,
         }
-        if segs.iter().any(|s| s == "glam") {
-            return match last.as_str() {
-                "Mat2" => Some(2),
-                "Mat3" => Some(3),
-                "Mat4" => Some(4),
-                _ => None,
-            };
-        }
-        None
     }
 
     /// A column of `n` lanes, `lane` set to `v` and the rest zero.

@@ -29,6 +29,23 @@ pub(super) fn collect_use(
     }
 }
 
+/// The glam items a light model translates, by their glam name.
+pub(super) fn glam_item(name: &str) -> Option<Glam> {
+    Some(match name {
+        "Vec2" => Glam::VecType(2),
+        "Vec3" => Glam::VecType(3),
+        "Vec4" => Glam::VecType(4),
+        "Mat2" => Glam::MatType(2),
+        "Mat3" => Glam::MatType(3),
+        "Mat4" => Glam::MatType(4),
+        "vec2" => Glam::VecFn(2),
+        "vec3" => Glam::VecFn(3),
+        "vec4" => Glam::VecFn(4),
+        "Vec2Swizzles" | "Vec3Swizzles" | "Vec4Swizzles" => Glam::Swizzles,
+        _ => return None,
+    })
+}
+
 pub(super) fn use_leaf(
     ident: &syn::Ident,
     alias: &syn::Ident,
@@ -41,19 +58,7 @@ pub(super) fn use_leaf(
     let is_consts = prefix.len() >= 2
         && prefix[prefix.len() - 1] == "consts"
         && prefix[prefix.len() - 2] == "f32";
-    let glam = match name.as_str() {
-        "Vec2" => Some(Glam::VecType(2)),
-        "Vec3" => Some(Glam::VecType(3)),
-        "Vec4" => Some(Glam::VecType(4)),
-        "Mat2" => Some(Glam::MatType(2)),
-        "Mat3" => Some(Glam::MatType(3)),
-        "Mat4" => Some(Glam::MatType(4)),
-        "vec2" => Some(Glam::VecFn(2)),
-        "vec3" => Some(Glam::VecFn(3)),
-        "vec4" => Some(Glam::VecFn(4)),
-        "Vec2Swizzles" | "Vec3Swizzles" | "Vec4Swizzles" => Some(Glam::Swizzles),
-        _ => None,
-    };
+    let glam = glam_item(&name);
     if is_glam {
         match glam {
             Some(g) => {

@@ -86,13 +86,9 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                     },
                 }
             } else if segs.iter().any(|s| s == "glam") {
-                match last.as_str() {
-                    "Vec2" => Some(Ty::Vec(2)),
-                    "Vec3" => Some(Ty::Vec(3)),
-                    "Vec4" => Some(Ty::Vec(4)),
-                    "Mat2" => Some(Ty::Mat(2)),
-                    "Mat3" => Some(Ty::Mat(3)),
-                    "Mat4" => Some(Ty::Mat(4)),
+                match items::glam_item(&last) {
+                    Some(Glam::VecType(n)) => Some(Ty::Vec(n)),
+                    Some(Glam::MatType(n)) => Some(Ty::Mat(n)),
                     _ => None,
                 }
             } else {
