@@ -127,7 +127,7 @@ fn bench<K: KernelRef + Copy>(
 where
     K::Out: PartialEq + std::fmt::Debug,
 {
-    let kd = kernel.kernel();
+    let kd = kernel.info();
     let minimal = Minimal::new(ctx, &kd.shader(), kd.entry);
     // Warm-up: both pipelines built, results equal.
     let a = ctx.eval(kernel, args).expect("eval");

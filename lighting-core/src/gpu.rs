@@ -13,7 +13,6 @@ use std::sync::{Arc, Mutex};
 
 use wgpu::util::DeviceExt;
 
-use crate::items::Kernel;
 use crate::value::{GpuArgs, GpuValue};
 
 /// Invocations per workgroup in every kernel shader (`@workgroup_size(64)`).
@@ -61,6 +60,17 @@ pub enum GpuError {
         kernel: String,
         input: String,
         message: String,
+    },
+    /// A slice given to a [`crate::SliceKernel`] is empty: WebGPU binds
+    /// no empty buffer, and a runtime-sized array holds at least one
+    /// element.
+    EmptySlice { kernel: String, binding: u32 },
+    /// A slice is larger than a storage binding holds on this device.
+    SliceTooLarge {
+        kernel: String,
+        binding: u32,
+        bytes: u64,
+        max_bytes: u64,
     },
     /// A kernel returned a different number of words than it declares.
     ShapeMismatch {
@@ -124,6 +134,24 @@ impl std::fmt::Display for GpuError {
                 "the CPU function of `{kernel}` panicked at input {input}: {message}"
             ),
             GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
+            GpuError::EmptySlice { kernel, binding } => write!(
+                f,
+                "kernel `{kernel}` was given an empty slice for binding {binding} of group {}: \
+                 a storage binding holds at least one element (WebGPU binds no empty buffer); \
+                 handle the empty case on the CPU",
+                crate::slices::BINDING_GROUP
+            ),
+            GpuError::SliceTooLarge {
+                kernel,
+                binding,
+                bytes,
+                max_bytes,
+            } => write!(
+                f,
+                "kernel `{kernel}` was given {bytes} bytes for binding {binding} of group {}, more \
+                 than a storage binding holds on this device ({max_bytes} bytes)",
+                crate::slices::BINDING_GROUP
+            ),
             GpuError::InputMismatch {
                 kernel,
                 expected,
@@ -174,6 +202,16 @@ pub struct GpuContext {
     /// [`crate::scene`]), least recently used first, at most
     /// [`RENDER_PIPELINE_CACHE_CAPACITY`].
     render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
+    /// Layouts of kernels with storage bindings, by the bindings they use.
+    slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
+}
+
+/// A kernel's storage bindings (group [`crate::slices::BINDING_GROUP`]):
+/// the pipeline layout that declares them and the bind group of the
+/// buffers that hold them.
+struct StorageGroup {
+    layout: wgpu::PipelineLayout,
+    group: wgpu::BindGroup,
 }
 
 /// How a context times a dispatch ([`GpuContext::timing`]).
@@ -353,28 +391,7 @@ impl std::fmt::Debug for GpuContext {
     }
 }
 
-/// Anything that names a kernel: the descriptor or a reference to it.
-pub trait KernelRef {
-    type Args: GpuArgs;
-    type Out: GpuValue;
-    fn kernel(&self) -> &Kernel<Self::Args, Self::Out>;
-}
-
-impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
-    type Args = A;
-    type Out = O;
-    fn kernel(&self) -> &Kernel<A, O> {
-        self
-    }
-}
-
-impl<A: GpuArgs, O: GpuValue> KernelRef for &Kernel<A, O> {
-    type Args = A;
-    type Out = O;
-    fn kernel(&self) -> &Kernel<A, O> {
-        self
-    }
-}
+pub use crate::items::KernelRef;
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
@@ -435,7 +452,7 @@ impl GpuContext {
     /// The most argument tuples of `kernel` one dispatch takes on this
     /// context; larger batches are split.
     pub fn max_items_per_dispatch<K: KernelRef>(&self, kernel: K) -> usize {
-        let k = kernel.kernel();
+        let k = kernel.info();
         self.chunk_items(k.words_in, k.words_out)
     }
 
@@ -648,6 +665,7 @@ impl GpuContext {
             layouts,
             pipelines: Mutex::new(PipelineCache::default()),
             render_pipelines: Mutex::new(Vec::new()),
+            slice_layouts: Mutex::new(Vec::new()),
         }
     }
 
@@ -825,7 +843,7 @@ impl GpuContext {
     /// # Ok::<(), lighting_core::gpu::GpuError>(())
     /// ```
     pub fn eval<K: KernelRef>(&self, kernel: K, args: &[K::Args]) -> Result<Vec<K::Out>, GpuError> {
-        let k = kernel.kernel();
+        let k = kernel.info();
         let name = format!("{}::{}", k.module, k.name);
         // A hand-built descriptor may declare other widths than its types.
         let (wi, wo) = (<K::Args as GpuArgs>::WORDS, <K::Out as GpuValue>::WORDS);
@@ -841,6 +859,7 @@ impl GpuContext {
             a.write_words(&mut words);
         }
         let text = || k.shader();
+        let storage = kernel.storage();
         let out = self.run_source(
             &name,
             Source {
@@ -850,8 +869,8 @@ impl GpuContext {
             k.entry,
             &words,
             args.len(),
-            k.words_in,
-            k.words_out,
+            (k.words_in, k.words_out),
+            &storage,
         )?;
         Ok(out
             .chunks_exact(k.words_out.max(1))
@@ -880,7 +899,105 @@ impl GpuContext {
             key: shader,
             text: &text,
         };
-        self.run_source(name, source, entry, input, items, words_in, words_out)
+        self.run_source(
+            name,
+            source,
+            entry,
+            input,
+            items,
+            (words_in, words_out),
+            &[],
+        )
+    }
+
+    /// The layout and bind group of a kernel's storage bindings (none for
+    /// a kernel without slices), each slice checked: not empty, not larger
+    /// than a binding.
+    fn storage_group(
+        &self,
+        name: &str,
+        storage: &[(u32, usize, &[u32])],
+    ) -> Result<Option<StorageGroup>, GpuError> {
+        if storage.is_empty() {
+            return Ok(None);
+        }
+        for &(binding, n, words) in storage {
+            if n == 0 || words.is_empty() {
+                return Err(GpuError::EmptySlice {
+                    kernel: name.to_string(),
+                    binding,
+                });
+            }
+            let bytes = words.len() as u64 * 4;
+            if bytes > self.limits.max_storage_buffer_binding_size {
+                return Err(GpuError::SliceTooLarge {
+                    kernel: name.to_string(),
+                    binding,
+                    bytes,
+                    max_bytes: self.limits.max_storage_buffer_binding_size,
+                });
+            }
+        }
+        let key: Vec<u32> = storage.iter().map(|s| s.0).collect();
+        let (group_layout, layout) = {
+            let mut cache = lock(&self.slice_layouts);
+            match cache.iter().find(|(k, _, _)| *k == key) {
+                Some((_, g, l)) => (g.clone(), l.clone()),
+                None => {
+                    let entries: Vec<wgpu::BindGroupLayoutEntry> = key
+                        .iter()
+                        .map(|&b| {
+                            crate::buffers::buffer_entry(
+                                b,
+                                wgpu::ShaderStages::COMPUTE,
+                                wgpu::BufferBindingType::Storage { read_only: true },
+                                0,
+                            )
+                        })
+                        .collect();
+                    let g =
+                        self.device
+                            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                                label: Some("storage bindings of slice parameters"),
+                                entries: &entries,
+                            });
+                    let l = self
+                        .device
+                        .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                            label: Some("kernel with slices"),
+                            bind_group_layouts: &[Some(&self.layouts.kernel_group), Some(&g)],
+                            immediate_size: 0,
+                        });
+                    cache.push((key, g.clone(), l.clone()));
+                    (g, l)
+                }
+            }
+        };
+        let buffers: Vec<wgpu::Buffer> = storage
+            .iter()
+            .map(|(b, _, words)| {
+                self.device
+                    .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some(&format!("slice at binding {b}")),
+                        contents: bytemuck::cast_slice(words),
+                        usage: wgpu::BufferUsages::STORAGE,
+                    })
+            })
+            .collect();
+        let entries: Vec<wgpu::BindGroupEntry> = storage
+            .iter()
+            .zip(&buffers)
+            .map(|((b, _, _), buf)| wgpu::BindGroupEntry {
+                binding: *b,
+                resource: buf.as_entire_binding(),
+            })
+            .collect();
+        let group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("slices"),
+            layout: &group_layout,
+            entries: &entries,
+        });
+        Ok(Some(StorageGroup { layout, group }))
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -891,8 +1008,8 @@ impl GpuContext {
         entry: &'static str,
         input: &[u32],
         items: usize,
-        words_in: usize,
-        words_out: usize,
+        (words_in, words_out): (usize, usize),
+        storage: &[(u32, usize, &[u32])],
     ) -> Result<Vec<u32>, GpuError> {
         self.check_lost()?;
         if items == 0 {
@@ -921,10 +1038,13 @@ impl GpuContext {
                 got: input.len(),
             });
         }
-        let pipeline = self.pipeline(name, shader, entry, &self.layouts.kernel)?;
+        let slices = self.storage_group(name, storage)?;
+        let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
+        let pipeline = self.pipeline(name, shader, entry, layout)?;
+        let slices = slices.as_ref().map(|s| &s.group);
         if items <= chunk {
             // One dispatch: its words are the result, no copy.
-            let out = self.dispatch(name, &pipeline, input, items, words_out)?;
+            let out = self.dispatch(name, &pipeline, slices, input, items, words_out)?;
             self.check_lost()?;
             return Ok(out);
         }
@@ -933,7 +1053,7 @@ impl GpuContext {
         while start < items {
             let n = chunk.min(items - start);
             let inp = &input[start * words_in..(start + n) * words_in];
-            let got = self.dispatch(name, &pipeline, inp, n, words_out)?;
+            let got = self.dispatch(name, &pipeline, slices, inp, n, words_out)?;
             if got.len() != n * words_out {
                 return Err(GpuError::ShapeMismatch {
                     kernel: name.to_string(),
@@ -962,7 +1082,7 @@ impl GpuContext {
         samples: usize,
     ) -> Result<f64, GpuError> {
         self.check_lost()?;
-        let k = kernel.kernel();
+        let k = kernel.info();
         let name = format!("benchmark of {}::{}", k.module, k.name);
         let n = args.len();
         if n == 0 || n > self.chunk_items(k.words_in, k.words_out) {
@@ -981,7 +1101,10 @@ impl GpuContext {
             key: k.kernel_wgsl,
             text: &text,
         };
-        let pipeline = self.pipeline(&name, source, entry, &self.layouts.kernel)?;
+        let storage = kernel.storage();
+        let slices = self.storage_group(&name, &storage)?;
+        let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
+        let pipeline = self.pipeline(&name, source, entry, layout)?;
         let mut words = Vec::with_capacity(n * k.words_in);
         for a in args {
             a.write_words(&mut words);
@@ -1036,6 +1159,9 @@ impl GpuContext {
                 });
                 pass.set_pipeline(&pipeline);
                 pass.set_bind_group(0, &bind, &[]);
+                if let Some(s) = &slices {
+                    pass.set_bind_group(crate::slices::BINDING_GROUP, &s.group, &[]);
+                }
                 pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
             }
             if let Some(t) = &stamps {
@@ -1072,6 +1198,7 @@ impl GpuContext {
         &self,
         name: &str,
         pipeline: &wgpu::ComputePipeline,
+        slices: Option<&wgpu::BindGroup>,
         input: &[u32],
         items: usize,
         words_out: usize,
@@ -1127,6 +1254,9 @@ impl GpuContext {
             });
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &bind, &[]);
+            if let Some(g) = slices {
+                pass.set_bind_group(crate::slices::BINDING_GROUP, g, &[]);
+            }
             pass.dispatch_workgroups((items as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
         }
         if let Some(e) = pollster::block_on(oom.pop()) {

@@ -9,6 +9,9 @@ pub enum ItemKind {
     Helper,
     Struct,
     Const,
+    /// A module-scope storage binding: the slice parameter of that name
+    /// (see [`crate::slices`]).
+    Binding,
     Function,
 }
 
@@ -160,6 +163,109 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub bound: fn(A::Bound) -> O::Bound,
 }
 
+/// What every kernel descriptor holds besides its functions: names, the
+/// kernel's WGSL and entry points, word counts, operation counts (see
+/// [`Kernel`], whose fields of the same names these are).
+#[derive(Clone, Copy, Debug)]
+pub struct KernelInfo {
+    pub name: &'static str,
+    pub module: &'static str,
+    pub wgsl_name: &'static str,
+    pub items: &'static [Item],
+    pub kernel_wgsl: &'static str,
+    pub entry: &'static str,
+    pub bench_entry: &'static str,
+    pub bench_empty_entry: &'static str,
+    pub words_in: usize,
+    pub words_out: usize,
+    pub ops: OpCounts,
+}
+
+impl KernelInfo {
+    /// The complete compute shader: the items the function needs and the
+    /// kernel's own WGSL (see [`Kernel::shader`]).
+    pub fn shader(&self) -> String {
+        // The macro writes the item table the kernel names; a hand-built
+        // descriptor that names a missing function gets its entry points
+        // alone, which the evaluator reports as a shader error.
+        let mut text = select(self.items, &[self.name]).unwrap_or_default();
+        text.push('\n');
+        text.push_str(self.kernel_wgsl);
+        text
+    }
+}
+
+/// Anything the evaluator and [`crate::parity::check`] can run: a
+/// [`Kernel`], a reference to one, or a [`crate::slices::SliceKernel`]
+/// with its slices.
+pub trait KernelRef {
+    type Args: GpuArgs;
+    type Out: GpuValue;
+    /// Names, shader, entry points and word counts.
+    fn info(&self) -> KernelInfo;
+    /// The CPU function.
+    fn cpu(&self, a: Self::Args) -> Self::Out;
+    /// The f64 twin.
+    fn reference(&self, a: <Self::Args as GpuArgs>::Wide) -> <Self::Out as GpuValue>::Wide;
+    /// The error-bound twin.
+    fn bound(&self, a: <Self::Args as GpuArgs>::Bound) -> <Self::Out as GpuValue>::Bound;
+    /// The storage buffers the kernel reads besides its arguments: for each,
+    /// its binding in group [`crate::slices::BINDING_GROUP`], its element
+    /// count and its words. None for a plain [`Kernel`].
+    fn storage(&self) -> Vec<(u32, usize, &[u32])> {
+        Vec::new()
+    }
+}
+
+impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
+    type Args = A;
+    type Out = O;
+    fn info(&self) -> KernelInfo {
+        KernelInfo {
+            name: self.name,
+            module: self.module,
+            wgsl_name: self.wgsl_name,
+            items: self.items,
+            kernel_wgsl: self.kernel_wgsl,
+            entry: self.entry,
+            bench_entry: self.bench_entry,
+            bench_empty_entry: self.bench_empty_entry,
+            words_in: self.words_in,
+            words_out: self.words_out,
+            ops: self.ops,
+        }
+    }
+    fn cpu(&self, a: A) -> O {
+        (self.cpu)(a)
+    }
+    fn reference(&self, a: A::Wide) -> O::Wide {
+        (self.reference)(a)
+    }
+    fn bound(&self, a: A::Bound) -> O::Bound {
+        (self.bound)(a)
+    }
+}
+
+impl<K: KernelRef + ?Sized> KernelRef for &K {
+    type Args = K::Args;
+    type Out = K::Out;
+    fn info(&self) -> KernelInfo {
+        (**self).info()
+    }
+    fn cpu(&self, a: K::Args) -> K::Out {
+        (**self).cpu(a)
+    }
+    fn reference(&self, a: <K::Args as GpuArgs>::Wide) -> <K::Out as GpuValue>::Wide {
+        (**self).reference(a)
+    }
+    fn bound(&self, a: <K::Args as GpuArgs>::Bound) -> <K::Out as GpuValue>::Bound {
+        (**self).bound(a)
+    }
+    fn storage(&self) -> Vec<(u32, usize, &[u32])> {
+        (**self).storage()
+    }
+}
+
 impl<A: GpuArgs, O: GpuValue> Kernel<A, O> {
     /// The complete compute shader: the items the function needs (by
     /// [`select`]) and [`Kernel::kernel_wgsl`], assembled on demand (the
@@ -172,13 +278,7 @@ impl<A: GpuArgs, O: GpuValue> Kernel<A, O> {
     /// assert!(!shader.contains("fn spot_light(")); // only what it needs
     /// ```
     pub fn shader(&self) -> String {
-        // The macro writes the item table the kernel names; a hand-built
-        // descriptor that names a missing function gets its entry points
-        // alone, which the evaluator reports as a shader error.
-        let mut text = select(self.items, &[self.name]).unwrap_or_default();
-        text.push('\n');
-        text.push_str(self.kernel_wgsl);
-        text
+        self.info().shader()
     }
 }
 

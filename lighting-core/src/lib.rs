@@ -53,6 +53,7 @@ pub mod parity;
 pub mod report;
 pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
+pub mod slices;
 mod value;
 
 pub use lights::{
@@ -61,7 +62,8 @@ pub use lights::{
 };
 pub use model::light;
 
-pub use items::{select, Item, ItemKind, Kernel, OpCounts, SelectError};
+pub use items::{select, Item, ItemKind, Kernel, KernelInfo, KernelRef, OpCounts, SelectError};
+pub use slices::{GpuSlices, SliceElem, SliceKernel, WithSlices};
 pub use value::{mat3_from_struct_words, GpuArgs, GpuValue, Lane};
 
 /// A struct declared in a light model: it has a GPU twin with WGSL's layout.

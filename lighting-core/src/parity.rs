@@ -27,7 +27,8 @@
 use std::fmt;
 
 use crate::bound::{self, B};
-use crate::gpu::{GpuContext, GpuError, KernelRef};
+use crate::gpu::{GpuContext, GpuError};
+use crate::items::KernelRef;
 use crate::value::{GpuArgs, GpuValue, Lane};
 
 /// Statistics of one pair of evaluations (e.g. CPU against GPU).
@@ -366,8 +367,8 @@ pub fn check<K: KernelRef>(
     kernel: K,
     args: &[K::Args],
 ) -> Result<ParityReport, GpuError> {
-    let k = kernel.kernel();
-    let gpu = ctx.eval(k, args)?;
+    let k = kernel.info();
+    let gpu = ctx.eval(&kernel, args)?;
     let mut report = ParityReport {
         kernel: format!("{}::{}", k.module, k.name),
         adapter: ctx.adapter_name().to_string(),
@@ -395,10 +396,10 @@ pub fn check<K: KernelRef>(
         // The CPU function and its twins are user code: a panic (integer
         // overflow in a debug build) is this input's typed error.
         let cpu_side = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let c = (k.cpu)(*a);
-            let wide = (k.reference)(a.widen());
+            let c = kernel.cpu(*a);
+            let wide = kernel.reference(a.widen());
             bound::reset_flags();
-            let b = (k.bound)(a.to_bound());
+            let b = kernel.bound(a.to_bound());
             (c, wide, b, bound::flags(), bound::reasons())
         }));
         let (c, wide, b, flags, reasons) = match cpu_side {

@@ -45,6 +45,7 @@ pub fn wgsl_ty(t: &Ty, model: &Model) -> String {
         Ty::Mat(n) => format!("mat{n}x{n}<f32>"),
         Ty::Struct(i) => model.structs[*i].wgsl_name.clone(),
         Ty::Array(e, n) => format!("array<{}, {n}>", wgsl_ty(e, model)),
+        Ty::Slice(e) => format!("array<{}>", wgsl_ty(e, model)),
         Ty::Unit | Ty::Never | Ty::Error => "i32".into(),
     }
 }
@@ -183,6 +184,7 @@ pub fn write_fn_helpers(f: &Function, model: &Model) -> (Frag, Vec<Helper>) {
         .chain(model.fns.iter().map(|f| f.wgsl_name.clone()))
         .chain(f.locals.iter().map(|l| l.wgsl_name.clone()))
         .chain(f.params.iter().map(|p| p.wgsl_name.clone()))
+        .chain(model.bindings.iter().map(|b| b.wgsl_name.clone()))
         .collect();
     let mut w = Writer::new(model, &f.locals, Fresh::with_taken(&taken));
     doc_comment(&f.doc, &mut w.out);
@@ -190,6 +192,7 @@ pub fn write_fn_helpers(f: &Function, model: &Model) -> (Frag, Vec<Helper>) {
     let params: Vec<String> = f
         .params
         .iter()
+        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
         .map(|p| format!("{}: {}", p.wgsl_name, wgsl_ty(&p.ty, model)))
         .collect();
     let ret = if f.ret == Ty::Unit {
@@ -859,12 +862,23 @@ impl<'m> Writer<'m> {
     fn call(&mut self, f: &mut Frag, name: &str, args: &[Expr]) {
         f.push(name);
         f.push("(");
-        for (i, a) in args.iter().enumerate() {
-            if i > 0 {
+        let mut written = 0;
+        for a in args {
+            // A slice is its module-scope binding: a callee reads it
+            // there, and `arrayLength` takes its address.
+            let slice = matches!(a.ty, Ty::Slice(_));
+            if slice && name != "arrayLength" {
+                continue;
+            }
+            if written > 0 {
                 f.push(", ");
+            }
+            if slice {
+                f.push("&");
             }
             let a = self.expr(a, true);
             f.append(a);
+            written += 1;
         }
         f.push(")");
     }

@@ -238,6 +238,29 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 .collect(),
         });
     }
+    for (k, b) in model.bindings.iter().enumerate() {
+        let mut deps = Vec::new();
+        if let Ty::Struct(i) = b.elem {
+            deps.push(model.structs[i].wgsl_name.clone());
+        }
+        infos.push(ItemInfo {
+            name: b.name.clone(),
+            wgsl_name: b.wgsl_name.clone(),
+            kind: "Binding",
+            text: Frag {
+                text: format!(
+                    "// The slice parameter `{}`: a runtime-sized array in a storage buffer.\n\
+                     @group({}) @binding({k}) var<storage, read> {}: {};\n",
+                    b.name,
+                    crate::ir::BINDING_GROUP,
+                    b.wgsl_name,
+                    back::wgsl_ty(&Ty::Slice(Box::new(b.elem.clone())), model)
+                ),
+                spans: vec![],
+            },
+            deps,
+        });
+    }
     for (f, (text, used)) in model.fns.iter().zip(fns) {
         infos.push(ItemInfo {
             name: f.name.clone(),
@@ -256,6 +279,12 @@ fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<Ite
                 )
                 .chain(f.consts.iter().map(|&i| model.consts[i].wgsl_name.clone()))
                 .chain(f.calls.iter().map(|&i| model.fns[i].wgsl_name.clone()))
+                .chain(
+                    f.params
+                        .iter()
+                        .filter(|p| matches!(p.ty, Ty::Slice(_)))
+                        .map(|p| p.wgsl_name.clone()),
+                )
                 .collect(),
         });
     }
@@ -316,7 +345,8 @@ pub fn words(t: &Ty, layouts: &[StructLayout]) -> usize {
         Ty::Mat(n) => (*n as usize).pow(2),
         Ty::Struct(i) => layouts.get(*i).map_or(0, |l| l.size as usize / 4),
         Ty::Array(e, n) => words(e, layouts) * *n as usize,
-        Ty::Unit | Ty::Never | Ty::Error => 0,
+        // A slice is its storage binding, not in the kernel's words.
+        Ty::Slice(_) | Ty::Unit | Ty::Never | Ty::Error => 0,
     }
 }
 
@@ -480,7 +510,7 @@ impl Place<'_> {
                 };
                 format!("{ty}({})", elems.join(", "))
             }
-            Ty::Unit | Ty::Never | Ty::Error => String::new(),
+            Ty::Slice(_) | Ty::Unit | Ty::Never | Ty::Error => String::new(),
         }
     }
 
@@ -575,7 +605,7 @@ impl Place<'_> {
                 }
                 *off = start + *n as usize * stride;
             }
-            Ty::Unit | Ty::Never | Ty::Error => {}
+            Ty::Slice(_) | Ty::Unit | Ty::Never | Ty::Error => {}
         }
     }
 }
@@ -652,7 +682,14 @@ fn kernel(
         helpers,
         xor: None,
     };
-    for p in &f.params {
+    // Slice parameters are the model's storage bindings: the call does not
+    // pass them (the callee reads its bindings), the words hold the rest.
+    let vparams: Vec<&crate::ir::Param> = f
+        .params
+        .iter()
+        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
+        .collect();
+    for p in &vparams {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
         let l = src.load(&p.ty, &mut off, false);
         shader.push_str(&format!(
@@ -707,7 +744,7 @@ fn kernel(
         ));
         let mut off = 0;
         let mut folded = String::new();
-        for (p, a) in f.params.iter().zip(&args) {
+        for (p, a) in vparams.iter().zip(&args) {
             let l = src.load(&p.ty, &mut off, false);
             shader.push_str(&format!(
                 "    let {a}: {} = {l};\n",
@@ -764,6 +801,11 @@ fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
             let e = rust_ty(e, model);
             let n = *n as usize;
             quote!([#e; #n])
+        }
+        // A kernel's slices travel as vectors (`lighting_core::GpuSlices`).
+        Ty::Slice(e) => {
+            let e = rust_ty(e, model);
+            quote!(::std::vec::Vec<#e>)
         }
         Ty::Unit | Ty::Never | Ty::Error => quote!(()),
     }
@@ -1228,7 +1270,7 @@ fn gpu_field(
                 _ => (quote!(()), 0, quote!(())),
             }
         }
-        Ty::Bool | Ty::Unit | Ty::Never | Ty::Error => (quote!(()), 0, quote!(())),
+        Ty::Bool | Ty::Slice(_) | Ty::Unit | Ty::Never | Ty::Error => (quote!(()), 0, quote!(())),
     }
 }
 
@@ -1332,10 +1374,53 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
     let cpu = format_ident!("__cpu_{}", f.name);
     let reference = format_ident!("__f64_{}", f.name);
     let bound = format_ident!("__bound_{}", f.name);
-    let arg_tys: Vec<TokenStream> = f.params.iter().map(|p| rust_ty(&p.ty, model)).collect();
+    let is_slice = |p: &&crate::ir::Param| matches!(p.ty, Ty::Slice(_));
+    let arg_tys: Vec<TokenStream> = f
+        .params
+        .iter()
+        .filter(|p| !is_slice(p))
+        .map(|p| rust_ty(&p.ty, model))
+        .collect();
+    let slice_tys: Vec<TokenStream> = f
+        .params
+        .iter()
+        .filter(is_slice)
+        .map(|p| rust_ty(&p.ty, model))
+        .collect();
+    let bindings: Vec<u32> = f
+        .params
+        .iter()
+        .filter(is_slice)
+        .map(|p| {
+            model
+                .bindings
+                .iter()
+                .position(|b| b.wgsl_name == p.wgsl_name)
+                .unwrap_or(0) as u32
+        })
+        .collect();
     let args_ty = quote!((#(#arg_tys,)*));
+    let slices_ty = quote!((#(#slice_tys,)*));
     let ret_ty = rust_ty(&f.ret, model);
-    let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
+    // The call's arguments in the signature's order: slices from `s`
+    // (`&s.k`, a `&Vec<T>` that derefs to the `&[T]` parameter), the rest
+    // from the argument tuple `a`.
+    let (mut ns, mut na) = (0usize, 0usize);
+    let call_args: Vec<TokenStream> = f
+        .params
+        .iter()
+        .map(|p| {
+            if matches!(p.ty, Ty::Slice(_)) {
+                let i = syn::Index::from(ns);
+                ns += 1;
+                quote!(&s.#i)
+            } else {
+                let i = syn::Index::from(na);
+                na += 1;
+                quote!(a.#i)
+            }
+        })
+        .collect();
     let kernel_wgsl = &k.kernel_wgsl;
     let entry = &k.entry;
     let bench_entry = &k.bench_entry;
@@ -1352,6 +1437,60 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
     } = k.ops;
     let doc = format!("Kernel descriptor of `{module}::{fname}`.");
     let sp = f.name_sp.start;
+    if !slice_tys.is_empty() {
+        let doc = format!(
+            "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
+        );
+        return quote_spanned! {sp=>
+            #[doc = #doc]
+            #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
+                info: ::lighting_core::KernelInfo {
+                    name: #fname,
+                    module: #module,
+                    wgsl_name: #wgsl_name,
+                    items: super::ITEMS,
+                    kernel_wgsl: #kernel_wgsl,
+                    entry: #entry,
+                    bench_entry: #bench_entry,
+                    bench_empty_entry: #bench_empty_entry,
+                    words_in: #wi,
+                    words_out: #wo,
+                    ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },
+                },
+                bindings: &[#(#bindings),*],
+                cpu: #cpu,
+                reference: #reference,
+                bound: #bound,
+            };
+            const _: () = ::core::assert!(
+                <#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
+                    && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo,
+                "kernel words differ from the argument and result types' words"
+            );
+            #[allow(non_snake_case, unused_variables)]
+            #[inline]
+            fn #cpu(s: &#slices_ty, a: #args_ty) -> #ret_ty {
+                super::#name(#(#call_args),*)
+            }
+            #[allow(non_snake_case, unused_variables)]
+            #[inline]
+            fn #reference(
+                s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,
+                a: <#args_ty as ::lighting_core::GpuArgs>::Wide,
+            ) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
+                super::f64::#name(#(#call_args),*)
+            }
+            #[allow(non_snake_case, unused_variables)]
+            #[inline]
+            fn #bound(
+                s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,
+                a: <#args_ty as ::lighting_core::GpuArgs>::Bound,
+            ) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
+                super::__bound::#name(#(#call_args),*)
+            }
+        };
+    }
+    let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
     quote_spanned! {sp=>
         #[doc = #doc]
         #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {

@@ -26,6 +26,9 @@ pub enum Ty {
     Struct(usize),
     /// `[T; N]`.
     Array(Box<Ty>, u32),
+    /// `&[T]`, a parameter only: a runtime-sized array in a module-scope
+    /// storage binding named after the parameter (see `Model::bindings`).
+    Slice(Box<Ty>),
     /// A type error was already reported; suppresses follow-up errors.
     Error,
 }
@@ -267,10 +270,30 @@ pub struct Struct {
     pub structs: Vec<usize>,
 }
 
+/// A module-scope storage binding: every slice parameter of that name, in
+/// every function, is this one runtime-sized array.
+#[derive(Clone, Debug)]
+pub struct Binding {
+    /// The parameter's Rust name.
+    pub name: String,
+    /// The WGSL variable (the parameter's name, escaped as any identifier).
+    pub wgsl_name: String,
+    /// The element type.
+    pub elem: Ty,
+    /// Where it was first declared.
+    pub sp: Sp,
+}
+
+/// The bind group of a model's storage bindings (binding `k` is
+/// `Model::bindings[k]`).
+pub const BINDING_GROUP: u32 = 1;
+
 /// A whole translated module.
 #[derive(Clone, Debug, Default)]
 pub struct Model {
     pub structs: Vec<Struct>,
     pub consts: Vec<Const>,
     pub fns: Vec<Function>,
+    /// Storage bindings of slice parameters, in order of first appearance.
+    pub bindings: Vec<Binding>,
 }

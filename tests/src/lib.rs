@@ -1318,3 +1318,61 @@ pub mod matrices {
         ls * t.scale + t.cascades[1] * Vec4::new(r.x, r.y, nn.y, 0.0) + t.tint.extend(0.0)
     }
 }
+
+/// Lights whose count is known only at run time: slice parameters, which
+/// are the module's storage bindings in WGSL.
+#[light_model]
+pub mod many_lights {
+    use lighting_core::glam::Vec3;
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Light {
+        pub position: Vec3,
+        pub intensity: f32,
+        pub color: Vec3,
+        pub radius: f32,
+    }
+
+    /// One light's Lambert term with inverse-square falloff, softened by
+    /// the light's radius (finite with the light at the fragment).
+    pub fn one(l: Light, p: Vec3, n: Vec3) -> Vec3 {
+        let d = l.position - p;
+        let d2 = d.dot(d) + l.radius * l.radius;
+        let ndl = n.dot(d).max(0.0) / d2.sqrt();
+        l.color * (l.intensity * ndl / d2)
+    }
+
+    /// Every light of the slice.
+    pub fn shade(lights: &[Light], p: Vec3, n: Vec3) -> Vec3 {
+        let mut sum = Vec3::ZERO;
+        for i in 0..lights.len() {
+            sum += one(lights[i], p, n);
+        }
+        sum
+    }
+
+    /// The slice passed on to a callee, and its length as a number.
+    pub fn shade_mean(lights: &[Light], p: Vec3, n: Vec3) -> Vec3 {
+        shade(lights, p, n) / lights.len() as f32
+    }
+
+    /// Two slices of different element types, a `while` over one of them.
+    pub fn weighted(weights: &[f32], lights: &[Light], p: Vec3, n: Vec3) -> Vec3 {
+        let mut sum = Vec3::ZERO;
+        let mut i = 0;
+        while i < lights.len() && i < weights.len() {
+            sum += one(lights[i], p, n) * weights[i];
+            i += 1;
+        }
+        sum
+    }
+
+    /// A slice of vectors (16-byte stride in the storage buffer).
+    pub fn nearest(points: &[Vec3], p: Vec3) -> f32 {
+        let mut best = f32::MAX;
+        for i in 0..points.len() {
+            best = best.min((points[i] - p).length());
+        }
+        best
+    }
+}

@@ -30,6 +30,9 @@ pub(super) struct FnCx<'a> {
     u32_locals: Vec<usize>,
     /// Locals that are function parameters (never `usize` in a light model).
     pub(super) param_locals: Vec<usize>,
+    /// Set while lowering the one place a slice parameter may appear: an
+    /// index's base, `.len()`'s receiver, a slice argument of a call.
+    pub(super) slice_ok: bool,
 }
 
 impl<'a> FnCx<'a> {
@@ -62,6 +65,7 @@ impl<'a> FnCx<'a> {
             usize_locals: Vec::new(),
             u32_locals: Vec::new(),
             param_locals: Vec::new(),
+            slice_ok: false,
         }
     }
 
@@ -353,7 +357,9 @@ impl<'a> FnCx<'a> {
                 self.field(base, &f.member, sp)
             }
             syn::Expr::Index(ix) => {
+                self.slice_ok = true;
                 let base = self.operand(&ix.expr, None);
+                self.slice_ok = false;
                 let index = self.operand(&ix.index, None);
                 let it = self.resolve(&index.ty);
                 if !matches!(it, Ty::I32 | Ty::U32 | Ty::IntVar(_) | Ty::Error) {
@@ -362,7 +368,7 @@ impl<'a> FnCx<'a> {
                 }
                 self.check_usize_index(&index);
                 match self.resolve(&base.ty) {
-                    Ty::Array(elem, _) => {
+                    Ty::Array(elem, _) | Ty::Slice(elem) => {
                         let elem = *elem;
                         mk(ExprKind::Index(Box::new(base), Box::new(index)), elem)
                     }
@@ -638,6 +644,11 @@ impl<'a> FnCx<'a> {
                 if self.const_mode {
                     return self.err(sp, "a constant cannot use local variables");
                 }
+                if matches!(self.locals[l].ty, Ty::Slice(_)) && !std::mem::take(&mut self.slice_ok)
+                {
+                    return self.err(sp, format!("the slice `{name}` can be indexed (`{name}[i]`), measured (`{name}.len()`) or passed on to a function's slice parameter of the same name, nothing else: on the GPU it is the storage binding `{name}`, not a value"));
+                }
+                self.slice_ok = false;
                 return Expr {
                     kind: ExprKind::Local(l),
                     ty: self.locals[l].ty.clone(),
@@ -827,6 +838,8 @@ impl<'a> FnCx<'a> {
     pub(super) fn is_usize_expr(&self, e: &syn::Expr) -> bool {
         match e {
             syn::Expr::Cast(c) => is_usize(&c.ty),
+            // A slice's `len()`.
+            syn::Expr::MethodCall(m) => m.method == "len" && m.args.is_empty(),
             syn::Expr::Paren(p) => self.is_usize_expr(&p.expr),
             syn::Expr::Group(g) => self.is_usize_expr(&g.expr),
             syn::Expr::Lit(syn::ExprLit {
@@ -1231,6 +1244,38 @@ impl<'a> FnCx<'a> {
         }
     }
 
+    /// The argument for the slice parameter `k` of function `fi`: the
+    /// caller's own slice parameter of the same name (both are the storage
+    /// binding of that name, which the WGSL call does not pass).
+    fn slice_arg(&mut self, fi: usize, k: usize, a: &syn::Expr) -> Expr {
+        let sp = Sp::of(a);
+        let want = self.cx.sig_param_names[fi][k].clone();
+        let is_same = match a {
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+                let n = p.path.segments[0].ident.unraw().to_string();
+                n == want
+                    && self.lookup(&n).is_some_and(|l| {
+                        self.param_locals.contains(&l) && matches!(self.locals[l].ty, Ty::Slice(_))
+                    })
+            }
+            _ => false,
+        };
+        if !is_same {
+            return self.err(
+                sp,
+                format!(
+                    "pass this function's own slice parameter `{want}` here: a slice parameter \
+                     is the module-scope storage binding of its name, so `{want}` can only be \
+                     passed on as `{want}` (add a parameter `{want}: &[..]` to this function)"
+                ),
+            );
+        }
+        self.slice_ok = true;
+        let e = self.operand(a, Some(&self.cx.sigs[fi].params[k].clone()));
+        self.slice_ok = false;
+        e
+    }
+
     pub(super) fn call(&mut self, c: &syn::ExprCall, sp: Sp) -> Expr {
         let syn::Expr::Path(p) = &*c.func else {
             return self.err(Sp::of(&c.func), "only functions of this module and glam constructors can be called in a light model");
@@ -1275,7 +1320,11 @@ impl<'a> FnCx<'a> {
                     .args
                     .iter()
                     .zip(&sig.params)
-                    .map(|(a, t)| self.operand(a, Some(t)))
+                    .enumerate()
+                    .map(|(k, (a, t))| match t {
+                        Ty::Slice(_) => self.slice_arg(fi, k, a),
+                        _ => self.operand(a, Some(t)),
+                    })
                     .collect();
                 self.deps_fns.insert(fi);
                 self.call_sites.push((fi, sp));

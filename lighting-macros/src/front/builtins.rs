@@ -232,7 +232,9 @@ impl FnCx<'_> {
                 "generic arguments are not supported in a light model",
             );
         }
+        self.slice_ok = m.method == "len";
         let recv = self.operand(&m.receiver, None);
+        self.slice_ok = false;
         let args: Vec<&syn::Expr> = m.args.iter().collect();
         self.method(recv, &m.method.to_string(), &args, sp, Sp::of(&m.method))
     }
@@ -279,6 +281,14 @@ impl FnCx<'_> {
         };
         match rt {
             Ty::Error => recv,
+            Ty::Slice(_) if name == "len" => {
+                if !arity(self, 0) {
+                    return self.err(sp, "wrong number of arguments");
+                }
+                // `usize` on the CPU; the count of a storage binding is
+                // far below 2^32 on the GPU, where it is a `u32`.
+                builtin("arrayLength", vec![], Ty::U32)
+            }
             Ty::F32 => {
                 if let Some(w) = f32_builtin(name) {
                     if !arity(self, 0) {

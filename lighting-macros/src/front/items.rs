@@ -310,8 +310,14 @@ pub(super) fn lower_fn(
                 }
             };
             let _ = name_sp;
-            let param_wgsl = fx.fresh.name(&names::wgsl_ident(&name));
-            let local_wgsl = if mutable {
+            // A slice parameter is the module-scope binding of its name
+            // (which no local takes: it is a module name).
+            let param_wgsl = if matches!(ty, Ty::Slice(_)) {
+                names::wgsl_ident(&name)
+            } else {
+                fx.fresh.name(&names::wgsl_ident(&name))
+            };
+            let local_wgsl = if mutable && !matches!(ty, Ty::Slice(_)) {
                 fx.fresh.name(&names::wgsl_ident(&name))
             } else {
                 param_wgsl.clone()

@@ -81,11 +81,17 @@ enum Glam {
     Swizzles,
 }
 
+/// Slice parameters a function may take.
+const MAX_SLICES: usize = 4;
+
 struct ModuleCx {
     glam: HashMap<String, Glam>,
     std_consts: HashMap<String, f32>,
     fns: HashMap<String, usize>,
     sigs: Vec<Sig>,
+    /// Each function's parameter names (a slice argument must pass the
+    /// caller's slice of the same name).
+    sig_param_names: Vec<Vec<String>>,
     consts: HashMap<String, usize>,
     const_tys: Vec<Ty>,
     structs: HashMap<String, usize>,
@@ -103,6 +109,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         std_consts: HashMap::new(),
         fns: HashMap::new(),
         sigs: Vec::new(),
+        sig_param_names: Vec::new(),
         consts: HashMap::new(),
         const_tys: Vec::new(),
         structs: HashMap::new(),
@@ -216,7 +223,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             }
             lower_type(t, &cx, errors, TypeUse::Param)
         };
-        let params = f
+        let params: Vec<Ty> = f
             .sig
             .inputs
             .iter()
@@ -232,10 +239,48 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
                 }
             })
             .collect();
-        let ret = match &f.sig.output {
+        let mut ret = match &f.sig.output {
             syn::ReturnType::Default => Ty::Unit,
             syn::ReturnType::Type(_, t) => sig_type(t, errors),
         };
+        if let (Ty::Slice(_), syn::ReturnType::Type(_, t)) = (&ret, &f.sig.output) {
+            errors.at(
+                Sp::of(t),
+                "a light-model function cannot return a slice; return a value (a slice is only a parameter: the storage binding it names)",
+            );
+            ret = Ty::Error;
+        }
+        if let Some(extra) = f
+            .sig
+            .inputs
+            .iter()
+            .zip(&params)
+            .filter(|(_, t)| matches!(t, Ty::Slice(_)))
+            .nth(MAX_SLICES)
+        {
+            errors.at(
+                Sp::of(extra.0),
+                format!(
+                    "a light-model function takes at most {MAX_SLICES} slice parameters (with \
+                     its kernel's 2 buffers, WebGPU's 8 storage buffers a stage); put lights of \
+                     several kinds in one struct"
+                ),
+            );
+        }
+        collect_bindings(&f.sig, &params, &mut model.bindings, errors);
+        cx.sig_param_names.push(
+            f.sig
+                .inputs
+                .iter()
+                .map(|a| match a {
+                    syn::FnArg::Typed(pt) => match &*pt.pat {
+                        syn::Pat::Ident(pi) => pi.ident.unraw().to_string(),
+                        _ => String::new(),
+                    },
+                    syn::FnArg::Receiver(_) => String::new(),
+                })
+                .collect(),
+        );
         cx.sigs.push(Sig { params, ret });
     }
     cx.module_names = model
@@ -253,6 +298,21 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
                 .map(|f| names::wgsl_ident(&f.sig.ident.unraw().to_string())),
         )
         .collect();
+    // A binding is a module-scope name too: no item may share it.
+    for b in &model.bindings {
+        if cx.module_names.contains(&b.wgsl_name) {
+            errors.at(
+                b.sp,
+                format!(
+                    "the slice parameter `{}` names a module-scope storage binding in WGSL, and \
+                     an item of this module has the same name; rename the parameter",
+                    b.name
+                ),
+            );
+        }
+    }
+    cx.module_names
+        .extend(model.bindings.iter().map(|b| b.wgsl_name.clone()));
 
     // Pass 2: values and bodies.
     for (i, c) in const_items.iter().enumerate() {
@@ -512,4 +572,54 @@ impl<'ast> syn::visit::Visit<'ast> for AssignFinder {
 #[allow(dead_code)]
 fn span_of<T: Spanned>(t: &T) -> proc_macro2::Span {
     t.span()
+}
+
+/// Records the storage binding of every slice parameter of `sig`: one per
+/// name in the module, in order of first appearance; a name used with two
+/// element types is an error (it is one WGSL variable).
+fn collect_bindings(
+    sig: &syn::Signature,
+    params: &[Ty],
+    bindings: &mut Vec<Binding>,
+    errors: &mut Errors,
+) {
+    for (arg, ty) in sig.inputs.iter().zip(params) {
+        let (Ty::Slice(elem), syn::FnArg::Typed(pt)) = (ty, arg) else {
+            continue;
+        };
+        let syn::Pat::Ident(pi) = &*pt.pat else {
+            errors.at(
+                Sp::of(&pt.pat),
+                "a slice parameter needs a plain name: it names the storage binding",
+            );
+            continue;
+        };
+        if let Some(m) = &pi.mutability {
+            errors.at(
+                Sp::of(m),
+                "a slice parameter cannot be `mut`: it is the module-scope storage binding of its name",
+            );
+        }
+        let name = pi.ident.unraw().to_string();
+        let wgsl_name = names::wgsl_ident(&name);
+        match bindings.iter().find(|b| b.wgsl_name == wgsl_name) {
+            Some(b) if b.elem != **elem && **elem != Ty::Error && b.elem != Ty::Error => {
+                errors.at(
+                    Sp::of(&pt.ty),
+                    format!(
+                        "the slice parameter `{name}` has another element type here than where it \
+                         is first declared; a slice parameter names one storage binding of the \
+                         module, so every `{name}` has one type: rename one of them"
+                    ),
+                );
+            }
+            Some(_) => {}
+            None => bindings.push(Binding {
+                name,
+                wgsl_name,
+                elem: (**elem).clone(),
+                sp: Sp::of(&pi.ident),
+            }),
+        }
+    }
 }

@@ -24,11 +24,42 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
             );
             Ty::Error
         }
+        syn::Type::Reference(r)
+            if usage == TypeUse::Param && matches!(&*r.elem, syn::Type::Slice(_)) =>
+        {
+            let syn::Type::Slice(sl) = &*r.elem else {
+                return Ty::Error;
+            };
+            if let Some(m) = &r.mutability {
+                errors.at(
+                    Sp::of(m),
+                    "a slice parameter is a read-only storage binding on the GPU; write `&[T]`, not `&mut [T]`",
+                );
+                return Ty::Error;
+            }
+            let elem = lower_type(&sl.elem, cx, errors, TypeUse::Field);
+            match elem {
+                Ty::F32 | Ty::I32 | Ty::U32 | Ty::Vec(_) | Ty::Struct(_) | Ty::Error => {
+                    Ty::Slice(Box::new(elem))
+                }
+                other => {
+                    errors.at(
+                        Sp::of(&sl.elem),
+                        format!(
+                            "a slice parameter holds `f32`, `i32`, `u32`, `Vec2`/`Vec3`/`Vec4` or                              a struct of this module, not `{}`; put it in a struct field",
+                            ty_name(&other, cx)
+                        ),
+                    );
+                    Ty::Error
+                }
+            }
+        }
         syn::Type::Reference(_) | syn::Type::Ptr(_) => {
             errors.at(
                 sp,
                 "references and pointers are not supported in a light model; pass values \
-                 (every light-model type is `Copy`)",
+                 (every light-model type is `Copy`); a parameter may be a slice `&[T]` of \
+                 lights whose count is known at run time",
             );
             Ty::Error
         }
@@ -189,6 +220,7 @@ pub(super) fn ty_name(t: &Ty, cx: &ModuleCx) -> String {
             .map(|(k, _)| k.clone())
             .unwrap_or_default(),
         Ty::Array(e, n) => format!("[{}; {n}]", ty_name(e, cx)),
+        Ty::Slice(e) => format!("&[{}]", ty_name(e, cx)),
         Ty::Error => "{error}".into(),
     }
 }

@@ -1,0 +1,232 @@
+//! Kernels of functions that take slices: lights whose count is known only
+//! at run time.
+//!
+//! A `#[light_model]` function may take slice parameters (`lights:
+//! &[PointLight]`). On the CPU it is the function as written. In WGSL the
+//! parameter is the module-scope storage binding of its name, `@group(1)
+//! @binding(k) var<storage, read> lights: array<PointLight>` (`k`: the order
+//! in which the module's slice names first appear, recorded in the item
+//! table as an [`ItemKind::Binding`](crate::ItemKind::Binding)),
+//! `lights.len()` is `arrayLength(&lights)`, and a call passes the caller's
+//! slice of the same name on unchanged. Its kernel is a [`SliceKernel`]:
+//! one set of slices, shared by every argument tuple of a batch, bound as
+//! those storage buffers.
+//!
+//! ```no_run
+//! use lighting_core::{gpu::GpuContext, light_model, parity};
+//! #[light_model]
+//! mod m {
+//!     pub fn total(weights: &[f32], x: f32) -> f32 {
+//!         let mut s = 0.0;
+//!         for i in 0..weights.len() {
+//!             s += weights[i] * x;
+//!         }
+//!         s
+//!     }
+//! }
+//! let ctx = GpuContext::new()?;
+//! let k = m::kernels::total.with((vec![1.0, 2.0, 3.0],));
+//! assert_eq!(ctx.eval(&k, &[(1.0,), (2.0,)])?, vec![6.0, 12.0]);
+//! let report = parity::check(&ctx, &k, &[(0.5,), (1.5,)])?;
+//! assert!(report.within_bounds());
+//! # Ok::<(), lighting_core::gpu::GpuError>(())
+//! ```
+
+use crate::items::{KernelInfo, KernelRef};
+use crate::value::{GpuArgs, GpuValue};
+use crate::GpuStruct;
+
+/// An element type a slice parameter may hold: its words in a WGSL
+/// `array<T>` of a storage buffer.
+pub trait SliceElem: GpuValue {
+    /// Words from one element to the next (the WGSL array stride: a `Vec3`
+    /// takes 4, a struct its GPU twin's size).
+    const STRIDE_WORDS: usize;
+}
+
+impl SliceElem for f32 {
+    const STRIDE_WORDS: usize = 1;
+}
+impl SliceElem for i32 {
+    const STRIDE_WORDS: usize = 1;
+}
+impl SliceElem for u32 {
+    const STRIDE_WORDS: usize = 1;
+}
+impl SliceElem for glam::Vec2 {
+    const STRIDE_WORDS: usize = 2;
+}
+impl SliceElem for glam::Vec3 {
+    const STRIDE_WORDS: usize = 4;
+}
+impl SliceElem for glam::Vec4 {
+    const STRIDE_WORDS: usize = 4;
+}
+/// A struct of a light model: its twin's size is a multiple of its WGSL
+/// alignment, so the stride is the size.
+impl<T: GpuStruct + GpuValue> SliceElem for T {
+    const STRIDE_WORDS: usize = T::WORDS;
+}
+
+/// The bytes of `values` as a WGSL `array<T>` in a storage buffer.
+///
+/// ```
+/// use lighting_core::{glam::Vec3, slices::storage_words};
+/// let w = storage_words(&[Vec3::new(1.0, 2.0, 3.0)]);
+/// assert_eq!(w, vec![1.0f32.to_bits(), 2.0f32.to_bits(), 3.0f32.to_bits(), 0]);
+/// ```
+pub fn storage_words<T: SliceElem>(values: &[T]) -> Vec<u32> {
+    let mut out = Vec::with_capacity(values.len() * T::STRIDE_WORDS);
+    for v in values {
+        let start = out.len();
+        v.write_words(&mut out);
+        out.resize(start + T::STRIDE_WORDS, 0);
+    }
+    out
+}
+
+/// The slices a [`SliceKernel`] takes: a tuple of vectors, one per slice
+/// parameter in the order of the signature, with their f64 and bound
+/// twins and their storage-buffer words.
+pub trait GpuSlices: Clone + std::fmt::Debug + 'static {
+    /// The f64 twin's slices.
+    type Wide;
+    /// The error-bound twin's slices.
+    type Bound;
+    /// How many slices.
+    const COUNT: usize;
+    fn widen(&self) -> Self::Wide;
+    fn to_bound(&self) -> Self::Bound;
+    /// Each slice's elements (for error messages: an empty one cannot be
+    /// bound).
+    fn lens(&self) -> Vec<usize>;
+    /// Each slice as the words of its storage buffer.
+    fn storage(&self) -> Vec<Vec<u32>>;
+}
+
+macro_rules! slices_tuple {
+    ($($t:ident $i:tt),*) => {
+        impl<$($t: SliceElem),*> GpuSlices for ($(Vec<$t>,)*) {
+            type Wide = ($(Vec<$t::Wide>,)*);
+            type Bound = ($(Vec<$t::Bound>,)*);
+            const COUNT: usize = [$($i),*].len();
+            fn widen(&self) -> Self::Wide {
+                ($(self.$i.iter().map(GpuValue::widen).collect(),)*)
+            }
+            fn to_bound(&self) -> Self::Bound {
+                ($(self.$i.iter().map(GpuValue::to_bound).collect(),)*)
+            }
+            fn lens(&self) -> Vec<usize> {
+                vec![$(self.$i.len()),*]
+            }
+            fn storage(&self) -> Vec<Vec<u32>> {
+                vec![$(storage_words(&self.$i)),*]
+            }
+        }
+    };
+}
+
+slices_tuple!(A 0);
+slices_tuple!(A 0, B 1);
+slices_tuple!(A 0, B 1, C 2);
+slices_tuple!(A 0, B 1, C 2, D 3);
+
+/// The kernel of a light-model function with slice parameters (see the
+/// [module](self)): `S` the tuple of its slices as vectors, `A` the tuple of
+/// its other parameters, `O` its result. Give it slices with
+/// [`SliceKernel::with`] to evaluate or check it.
+pub struct SliceKernel<S: GpuSlices, A: GpuArgs, O: GpuValue> {
+    /// Names, shader and word counts, as for any kernel (the words are
+    /// those of `A`).
+    pub info: KernelInfo,
+    /// The binding (in group [`BINDING_GROUP`]) of each slice of `S`.
+    pub bindings: &'static [u32],
+    /// The CPU function, as written.
+    pub cpu: fn(&S, A) -> O,
+    /// The f64 twin.
+    pub reference: fn(&S::Wide, A::Wide) -> O::Wide,
+    /// The error-bound twin.
+    pub bound: fn(&S::Bound, A::Bound) -> O::Bound,
+}
+
+// By hand: the fields are `Copy` whatever `S` is.
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> Clone for SliceKernel<S, A, O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> Copy for SliceKernel<S, A, O> {}
+
+/// The bind group of every light model's storage bindings.
+pub const BINDING_GROUP: u32 = 1;
+
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> SliceKernel<S, A, O> {
+    /// This kernel with its slices: what [`crate::gpu::GpuContext::eval`]
+    /// and [`crate::parity::check`] take. The slices' twins and storage
+    /// words are made once, here.
+    pub fn with(&self, slices: S) -> WithSlices<S, A, O> {
+        WithSlices {
+            kernel: *self,
+            wide: slices.widen(),
+            bound: slices.to_bound(),
+            words: slices.storage(),
+            slices,
+        }
+    }
+}
+
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> std::fmt::Debug for SliceKernel<S, A, O> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SliceKernel")
+            .field("name", &format!("{}::{}", self.info.module, self.info.name))
+            .field("bindings", &self.bindings)
+            .field("words_in", &self.info.words_in)
+            .field("words_out", &self.info.words_out)
+            .finish()
+    }
+}
+
+/// A [`SliceKernel`] with its slices (from [`SliceKernel::with`]).
+#[derive(Clone)]
+pub struct WithSlices<S: GpuSlices, A: GpuArgs, O: GpuValue> {
+    pub kernel: SliceKernel<S, A, O>,
+    pub slices: S,
+    wide: S::Wide,
+    bound: S::Bound,
+    words: Vec<Vec<u32>>,
+}
+
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> std::fmt::Debug for WithSlices<S, A, O> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("WithSlices")
+            .field("kernel", &self.kernel)
+            .field("lens", &self.slices.lens())
+            .finish()
+    }
+}
+
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> KernelRef for WithSlices<S, A, O> {
+    type Args = A;
+    type Out = O;
+    fn info(&self) -> KernelInfo {
+        self.kernel.info
+    }
+    fn cpu(&self, a: A) -> O {
+        (self.kernel.cpu)(&self.slices, a)
+    }
+    fn reference(&self, a: A::Wide) -> O::Wide {
+        (self.kernel.reference)(&self.wide, a)
+    }
+    fn bound(&self, a: A::Bound) -> O::Bound {
+        (self.kernel.bound)(&self.bound, a)
+    }
+    fn storage(&self) -> Vec<(u32, usize, &[u32])> {
+        self.kernel
+            .bindings
+            .iter()
+            .zip(self.slices.lens())
+            .zip(&self.words)
+            .map(|((&b, n), w)| (b, n, &w[..]))
+            .collect()
+    }
+}

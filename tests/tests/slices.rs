@@ -1,0 +1,151 @@
+//! Slice parameters: lights whose count is known only at run time. On the
+//! CPU the functions are as written; on the GPU each slice is the storage
+//! binding of its name, which a `SliceKernel` binds for a batch, and the
+//! parity check holds the derived bounds over every light.
+
+use lighting_core::glam::Vec3;
+use lighting_core::gpu::{test_context, GpuContext, GpuError};
+use lighting_core::{parity, select, ItemKind};
+use lighting_tests::many_lights as m;
+
+fn gpu() -> Option<GpuContext> {
+    test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
+}
+
+/// `n` lights around the origin, with intensities and radii over several
+/// orders of magnitude, one of them at a sample point.
+fn lights(n: usize) -> Vec<m::Light> {
+    (0..n)
+        .map(|i| {
+            let t = i as f32 * 0.618;
+            m::Light {
+                position: if i == 2 {
+                    Vec3::new(0.5, 0.0, 0.25)
+                } else {
+                    Vec3::new(3.0 * t.cos(), 1.0 + (i % 5) as f32, 3.0 * t.sin())
+                },
+                intensity: [0.5, 4.0, 60.0, 1.0e3][i % 4],
+                color: Vec3::new(1.0, 0.5 + 0.1 * (i % 5) as f32, 0.25),
+                radius: [0.05, 0.2, 1.0][i % 3],
+            }
+        })
+        .collect()
+}
+
+/// Fragment positions and normals on a small grid (one of them where
+/// light 2 sits).
+fn fragments() -> Vec<(Vec3, Vec3)> {
+    let mut v = Vec::new();
+    for i in 0..8 {
+        for j in 0..8 {
+            let p = Vec3::new(i as f32 * 0.5 - 1.5, 0.0, j as f32 * 0.25 - 0.75);
+            let n = Vec3::new(0.1 * (i as f32 - 4.0), 1.0, 0.05 * j as f32).normalize();
+            v.push((p, n));
+        }
+    }
+    v.push((Vec3::new(0.5, 0.0, 0.25), Vec3::Y));
+    v
+}
+
+#[test]
+fn the_cpu_functions_are_the_loops_as_written() {
+    let ls = lights(7);
+    let (p, n) = (Vec3::new(0.3, 0.0, -0.2), Vec3::Y);
+    let mut sum = Vec3::ZERO;
+    for l in &ls {
+        sum += m::one(*l, p, n);
+    }
+    assert_eq!(m::shade(&ls, p, n), sum);
+    assert_eq!(m::shade_mean(&ls, p, n), sum / 7.0);
+    assert_eq!(m::shade(&[], p, n), Vec3::ZERO);
+    let w = [1.0, 0.5];
+    assert_eq!(
+        m::weighted(&w, &ls, p, n),
+        m::one(ls[0], p, n) + m::one(ls[1], p, n) * 0.5
+    );
+    let pts = [Vec3::X, Vec3::new(0.0, 2.0, 0.0)];
+    assert_eq!(m::nearest(&pts, Vec3::ZERO), 1.0);
+}
+
+#[test]
+fn each_slice_is_a_binding_item_that_only_its_users_select() {
+    let b: Vec<_> = m::ITEMS
+        .iter()
+        .filter(|i| i.kind == ItemKind::Binding)
+        .map(|i| (i.name, i.wgsl))
+        .collect();
+    assert_eq!(b.len(), 3, "{b:?}");
+    assert!(b[0]
+        .1
+        .contains("@group(1) @binding(0) var<storage, read> lights: array<Light>;"));
+    assert!(b[1]
+        .1
+        .contains("@group(1) @binding(1) var<storage, read> weights: array<f32>;"));
+    assert!(b[2]
+        .1
+        .contains("@binding(2) var<storage, read> points: array<vec3<f32>>;"));
+    let shade = select(m::ITEMS, &["shade_mean"]).unwrap();
+    assert!(shade.contains("var<storage, read> lights") && shade.contains("fn shade("));
+    assert!(shade.contains("arrayLength(&lights)"));
+    assert!(!shade.contains("weights") && !shade.contains("points"));
+    // The slice is not a WGSL parameter: the callee reads the binding.
+    assert!(shade.contains("fn shade(p: vec3<f32>, n: vec3<f32>)"));
+    assert!(shade.contains("shade(p, n)"));
+    // A selection with its bindings validates alone.
+    let module = naga::front::wgsl::parse_str(&shade).unwrap();
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap();
+    assert_eq!(m::kernels::weighted.bindings, &[1, 0]);
+}
+
+#[test]
+fn slice_kernels_hold_their_bounds_on_the_gpu() {
+    let Some(ctx) = gpu() else { return };
+    let frags = fragments();
+    for count in [1, 3, 17, 300] {
+        let k = m::kernels::shade.with((lights(count),));
+        let g = ctx.eval(&k, &frags).unwrap();
+        assert_eq!(g.len(), frags.len());
+        let r = parity::check(&ctx, &k, &frags).unwrap();
+        r.assert_within_bounds();
+        assert!(r.bounded > 0, "{r}");
+        assert_eq!(r.lanes, 3 * frags.len());
+        if count == 300 {
+            println!("{r}");
+        }
+        let r = parity::check(&ctx, m::kernels::shade_mean.with((lights(count),)), &frags).unwrap();
+        r.assert_within_bounds();
+    }
+    // Two slices, bound in the signature's order, of different lengths.
+    let w: Vec<f32> = (0..9).map(|i| 0.25 * i as f32).collect();
+    let k = m::kernels::weighted.with((w, lights(12)));
+    let r = parity::check(&ctx, &k, &frags).unwrap();
+    r.assert_within_bounds();
+    assert!(r.bounded > 0, "{r}");
+    // Vec3 elements: 16 bytes apart in the buffer.
+    let pts: Vec<Vec3> = (0..33)
+        .map(|i| Vec3::new(i as f32 * 0.3 - 5.0, (i % 4) as f32, 1.0))
+        .collect();
+    let ps: Vec<(Vec3,)> = frags.iter().map(|f| (f.0,)).collect();
+    let k = m::kernels::nearest.with((pts.clone(),));
+    let g = ctx.eval(&k, &ps).unwrap();
+    for ((p,), g) in ps.iter().zip(&g) {
+        // `min` and `length` on the same values: within the sqrt bound.
+        let c = m::nearest(&pts, *p);
+        assert!((c - g).abs() <= 1e-5 * c.abs().max(1.0), "{p} {c} {g}");
+    }
+    parity::check(&ctx, &k, &ps).unwrap().assert_within_bounds();
+}
+
+#[test]
+fn an_empty_slice_is_a_typed_error() {
+    let Some(ctx) = gpu() else { return };
+    let k = m::kernels::shade.with((Vec::new(),));
+    let e = ctx.eval(&k, &fragments()).unwrap_err();
+    assert!(matches!(e, GpuError::EmptySlice { binding: 0, .. }), "{e}");
+    assert!(e.to_string().contains("empty slice"), "{e}");
+}
