@@ -10,12 +10,16 @@
 //!   example `light_PointLight` and `mine_PointLight`), in their own text and
 //!   in every selected item of their model that refers to them;
 //! - a name that two different declarations would still share after that
-//!   (two models of the same module name) is [`ComposeError::Conflict`].
+//!   (two models of the same module name) is [`ComposeError::Conflict`];
+//! - storage bindings (the slice parameters of [`crate::slices`]) of
+//!   different models that share a binding number in group 1 are
+//!   renumbered: the first keeps its number, each later one takes the next
+//!   free number, and [`ComposedName::binding`] says which.
 //!
 //! [`compose_with_names`] also returns the mapping, so callers know what to
 //! call. The result is validated by naga.
 
-use crate::items::{closure, Item};
+use crate::items::{closure, Item, ItemKind};
 
 /// Why models could not be composed.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -63,6 +67,10 @@ pub struct ComposedName {
     pub wgsl_name: &'static str,
     /// Its WGSL name in the composed source.
     pub composed: String,
+    /// A storage binding's binding number (in group
+    /// [`crate::slices::BINDING_GROUP`]) in the composed source; `None`
+    /// for other items.
+    pub binding: Option<u32>,
 }
 
 /// One WGSL source holding each selection with its dependencies, once,
@@ -149,15 +157,44 @@ pub fn compose_with_names(
     let mut out = String::from("// Composed light models.\n");
     let mut emitted: Vec<(String, &'static Item, String)> = Vec::new();
     let mut names = Vec::new();
+    // Binding numbers taken so far, with the declaration that holds each
+    // (identical declarations are one binding, as they are one item).
+    let mut bindings: Vec<(u32, String)> = Vec::new();
     for (t, item) in &chosen {
         let composed =
             lookup(&renamed, *t, item.wgsl_name).unwrap_or_else(|| item.wgsl_name.to_string());
-        let text = rename_idents(item.wgsl, &|id| lookup(&renamed, *t, id));
+        let mut text = rename_idents(item.wgsl, &|id| lookup(&renamed, *t, id));
+        let mut binding = None;
+        if item.kind == ItemKind::Binding {
+            if let Some(b) = binding_number(&text) {
+                let number = match bindings.iter().find(|x| x.0 == b) {
+                    Some((_, held)) if *held == text => b,
+                    Some(_) => {
+                        let mut free = 0;
+                        while bindings.iter().any(|x| x.0 == free) {
+                            free += 1;
+                        }
+                        text = text.replacen(
+                            &format!("@binding({b})"),
+                            &format!("@binding({free})"),
+                            1,
+                        );
+                        free
+                    }
+                    None => b,
+                };
+                if !bindings.iter().any(|x| x.0 == number) {
+                    bindings.push((number, text.clone()));
+                }
+                binding = Some(number);
+            }
+        }
         names.push(ComposedName {
             module: item.module,
             name: item.name,
             wgsl_name: item.wgsl_name,
             composed: composed.clone(),
+            binding,
         });
         match emitted.iter().find(|(n, _, _)| *n == composed) {
             Some((_, _, other_text)) if *other_text == text => continue,
@@ -183,6 +220,13 @@ pub fn compose_with_names(
     .validate(&module)
     .map_err(|e| ComposeError::Invalid(e.emit_to_string(&out)))?;
     Ok((out, names))
+}
+
+/// The `N` of the `@binding(N)` a binding item's text declares.
+fn binding_number(text: &str) -> Option<u32> {
+    let at = text.find("@binding(")? + "@binding(".len();
+    let end = text[at..].find(')')? + at;
+    text[at..end].trim().parse().ok()
 }
 
 /// Rewrites the identifiers `rename` maps, in WGSL text the macro wrote:

@@ -1367,6 +1367,19 @@ pub mod many_lights {
         sum
     }
 
+    /// A surface lit by every light of the slice: the signature a render
+    /// takes (`Shading::of_model_slices`).
+    pub fn surface(
+        lights: &[Light],
+        position: Vec3,
+        normal: Vec3,
+        albedo: Vec3,
+        eye: Vec3,
+    ) -> Vec3 {
+        let ambient = 0.02 * (eye - position).length().min(1.0);
+        albedo * (shade(lights, position, normal) + Vec3::splat(ambient))
+    }
+
     /// A slice of vectors (16-byte stride in the storage buffer).
     pub fn nearest(points: &[Vec3], p: Vec3) -> f32 {
         let mut best = f32::MAX;
@@ -1374,5 +1387,18 @@ pub mod many_lights {
             best = best.min((points[i] - p).length());
         }
         best
+    }
+}
+
+/// A second model with a slice: its binding 0 meets `many_lights`' in a
+/// composed shader.
+#[light_model]
+pub mod more_lights {
+    pub fn glow(gains: &[f32], x: f32) -> f32 {
+        let mut s = 0.0;
+        for i in 0..gains.len() {
+            s += gains[i] * x;
+        }
+        s
     }
 }

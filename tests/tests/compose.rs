@@ -87,3 +87,38 @@ fn identical_text_over_differently_renamed_types_is_kept_twice() {
     );
     assert_eq!(names.iter().filter(|n| n.name == "round_power").count(), 2);
 }
+
+#[test]
+fn storage_bindings_of_two_models_are_renumbered_not_doubled() {
+    use lighting_tests::{many_lights, more_lights};
+    let (wgsl, names) = compose_with_names(&[
+        (many_lights::ITEMS, &["shade", "nearest"][..]),
+        (more_lights::ITEMS, &["glow"][..]),
+        // The same model again: its bindings are the same items, once.
+        (many_lights::ITEMS, &["shade_mean"][..]),
+    ])
+    .unwrap();
+    assert!(
+        wgsl.contains("@group(1) @binding(0) var<storage, read> lights: array<Light>;"),
+        "{wgsl}"
+    );
+    assert!(
+        wgsl.contains("@group(1) @binding(2) var<storage, read> points: array<vec3<f32>>;"),
+        "{wgsl}"
+    );
+    // `gains` is binding 0 of its own model; here 0 and 2 are taken.
+    assert!(
+        wgsl.contains("@group(1) @binding(1) var<storage, read> gains: array<f32>;"),
+        "{wgsl}"
+    );
+    assert_eq!(
+        wgsl.matches("var<storage, read> lights").count(),
+        1,
+        "{wgsl}"
+    );
+    let binding = |n: &str| names.iter().find(|c| c.name == n).and_then(|c| c.binding);
+    assert_eq!(binding("lights"), Some(0));
+    assert_eq!(binding("points"), Some(2));
+    assert_eq!(binding("gains"), Some(1));
+    assert_eq!(binding("shade"), None);
+}

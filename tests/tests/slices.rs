@@ -149,3 +149,59 @@ fn an_empty_slice_is_a_typed_error() {
     assert!(matches!(e, GpuError::EmptySlice { binding: 0, .. }), "{e}");
     assert!(e.to_string().contains("empty slice"), "{e}");
 }
+
+#[test]
+fn a_render_shades_every_light_of_a_runtime_sized_buffer() {
+    use lighting_core::scene::{self, presets, GBuffer, Shading};
+    let s = presets::default_scene();
+    let (w, h) = (48, 36);
+    let g = GBuffer::of(&s, w, h);
+    let ls: Vec<m::Light> = lights(40)
+        .into_iter()
+        .map(|l| m::Light {
+            intensity: l.intensity.min(60.0),
+            ..l
+        })
+        .collect();
+    let shading =
+        Shading::of_model_slices(m::kernels::surface, (ls.clone(),), s.camera.eye).unwrap();
+    // Only what `surface` needs: its binding, not the other slices'.
+    assert!(shading
+        .wgsl
+        .contains("var<storage, read> lights: array<Light>"));
+    assert!(!shading.wgsl.contains("weights") && !shading.wgsl.contains("points"));
+    scene::validate_wgsl(&shading.wgsl).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    let centre = (h / 2 * w + w / 2) as usize;
+    let t = g.texels[centre].unwrap();
+    assert_eq!(
+        cpu.cpu[centre],
+        m::surface(&ls, t.position, t.normal, t.albedo, s.camera.eye)
+    );
+    let Some(ctx) = gpu() else { return };
+    let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    let c = scene::compare(&g, &image, &cpu);
+    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.bounded_pixels > c.pixels / 2, "{c:?}");
+    println!(
+        "40 lights: {} pixels, {} bounded, gpu-cpu max {:.2} ULP",
+        c.pixels,
+        c.bounded_pixels,
+        c.gpu_cpu.max()
+    );
+    assert!(
+        image.linear.iter().any(|p| p.max_element() > 0.05),
+        "the image is lit"
+    );
+    // The same shader with fewer lights: another buffer, another image.
+    let fewer =
+        Shading::of_model_slices(m::kernels::surface, (ls[..3].to_vec(),), s.camera.eye).unwrap();
+    assert_eq!(fewer.wgsl, shading.wgsl);
+    let image3 = scene::render_gpu(&ctx, &fewer, &g).unwrap();
+    assert_ne!(image3.linear, image.linear);
+    let c = scene::compare(&g, &image3, &scene::render_cpu(&fewer, &g, &|_| {}));
+    assert_eq!(c.outside_bound, 0, "{c:?}");
+    // No lights: a typed error, before any GPU work.
+    let e = Shading::of_model_slices(m::kernels::surface, (Vec::new(),), s.camera.eye).err();
+    assert!(e.is_some_and(|e| e.to_string().contains("empty slice")));
+}

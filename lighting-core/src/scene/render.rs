@@ -11,7 +11,7 @@ use super::plan;
 use crate::glam::{DVec3, Vec3};
 use crate::gpu::{GpuContext, GpuError, Timestamps};
 use crate::parity::{ulp_distance, ulps_from_reference};
-use crate::{bound, Kernel};
+use crate::{bound, GpuSlices, Kernel, KernelRef, SliceKernel};
 
 /// What can go wrong while rendering. Never a panic.
 #[derive(Clone, Debug, PartialEq)]
@@ -86,6 +86,10 @@ pub struct Shading<'a> {
     pub codes: Vec<[u32; 4]>,
     pub eye: Vec3,
     pub material: SurfaceMaterial,
+    /// The storage bindings of a model's slice parameters (group
+    /// [`crate::slices::BINDING_GROUP`]): binding and words; empty unless
+    /// made by [`Shading::of_model_slices`].
+    pub storage: Vec<(u32, Vec<u32>)>,
 }
 
 impl<'a> Shading<'a> {
@@ -122,6 +126,7 @@ impl<'a> Shading<'a> {
             codes: Vec::new(),
             eye,
             material,
+            storage: Vec::new(),
         })
     }
 
@@ -197,7 +202,98 @@ impl<'a> Shading<'a> {
                 specular_intensity: 0.0,
                 shininess: 1.0,
             },
+            storage: Vec::new(),
         }
+    }
+
+    /// A user model's shading function that takes slices, `fn shade(lights:
+    /// &[Light], position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) ->
+    /// Vec3` (any slices, anywhere in the signature), with the slices it
+    /// reads: the lights' count is known only at run time. The shader holds
+    /// the function and what it needs (its storage bindings included); the
+    /// slices go to those bindings, and the CPU side calls the function
+    /// with the same slices.
+    ///
+    /// ```no_run
+    /// use lighting_core::{glam::Vec3, light_model, scene::{self, GBuffer, Shading}};
+    /// #[light_model]
+    /// mod mine {
+    ///     use lighting_core::glam::Vec3;
+    ///     pub fn shade(lights: &[Vec3], position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3 {
+    ///         let mut c = Vec3::ZERO;
+    ///         for i in 0..lights.len() {
+    ///             c += albedo * normal.dot((lights[i] - position).normalize()).max(0.0);
+    ///         }
+    ///         c + (eye - position) * 0.0
+    ///     }
+    /// }
+    /// let s = scene::presets::default_scene();
+    /// let lights = vec![Vec3::new(0.0, 4.0, 0.0), Vec3::new(3.0, 2.0, 1.0)];
+    /// let shading = Shading::of_model_slices(mine::kernels::shade, (lights,), s.camera.eye)?;
+    /// let ctx = lighting_core::gpu::GpuContext::new()?;
+    /// let g = GBuffer::of(&s, 64, 48);
+    /// let image = scene::render_gpu(&ctx, &shading, &g)?;
+    /// assert_eq!(image.linear.len(), 64 * 48);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn of_model_slices<S: GpuSlices + Sync + Send>(
+        kernel: SliceKernel<S, (Vec3, Vec3, Vec3, Vec3), Vec3>,
+        slices: S,
+        eye: Vec3,
+    ) -> Result<Shading<'static>, RenderError>
+    where
+        S::Wide: Sync + Send,
+        S::Bound: Sync + Send,
+    {
+        let info = kernel.info;
+        let name = format!("{}::{}", info.module, info.name);
+        let items = crate::select(info.items, &[info.name])
+            .map_err(|e| RenderError::Shader(e.to_string()))?;
+        let k = std::sync::Arc::new(kernel.with(slices));
+        let storage: Vec<(u32, Vec<u32>)> = k
+            .storage()
+            .into_iter()
+            .map(|(b, n, w)| {
+                if n == 0 {
+                    Err(GpuError::EmptySlice {
+                        kernel: name.clone(),
+                        binding: b,
+                    })
+                } else {
+                    Ok((b, w.to_vec()))
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        let (k1, k2, k3) = (k.clone(), k.clone(), k);
+        Ok(Shading {
+            wgsl: plan::model_wgsl(&items, info.wgsl_name),
+            cpu: Box::new(move |t| k1.cpu((t.position, t.normal, t.albedo, eye))),
+            reference: Box::new(move |t| {
+                k2.reference((
+                    t.position.as_dvec3(),
+                    t.normal.as_dvec3(),
+                    t.albedo.as_dvec3(),
+                    eye.as_dvec3(),
+                ))
+            }),
+            bound: Box::new(move |t| {
+                use bound::BVec3;
+                k3.bound((
+                    BVec3::input(t.position),
+                    BVec3::input(t.normal),
+                    BVec3::input(t.albedo),
+                    BVec3::input(eye),
+                ))
+            }),
+            lights: vec![[0.0; 4]],
+            codes: Vec::new(),
+            eye,
+            material: SurfaceMaterial {
+                specular_intensity: 0.0,
+                shininess: 1.0,
+            },
+            storage,
+        })
     }
 }
 
@@ -225,6 +321,8 @@ pub struct GpuFrame<'c> {
     ctx: &'c GpuContext,
     pipeline: wgpu::RenderPipeline,
     bind: wgpu::BindGroup,
+    /// The slices' storage bindings (group 1), if the shader reads any.
+    storage: Option<wgpu::BindGroup>,
     linear_tex: wgpu::Texture,
     view_tex: wgpu::Texture,
     linear_view: wgpu::TextureView,
@@ -273,7 +371,7 @@ impl<'c> GpuFrame<'c> {
         use wgpu::util::DeviceExt;
         let (pipeline, group_layout, cached_pipeline) = ctx
             .render_pipeline(&shading.wgsl, || {
-                Ok::<_, RenderError>(build_pipeline(device, &shading.wgsl))
+                Ok::<_, RenderError>(build_pipeline(device, &shading.wgsl, &shading.storage))
             })?;
         let buffer = |label, contents: &[u8], usage| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -330,6 +428,36 @@ impl<'c> GpuFrame<'c> {
             layout: &group_layout,
             entries: &entries,
         });
+        let storage = if shading.storage.is_empty() {
+            None
+        } else {
+            let bufs: Vec<(u32, wgpu::Buffer)> = shading
+                .storage
+                .iter()
+                .map(|(b, w)| {
+                    (
+                        *b,
+                        buffer(
+                            "slice",
+                            bytemuck::cast_slice(w),
+                            wgpu::BufferUsages::STORAGE,
+                        ),
+                    )
+                })
+                .collect();
+            let entries: Vec<wgpu::BindGroupEntry> = bufs
+                .iter()
+                .map(|(b, buf)| wgpu::BindGroupEntry {
+                    binding: *b,
+                    resource: buf.as_entire_binding(),
+                })
+                .collect();
+            Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("slices"),
+                layout: &pipeline.get_bind_group_layout(crate::slices::BINDING_GROUP),
+                entries: &entries,
+            }))
+        };
         let size = wgpu::Extent3d {
             width: g.width,
             height: g.height,
@@ -358,6 +486,7 @@ impl<'c> GpuFrame<'c> {
             ctx,
             pipeline,
             bind,
+            storage,
             linear_tex,
             view_tex,
             linear_view,
@@ -398,6 +527,9 @@ impl<'c> GpuFrame<'c> {
             });
             rp.set_pipeline(&self.pipeline);
             rp.set_bind_group(0, &self.bind, &[]);
+            if let Some(s) = &self.storage {
+                rp.set_bind_group(crate::slices::BINDING_GROUP, s, &[]);
+            }
             rp.draw(0..3, 0..1);
         }
         if let Some(t) = &stamps {
@@ -444,6 +576,7 @@ impl<'c> GpuFrame<'c> {
 fn build_pipeline(
     device: &wgpu::Device,
     wgsl: &str,
+    storage: &[(u32, Vec<u32>)],
 ) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("scene"),
@@ -463,9 +596,20 @@ fn build_pipeline(
             entry(3, ro),
         ],
     });
+    let slices: Vec<wgpu::BindGroupLayoutEntry> =
+        storage.iter().map(|(b, _)| entry(*b, ro)).collect();
+    let slice_layout = (!slices.is_empty()).then(|| {
+        device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("slice bindings"),
+            entries: &slices,
+        })
+    });
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("scene"),
-        bind_group_layouts: &[Some(&group_layout)],
+        bind_group_layouts: &match &slice_layout {
+            Some(l) => vec![Some(&group_layout), Some(l)],
+            None => vec![Some(&group_layout)],
+        },
         immediate_size: 0,
     });
     let target = |format| {

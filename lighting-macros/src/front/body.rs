@@ -263,8 +263,19 @@ impl<'a> FnCx<'a> {
         if is_usize_local {
             self.usize_locals.push(local);
         }
-        let is_u32_local = matches!(&l.pat, syn::Pat::Type(pt) if matches!(&*pt.ty, syn::Type::Path(p) if p.path.is_ident("u32")))
-            || l.init.as_ref().is_some_and(|i| self.is_u32_expr(&i.expr));
+        let u32_annot = matches!(&l.pat, syn::Pat::Type(pt) if matches!(&*pt.ty, syn::Type::Path(p) if p.path.is_ident("u32")));
+        if let Some(i) = l
+            .init
+            .as_ref()
+            .filter(|i| u32_annot && self.is_usize_expr(&i.expr))
+        {
+            // One error here, not one from rustc for the function and each twin.
+            self.errors.at(
+                Sp::of(&i.expr),
+                "this is a `usize` (a slice's `len()`, an index) and the `let` says `u32`; convert with `as u32`",
+            );
+        }
+        let is_u32_local = u32_annot || l.init.as_ref().is_some_and(|i| self.is_u32_expr(&i.expr));
         if is_u32_local {
             self.u32_locals.push(local);
         }

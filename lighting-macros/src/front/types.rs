@@ -46,7 +46,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                     errors.at(
                         Sp::of(&sl.elem),
                         format!(
-                            "a slice parameter holds `f32`, `i32`, `u32`, `Vec2`/`Vec3`/`Vec4` or                              a struct of this module, not `{}`; put it in a struct field",
+                            "a slice parameter holds `f32`, `i32`, `u32`, `Vec2`/`Vec3`/`Vec4` or a struct of this module, not `{}`; put it in a struct field",
                             ty_name(&other, cx)
                         ),
                     );
@@ -55,11 +55,17 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
             }
         }
         syn::Type::Reference(_) | syn::Type::Ptr(_) => {
+            let slices = if usage == TypeUse::Param {
+                "; a parameter may be a slice `&[T]` (lights whose count is known at run time)"
+            } else {
+                ""
+            };
             errors.at(
                 sp,
-                "references and pointers are not supported in a light model; pass values \
-                 (every light-model type is `Copy`); a parameter may be a slice `&[T]` of \
-                 lights whose count is known at run time",
+                format!(
+                    "references and pointers are not supported in a light model; pass values \
+                     (every light-model type is `Copy`){slices}"
+                ),
             );
             Ty::Error
         }
@@ -74,8 +80,8 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                         format!(
                             "the length of an array in a light model must be an integer literal \
                              or a `usize` module `const` with a literal value, from 1 to {MAX_ARRAY_LEN} \
-                             (arrays are passed by value, element by element); for more lights \
-                             use a storage buffer (`lighting_core::buffers`)"
+                             (arrays are passed by value, element by element); for lights whose \
+                             count is known at run time take a slice parameter `&[T]`"
                         ),
                     );
                     Ty::Error
@@ -93,7 +99,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
                 let msg = match last.as_str() {
                     "Vec" | "Box" | "Rc" | "Arc" | "HashMap" | "VecDeque" | "BTreeMap" => format!(
-                        "`{last}` is a heap type and cannot go to the GPU; use a fixed array `[T; N]` (for many lights, a storage buffer: `lighting_core::buffers`)"
+                        "`{last}` is a heap type and cannot go to the GPU; use a fixed array `[T; N]`, or a slice parameter `&[T]` for lights whose count is known at run time"
                     ),
                     "Option" | "Result" => format!(
                         "`{last}` is not supported in a light model (WGSL has no sum types); return a value and a `bool` or `u32` flag in a struct"
@@ -156,8 +162,8 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                             .to_string(),
                         "Vec" | "Box" | "Rc" | "Arc" | "HashMap" | "VecDeque" => format!(
                             "`{last}` is a heap type and cannot go to the GPU; use a fixed \
-                             array `[T; N]` (for many lights, a storage buffer: \
-                             `lighting_core::buffers`)"
+                             array `[T; N]`, or a slice parameter `&[T]` for lights whose \
+                             count is known at run time"
                         ),
                         "DVec2" | "DVec3" | "DVec4" => {
                             "f64 vectors are not available in WGSL's baseline; use Vec2/Vec3/Vec4"
