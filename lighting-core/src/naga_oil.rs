@@ -23,6 +23,40 @@
 //! assert!(module.functions.iter().any(|(_, f)| f.name.as_deref().is_some_and(|n| n.contains("spot_fade_stable"))));
 //! ```
 //!
+//! A model's slice parameters are its storage bindings (see
+//! [`crate::slices`]); they come with the module, at their group and
+//! binding, and a shader that imports a function reading one reads the
+//! same buffer:
+//!
+//! ```
+//! use lighting_core::{light_model, naga_oil::descriptor};
+//! use naga_oil::compose::{Composer, NagaModuleDescriptor};
+//! #[light_model]
+//! mod lamps {
+//!     use lighting_core::glam::Vec3;
+//!     pub fn glow(lamps: &[Vec3], p: Vec3) -> f32 {
+//!         let mut s = 0.0;
+//!         for i in 0..lamps.len() {
+//!             s += 1.0 / (1.0 + (lamps[i] - p).length_squared());
+//!         }
+//!         s
+//!     }
+//! }
+//! let mut composer = Composer::default();
+//! composer.add_composable_module(descriptor(lamps::ITEMS, "lighting::lamps")).unwrap();
+//! let shader = "
+//! #import lighting::lamps::glow
+//! @fragment
+//! fn main(@location(0) p: vec3<f32>) -> @location(0) vec4<f32> {
+//!     return vec4<f32>(vec3<f32>(glow(p)), 1.0);
+//! }";
+//! let module = composer
+//!     .make_naga_module(NagaModuleDescriptor { source: shader, file_path: "glow.wgsl", ..Default::default() })
+//!     .unwrap();
+//! let binding = module.global_variables.iter().find_map(|(_, g)| g.binding.clone()).unwrap();
+//! assert_eq!((binding.group, binding.binding), (1, 0));
+//! ```
+//!
 //! A limitation of naga_oil 0.23, not of the model: it writes each imported
 //! module's header back with naga's WGSL writer, which drops `@align` and
 //! `@size`. A struct whose layout attributes change its natural WGSL layout

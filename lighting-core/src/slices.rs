@@ -7,7 +7,9 @@
 //! @binding(k) var<storage, read> lights: array<PointLight>` (`k`: the order
 //! in which the module's slice names first appear, recorded in the item
 //! table as an [`ItemKind::Binding`](crate::ItemKind::Binding)),
-//! `lights.len()` is `arrayLength(&lights)`, and a call passes the caller's
+//! `for &l in lights` is an index loop to `arrayLength(&lights)` that copies
+//! each element into `l`, `lights.len()` is `arrayLength(&lights)`, and a
+//! call passes the caller's
 //! slice of the same name on unchanged. Its kernel is a [`SliceKernel`]:
 //! one set of slices, shared by every argument tuple of a batch, bound as
 //! those storage buffers.
@@ -18,8 +20,8 @@
 //! mod m {
 //!     pub fn total(weights: &[f32], x: f32) -> f32 {
 //!         let mut s = 0.0;
-//!         for i in 0..weights.len() {
-//!             s += weights[i] * x;
+//!         for &w in weights {
+//!             s += w * x;
 //!         }
 //!         s
 //!     }

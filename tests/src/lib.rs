@@ -1345,8 +1345,8 @@ pub mod many_lights {
     /// Every light of the slice.
     pub fn shade(lights: &[Light], p: Vec3, n: Vec3) -> Vec3 {
         let mut sum = Vec3::ZERO;
-        for i in 0..lights.len() {
-            sum += one(lights[i], p, n);
+        for &l in lights {
+            sum += one(l, p, n);
         }
         sum
     }
@@ -1383,8 +1383,8 @@ pub mod many_lights {
     /// A slice of vectors (16-byte stride in the storage buffer).
     pub fn nearest(points: &[Vec3], p: Vec3) -> f32 {
         let mut best = f32::MAX;
-        for i in 0..points.len() {
-            best = best.min((points[i] - p).length());
+        for &q in points.iter() {
+            best = best.min((q - p).length());
         }
         best
     }
@@ -1396,6 +1396,8 @@ pub mod many_lights {
 pub mod more_lights {
     pub fn glow(gains: &[f32], x: f32) -> f32 {
         let mut s = 0.0;
+        // An index loop, as the lecture writes it.
+        #[allow(clippy::needless_range_loop)]
         for i in 0..gains.len() {
             s += gains[i] * x;
         }

@@ -18,6 +18,11 @@ fn cases() -> Vec<(&'static str, String)> {
         ("semantics", semantics::WGSL.to_string()),
         ("shapes", shapes::WGSL.to_string()),
         ("falloff", falloff::WGSL.to_string()),
+        ("many-lights", lighting_tests::many_lights::WGSL.to_string()),
+        (
+            "kernel-weighted",
+            lighting_tests::many_lights::kernels::weighted.info.shader(),
+        ),
         (
             "kernel-attenuation",
             lighting_core::light::kernels::attenuation.shader(),
@@ -115,6 +120,10 @@ fn kernel_shaders_validate_alone() {
         (
             "transformed",
             lighting_tests::matrices::kernels::transformed.shader(),
+        ),
+        (
+            "weighted",
+            lighting_tests::many_lights::kernels::weighted.info.shader(),
         ),
     ];
     for (name, text) in &shaders {

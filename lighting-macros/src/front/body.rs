@@ -657,7 +657,7 @@ impl<'a> FnCx<'a> {
                 }
                 if matches!(self.locals[l].ty, Ty::Slice(_)) && !std::mem::take(&mut self.slice_ok)
                 {
-                    return self.err(sp, format!("the slice `{name}` can be indexed (`{name}[i]`), measured (`{name}.len()`) or passed on to a function's slice parameter of the same name, nothing else: on the GPU it is the storage binding `{name}`, not a value"));
+                    return self.err(sp, format!("the slice `{name}` can be iterated (`for &l in {name}`), indexed (`{name}[i]`), measured (`{name}.len()`) or passed on to a function's slice parameter of the same name, nothing else: on the GPU it is the storage binding `{name}`, not a value"));
                 }
                 self.slice_ok = false;
                 return Expr {
@@ -1160,9 +1160,129 @@ impl<'a> FnCx<'a> {
         }
     }
 
+    /// `for &l in lights` (or `lights.iter()`) over a slice parameter: an
+    /// index loop to `arrayLength`, each element copied into `l`. `None`
+    /// when the loop is not over a slice.
+    fn slice_for(&mut self, f: &syn::ExprForLoop, sp: Sp) -> Option<Expr> {
+        let base = match &*f.expr {
+            syn::Expr::MethodCall(m) if m.method == "iter" && m.args.is_empty() => &*m.receiver,
+            e => e,
+        };
+        let syn::Expr::Path(p) = base else {
+            return None;
+        };
+        if p.qself.is_some() || p.path.segments.len() != 1 {
+            return None;
+        }
+        let slice_name = p.path.segments[0].ident.unraw().to_string();
+        let sl = self.lookup(&slice_name)?;
+        let Ty::Slice(elem) = self.locals[sl].ty.clone() else {
+            return None;
+        };
+        if f.label.is_some() {
+            return None;
+        }
+        let name = match &*f.pat {
+            syn::Pat::Reference(r) if r.mutability.is_none() => match &*r.pat {
+                syn::Pat::Ident(pi)
+                    if pi.by_ref.is_none() && pi.subpat.is_none() && pi.mutability.is_none() =>
+                {
+                    pi.ident.unraw().to_string()
+                }
+                syn::Pat::Wild(_) => "_".to_string(),
+                other => {
+                    return Some(self.err(
+                        Sp::of(other),
+                        "a `for` loop over a slice binds one plain name: `for &l in lights`",
+                    ));
+                }
+            },
+            other => {
+                return Some(self.err(
+                    Sp::of(other),
+                    format!("a slice yields references: write `for &l in {slice_name}` (each light copied into `l`), or index it in `for i in 0..{slice_name}.len()`"),
+                ));
+            }
+        };
+        let slice = Expr {
+            kind: ExprKind::Local(sl),
+            ty: Ty::Slice(elem.clone()),
+            sp,
+        };
+        let idx = self.locals.len();
+        let idx_name = self.fresh.name("i");
+        self.locals.push(Local {
+            wgsl_name: idx_name,
+            ty: Ty::U32,
+            mutable: true,
+        });
+        let start = Expr {
+            kind: ExprKind::Lit(Lit::Int(0)),
+            ty: Ty::U32,
+            sp,
+        };
+        let end = Expr {
+            kind: ExprKind::Builtin("arrayLength", vec![slice.clone()]),
+            ty: Ty::U32,
+            sp,
+        };
+        self.scopes.push(Vec::new());
+        let var = self.locals.len();
+        let wgsl_name = self.fresh.name(&names::wgsl_ident(if name == "_" {
+            "light"
+        } else {
+            &name
+        }));
+        self.locals.push(Local {
+            wgsl_name,
+            ty: (*elem).clone(),
+            mutable: false,
+        });
+        if name != "_" {
+            self.bind(&name, var);
+        }
+        self.loops.push(false);
+        let mut body = self.block(&f.body, Some(&Ty::Unit));
+        self.loops.pop();
+        self.scopes.pop();
+        let index = Expr {
+            kind: ExprKind::Index(
+                Box::new(slice),
+                Box::new(Expr {
+                    kind: ExprKind::Local(idx),
+                    ty: Ty::U32,
+                    sp,
+                }),
+            ),
+            ty: *elem,
+            sp,
+        };
+        body.stmts.insert(
+            0,
+            Stmt::Let {
+                local: var,
+                init: Some(index),
+                sp,
+            },
+        );
+        Some(Expr {
+            kind: ExprKind::Loop(Box::new(Loop::For {
+                var: idx,
+                start,
+                end,
+                body,
+            })),
+            ty: Ty::Unit,
+            sp,
+        })
+    }
+
     pub(super) fn for_loop(&mut self, f: &syn::ExprForLoop, sp: Sp) -> Expr {
         if let Some(l) = &f.label {
             return self.err(Sp::of(l), "loop labels are not supported in a light model; WGSL has none: use a `bool` flag, or move the inner loop into a function and `return`");
+        }
+        if let Some(e) = self.slice_for(f, sp) {
+            return e;
         }
         let (name, pat_sp) = match &*f.pat {
             syn::Pat::Ident(pi)
