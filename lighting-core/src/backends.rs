@@ -212,4 +212,28 @@ mod tests {
         // A shader that does not validate is a typed error, not a panic.
         assert!(matches!(spirv("fn f( {"), Err(BackendError::Wgsl(_))));
     }
+
+    #[crate::light_model]
+    mod lamps {
+        use crate::glam::Vec3;
+        pub fn glow(lamps: &[Vec3], p: Vec3) -> f32 {
+            let mut s = 0.0;
+            for &q in lamps {
+                s += 1.0 / (1.0 + (q - p).length_squared());
+            }
+            s
+        }
+    }
+
+    #[test]
+    fn slices_are_storage_buffers_in_every_back_end() {
+        let k = lamps::kernels::glow.info;
+        let shader = k.shader();
+        let g = glsl(&shader, k.entry, Stage::Compute).unwrap_or_else(|e| panic!("{e}"));
+        // A shader storage block with a runtime-sized array, read back.
+        assert!(g.contains("buffer") && g.contains(".length()"), "{g}");
+        assert!(hlsl(&shader).unwrap().contains("ByteAddressBuffer"));
+        assert!(msl(&shader).unwrap().contains("kernel void"));
+        assert_eq!(spirv(&shader).unwrap()[0], 0x0723_0203);
+    }
 }
