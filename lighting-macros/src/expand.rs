@@ -96,10 +96,6 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     }
     let infos = item_table(&model, &layouts);
     let (wgsl, spans) = join(module_name, &infos, None);
-    if let Err(e) = valid::validate(&wgsl, &spans, Sp::call_site()) {
-        errors.push(e);
-        return None;
-    }
     for (si, s) in model.structs.iter().enumerate() {
         if let Err(e) = valid::validate(
             &round_trip_shader(&model, &layouts, &infos, si).0,
@@ -109,8 +105,9 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
             errors.push(e);
         }
     }
-    // Every kernel's entry points in one module beside the model's items:
-    // one parse and one validation for all of them. Each kernel ships its
+    // The model's items and every kernel's entry points in one module: one
+    // parse and one validation for all of them (the module comes first, so
+    // an error in it is the one naga reports, under the model's tokens). Each kernel ships its
     // own shader (the items it needs, the bindings, its entry points and
     // helpers: the same text, piece for piece), so a pipeline compiles only
     // what its function uses.
@@ -131,7 +128,7 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     let mut all = wgsl.clone();
     all.push_str(&bindings);
     let helpers = std::cell::RefCell::new(Vec::new());
-    let mut kernel_spans = Vec::new();
+    let mut kernel_spans = spans.clone();
     let mut kernels = Vec::new();
     for (fi, f) in model.fns.iter().enumerate() {
         let first_helper = helpers.borrow().len();
@@ -653,6 +650,7 @@ fn kernel(
     let main = module_names.name(&format!("kernel_{}", f.wgsl_name));
     let bench = module_names.name(&format!("kernel_bench_{}", f.wgsl_name));
     let bench_empty = module_names.name(&format!("kernel_bench_empty_{}", f.wgsl_name));
+    let call = module_names.name(&format!("kernel_call_{}", f.wgsl_name));
     // Locals: never the name of a module-scope item they could shadow.
     let mut fresh = module_names.clone();
     let (input, output, count) = (&io.input, &io.output, &io.count);
@@ -663,16 +661,16 @@ fn kernel(
     let result = fresh.name("result");
     let words_in: usize = f.params.iter().map(|p| words(&p.ty, layouts)).sum();
     let words_out = words(&f.ret, layouts);
+    let ret_ty = back::wgsl_ty(&f.ret, model);
+    // The arguments of one tuple, read from the words at `base_in`, and the
+    // call: one function that the evaluation entry and the benchmark entry
+    // share. Slice parameters are the model's storage bindings: the call
+    // does not pass them (the callee reads its bindings).
     shader.push_str(&format!(
-        "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
-         @compute @workgroup_size(64)\n\
-         fn {main}(@builtin(global_invocation_id) {id}: vec3<u32>) {{\n    \
-         let {i} = {id}.x;\n    if {i} >= {count}.x {{\n        return;\n    }}\n    \
-         let {base_in} = {i} * {words_in}u;\n",
+        "\n// Reads one argument tuple of `{name}` ({words_in} word(s) from `{base_in}`) and calls it.\n\
+         fn {call}({base_in}: u32) -> {ret_ty} {{\n",
         name = f.name
     ));
-    let mut off = 0;
-    let mut args = Vec::new();
     let src = Place {
         model,
         layouts,
@@ -682,14 +680,9 @@ fn kernel(
         helpers,
         xor: None,
     };
-    // Slice parameters are the model's storage bindings: the call does not
-    // pass them (the callee reads its bindings), the words hold the rest.
-    let vparams: Vec<&crate::ir::Param> = f
-        .params
-        .iter()
-        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
-        .collect();
-    for p in &vparams {
+    let mut off = 0;
+    let mut args = Vec::new();
+    for p in f.params.iter().filter(|p| !matches!(p.ty, Ty::Slice(_))) {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
         let l = src.load(&p.ty, &mut off, false);
         shader.push_str(&format!(
@@ -699,10 +692,18 @@ fn kernel(
         args.push(a);
     }
     shader.push_str(&format!(
-        "    let {result}: {} = {}({});\n    let {base_out} = {i} * {words_out}u;\n",
-        back::wgsl_ty(&f.ret, model),
+        "    return {}({});\n}}\n",
         f.wgsl_name,
         args.join(", ")
+    ));
+    shader.push_str(&format!(
+        "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
+         @compute @workgroup_size(64)\n\
+         fn {main}(@builtin(global_invocation_id) {id}: vec3<u32>) {{\n    \
+         let {i} = {id}.x;\n    if {i} >= {count}.x {{\n        return;\n    }}\n    \
+         let {result}: {ret_ty} = {call}({i} * {words_in}u);\n    \
+         let {base_out} = {i} * {words_out}u;\n",
+        name = f.name
     ));
     let mut off = 0;
     let dst = Place {
@@ -720,16 +721,21 @@ fn kernel(
     // another input (index `(i + r * 7919) % n`, unknown to the compiler),
     // every result word folded into one word written at the end so none can
     // be dropped; the empty entry runs the same loop and folds the argument
-    // words instead of calling the function (differential timing). Two
-    // entries, not a branch: a SIMD implementation may run both sides of a
-    // branch it cannot prove uniform.
-    let (acc, r, j) = (fresh.name("acc"), fresh.name("r"), fresh.name("j"));
+    // words instead of reading them as values and calling the function
+    // (differential timing). Two entries, not a branch: a SIMD
+    // implementation may run both sides of a branch it cannot prove uniform.
+    let (acc, r, j, w) = (
+        fresh.name("acc"),
+        fresh.name("r"),
+        fresh.name("j"),
+        fresh.name("w"),
+    );
     let sink = Place {
         xor: Some(&acc),
         base: base_in.clone(),
         ..src
     };
-    for (entry, call) in [(&bench, true), (&bench_empty, false)] {
+    for (entry, with_call) in [(&bench, true), (&bench_empty, false)] {
         shader.push_str(&format!(
             "\n// Benchmark entry of `{name}`{}: repeated evaluations, folded (see lighting_core::report).\n\
              @compute @workgroup_size(64)\n\
@@ -739,31 +745,22 @@ fn kernel(
              for (var {r}: u32 = 0u; {r} < {count}.y; {r} = {r} + 1u) {{\n    \
              let {j} = ({i} + {r} * 7919u) % {count}.x;\n    \
              let {base_in} = {j} * {words_in}u;\n",
-            if call { "" } else { ", without the call" },
+            if with_call { "" } else { ", without the call" },
             name = f.name
         ));
-        let mut off = 0;
-        let mut folded = String::new();
-        for (p, a) in vparams.iter().zip(&args) {
-            let l = src.load(&p.ty, &mut off, false);
+        if with_call {
             shader.push_str(&format!(
-                "    let {a}: {} = {l};\n",
-                back::wgsl_ty(&p.ty, model)
+                "    let {result}: {ret_ty} = {call}({base_in});\n"
             ));
-            if !call {
-                sink.store(&p.ty, a, &mut 0, false, &mut folded);
-            }
-        }
-        if call {
-            shader.push_str(&format!(
-                "    let {result}: {} = {}({});\n",
-                back::wgsl_ty(&f.ret, model),
-                f.wgsl_name,
-                args.join(", ")
-            ));
+            let mut folded = String::new();
             sink.store(&f.ret, &result, &mut 0, false, &mut folded);
+            shader.push_str(&folded);
+        } else {
+            shader.push_str(&format!(
+                "    for (var {w}: u32 = 0u; {w} < {words_in}u; {w} = {w} + 1u) {{\n        \
+                 {acc} = {acc} ^ {input}[{base_in} + {w}];\n    }}\n"
+            ));
         }
-        shader.push_str(&folded);
         shader.push_str(&format!(
             "    }}\n    {output}[{i} * {words_out}u] = {acc};\n}}\n"
         ));
@@ -897,7 +894,18 @@ fn emit(
                     .unwrap_or_else(|| quote!(pub(super)));
                 kernel_tokens(&g.model, k, &mod_name, vis)
             });
-            (quote!(#wgsl), table, quote!(#(#kernels)*))
+            let (kernels, words): (Vec<TokenStream>, Vec<TokenStream>) = kernels.unzip();
+            // The shaders read exactly the words the Rust side writes: one
+            // assertion for the whole model (one constant to evaluate).
+            let check = (!words.is_empty()).then(|| {
+                quote! {
+                    const _: () = ::core::assert!(
+                        #(#words)&&*,
+                        "kernel words differ from the argument and result types' words"
+                    );
+                }
+            });
+            (quote!(#wgsl), table, quote!(#(#kernels)* #check))
         }
         None => (
             quote!(""),
@@ -1368,7 +1376,14 @@ fn kernel_vis(v: &syn::Visibility) -> TokenStream {
     }
 }
 
-fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) -> TokenStream {
+/// A kernel's descriptor and glue, and the condition that its word counts
+/// are its types' (asserted once for all kernels of the model).
+fn kernel_tokens(
+    model: &Model,
+    k: &KernelInfo,
+    module: &str,
+    vis: TokenStream,
+) -> (TokenStream, TokenStream) {
     let f = &model.fns[k.func];
     let name = names::rust_ident(&f.name, Span::call_site());
     let cpu = format_ident!("__cpu_{}", f.name);
@@ -1437,11 +1452,15 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
     } = k.ops;
     let doc = format!("Kernel descriptor of `{module}::{fname}`.");
     let sp = f.name_sp.start;
+    let words_cond = quote! {
+        (<#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
+            && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo)
+    };
     if !slice_tys.is_empty() {
         let doc = format!(
             "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
         );
-        return quote_spanned! {sp=>
+        let tokens = quote_spanned! {sp=>
             #[doc = #doc]
             #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
                 info: ::lighting_core::KernelInfo {
@@ -1462,11 +1481,6 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
                 reference: #reference,
                 bound: #bound,
             };
-            const _: () = ::core::assert!(
-                <#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
-                    && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo,
-                "kernel words differ from the argument and result types' words"
-            );
             #[allow(non_snake_case, unused_variables)]
             #[inline]
             fn #cpu(s: &#slices_ty, a: #args_ty) -> #ret_ty {
@@ -1489,9 +1503,10 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
                 super::__bound::#name(#(#call_args),*)
             }
         };
+        return (tokens, words_cond);
     }
     let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
-    quote_spanned! {sp=>
+    let tokens = quote_spanned! {sp=>
         #[doc = #doc]
         #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
             name: #fname,
@@ -1509,12 +1524,6 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
             reference: #reference,
             bound: #bound,
         };
-        // The shader reads exactly the words the Rust side writes.
-        const _: () = ::core::assert!(
-            <#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
-                && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo,
-            "kernel words differ from the argument and result types' words"
-        );
         // `#[inline]`: compiled where a kernel is used, not in every crate
         // that defines a model (the twins they call are `#[inline]` too).
         #[allow(non_snake_case, unused_variables)]
@@ -1532,7 +1541,8 @@ fn kernel_tokens(model: &Model, k: &KernelInfo, module: &str, vis: TokenStream) 
         fn #bound(a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
             super::__bound::#name(#(a.#idx),*)
         }
-    }
+    };
+    (tokens, words_cond)
 }
 
 #[cfg(test)]

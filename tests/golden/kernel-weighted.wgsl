@@ -37,6 +37,13 @@ fn weighted(p: vec3<f32>, n: vec3<f32>) -> vec3<f32> {
 @group(0) @binding(1) var<storage, read_write> kernel_out: array<u32>;
 @group(0) @binding(2) var<uniform> kernel_count: vec4<u32>;
 
+// Reads one argument tuple of `weighted` (6 word(s) from `base_in`) and calls it.
+fn kernel_call_weighted(base_in: u32) -> vec3<f32> {
+    let arg_p: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u]));
+    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
+    return weighted(arg_p, arg_n);
+}
+
 // Evaluates `weighted` once per invocation: 6 argument word(s) in, 3 result word(s) out.
 @compute @workgroup_size(64)
 fn kernel_weighted(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -44,10 +51,7 @@ fn kernel_weighted(@builtin(global_invocation_id) id: vec3<u32>) {
     if i >= kernel_count.x {
         return;
     }
-    let base_in = i * 6u;
-    let arg_p: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u]));
-    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
-    let result: vec3<f32> = weighted(arg_p, arg_n);
+    let result: vec3<f32> = kernel_call_weighted(i * 6u);
     let base_out = i * 3u;
     kernel_out[base_out + 0u] = bitcast<u32>(result.x);
     kernel_out[base_out + 1u] = bitcast<u32>(result.y);
@@ -65,9 +69,7 @@ fn kernel_bench_weighted(@builtin(global_invocation_id) id: vec3<u32>) {
     for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
     let j = (i + r * 7919u) % kernel_count.x;
     let base_in = j * 6u;
-    let arg_p: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u]));
-    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
-    let result: vec3<f32> = weighted(arg_p, arg_n);
+    let result: vec3<f32> = kernel_call_weighted(base_in);
     acc = acc ^ bitcast<u32>(result.x);
     acc = acc ^ bitcast<u32>(result.y);
     acc = acc ^ bitcast<u32>(result.z);
@@ -86,14 +88,9 @@ fn kernel_bench_empty_weighted(@builtin(global_invocation_id) id: vec3<u32>) {
     for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
     let j = (i + r * 7919u) % kernel_count.x;
     let base_in = j * 6u;
-    let arg_p: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u]));
-    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
-    acc = acc ^ bitcast<u32>(arg_p.x);
-    acc = acc ^ bitcast<u32>(arg_p.y);
-    acc = acc ^ bitcast<u32>(arg_p.z);
-    acc = acc ^ bitcast<u32>(arg_n.x);
-    acc = acc ^ bitcast<u32>(arg_n.y);
-    acc = acc ^ bitcast<u32>(arg_n.z);
+    for (var w: u32 = 0u; w < 6u; w = w + 1u) {
+        acc = acc ^ kernel_in[base_in + w];
+    }
     }
     kernel_out[i * 3u] = acc;
 }
