@@ -882,7 +882,7 @@ impl GpuContext {
     /// and returns `items * words_out` words. Splits the batch into chunks
     /// that fit the device's dispatch and binding limits. `entry` names the
     /// shader's `@compute` entry point; its bindings are those of
-    /// [`Kernel::kernel_wgsl`].
+    /// [`crate::Kernel::kernel_wgsl`].
     #[allow(clippy::too_many_arguments)]
     pub fn run_words(
         &self,

@@ -1,6 +1,7 @@
 //! Error against cost as pictures (feature `plots`): per family, one panel
 //! per domain and side (CPU, GPU), mean bits of error against nanoseconds
-//! per evaluation, each variant labelled, the Pareto front drawn.
+//! per evaluation, each variant labelled, the Pareto front drawn, and a
+//! legend saying what the colours mean.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -105,14 +106,41 @@ where
         front.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
             .draw_series(LineSeries::new(front, RED.stroke_width(2)))
-            .map_err(e)?;
+            .map_err(e)?
+            .label("Pareto front")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED.stroke_width(2)));
+        for (on_front, colour, label) in [
+            (
+                true,
+                RED,
+                "on the front: no variant is cheaper and more accurate",
+            ),
+            (
+                false,
+                BLUE,
+                "off it: another variant is cheaper and more accurate",
+            ),
+        ] {
+            let series = chart
+                .draw_series(pts.iter().filter(|p| p.3 == on_front).map(|p| {
+                    EmptyElement::at((p.0, p.1))
+                        + Circle::new((0, 0), 4, colour.filled())
+                        + Text::new(p.2.to_string(), (6, -6), ("sans-serif", 11))
+                }))
+                .map_err(e)?;
+            if pts.iter().any(|p| p.3 == on_front) {
+                series
+                    .label(label)
+                    .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.filled()));
+            }
+        }
         chart
-            .draw_series(pts.iter().map(|p| {
-                let colour = if p.3 { RED } else { BLUE };
-                EmptyElement::at((p.0, p.1))
-                    + Circle::new((0, 0), 4, colour.filled())
-                    + Text::new(p.2.to_string(), (6, -6), ("sans-serif", 11))
-            }))
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.4))
+            .label_font(("sans-serif", 11))
+            .draw()
             .map_err(e)?;
     }
     area.present().map_err(e)?;
