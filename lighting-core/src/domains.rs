@@ -22,7 +22,7 @@
 use glam::Vec3;
 
 use crate::light::{DirectionalLight, Material, PointLight, SpotLight};
-use crate::lights::{SmoothCone, SpotCone, OGRE_PRESETS};
+use crate::model::lights::{SmoothCone, SpotCone, OGRE_PRESETS};
 
 /// Which inputs to draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -45,7 +45,6 @@ mod compose;
 pub mod domains;
 pub mod gpu;
 mod items;
-mod lights;
 mod model;
 #[cfg(feature = "naga_oil")]
 pub mod naga_oil;
@@ -56,7 +55,7 @@ pub mod scene;
 pub mod slices;
 mod value;
 
-pub use lights::{
+pub use model::lights::{
     ogre, ogre_preset_for_range, shade, Attenuation, Fragment, LightError, Lights, OgrePreset,
     ShadeArgs, SmoothCone, SpotCone, OGRE_PRESETS,
 };

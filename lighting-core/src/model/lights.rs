@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 
-use crate::model::light::{self, DirectionalLight, Material, PointLight, SpotLight};
+use crate::model::formulas::light::{self, DirectionalLight, Material, PointLight, SpotLight};
 
 /// Why a light could not be built. Names the parameter and the reason.
 #[derive(Clone, Debug, PartialEq)]
