@@ -39,16 +39,15 @@ pub use wgpu;
 
 #[cfg(feature = "backends")]
 pub mod backends;
-pub mod bound;
 pub mod buffers;
+mod check;
+pub use check::{bound, domains, parity};
 mod compose;
-pub mod domains;
 pub mod gpu;
 mod items;
 mod model;
 #[cfg(feature = "naga_oil")]
 pub mod naga_oil;
-pub mod parity;
 pub mod report;
 pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
