@@ -54,11 +54,11 @@ pub mod scene;
 pub mod slices;
 mod value;
 
+pub use model::light;
 pub use model::lights::{
     ogre, ogre_preset_for_range, shade, Attenuation, Fragment, LightError, Lights, OgrePreset,
     ShadeArgs, SmoothCone, SpotCone, OGRE_PRESETS,
 };
-pub use model::light;
 
 pub use items::{select, Item, ItemKind, Kernel, KernelInfo, KernelRef, OpCounts, SelectError};
 pub use slices::{GpuSlices, SliceElem, SliceKernel, WithSlices};

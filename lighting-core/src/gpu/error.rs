@@ -1,0 +1,158 @@
+//! What went wrong on the GPU side, as a typed error.
+
+/// What went wrong on the GPU side. Never a panic.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum GpuError {
+    /// No adapter matched; lists the adapters that exist.
+    NoAdapter {
+        wanted: Option<String>,
+        available: Vec<String>,
+    },
+    /// The adapter refused to open a device.
+    RequestDevice(String),
+    /// wgpu rejected a kernel's shader or pipeline.
+    Shader { kernel: String, message: String },
+    /// One argument tuple or one result is larger than a storage binding.
+    BatchTooLarge {
+        kernel: String,
+        words_per_item: usize,
+        max_words: u64,
+    },
+    /// More argument tuples than a `u32` count can address.
+    TooManyItems { kernel: String, items: usize },
+    /// The device was lost.
+    DeviceLost(String),
+    /// Submitting, waiting or reading back failed.
+    Readback(String),
+    /// [`GpuContext::run_words`] was given a different number of input
+    /// words than `items * words_in`.
+    InputMismatch {
+        kernel: String,
+        expected: usize,
+        got: usize,
+    },
+    /// [`GpuOptions`] that no kernel could run under.
+    InvalidOptions(String),
+    /// A device passed to [`GpuContext::from_wgpu`] lacks a limit or
+    /// capability the kernels need.
+    Unsuitable { limit: String, have: u64, need: u64 },
+    /// The CPU function panicked (for example on integer overflow in a
+    /// debug build) while a parity check evaluated it.
+    CpuPanicked {
+        kernel: String,
+        input: String,
+        message: String,
+    },
+    /// A slice given to a [`crate::SliceKernel`] is empty: WebGPU binds
+    /// no empty buffer, and a runtime-sized array holds at least one
+    /// element.
+    EmptySlice { kernel: String, binding: u32 },
+    /// A slice is larger than a storage binding holds on this device.
+    SliceTooLarge {
+        kernel: String,
+        binding: u32,
+        bytes: u64,
+        max_bytes: u64,
+    },
+    /// A kernel returned a different number of words than it declares.
+    ShapeMismatch {
+        kernel: String,
+        expected: usize,
+        got: usize,
+    },
+}
+
+impl std::fmt::Display for GpuError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GpuError::NoAdapter { wanted, available } => {
+                match wanted {
+                    Some(w) => write!(f, "no GPU adapter named like `{w}`")?,
+                    None => write!(f, "no GPU adapter found")?,
+                }
+                if available.is_empty() {
+                    write!(
+                        f,
+                        "; no adapter exists at all (install a Vulkan driver, e.g. Mesa's \
+                         `mesa-vulkan-drivers` for the software rasteriser lavapipe)"
+                    )
+                } else {
+                    write!(f, "; available: {}", available.join(", "))
+                }
+            }
+            GpuError::RequestDevice(m) => write!(f, "the adapter could not open a device: {m}"),
+            GpuError::Shader { kernel, message } => {
+                write!(
+                    f,
+                    "the GPU rejected the shader of kernel `{kernel}`: {message}"
+                )
+            }
+            GpuError::BatchTooLarge {
+                kernel,
+                words_per_item,
+                max_words,
+            } => write!(
+                f,
+                "kernel `{kernel}` needs {words_per_item} words per item, more than a storage \
+                 binding holds on this device ({max_words} words)"
+            ),
+            GpuError::TooManyItems { kernel, items } => write!(
+                f,
+                "kernel `{kernel}` got {items} argument tuples; at most {} fit in one call",
+                u32::MAX
+            ),
+            GpuError::DeviceLost(m) => write!(f, "the GPU device was lost: {m}"),
+            GpuError::InvalidOptions(m) => write!(f, "invalid GPU options: {m}"),
+            GpuError::Unsuitable { limit, have, need } => write!(
+                f,
+                "the device cannot run light-model kernels: {limit} is {have}, they need {need}"
+            ),
+            GpuError::CpuPanicked {
+                kernel,
+                input,
+                message,
+            } => write!(
+                f,
+                "the CPU function of `{kernel}` panicked at input {input}: {message}"
+            ),
+            GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
+            GpuError::EmptySlice { kernel, binding } => write!(
+                f,
+                "kernel `{kernel}` was given an empty slice for binding {binding} of group {}: \
+                 a storage binding holds at least one element (WebGPU binds no empty buffer); \
+                 handle the empty case on the CPU",
+                crate::slices::BINDING_GROUP
+            ),
+            GpuError::SliceTooLarge {
+                kernel,
+                binding,
+                bytes,
+                max_bytes,
+            } => write!(
+                f,
+                "kernel `{kernel}` was given {bytes} bytes for binding {binding} of group {}, more \
+                 than a storage binding holds on this device ({max_bytes} bytes)",
+                crate::slices::BINDING_GROUP
+            ),
+            GpuError::InputMismatch {
+                kernel,
+                expected,
+                got,
+            } => write!(
+                f,
+                "kernel `{kernel}` was given {got} input words, expected {expected} \
+                 (items times words per item)"
+            ),
+            GpuError::ShapeMismatch {
+                kernel,
+                expected,
+                got,
+            } => write!(
+                f,
+                "kernel `{kernel}` returned {got} words, expected {expected}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for GpuError {}

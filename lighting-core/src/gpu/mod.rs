@@ -1,0 +1,18 @@
+//! Evaluating light-model functions on a real GPU through wgpu.
+//!
+//! [`GpuContext::new`] opens a headless device on whatever adapter exists
+//! (the standard wgpu variables `WGPU_BACKEND`, `WGPU_ADAPTER_NAME` and
+//! `WGPU_POWER_PREF` choose one). On machines without a GPU that is Mesa's
+//! software Vulkan driver, lavapipe (`llvmpipe`): a real Vulkan
+//! implementation, not a mock. [`GpuContext::eval`] runs a kernel descriptor
+//! (emitted by `#[light_model]` for every function) over a batch of argument
+//! tuples: arguments go through a storage buffer, never constants, so naga
+//! cannot fold them on the CPU.
+mod context;
+mod error;
+mod timing;
+
+pub use context::*;
+pub use error::GpuError;
+pub(crate) use timing::Timestamps;
+pub use timing::{timestamp_ms, GpuTiming};

@@ -1,0 +1,146 @@
+//! How a context times a dispatch or a render pass: timestamp queries
+//! where the device has them, wall time otherwise.
+
+use super::{GpuContext, GpuError};
+
+/// How a context times a dispatch ([`GpuContext::timing`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GpuTiming {
+    /// Timestamp queries written at the start and end of the compute pass;
+    /// `period_ns` is the length of one tick.
+    Timestamps { period_ns: f32 },
+    /// Wall time from submission to completion (the device has no
+    /// `TIMESTAMP_QUERY`): it includes the submission's own overhead, which
+    /// differential timing subtracts.
+    WallClock,
+}
+
+impl GpuTiming {
+    /// The method in words, for reports.
+    pub fn describe(&self) -> &'static str {
+        match self {
+            GpuTiming::Timestamps { .. } => {
+                "timestamp queries at the start and end of the compute pass"
+            }
+            GpuTiming::WallClock => {
+                "wall time from submission to completion (the device has no timestamp queries)"
+            }
+        }
+    }
+}
+
+/// Milliseconds between two raw timestamps of `period_ns` nanoseconds a
+/// tick; a counter that went backwards (a reset between the two) is `None`.
+///
+/// ```
+/// use lighting_core::gpu::timestamp_ms;
+/// assert_eq!(timestamp_ms(1_000_000, 3_000_000, 1.0), Some(2.0));
+/// assert_eq!(timestamp_ms(0, 1_000, 0.5), Some(0.0005));
+/// assert_eq!(timestamp_ms(5, 4, 1.0), None);
+/// ```
+pub fn timestamp_ms(start: u64, end: u64, period_ns: f32) -> Option<f64> {
+    (end >= start).then(|| (end - start) as f64 * period_ns as f64 / 1e6)
+}
+
+/// The two timestamps of a timed pass (a benchmark's compute pass, a scene's
+/// render pass): the query set, the buffer it resolves into, the buffer read
+/// back, and the length of a tick.
+pub(crate) struct Timestamps {
+    period_ns: f32,
+    set: wgpu::QuerySet,
+    resolved: wgpu::Buffer,
+    readback: wgpu::Buffer,
+}
+
+impl Timestamps {
+    /// Timestamps for a pass on `ctx`'s device, where it has them
+    /// ([`GpuContext::timing`]).
+    pub(crate) fn of(ctx: &GpuContext) -> Option<Timestamps> {
+        match ctx.timing() {
+            GpuTiming::Timestamps { period_ns } => Some(Timestamps::new(ctx.device(), period_ns)),
+            GpuTiming::WallClock => None,
+        }
+    }
+
+    fn new(device: &wgpu::Device, period_ns: f32) -> Timestamps {
+        let buffer = |label, usage| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: 16,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        Timestamps {
+            period_ns,
+            set: device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("benchmark timestamps"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolved: buffer(
+                "benchmark timestamps, resolved",
+                wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+            ),
+            readback: buffer(
+                "benchmark timestamps, read back",
+                wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            ),
+        }
+    }
+
+    pub(crate) fn writes(&self) -> wgpu::ComputePassTimestampWrites<'_> {
+        wgpu::ComputePassTimestampWrites {
+            query_set: &self.set,
+            beginning_of_pass_write_index: Some(0),
+            end_of_pass_write_index: Some(1),
+        }
+    }
+
+    pub(crate) fn render_writes(&self) -> wgpu::RenderPassTimestampWrites<'_> {
+        wgpu::RenderPassTimestampWrites {
+            query_set: &self.set,
+            beginning_of_pass_write_index: Some(0),
+            end_of_pass_write_index: Some(1),
+        }
+    }
+
+    pub(crate) fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.resolve_query_set(&self.set, 0..2, &self.resolved, 0);
+        encoder.copy_buffer_to_buffer(&self.resolved, 0, &self.readback, 0, 16);
+    }
+
+    /// The pass's milliseconds, after the submission that resolved the
+    /// stamps completed; `wall`, the submission's wall time, if the counter
+    /// was reset between the two stamps (it only adds time).
+    pub(crate) fn ms(&self, device: &wgpu::Device, wall: f64) -> Result<f64, GpuError> {
+        let (a, b) = self.read(device)?;
+        Ok(timestamp_ms(a, b, self.period_ns).unwrap_or(wall))
+    }
+
+    /// The two raw timestamps, after the submission that resolved them completed.
+    fn read(&self, device: &wgpu::Device) -> Result<(u64, u64), GpuError> {
+        let (tx, rx) = std::sync::mpsc::channel();
+        self.readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = tx.send(r);
+            });
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let stamps = {
+            let view = self
+                .readback
+                .get_mapped_range(..)
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
+            let words: &[u64] = bytemuck::cast_slice(&view);
+            (words[0], words[1])
+        };
+        self.readback.unmap();
+        Ok(stamps)
+    }
+}
