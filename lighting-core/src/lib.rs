@@ -38,8 +38,8 @@ pub use lighting_macros::light_model;
 pub use wgpu;
 
 #[cfg(feature = "backends")]
-pub mod backends;
-pub mod buffers;
+pub use gpu::backends;
+pub use gpu::buffers;
 mod check;
 pub use check::{bound, domains, parity};
 mod compose;
@@ -51,8 +51,8 @@ pub mod naga_oil;
 pub mod report;
 pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
-pub mod slices;
-mod value;
+pub use gpu::slices;
+pub(crate) use gpu::value;
 
 pub use model::light;
 pub use model::lights::{

@@ -8,9 +8,14 @@
 //! (emitted by `#[light_model]` for every function) over a batch of argument
 //! tuples: arguments go through a storage buffer, never constants, so naga
 //! cannot fold them on the CPU.
+#[cfg(feature = "backends")]
+pub mod backends;
+pub mod buffers;
 mod context;
 mod error;
+pub mod slices;
 mod timing;
+pub(crate) mod value;
 
 pub use context::*;
 pub use error::GpuError;
