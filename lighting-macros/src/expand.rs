@@ -651,6 +651,7 @@ fn kernel(
     let bench = module_names.name(&format!("kernel_bench_{}", f.wgsl_name));
     let bench_empty = module_names.name(&format!("kernel_bench_empty_{}", f.wgsl_name));
     let call = module_names.name(&format!("kernel_call_{}", f.wgsl_name));
+    let fold = module_names.name(&format!("kernel_fold_{}", f.wgsl_name));
     // Locals: never the name of a module-scope item they could shadow.
     let mut fresh = module_names.clone();
     let (input, output, count) = (&io.input, &io.output, &io.count);
@@ -696,6 +697,36 @@ fn kernel(
         f.wgsl_name,
         args.join(", ")
     ));
+    // The same reads without the call, their words folded: what the empty
+    // benchmark entry does in place of the call (the same loads, as values).
+    let acc = fresh.name("acc");
+    shader.push_str(&format!(
+        "\n// Reads one argument tuple of `{name}` as `{call}` does, and folds its words.\n\
+         fn {fold}({base_in}: u32) -> u32 {{\n    var {acc}: u32 = 0u;\n",
+        name = f.name
+    ));
+    let sink = Place {
+        xor: Some(&acc),
+        base: base_in.clone(),
+        ..src
+    };
+    let mut off = 0;
+    let mut folded = String::new();
+    for (p, a) in f
+        .params
+        .iter()
+        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
+        .zip(&args)
+    {
+        let l = src.load(&p.ty, &mut off, false);
+        folded.push_str(&format!(
+            "    let {a}: {} = {l};\n",
+            back::wgsl_ty(&p.ty, model)
+        ));
+        sink.store(&p.ty, a, &mut 0, false, &mut folded);
+    }
+    shader.push_str(&folded);
+    shader.push_str(&format!("    return {acc};\n}}\n"));
     shader.push_str(&format!(
         "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
          @compute @workgroup_size(64)\n\
@@ -724,17 +755,7 @@ fn kernel(
     // words instead of reading them as values and calling the function
     // (differential timing). Two entries, not a branch: a SIMD
     // implementation may run both sides of a branch it cannot prove uniform.
-    let (acc, r, j, w) = (
-        fresh.name("acc"),
-        fresh.name("r"),
-        fresh.name("j"),
-        fresh.name("w"),
-    );
-    let sink = Place {
-        xor: Some(&acc),
-        base: base_in.clone(),
-        ..src
-    };
+    let (r, j) = (fresh.name("r"), fresh.name("j"));
     for (entry, with_call) in [(&bench, true), (&bench_empty, false)] {
         shader.push_str(&format!(
             "\n// Benchmark entry of `{name}`{}: repeated evaluations, folded (see lighting_core::report).\n\
@@ -756,10 +777,7 @@ fn kernel(
             sink.store(&f.ret, &result, &mut 0, false, &mut folded);
             shader.push_str(&folded);
         } else {
-            shader.push_str(&format!(
-                "    for (var {w}: u32 = 0u; {w} < {words_in}u; {w} = {w} + 1u) {{\n        \
-                 {acc} = {acc} ^ {input}[{base_in} + {w}];\n    }}\n"
-            ));
+            shader.push_str(&format!("    {acc} = {acc} ^ {fold}({base_in});\n"));
         }
         shader.push_str(&format!(
             "    }}\n    {output}[{i} * {words_out}u] = {acc};\n}}\n"

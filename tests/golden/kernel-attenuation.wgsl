@@ -19,6 +19,20 @@ fn kernel_call_attenuation(base_in: u32) -> f32 {
     return attenuation(arg_distance_, arg_constant, arg_linear, arg_quadratic);
 }
 
+// Reads one argument tuple of `attenuation` as `kernel_call_attenuation` does, and folds its words.
+fn kernel_fold_attenuation(base_in: u32) -> u32 {
+    var acc: u32 = 0u;
+    let arg_distance_: f32 = bitcast<f32>(kernel_in[base_in + 0u]);
+    acc = acc ^ bitcast<u32>(arg_distance_);
+    let arg_constant: f32 = bitcast<f32>(kernel_in[base_in + 1u]);
+    acc = acc ^ bitcast<u32>(arg_constant);
+    let arg_linear: f32 = bitcast<f32>(kernel_in[base_in + 2u]);
+    acc = acc ^ bitcast<u32>(arg_linear);
+    let arg_quadratic: f32 = bitcast<f32>(kernel_in[base_in + 3u]);
+    acc = acc ^ bitcast<u32>(arg_quadratic);
+    return acc;
+}
+
 // Evaluates `attenuation` once per invocation: 4 argument word(s) in, 1 result word(s) out.
 @compute @workgroup_size(64)
 fn kernel_attenuation(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -59,9 +73,7 @@ fn kernel_bench_empty_attenuation(@builtin(global_invocation_id) id: vec3<u32>) 
     for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
     let j = (i + r * 7919u) % kernel_count.x;
     let base_in = j * 4u;
-    for (var w: u32 = 0u; w < 4u; w = w + 1u) {
-        acc = acc ^ kernel_in[base_in + w];
-    }
+    acc = acc ^ kernel_fold_attenuation(base_in);
     }
     kernel_out[i * 1u] = acc;
 }

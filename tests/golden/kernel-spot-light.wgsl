@@ -160,6 +160,46 @@ fn kernel_call_spot_light(base_in: u32) -> vec3<f32> {
     return spot_light(arg_light, arg_material, arg_frag_pos, arg_normal, arg_eye_pos);
 }
 
+// Reads one argument tuple of `spot_light` as `kernel_call_spot_light` does, and folds its words.
+fn kernel_fold_spot_light(base_in: u32) -> u32 {
+    var acc: u32 = 0u;
+    let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]));
+    acc = acc ^ bitcast<u32>(arg_light.point.colour.x);
+    acc = acc ^ bitcast<u32>(arg_light.point.colour.y);
+    acc = acc ^ bitcast<u32>(arg_light.point.colour.z);
+    acc = acc ^ bitcast<u32>(arg_light.point.ambient_intensity);
+    acc = acc ^ bitcast<u32>(arg_light.point.position.x);
+    acc = acc ^ bitcast<u32>(arg_light.point.position.y);
+    acc = acc ^ bitcast<u32>(arg_light.point.position.z);
+    acc = acc ^ bitcast<u32>(arg_light.point.diffuse_intensity);
+    acc = acc ^ bitcast<u32>(arg_light.point.constant);
+    acc = acc ^ bitcast<u32>(arg_light.point.linear);
+    acc = acc ^ bitcast<u32>(arg_light.point.quadratic);
+    acc = acc ^ arg_light.point.clamp_to_one;
+    acc = acc ^ bitcast<u32>(arg_light.direction.x);
+    acc = acc ^ bitcast<u32>(arg_light.direction.y);
+    acc = acc ^ bitcast<u32>(arg_light.direction.z);
+    acc = acc ^ bitcast<u32>(arg_light.cos_cutoff);
+    acc = acc ^ bitcast<u32>(arg_light.one_minus_cos_cutoff);
+    acc = acc ^ bitcast<u32>(arg_light.fade_scale);
+    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]));
+    acc = acc ^ bitcast<u32>(arg_material.specular_intensity);
+    acc = acc ^ bitcast<u32>(arg_material.shininess);
+    let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]), bitcast<f32>(kernel_in[base_in + 26u]));
+    acc = acc ^ bitcast<u32>(arg_frag_pos.x);
+    acc = acc ^ bitcast<u32>(arg_frag_pos.y);
+    acc = acc ^ bitcast<u32>(arg_frag_pos.z);
+    let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]), bitcast<f32>(kernel_in[base_in + 29u]));
+    acc = acc ^ bitcast<u32>(arg_normal.x);
+    acc = acc ^ bitcast<u32>(arg_normal.y);
+    acc = acc ^ bitcast<u32>(arg_normal.z);
+    let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 30u]), bitcast<f32>(kernel_in[base_in + 31u]), bitcast<f32>(kernel_in[base_in + 32u]));
+    acc = acc ^ bitcast<u32>(arg_eye_pos.x);
+    acc = acc ^ bitcast<u32>(arg_eye_pos.y);
+    acc = acc ^ bitcast<u32>(arg_eye_pos.z);
+    return acc;
+}
+
 // Evaluates `spot_light` once per invocation: 33 argument word(s) in, 3 result word(s) out.
 @compute @workgroup_size(64)
 fn kernel_spot_light(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -204,9 +244,7 @@ fn kernel_bench_empty_spot_light(@builtin(global_invocation_id) id: vec3<u32>) {
     for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
     let j = (i + r * 7919u) % kernel_count.x;
     let base_in = j * 33u;
-    for (var w: u32 = 0u; w < 33u; w = w + 1u) {
-        acc = acc ^ kernel_in[base_in + w];
-    }
+    acc = acc ^ kernel_fold_spot_light(base_in);
     }
     kernel_out[i * 3u] = acc;
 }

@@ -44,6 +44,20 @@ fn kernel_call_weighted(base_in: u32) -> vec3<f32> {
     return weighted(arg_p, arg_n);
 }
 
+// Reads one argument tuple of `weighted` as `kernel_call_weighted` does, and folds its words.
+fn kernel_fold_weighted(base_in: u32) -> u32 {
+    var acc: u32 = 0u;
+    let arg_p: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u]));
+    acc = acc ^ bitcast<u32>(arg_p.x);
+    acc = acc ^ bitcast<u32>(arg_p.y);
+    acc = acc ^ bitcast<u32>(arg_p.z);
+    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
+    acc = acc ^ bitcast<u32>(arg_n.x);
+    acc = acc ^ bitcast<u32>(arg_n.y);
+    acc = acc ^ bitcast<u32>(arg_n.z);
+    return acc;
+}
+
 // Evaluates `weighted` once per invocation: 6 argument word(s) in, 3 result word(s) out.
 @compute @workgroup_size(64)
 fn kernel_weighted(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -88,9 +102,7 @@ fn kernel_bench_empty_weighted(@builtin(global_invocation_id) id: vec3<u32>) {
     for (var r: u32 = 0u; r < kernel_count.y; r = r + 1u) {
     let j = (i + r * 7919u) % kernel_count.x;
     let base_in = j * 6u;
-    for (var w: u32 = 0u; w < 6u; w = w + 1u) {
-        acc = acc ^ kernel_in[base_in + w];
-    }
+    acc = acc ^ kernel_fold_weighted(base_in);
     }
     kernel_out[i * 3u] = acc;
 }

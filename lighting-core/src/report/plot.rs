@@ -60,13 +60,48 @@ where
             domains.push(&r.domain);
         }
     }
-    let (title, body) = area.split_vertically(36);
-    title
+    let (title, body) = area.split_vertically(58);
+    let title = title
         .titled(
             &format!("{family}: error (mean bits) against cost (ns per evaluation)"),
             ("sans-serif", 22),
         )
         .map_err(e)?;
+    // One legend for every panel, under the title, where it hides no point.
+    let font = ("sans-serif", 12).into_font();
+    let y = 10;
+    let mut x = 20;
+    title
+        .draw(&PathElement::new(
+            vec![(x, y), (x + 18, y)],
+            RED.stroke_width(2),
+        ))
+        .map_err(e)?;
+    x += 24;
+    title
+        .draw(&Text::new("Pareto front", (x, y - 7), font.clone()))
+        .map_err(e)?;
+    x += 100;
+    for (colour, label, width) in [
+        (
+            RED,
+            "on the front: no variant is cheaper and more accurate",
+            330,
+        ),
+        (
+            BLUE,
+            "off it: another variant is cheaper and more accurate",
+            0,
+        ),
+    ] {
+        title
+            .draw(&Circle::new((x + 5, y), 4, colour.filled()))
+            .map_err(e)?;
+        title
+            .draw(&Text::new(label, (x + 14, y - 7), font.clone()))
+            .map_err(e)?;
+        x += width;
+    }
     let panels = body.split_evenly((domains.len().max(1), 2));
     for (k, panel) in panels.iter().enumerate() {
         let (d, gpu) = (domains[k / 2], k % 2 == 1);
@@ -106,41 +141,14 @@ where
         front.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
             .draw_series(LineSeries::new(front, RED.stroke_width(2)))
-            .map_err(e)?
-            .label("Pareto front")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED.stroke_width(2)));
-        for (on_front, colour, label) in [
-            (
-                true,
-                RED,
-                "on the front: no variant is cheaper and more accurate",
-            ),
-            (
-                false,
-                BLUE,
-                "off it: another variant is cheaper and more accurate",
-            ),
-        ] {
-            let series = chart
-                .draw_series(pts.iter().filter(|p| p.3 == on_front).map(|p| {
-                    EmptyElement::at((p.0, p.1))
-                        + Circle::new((0, 0), 4, colour.filled())
-                        + Text::new(p.2.to_string(), (6, -6), ("sans-serif", 11))
-                }))
-                .map_err(e)?;
-            if pts.iter().any(|p| p.3 == on_front) {
-                series
-                    .label(label)
-                    .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.filled()));
-            }
-        }
+            .map_err(e)?;
         chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .label_font(("sans-serif", 11))
-            .draw()
+            .draw_series(pts.iter().map(|p| {
+                let colour = if p.3 { RED } else { BLUE };
+                EmptyElement::at((p.0, p.1))
+                    + Circle::new((0, 0), 4, colour.filled())
+                    + Text::new(p.2.to_string(), (6, -6), ("sans-serif", 11))
+            }))
             .map_err(e)?;
     }
     area.present().map_err(e)?;
@@ -166,7 +174,7 @@ pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> 
             .map(|r| &r.domain)
             .collect::<std::collections::BTreeSet<_>>()
             .len();
-        let size = (900, 40 + 260 * domains.max(1) as u32);
+        let size = (900, 62 + 260 * domains.max(1) as u32);
         let stem: String = fam
             .chars()
             .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
