@@ -24,16 +24,16 @@ pub enum GpuError {
     DeviceLost(String),
     /// Submitting, waiting or reading back failed.
     Readback(String),
-    /// [`GpuContext::run_words`] was given a different number of input
+    /// [`GpuContext::run_words`](super::GpuContext::run_words) was given a different number of input
     /// words than `items * words_in`.
     InputMismatch {
         kernel: String,
         expected: usize,
         got: usize,
     },
-    /// [`GpuOptions`] that no kernel could run under.
+    /// [`GpuOptions`](super::GpuOptions) that no kernel could run under.
     InvalidOptions(String),
-    /// A device passed to [`GpuContext::from_wgpu`] lacks a limit or
+    /// A device passed to [`GpuContext::from_wgpu`](super::GpuContext::from_wgpu) lacks a limit or
     /// capability the kernels need.
     Unsuitable { limit: String, have: u64, need: u64 },
     /// The CPU function panicked (for example on integer overflow in a
