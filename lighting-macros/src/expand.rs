@@ -681,17 +681,25 @@ fn kernel(
         helpers,
         xor: None,
     };
+    // The reads, written once and used by both functions below.
+    let vparams: Vec<&crate::ir::Param> = f
+        .params
+        .iter()
+        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
+        .collect();
     let mut off = 0;
     let mut args = Vec::new();
-    for p in f.params.iter().filter(|p| !matches!(p.ty, Ty::Slice(_))) {
+    let mut loads = String::new();
+    for p in &vparams {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
         let l = src.load(&p.ty, &mut off, false);
-        shader.push_str(&format!(
+        loads.push_str(&format!(
             "    let {a}: {} = {l};\n",
             back::wgsl_ty(&p.ty, model)
         ));
         args.push(a);
     }
+    shader.push_str(&loads);
     shader.push_str(&format!(
         "    return {}({});\n}}\n",
         f.wgsl_name,
@@ -705,27 +713,15 @@ fn kernel(
          fn {fold}({base_in}: u32) -> u32 {{\n    var {acc}: u32 = 0u;\n",
         name = f.name
     ));
+    shader.push_str(&loads);
     let sink = Place {
         xor: Some(&acc),
         base: base_in.clone(),
         ..src
     };
-    let mut off = 0;
-    let mut folded = String::new();
-    for (p, a) in f
-        .params
-        .iter()
-        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
-        .zip(&args)
-    {
-        let l = src.load(&p.ty, &mut off, false);
-        folded.push_str(&format!(
-            "    let {a}: {} = {l};\n",
-            back::wgsl_ty(&p.ty, model)
-        ));
-        sink.store(&p.ty, a, &mut 0, false, &mut folded);
+    for (p, a) in vparams.iter().zip(&args) {
+        sink.store(&p.ty, a, &mut 0, false, shader);
     }
-    shader.push_str(&folded);
     shader.push_str(&format!("    return {acc};\n}}\n"));
     shader.push_str(&format!(
         "\n// Evaluates `{name}` once per invocation: {words_in} argument word(s) in, {words_out} result word(s) out.\n\
@@ -1474,90 +1470,76 @@ fn kernel_tokens(
         (<#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
             && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo)
     };
-    if !slice_tys.is_empty() {
-        let doc = format!(
-            "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
-        );
-        let tokens = quote_spanned! {sp=>
-            #[doc = #doc]
-            #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
-                info: ::lighting_core::KernelInfo {
-                    name: #fname,
-                    module: #module,
-                    wgsl_name: #wgsl_name,
-                    items: super::ITEMS,
-                    kernel_wgsl: #kernel_wgsl,
-                    entry: #entry,
-                    bench_entry: #bench_entry,
-                    bench_empty_entry: #bench_empty_entry,
-                    words_in: #wi,
-                    words_out: #wo,
-                    ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },
-                },
-                bindings: &[#(#bindings),*],
-                cpu: #cpu,
-                reference: #reference,
-                bound: #bound,
-            };
-            #[allow(non_snake_case, unused_variables)]
-            #[inline]
-            fn #cpu(s: &#slices_ty, a: #args_ty) -> #ret_ty {
-                super::#name(#(#call_args),*)
-            }
-            #[allow(non_snake_case, unused_variables)]
-            #[inline]
-            fn #reference(
-                s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,
-                a: <#args_ty as ::lighting_core::GpuArgs>::Wide,
-            ) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
-                super::f64::#name(#(#call_args),*)
-            }
-            #[allow(non_snake_case, unused_variables)]
-            #[inline]
-            fn #bound(
-                s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,
-                a: <#args_ty as ::lighting_core::GpuArgs>::Bound,
-            ) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
-                super::__bound::#name(#(#call_args),*)
-            }
-        };
-        return (tokens, words_cond);
-    }
-    let idx: Vec<syn::Index> = (0..f.params.len()).map(syn::Index::from).collect();
+    // What every descriptor holds besides its functions (`KernelInfo`'s
+    // fields, which `Kernel` also has).
+    let info = quote! {
+        name: #fname,
+        module: #module,
+        wgsl_name: #wgsl_name,
+        items: super::ITEMS,
+        kernel_wgsl: #kernel_wgsl,
+        entry: #entry,
+        bench_entry: #bench_entry,
+        bench_empty_entry: #bench_empty_entry,
+        words_in: #wi,
+        words_out: #wo,
+        ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig }
+    };
+    // A function with slices takes them first in its glue (`s`), in the
+    // world of each twin.
+    let (doc, descriptor, s_cpu, s_wide, s_bound) = if slice_tys.is_empty() {
+        (
+            doc,
+            quote! {
+                #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
+                    #info,
+                    cpu: #cpu,
+                    reference: #reference,
+                    bound: #bound,
+                };
+            },
+            quote!(),
+            quote!(),
+            quote!(),
+        )
+    } else {
+        (
+            format!(
+                "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
+            ),
+            quote! {
+                #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
+                    info: ::lighting_core::KernelInfo { #info },
+                    bindings: &[#(#bindings),*],
+                    cpu: #cpu,
+                    reference: #reference,
+                    bound: #bound,
+                };
+            },
+            quote!(s: &#slices_ty,),
+            quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,),
+            quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,),
+        )
+    };
     let tokens = quote_spanned! {sp=>
         #[doc = #doc]
-        #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
-            name: #fname,
-            module: #module,
-            wgsl_name: #wgsl_name,
-            items: super::ITEMS,
-            kernel_wgsl: #kernel_wgsl,
-            entry: #entry,
-            bench_entry: #bench_entry,
-            bench_empty_entry: #bench_empty_entry,
-            words_in: #wi,
-            words_out: #wo,
-            ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig },
-            cpu: #cpu,
-            reference: #reference,
-            bound: #bound,
-        };
+        #descriptor
         // `#[inline]`: compiled where a kernel is used, not in every crate
         // that defines a model (the twins they call are `#[inline]` too).
         #[allow(non_snake_case, unused_variables)]
         #[inline]
-        fn #cpu(a: #args_ty) -> #ret_ty {
-            super::#name(#(a.#idx),*)
+        fn #cpu(#s_cpu a: #args_ty) -> #ret_ty {
+            super::#name(#(#call_args),*)
         }
         #[allow(non_snake_case, unused_variables)]
         #[inline]
-        fn #reference(a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
-            super::f64::#name(#(a.#idx),*)
+        fn #reference(#s_wide a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
+            super::f64::#name(#(#call_args),*)
         }
         #[allow(non_snake_case, unused_variables)]
         #[inline]
-        fn #bound(a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
-            super::__bound::#name(#(a.#idx),*)
+        fn #bound(#s_bound a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
+            super::__bound::#name(#(#call_args),*)
         }
     };
     (tokens, words_cond)

@@ -23,12 +23,12 @@ fn kernel_call_attenuation(base_in: u32) -> f32 {
 fn kernel_fold_attenuation(base_in: u32) -> u32 {
     var acc: u32 = 0u;
     let arg_distance_: f32 = bitcast<f32>(kernel_in[base_in + 0u]);
-    acc = acc ^ bitcast<u32>(arg_distance_);
     let arg_constant: f32 = bitcast<f32>(kernel_in[base_in + 1u]);
-    acc = acc ^ bitcast<u32>(arg_constant);
     let arg_linear: f32 = bitcast<f32>(kernel_in[base_in + 2u]);
-    acc = acc ^ bitcast<u32>(arg_linear);
     let arg_quadratic: f32 = bitcast<f32>(kernel_in[base_in + 3u]);
+    acc = acc ^ bitcast<u32>(arg_distance_);
+    acc = acc ^ bitcast<u32>(arg_constant);
+    acc = acc ^ bitcast<u32>(arg_linear);
     acc = acc ^ bitcast<u32>(arg_quadratic);
     return acc;
 }

@@ -164,6 +164,10 @@ fn kernel_call_spot_light(base_in: u32) -> vec3<f32> {
 fn kernel_fold_spot_light(base_in: u32) -> u32 {
     var acc: u32 = 0u;
     let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]));
+    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]));
+    let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]), bitcast<f32>(kernel_in[base_in + 26u]));
+    let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]), bitcast<f32>(kernel_in[base_in + 29u]));
+    let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 30u]), bitcast<f32>(kernel_in[base_in + 31u]), bitcast<f32>(kernel_in[base_in + 32u]));
     acc = acc ^ bitcast<u32>(arg_light.point.colour.x);
     acc = acc ^ bitcast<u32>(arg_light.point.colour.y);
     acc = acc ^ bitcast<u32>(arg_light.point.colour.z);
@@ -182,18 +186,14 @@ fn kernel_fold_spot_light(base_in: u32) -> u32 {
     acc = acc ^ bitcast<u32>(arg_light.cos_cutoff);
     acc = acc ^ bitcast<u32>(arg_light.one_minus_cos_cutoff);
     acc = acc ^ bitcast<u32>(arg_light.fade_scale);
-    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]));
     acc = acc ^ bitcast<u32>(arg_material.specular_intensity);
     acc = acc ^ bitcast<u32>(arg_material.shininess);
-    let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]), bitcast<f32>(kernel_in[base_in + 26u]));
     acc = acc ^ bitcast<u32>(arg_frag_pos.x);
     acc = acc ^ bitcast<u32>(arg_frag_pos.y);
     acc = acc ^ bitcast<u32>(arg_frag_pos.z);
-    let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]), bitcast<f32>(kernel_in[base_in + 29u]));
     acc = acc ^ bitcast<u32>(arg_normal.x);
     acc = acc ^ bitcast<u32>(arg_normal.y);
     acc = acc ^ bitcast<u32>(arg_normal.z);
-    let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 30u]), bitcast<f32>(kernel_in[base_in + 31u]), bitcast<f32>(kernel_in[base_in + 32u]));
     acc = acc ^ bitcast<u32>(arg_eye_pos.x);
     acc = acc ^ bitcast<u32>(arg_eye_pos.y);
     acc = acc ^ bitcast<u32>(arg_eye_pos.z);

@@ -48,10 +48,10 @@ fn kernel_call_weighted(base_in: u32) -> vec3<f32> {
 fn kernel_fold_weighted(base_in: u32) -> u32 {
     var acc: u32 = 0u;
     let arg_p: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u]));
+    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
     acc = acc ^ bitcast<u32>(arg_p.x);
     acc = acc ^ bitcast<u32>(arg_p.y);
     acc = acc ^ bitcast<u32>(arg_p.z);
-    let arg_n: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 3u]), bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]));
     acc = acc ^ bitcast<u32>(arg_n.x);
     acc = acc ^ bitcast<u32>(arg_n.y);
     acc = acc ^ bitcast<u32>(arg_n.z);

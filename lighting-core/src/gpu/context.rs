@@ -771,30 +771,11 @@ impl GpuContext {
                 }
             }
         };
-        let buffers: Vec<wgpu::Buffer> = storage
-            .iter()
-            .map(|(b, _, words)| {
-                self.device
-                    .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some(&format!("slice at binding {b}")),
-                        contents: bytemuck::cast_slice(words),
-                        usage: wgpu::BufferUsages::STORAGE,
-                    })
-            })
-            .collect();
-        let entries: Vec<wgpu::BindGroupEntry> = storage
-            .iter()
-            .zip(&buffers)
-            .map(|((b, _, _), buf)| wgpu::BindGroupEntry {
-                binding: *b,
-                resource: buf.as_entire_binding(),
-            })
-            .collect();
-        let group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("slices"),
-            layout: &group_layout,
-            entries: &entries,
-        });
+        let group = super::slices::bind_group(
+            &self.device,
+            &group_layout,
+            storage.iter().map(|(b, _, w)| (*b, *w)),
+        );
         Ok(Some(StorageGroup { layout, group }))
     }
 

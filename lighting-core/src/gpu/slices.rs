@@ -232,3 +232,35 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> KernelRef for WithSlices<S, A, O> {
             .collect()
     }
 }
+
+/// The bind group of a kernel's or a shader's slices: one storage buffer per
+/// `(binding, words)`, at group [`BINDING_GROUP`] of `layout`.
+pub(crate) fn bind_group<'a>(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    slices: impl Iterator<Item = (u32, &'a [u32])>,
+) -> wgpu::BindGroup {
+    use wgpu::util::DeviceExt;
+    let buffers: Vec<(u32, wgpu::Buffer)> = slices
+        .map(|(b, words)| {
+            let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(&format!("slice at binding {b}")),
+                contents: bytemuck::cast_slice(words),
+                usage: wgpu::BufferUsages::STORAGE,
+            });
+            (b, buf)
+        })
+        .collect();
+    let entries: Vec<wgpu::BindGroupEntry> = buffers
+        .iter()
+        .map(|(b, buf)| wgpu::BindGroupEntry {
+            binding: *b,
+            resource: buf.as_entire_binding(),
+        })
+        .collect();
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("slices"),
+        layout,
+        entries: &entries,
+    })
+}

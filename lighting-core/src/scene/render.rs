@@ -431,32 +431,11 @@ impl<'c> GpuFrame<'c> {
         let storage = if shading.storage.is_empty() {
             None
         } else {
-            let bufs: Vec<(u32, wgpu::Buffer)> = shading
-                .storage
-                .iter()
-                .map(|(b, w)| {
-                    (
-                        *b,
-                        buffer(
-                            "slice",
-                            bytemuck::cast_slice(w),
-                            wgpu::BufferUsages::STORAGE,
-                        ),
-                    )
-                })
-                .collect();
-            let entries: Vec<wgpu::BindGroupEntry> = bufs
-                .iter()
-                .map(|(b, buf)| wgpu::BindGroupEntry {
-                    binding: *b,
-                    resource: buf.as_entire_binding(),
-                })
-                .collect();
-            Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("slices"),
-                layout: &pipeline.get_bind_group_layout(crate::slices::BINDING_GROUP),
-                entries: &entries,
-            }))
+            Some(crate::slices::bind_group(
+                device,
+                &pipeline.get_bind_group_layout(crate::slices::BINDING_GROUP),
+                shading.storage.iter().map(|(b, w)| (*b, &w[..])),
+            ))
         };
         let size = wgpu::Extent3d {
             width: g.width,
