@@ -135,9 +135,10 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub name: &'static str,
     pub module: &'static str,
     pub wgsl_name: &'static str,
-    /// The model's item table: [`Kernel::shader`] takes the items this
-    /// function needs from it.
-    pub items: &'static [Item],
+    /// The model's item table (a function that returns it, so that a
+    /// descriptor's value does not change when another item's text does):
+    /// [`Kernel::shader`] takes the items this function needs from it.
+    pub items: fn() -> &'static [Item],
     /// The kernel's own WGSL: the bindings (argument tuples from binding 0,
     /// results to binding 1, the count from the uniform at binding 2), its
     /// entry points and their helpers. Validated by naga at compile time
@@ -155,12 +156,13 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub words_in: usize,
     pub words_out: usize,
     pub ops: OpCounts,
-    /// The CPU function, as written.
-    pub cpu: fn(A) -> O,
+    /// The CPU function, as written (`fn(A0, A1, ..) -> O`: the model's
+    /// function itself; [`GpuArgs::call`] calls it with a tuple).
+    pub cpu: A::Fn<O>,
     /// The f64 twin.
-    pub reference: fn(A::Wide) -> O::Wide,
+    pub reference: A::WideFn<O::Wide>,
     /// The error-bound twin (see [`crate::bound`]).
-    pub bound: fn(A::Bound) -> O::Bound,
+    pub bound: A::BoundFn<O::Bound>,
 }
 
 /// What every kernel descriptor holds besides its functions: names, the
@@ -171,7 +173,8 @@ pub struct KernelInfo {
     pub name: &'static str,
     pub module: &'static str,
     pub wgsl_name: &'static str,
-    pub items: &'static [Item],
+    /// The model's item table, as in [`Kernel::items`].
+    pub items: fn() -> &'static [Item],
     pub kernel_wgsl: &'static str,
     pub entry: &'static str,
     pub bench_entry: &'static str,
@@ -188,7 +191,7 @@ impl KernelInfo {
         // The macro writes the item table the kernel names; a hand-built
         // descriptor that names a missing function gets its entry points
         // alone, which the evaluator reports as a shader error.
-        let mut text = select(self.items, &[self.name]).unwrap_or_default();
+        let mut text = select((self.items)(), &[self.name]).unwrap_or_default();
         text.push('\n');
         text.push_str(self.kernel_wgsl);
         text
@@ -236,13 +239,13 @@ impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
         }
     }
     fn cpu(&self, a: A) -> O {
-        (self.cpu)(a)
+        A::call(self.cpu, a)
     }
     fn reference(&self, a: A::Wide) -> O::Wide {
-        (self.reference)(a)
+        A::call_wide(self.reference, a)
     }
     fn bound(&self, a: A::Bound) -> O::Bound {
-        (self.bound)(a)
+        A::call_bound(self.bound, a)
     }
 }
 

@@ -130,6 +130,12 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     let helpers = std::cell::RefCell::new(Vec::new());
     let mut kernel_spans = spans.clone();
     let mut kernels = Vec::new();
+    // Kernels of functions with the same signature are the same text up to
+    // a renaming of module-scope names (the kernel's own, the callee's), and
+    // nothing in the subset is valid in one calling context and not in
+    // another (no derivatives, barriers or workgroup memory): one kernel of
+    // each signature is validated, and stands for the others.
+    let mut validated: Vec<Signature> = Vec::new();
     for (fi, f) in model.fns.iter().enumerate() {
         let first_helper = helpers.borrow().len();
         let mut chunk = String::new();
@@ -146,8 +152,12 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
                 chunk.push('\n');
                 chunk.push_str(h);
             }
-            kernel_spans.push((all.len(), all.len() + chunk.len(), f.name_sp));
-            all.push_str(&chunk);
+            let sig = signature(f);
+            if !validated.contains(&sig) {
+                validated.push(sig);
+                kernel_spans.push((all.len(), all.len() + chunk.len(), f.name_sp));
+                all.push_str(&chunk);
+            }
             // The runtime assembles the shader: the items the function
             // needs (`lighting_core::select`) and this text.
             k.kernel_wgsl = format!("{bindings}{chunk}");
@@ -167,6 +177,26 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
         wgsl,
         kernels,
     })
+}
+
+/// What a kernel's text depends on besides names: the types of the
+/// arguments it reads (slices are bindings, not read) and of its result.
+#[derive(PartialEq)]
+struct Signature {
+    params: Vec<Ty>,
+    ret: Ty,
+}
+
+fn signature(f: &crate::ir::Function) -> Signature {
+    Signature {
+        params: f
+            .params
+            .iter()
+            .filter(|p| !matches!(p.ty, Ty::Slice(_)))
+            .map(|p| p.ty.clone())
+            .collect(),
+        ret: f.ret.clone(),
+    }
 }
 
 fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
@@ -908,7 +938,10 @@ fn emit(
                     .unwrap_or_else(|| quote!(pub(super)));
                 kernel_tokens(&g.model, k, &mod_name, vis)
             });
-            let (kernels, words): (Vec<TokenStream>, Vec<TokenStream>) = kernels.unzip();
+            let (kernels, mut words): (Vec<TokenStream>, Vec<TokenStream>) = kernels.unzip();
+            // Kernels of one signature assert the same words: once each.
+            let mut seen = std::collections::HashSet::new();
+            words.retain(|w| seen.insert(w.to_string()));
             // The shaders read exactly the words the Rust side writes: one
             // assertion for the whole model (one constant to evaluate).
             let check = (!words.is_empty()).then(|| {
@@ -919,7 +952,17 @@ fn emit(
                     );
                 }
             });
-            (quote!(#wgsl), table, quote!(#(#kernels)* #check))
+            // The descriptors hold the table through a function: a
+            // constant holding the table itself would be evaluated again
+            // (the whole table validated) whenever any item's text changes.
+            let items_fn = quote! {
+                #[allow(non_snake_case)]
+                #[inline]
+                fn ITEMS() -> &'static [::lighting_core::Item] {
+                    super::ITEMS
+                }
+            };
+            (quote!(#wgsl), table, quote!(#items_fn #(#kernels)* #check))
         }
         None => (
             quote!(""),
@@ -1476,7 +1519,7 @@ fn kernel_tokens(
         name: #fname,
         module: #module,
         wgsl_name: #wgsl_name,
-        items: super::ITEMS,
+        items: ITEMS,
         kernel_wgsl: #kernel_wgsl,
         entry: #entry,
         bench_entry: #bench_entry,
@@ -1487,40 +1530,35 @@ fn kernel_tokens(
     };
     // A function with slices takes them first in its glue (`s`), in the
     // world of each twin.
-    let (doc, descriptor, s_cpu, s_wide, s_bound) = if slice_tys.is_empty() {
-        (
-            doc,
-            quote! {
-                #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
-                    #info,
-                    cpu: #cpu,
-                    reference: #reference,
-                    bound: #bound,
-                };
-            },
-            quote!(),
-            quote!(),
-            quote!(),
-        )
-    } else {
-        (
-            format!(
-                "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
-            ),
-            quote! {
-                #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
-                    info: ::lighting_core::KernelInfo { #info },
-                    bindings: &[#(#bindings),*],
-                    cpu: #cpu,
-                    reference: #reference,
-                    bound: #bound,
-                };
-            },
-            quote!(s: &#slices_ty,),
-            quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,),
-            quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,),
-        )
+    if slice_tys.is_empty() {
+        // The descriptor holds the model's functions and twins themselves
+        // (`GpuArgs::Fn` is the function type of the parameters): no glue.
+        let tokens = quote_spanned! {sp=>
+            #[doc = #doc]
+            #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
+                #info,
+                cpu: super::#name,
+                reference: super::f64::#name,
+                bound: super::__bound::#name,
+            };
+        };
+        return (tokens, words_cond);
+    }
+    let doc = format!(
+        "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
+    );
+    let descriptor = quote! {
+        #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
+            info: ::lighting_core::KernelInfo { #info },
+            bindings: &[#(#bindings),*],
+            cpu: #cpu,
+            reference: #reference,
+            bound: #bound,
+        };
     };
+    let s_cpu = quote!(s: &#slices_ty,);
+    let s_wide = quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,);
+    let s_bound = quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,);
     let tokens = quote_spanned! {sp=>
         #[doc = #doc]
         #descriptor

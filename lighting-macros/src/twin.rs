@@ -64,7 +64,10 @@ impl VisitMut for ToF64 {
     fn visit_type_mut(&mut self, t: &mut syn::Type) {
         if let syn::Type::Path(p) = t {
             if p.qself.is_none() && p.path.is_ident("f32") {
-                *t = syn::parse_quote!(f64);
+                *t = syn::Type::Path(syn::TypePath {
+                    qself: None,
+                    path: syn::Ident::new("f64", Span::call_site()).into(),
+                });
                 return;
             }
         }
@@ -411,8 +414,18 @@ fn float_digits(d: &str) -> String {
     }
 }
 
+/// The path `::a::b::c` of `s`, built from its segments (every caller
+/// writes an absolute path of identifiers).
 fn bound_path(s: &str) -> syn::Path {
-    syn::parse_str(s).unwrap_or_else(|_| syn::parse_quote!(::lighting_core::bound::B))
+    let mut path = syn::Path {
+        leading_colon: Some(Default::default()),
+        segments: syn::punctuated::Punctuated::new(),
+    };
+    for seg in s.trim_start_matches("::").split("::") {
+        path.segments
+            .push(syn::Ident::new(seg, Span::call_site()).into());
+    }
+    path
 }
 
 fn rewrite_path(path: &mut syn::Path) {
@@ -483,7 +496,10 @@ impl VisitMut for ToBound {
                     let narrow = syn::LitFloat::new(&format!("{d}f32"), l.lit.span());
                     // The literal's own span: a flag raised by an operation
                     // on it names the model's source line.
-                    *e = syn::parse_quote_spanned!(l.lit.span()=> ::lighting_core::bound::B::lit(#wide, #narrow));
+                    // Tokens, not a parsed expression: a call, printed as is.
+                    *e = syn::Expr::Verbatim(
+                        quote::quote_spanned!(l.lit.span()=> ::lighting_core::bound::B::lit(#wide, #narrow)),
+                    );
                 }
             }
             syn::Expr::Cast(c) => {
@@ -502,7 +518,9 @@ impl VisitMut for ToBound {
                 let f = syn::Ident::new(f, Span::call_site());
                 let inner = &c.expr;
                 let sp = syn::spanned::Spanned::span(&c.as_token);
-                *e = syn::parse_quote_spanned!(sp=> ::lighting_core::bound::Cast::#f(#inner));
+                *e = syn::Expr::Verbatim(
+                    quote::quote_spanned!(sp=> ::lighting_core::bound::Cast::#f(#inner)),
+                );
             }
             _ => visit_mut::visit_expr_mut(self, e),
         }

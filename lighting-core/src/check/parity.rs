@@ -548,10 +548,10 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[
         cl.clear();
         fl.clear();
         bl.clear();
-        (kernel.cpu)(*a).lanes(&mut cl);
-        O::wide_lanes(&(kernel.reference)(a.widen()), &mut fl);
+        A::call(kernel.cpu, *a).lanes(&mut cl);
+        O::wide_lanes(&A::call_wide(kernel.reference, a.widen()), &mut fl);
         bound::reset_flags();
-        O::bound_lanes(&(kernel.bound)(a.to_bound()), &mut bl);
+        O::bound_lanes(&A::call_bound(kernel.bound, a.to_bound()), &mut bl);
         let flags = bound::flags();
         for lane in 0..cl.len().min(fl.len()) {
             let (cv, fv) = (lane_f64(&cl[lane]), fl[lane]);

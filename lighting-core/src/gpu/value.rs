@@ -334,6 +334,19 @@ pub trait GpuArgs: Copy + std::fmt::Debug + 'static {
     const WORDS: usize;
     fn write_words(&self, out: &mut Vec<u32>);
     fn widen(&self) -> Self::Wide;
+    /// The type of a function that takes these parameters one by one and
+    /// returns `O`: what a kernel descriptor holds for the CPU function.
+    type Fn<O>: Copy;
+    /// The same for the f64 twin (each parameter widened).
+    type WideFn<O>: Copy;
+    /// The same for the error-bound twin.
+    type BoundFn<O>: Copy;
+    /// Calls `f` with the tuple's elements as its arguments.
+    fn call<O>(f: Self::Fn<O>, a: Self) -> O;
+    /// Calls the f64 twin `f` with the widened tuple's elements.
+    fn call_wide<O>(f: Self::WideFn<O>, a: Self::Wide) -> O;
+    /// Calls the error-bound twin `f` with the bound tuple's elements.
+    fn call_bound<O>(f: Self::BoundFn<O>, a: Self::Bound) -> O;
 }
 
 macro_rules! args_tuple {
@@ -353,6 +366,24 @@ macro_rules! args_tuple {
             #[allow(clippy::unused_unit)]
             fn widen(&self) -> Self::Wide {
                 ($(self.$i.widen(),)*)
+            }
+            type Fn<O> = fn($($t),*) -> O;
+            type WideFn<O> = fn($($t::Wide),*) -> O;
+            type BoundFn<O> = fn($($t::Bound),*) -> O;
+            #[allow(unused_variables)]
+            #[inline]
+            fn call<O>(f: Self::Fn<O>, a: Self) -> O {
+                f($(a.$i),*)
+            }
+            #[allow(unused_variables)]
+            #[inline]
+            fn call_wide<O>(f: Self::WideFn<O>, a: Self::Wide) -> O {
+                f($(a.$i),*)
+            }
+            #[allow(unused_variables)]
+            #[inline]
+            fn call_bound<O>(f: Self::BoundFn<O>, a: Self::Bound) -> O {
+                f($(a.$i),*)
             }
         }
     };

@@ -167,7 +167,7 @@ fn cpu_ns<A: GpuArgs, O: GpuValue>(k: &Kernel<A, O>, inputs: &[A]) -> f64 {
         for _ in 0..reps {
             for a in inputs {
                 if call {
-                    black_box(f(black_box(*a)));
+                    black_box(A::call(f, black_box(*a)));
                 } else {
                     black_box(black_box(*a));
                 }
@@ -229,9 +229,9 @@ fn errors<A: GpuArgs, O: GpuValue>(
         cl.clear();
         gl.clear();
         fl.clear();
-        (k.cpu)(*a).lanes(&mut cl);
+        A::call(k.cpu, *a).lanes(&mut cl);
         g.lanes(&mut gl);
-        O::wide_lanes(&(k.reference)(a.widen()), &mut fl);
+        O::wide_lanes(&A::call_wide(k.reference, a.widen()), &mut fl);
         for ((c, g), f) in cl.iter().zip(&gl).zip(&fl) {
             if !f.is_finite() {
                 continue;

@@ -177,23 +177,23 @@ impl<'a> Shading<'a> {
     ) -> Shading<'static> {
         Shading {
             wgsl: plan::model_wgsl(model_wgsl, kernel.wgsl_name),
-            cpu: Box::new(move |t| (kernel.cpu)((t.position, t.normal, t.albedo, eye))),
+            cpu: Box::new(move |t| (kernel.cpu)(t.position, t.normal, t.albedo, eye)),
             reference: Box::new(move |t| {
-                (kernel.reference)((
+                (kernel.reference)(
                     t.position.as_dvec3(),
                     t.normal.as_dvec3(),
                     t.albedo.as_dvec3(),
                     eye.as_dvec3(),
-                ))
+                )
             }),
             bound: Box::new(move |t| {
                 use bound::BVec3;
-                (kernel.bound)((
+                (kernel.bound)(
                     BVec3::input(t.position),
                     BVec3::input(t.normal),
                     BVec3::input(t.albedo),
                     BVec3::input(eye),
-                ))
+                )
             }),
             lights: vec![[0.0; 4]],
             codes: Vec::new(),
@@ -247,7 +247,7 @@ impl<'a> Shading<'a> {
     {
         let info = kernel.info;
         let name = format!("{}::{}", info.module, info.name);
-        let items = crate::select(info.items, &[info.name])
+        let items = crate::select((info.items)(), &[info.name])
             .map_err(|e| RenderError::Shader(e.to_string()))?;
         let k = std::sync::Arc::new(kernel.with(slices));
         let storage: Vec<(u32, Vec<u32>)> = k

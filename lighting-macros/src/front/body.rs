@@ -137,7 +137,7 @@ impl<'a> FnCx<'a> {
 
     pub(super) fn block(&mut self, b: &syn::Block, expected: Option<&Ty>) -> Block {
         self.scopes.push(Vec::new());
-        let sp = Sp::of(b);
+        let sp = Sp::of_block(b);
         self.blocks += 1;
         if self.blocks == MAX_BLOCK_NESTING + 1 {
             self.errors.at(
@@ -193,7 +193,7 @@ impl<'a> FnCx<'a> {
     }
 
     pub(super) fn local(&mut self, l: &syn::Local) -> Option<Stmt> {
-        let sp = Sp::of(l);
+        let sp = Sp::of_local(l);
         let (pat, ty) = match &l.pat {
             syn::Pat::Type(pt) => (&*pt.pat, Some(&*pt.ty)),
             p => (p, None),
@@ -307,7 +307,7 @@ impl<'a> FnCx<'a> {
     }
 
     pub(super) fn expr_inner(&mut self, e: &syn::Expr, expected: Option<&Ty>) -> Expr {
-        let sp = Sp::of(e);
+        let sp = Sp::of_expr(e);
         let mk = |kind, ty| Expr { kind, ty, sp };
         match e {
             syn::Expr::Paren(p) => self.expr_inner(&p.expr, expected),
@@ -973,7 +973,7 @@ impl<'a> FnCx<'a> {
     /// The left side of an assignment: a local, a field or lane of a place,
     /// or an element of a place.
     pub(super) fn place(&mut self, e: &syn::Expr) -> Expr {
-        let sp = Sp::of(e);
+        let sp = Sp::of_expr(e);
         match e {
             syn::Expr::Paren(p) => self.place(&p.expr),
             syn::Expr::Path(p) if p.path.segments.len() == 1 && p.qself.is_none() => {
@@ -1379,7 +1379,7 @@ impl<'a> FnCx<'a> {
     /// caller's own slice parameter of the same name (both are the storage
     /// binding of that name, which the WGSL call does not pass).
     fn slice_arg(&mut self, fi: usize, k: usize, a: &syn::Expr) -> Expr {
-        let sp = Sp::of(a);
+        let sp = Sp::of_expr(a);
         let want = self.cx.sig_param_names[fi][k].clone();
         let is_same = match a {
             syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
