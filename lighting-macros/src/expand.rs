@@ -65,8 +65,8 @@ fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
             "#[light_model] takes no arguments",
         ));
     }
-    let module: syn::ItemMod =
-        match syn::parse2(item.clone()) {
+    let (module, written) =
+        match syn::parse::Parser::parse2(parse_module, item.clone()) {
             Ok(m) => m,
             Err(_) => return Err(syn::Error::new_spanned(
                 item,
@@ -81,7 +81,64 @@ fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
     };
     let mut errors = Errors::default();
     let generated = generate(&module.ident.to_string(), items, &mut errors);
-    Ok(emit(&module, items, generated.as_ref(), errors))
+    Ok(emit(&module, items, &written, generated.as_ref(), errors))
+}
+
+/// Parses `mod name { items }` as syn's `ItemMod` does, and keeps the tokens
+/// of each item as written: the expansion gives them back as they came
+/// (writing syn's tree out again would make every token anew).
+fn parse_module(input: syn::parse::ParseStream) -> syn::Result<(syn::ItemMod, Vec<TokenStream>)> {
+    let mut attrs = input.call(syn::Attribute::parse_outer)?;
+    let vis: syn::Visibility = input.parse()?;
+    let unsafety: Option<syn::Token![unsafe]> = input.parse()?;
+    let mod_token: syn::Token![mod] = input.parse()?;
+    let ident: syn::Ident = input.call(syn::Ident::parse_any)?;
+    let lookahead = input.lookahead1();
+    if lookahead.peek(syn::Token![;]) {
+        let semi = Some(input.parse()?);
+        let module = syn::ItemMod {
+            attrs,
+            vis,
+            unsafety,
+            mod_token,
+            ident,
+            content: None,
+            semi,
+        };
+        return Ok((module, Vec::new()));
+    }
+    if !lookahead.peek(syn::token::Brace) {
+        return Err(lookahead.error());
+    }
+    let content;
+    let brace = syn::braced!(content in input);
+    attrs.extend(content.call(syn::Attribute::parse_inner)?);
+    let (mut items, mut written) = (Vec::new(), Vec::new());
+    while !content.is_empty() {
+        let begin = content.cursor();
+        items.push(content.parse::<syn::Item>()?);
+        let end = content.cursor();
+        let mut tokens = TokenStream::new();
+        let mut c = begin;
+        while c != end {
+            let Some((tt, next)) = c.token_tree() else {
+                break;
+            };
+            tokens.extend([tt]);
+            c = next;
+        }
+        written.push(tokens);
+    }
+    let module = syn::ItemMod {
+        attrs,
+        vis,
+        unsafety,
+        mod_token,
+        ident,
+        content: Some((brace, items)),
+        semi: None,
+    };
+    Ok((module, written))
 }
 
 /// Runs the pipeline on a module's items: lower, write WGSL, validate.
@@ -855,6 +912,7 @@ fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
 fn emit(
     module: &syn::ItemMod,
     items: &[syn::Item],
+    written: &[TokenStream],
     g: Option<&Generated>,
     errors: Errors,
 ) -> TokenStream {
@@ -873,7 +931,21 @@ fn emit(
     let unsafety = &module.unsafety;
     // Model functions are called per pixel and per light from other crates:
     // `#[inline]` lets them inline there as if written in place (the user's
-    // own inline attribute, if any, wins). Nothing else changes.
+    // own inline attribute, if any, wins). Nothing else changes: the items
+    // go out as the tokens they came in.
+    let needs_inline = |i: &syn::Item| matches!(i, syn::Item::Fn(f) if !f.attrs.iter().any(|a| a.path().is_ident("inline")));
+    let user_items: Vec<TokenStream> = items
+        .iter()
+        .zip(written)
+        .map(|(i, w)| {
+            if needs_inline(i) {
+                quote!(#[inline] #w)
+            } else {
+                w.clone()
+            }
+        })
+        .collect();
+    // The twins are written from the tree, `#[inline]` included.
     let items: Vec<syn::Item> = items
         .iter()
         .map(|i| match i {
@@ -1034,7 +1106,7 @@ fn emit(
         #(#attrs)*
         #vis #unsafety mod #ident {
             #(#inner_attrs)*
-            #(#items)*
+            #(#user_items)*
 
             #compile_errors
 
