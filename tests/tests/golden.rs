@@ -102,12 +102,18 @@ fn every_golden_file_validates_with_naga() {
 /// Each kernel's shader is assembled at run time from pieces the macro
 /// validated together in one module (the items the function needs, by
 /// `select`, and the kernel's own bindings and entry points): each of them
-/// also validates alone, and holds only that kernel's entry points.
+/// also validates alone, and holds only that kernel's entry points. The
+/// macro validates one kernel per signature (the others are the same text
+/// up to names): the attenuation variants share `attenuation`'s, so their
+/// shaders are validated here for the first time.
 #[test]
 fn kernel_shaders_validate_alone() {
     use lighting_core::light::kernels as k;
     let shaders = [
         ("attenuation", k::attenuation.shader()),
+        ("attenuation_clamped", k::attenuation_clamped.shader()),
+        ("attenuation_horner", k::attenuation_horner.shader()),
+        ("attenuation_fma", k::attenuation_fma.shader()),
         ("spot_light", k::spot_light.shader()),
         ("spot_light_stable", k::spot_light_stable.shader()),
         ("shade", k::shade.shader()),
