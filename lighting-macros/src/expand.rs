@@ -94,40 +94,32 @@ fn parse_module(input: syn::parse::ParseStream) -> syn::Result<(syn::ItemMod, Ve
     let mod_token: syn::Token![mod] = input.parse()?;
     let ident: syn::Ident = input.call(syn::Ident::parse_any)?;
     let lookahead = input.lookahead1();
+    let (mut content, mut semi, mut written) = (None, None, Vec::new());
     if lookahead.peek(syn::Token![;]) {
-        let semi = Some(input.parse()?);
-        let module = syn::ItemMod {
-            attrs,
-            vis,
-            unsafety,
-            mod_token,
-            ident,
-            content: None,
-            semi,
-        };
-        return Ok((module, Vec::new()));
-    }
-    if !lookahead.peek(syn::token::Brace) {
-        return Err(lookahead.error());
-    }
-    let content;
-    let brace = syn::braced!(content in input);
-    attrs.extend(content.call(syn::Attribute::parse_inner)?);
-    let (mut items, mut written) = (Vec::new(), Vec::new());
-    while !content.is_empty() {
-        let begin = content.cursor();
-        items.push(content.parse::<syn::Item>()?);
-        let end = content.cursor();
-        let mut tokens = TokenStream::new();
-        let mut c = begin;
-        while c != end {
-            let Some((tt, next)) = c.token_tree() else {
-                break;
-            };
-            tokens.extend([tt]);
-            c = next;
+        semi = Some(input.parse()?);
+    } else if lookahead.peek(syn::token::Brace) {
+        let body;
+        let brace = syn::braced!(body in input);
+        attrs.extend(body.call(syn::Attribute::parse_inner)?);
+        let mut items = Vec::new();
+        while !body.is_empty() {
+            let begin = body.cursor();
+            items.push(body.parse::<syn::Item>()?);
+            let end = body.cursor();
+            let mut tokens = TokenStream::new();
+            let mut c = begin;
+            while c != end {
+                let Some((tt, next)) = c.token_tree() else {
+                    break;
+                };
+                tokens.extend([tt]);
+                c = next;
+            }
+            written.push(tokens);
         }
-        written.push(tokens);
+        content = Some((brace, items));
+    } else {
+        return Err(lookahead.error());
     }
     let module = syn::ItemMod {
         attrs,
@@ -135,8 +127,8 @@ fn parse_module(input: syn::parse::ParseStream) -> syn::Result<(syn::ItemMod, Ve
         unsafety,
         mod_token,
         ident,
-        content: Some((brace, items)),
-        semi: None,
+        content,
+        semi,
     };
     Ok((module, written))
 }

@@ -909,24 +909,12 @@ impl GpuContext {
             usage: wgpu::BufferUsages::STORAGE,
             mapped_at_creation: false,
         });
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("benchmark bindings"),
-            layout: &self.layouts.kernel_group,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: src.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: dst.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: count.as_entire_binding(),
-                },
-            ],
-        });
+        let bind = buffers_bind_group(
+            device,
+            &self.layouts.kernel_group,
+            "benchmark bindings",
+            &[&src, &dst, &count],
+        );
         let stamps = Timestamps::of(self);
         let mut times = Vec::with_capacity(samples);
         for s in 0..=samples.max(1) {
@@ -943,22 +931,7 @@ impl GpuContext {
                 }
                 pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
             }
-            if let Some(t) = &stamps {
-                t.resolve(&mut encoder);
-            }
-            let t = std::time::Instant::now();
-            let index = self.queue.submit([encoder.finish()]);
-            device
-                .poll(wgpu::PollType::Wait {
-                    submission_index: Some(index),
-                    timeout: None,
-                })
-                .map_err(|e| GpuError::Readback(e.to_string()))?;
-            let wall = t.elapsed().as_secs_f64() * 1e3;
-            let ms = match &stamps {
-                Some(t) => t.ms(device, wall)?,
-                None => wall,
-            };
+            let ms = super::timing::submit_timed(device, &self.queue, encoder, stamps.as_ref())?;
             if s > 0 {
                 times.push(ms);
             }
@@ -1005,24 +978,7 @@ impl GpuContext {
             mapped_at_creation: false,
         });
         let layout = &self.layouts.kernel_group;
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("kernel bindings"),
-            layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: src.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: dst.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: count.as_entire_binding(),
-                },
-            ],
-        });
+        let bind = buffers_bind_group(device, layout, "kernel bindings", &[&src, &dst, &count]);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("kernel"),
         });
@@ -1115,24 +1071,7 @@ impl GpuContext {
             mapped_at_creation: false,
         });
         let layout = &self.layouts.round_trip_group;
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("round trip"),
-            layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: uniform.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: storage.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: dst.as_entire_binding(),
-                },
-            ],
-        });
+        let bind = buffers_bind_group(device, layout, "round trip", &[&uniform, &storage, &dst]);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("round trip"),
         });
@@ -1234,4 +1173,26 @@ pub fn test_context_with(options: GpuOptions) -> Result<Option<GpuContext>, GpuE
             }
         }
     }
+}
+
+/// A bind group of whole buffers, binding `i` the `i`-th.
+pub(crate) fn buffers_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    label: &str,
+    buffers: &[&wgpu::Buffer],
+) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry> = buffers
+        .iter()
+        .enumerate()
+        .map(|(i, b)| wgpu::BindGroupEntry {
+            binding: i as u32,
+            resource: b.as_entire_binding(),
+        })
+        .collect();
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &entries,
+    })
 }

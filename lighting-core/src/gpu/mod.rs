@@ -17,7 +17,8 @@ pub mod slices;
 mod timing;
 pub(crate) mod value;
 
+pub(crate) use context::buffers_bind_group;
 pub use context::*;
 pub use error::GpuError;
-pub(crate) use timing::Timestamps;
+pub(crate) use timing::{submit_timed, Timestamps};
 pub use timing::{timestamp_ms, GpuTiming};

@@ -3,6 +3,33 @@
 
 use super::{GpuContext, GpuError};
 
+/// Submits `encoder` (resolving `stamps` into it first) and waits for it:
+/// the pass's milliseconds by its timestamps where there are any, else the
+/// submission's wall time.
+pub(crate) fn submit_timed(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    mut encoder: wgpu::CommandEncoder,
+    stamps: Option<&Timestamps>,
+) -> Result<f64, GpuError> {
+    if let Some(t) = stamps {
+        t.resolve(&mut encoder);
+    }
+    let start = std::time::Instant::now();
+    let index = queue.submit([encoder.finish()]);
+    device
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: None,
+        })
+        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    let wall = start.elapsed().as_secs_f64() * 1e3;
+    match stamps {
+        Some(t) => t.ms(device, wall),
+        None => Ok(wall),
+    }
+}
+
 /// How a context times a dispatch ([`GpuContext::timing`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum GpuTiming {

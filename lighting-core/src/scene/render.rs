@@ -415,19 +415,12 @@ impl<'c> GpuFrame<'c> {
             bytemuck::cast_slice(&frame_words),
             wgpu::BufferUsages::UNIFORM,
         );
-        let entries: Vec<wgpu::BindGroupEntry> = [&gbuf, &lights, &frame, &codes]
-            .iter()
-            .enumerate()
-            .map(|(i, b)| wgpu::BindGroupEntry {
-                binding: i as u32,
-                resource: b.as_entire_binding(),
-            })
-            .collect();
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("scene"),
-            layout: &group_layout,
-            entries: &entries,
-        });
+        let bind = crate::gpu::buffers_bind_group(
+            device,
+            &group_layout,
+            "scene",
+            &[&gbuf, &lights, &frame, &codes],
+        );
         let storage = if shading.storage.is_empty() {
             None
         } else {
@@ -511,22 +504,7 @@ impl<'c> GpuFrame<'c> {
             }
             rp.draw(0..3, 0..1);
         }
-        if let Some(t) = &stamps {
-            t.resolve(&mut encoder);
-        }
-        let t = Instant::now();
-        let index = self.ctx.queue().submit([encoder.finish()]);
-        device
-            .poll(wgpu::PollType::Wait {
-                submission_index: Some(index),
-                timeout: None,
-            })
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
-        let wall = t.elapsed().as_secs_f64() * 1e3;
-        let ms = match &stamps {
-            Some(t) => t.ms(device, wall)?,
-            None => wall,
-        };
+        let ms = crate::gpu::submit_timed(device, self.ctx.queue(), encoder, stamps.as_ref())?;
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Shader(e.to_string()));
         }
