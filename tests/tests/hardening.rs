@@ -224,16 +224,9 @@ fn a_hand_built_kernel_that_lies_about_its_words_is_a_typed_error() {
 }
 
 #[test]
-fn the_pipeline_cache_is_bounded() {
+fn the_pipeline_cache_keeps_one_pipeline_per_shader_and_entry() {
     if let Some(ctx) = gpu() {
-        // Every kernel of the light model, then more: the cache stays at its capacity.
-        let mut shaders = 0;
-        for item in lighting_core::light::ITEMS {
-            if item.kind == lighting_core::ItemKind::Function {
-                shaders += 1;
-            }
-        }
-        assert!(shaders > 0);
+        // Two kernels, evaluated three times each: two pipelines, reused.
         let args: Vec<(f32,)> = vec![(1.0,)];
         for _ in 0..3 {
             ctx.eval(h::kernels::documented, &args).unwrap();
@@ -241,6 +234,30 @@ fn the_pipeline_cache_is_bounded() {
         }
         assert_eq!(ctx.cached_pipelines(), 2);
         assert!(ctx.cached_pipelines() <= lighting_core::gpu::PIPELINE_CACHE_CAPACITY);
+    }
+}
+
+#[test]
+fn kernels_of_the_same_name_and_signature_in_two_models_run_their_own_functions() {
+    use lighting_tests::{conflict_a, conflict_b};
+    // Both models are `m`, both functions `k(f32) -> f32`: their kernels'
+    // own texts are equal, their shaders are not (`x * 2` against `x * 3`).
+    assert_eq!(
+        conflict_a::m::kernels::k.kernel_wgsl,
+        conflict_b::m::kernels::k.kernel_wgsl
+    );
+    if let Some(ctx) = gpu() {
+        let x = [(5.0f32,)];
+        for _ in 0..2 {
+            assert_eq!(ctx.eval(conflict_a::m::kernels::k, &x).unwrap(), vec![10.0]);
+            assert_eq!(ctx.eval(conflict_b::m::kernels::k, &x).unwrap(), vec![15.0]);
+        }
+        assert_eq!(ctx.cached_pipelines(), 2);
+        // The benchmark entries too: each model's own call, timed.
+        for k in [conflict_a::m::kernels::k, conflict_b::m::kernels::k] {
+            assert!(ctx.time_kernel(k, &x, 4, true, 1).unwrap() >= 0.0);
+        }
+        assert_eq!(ctx.cached_pipelines(), 4);
     }
 }
 

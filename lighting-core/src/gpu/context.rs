@@ -118,20 +118,39 @@ pub const PIPELINE_CACHE_CAPACITY: usize = 64;
 /// first; bounded by [`PIPELINE_CACHE_CAPACITY`].
 #[derive(Default)]
 struct PipelineCache {
-    entries: Vec<(&'static str, &'static str, wgpu::ComputePipeline)>,
+    entries: Vec<(ShaderText, &'static str, wgpu::ComputePipeline)>,
     /// Shader modules by text, least recently used first, at most
-    /// [`MODULE_CACHE_CAPACITY`]: a model's kernels share one shader, parsed
-    /// once per context.
-    modules: Vec<(&'static str, wgpu::ShaderModule)>,
+    /// [`MODULE_CACHE_CAPACITY`]: the entry points of one shader (a
+    /// kernel's evaluation and benchmark entries) share one module.
+    modules: Vec<(ShaderText, wgpu::ShaderModule)>,
 }
 
-/// A compute shader for [`GpuContext::pipeline`]: the key it is cached
-/// under (a static text unique to it: the shader itself, or a kernel's
-/// [`crate::Kernel::kernel_wgsl`]) and how to get its text.
-#[derive(Clone, Copy)]
-struct Source<'a> {
-    key: &'static str,
-    text: &'a dyn Fn() -> String,
+/// A compute shader's whole text, as the caches key it, with its hash to
+/// compare first. Nothing less than the whole text names a shader: two
+/// kernels whose own parts are equal (a function of the same name and
+/// signature in two models) call different functions.
+#[derive(Clone)]
+struct ShaderText {
+    hash: u64,
+    text: Arc<str>,
+}
+
+impl ShaderText {
+    fn new(text: &str) -> ShaderText {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        text.hash(&mut h);
+        ShaderText {
+            hash: h.finish(),
+            text: text.into(),
+        }
+    }
+}
+
+impl PartialEq for ShaderText {
+    fn eq(&self, other: &ShaderText) -> bool {
+        self.hash == other.hash && self.text == other.text
+    }
 }
 
 /// How many compute shader modules a context keeps (one per light model
@@ -141,20 +160,17 @@ pub const MODULE_CACHE_CAPACITY: usize = 16;
 impl PipelineCache {
     fn module(
         &mut self,
-        shader: &'static str,
+        shader: &ShaderText,
         make: impl FnOnce() -> wgpu::ShaderModule,
     ) -> wgpu::ShaderModule {
-        let found = self
-            .modules
-            .iter()
-            .position(|(s, _)| std::ptr::eq(*s, shader) || *s == shader);
+        let found = self.modules.iter().position(|(s, _)| s == shader);
         let entry = match found {
             Some(i) => self.modules.remove(i),
             None => {
                 if self.modules.len() >= MODULE_CACHE_CAPACITY {
                     self.modules.remove(0);
                 }
-                (shader, make())
+                (shader.clone(), make())
             }
         };
         let m = entry.1.clone();
@@ -162,22 +178,22 @@ impl PipelineCache {
         m
     }
 
-    fn get(&mut self, shader: &str, entry: &str) -> Option<wgpu::ComputePipeline> {
+    fn get(&mut self, shader: &ShaderText, entry: &str) -> Option<wgpu::ComputePipeline> {
         let i = self
             .entries
             .iter()
-            .position(|(s, e, _)| *e == entry && *s == shader)?;
+            .position(|(s, e, _)| *e == entry && s == shader)?;
         let hit = self.entries.remove(i);
         let p = hit.2.clone();
         self.entries.push(hit);
         Some(p)
     }
 
-    fn insert(&mut self, shader: &'static str, entry: &'static str, p: wgpu::ComputePipeline) {
+    fn insert(&mut self, shader: &ShaderText, entry: &'static str, p: wgpu::ComputePipeline) {
         if self.entries.len() >= PIPELINE_CACHE_CAPACITY {
             self.entries.remove(0);
         }
-        self.entries.push((shader, entry, p));
+        self.entries.push((shader.clone(), entry, p));
     }
 }
 
@@ -560,19 +576,19 @@ impl GpuContext {
     fn pipeline(
         &self,
         name: &str,
-        shader: Source<'_>,
+        shader: &ShaderText,
         entry: &'static str,
         layout: &wgpu::PipelineLayout,
     ) -> Result<wgpu::ComputePipeline, GpuError> {
-        if let Some(p) = lock(&self.pipelines).get(shader.key, entry) {
+        if let Some(p) = lock(&self.pipelines).get(shader, entry) {
             return Ok(p);
         }
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = lock(&self.pipelines).module(shader.key, || {
+        let module = lock(&self.pipelines).module(shader, || {
             self.device
                 .create_shader_module(wgpu::ShaderModuleDescriptor {
                     label: Some(name),
-                    source: wgpu::ShaderSource::Wgsl((shader.text)().into()),
+                    source: wgpu::ShaderSource::Wgsl((*shader.text).into()),
                 })
         });
         let pipeline = self
@@ -591,7 +607,7 @@ impl GpuContext {
                 message: e.to_string(),
             });
         }
-        lock(&self.pipelines).insert(shader.key, entry, pipeline.clone());
+        lock(&self.pipelines).insert(shader, entry, pipeline.clone());
         Ok(pipeline)
     }
 
@@ -656,14 +672,10 @@ impl GpuContext {
         for a in args {
             a.write_words(&mut words);
         }
-        let text = || k.shader();
         let storage = kernel.storage();
         let out = self.run_source(
             &name,
-            Source {
-                key: k.kernel_wgsl,
-                text: &text,
-            },
+            &ShaderText::new(&k.shader()),
             k.entry,
             &words,
             args.len(),
@@ -692,14 +704,9 @@ impl GpuContext {
         words_in: usize,
         words_out: usize,
     ) -> Result<Vec<u32>, GpuError> {
-        let text = || shader.to_string();
-        let source = Source {
-            key: shader,
-            text: &text,
-        };
         self.run_source(
             name,
-            source,
+            &ShaderText::new(shader),
             entry,
             input,
             items,
@@ -783,7 +790,7 @@ impl GpuContext {
     fn run_source(
         &self,
         name: &str,
-        shader: Source<'_>,
+        shader: &ShaderText,
         entry: &'static str,
         input: &[u32],
         items: usize,
@@ -875,15 +882,10 @@ impl GpuContext {
         } else {
             k.bench_empty_entry
         };
-        let text = || k.shader();
-        let source = Source {
-            key: k.kernel_wgsl,
-            text: &text,
-        };
         let storage = kernel.storage();
         let slices = self.storage_group(&name, &storage)?;
         let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
-        let pipeline = self.pipeline(&name, source, entry, layout)?;
+        let pipeline = self.pipeline(&name, &ShaderText::new(&k.shader()), entry, layout)?;
         let mut words = Vec::with_capacity(n * k.words_in);
         for a in args {
             a.write_words(&mut words);
@@ -1037,13 +1039,9 @@ impl GpuContext {
     ) -> Result<(Vec<u32>, Vec<u32>), GpuError> {
         self.check_lost()?;
         let name = format!("round trip of {}", T::WGSL_NAME);
-        let text = || T::ROUND_TRIP_SHADER.to_string();
         let pipeline = self.pipeline(
             &name,
-            Source {
-                key: T::ROUND_TRIP_SHADER,
-                text: &text,
-            },
+            &ShaderText::new(T::ROUND_TRIP_SHADER),
             T::ROUND_TRIP_ENTRY,
             &self.layouts.round_trip,
         )?;
