@@ -141,9 +141,15 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     pub items: fn() -> &'static [Item],
     /// The kernel's own WGSL: the bindings (argument tuples from binding 0,
     /// results to binding 1, the count from the uniform at binding 2), its
-    /// entry points and their helpers. Validated by naga at compile time
-    /// together with the model's items and every other kernel's entry points.
+    /// entry points and their helpers, with `$0`, `$1`, .. where the names
+    /// [`Kernel::kernel_names`] holds go (`$` is no WGSL character). The
+    /// kernels of a model's functions with the same argument and result
+    /// types share one such text; [`Kernel::kernel_text`] writes the names
+    /// in. Validated by naga at compile time together with the model's items.
     pub kernel_wgsl: &'static str,
+    /// The names [`Kernel::kernel_wgsl`]'s `$0`, `$1`, .. stand for: the
+    /// function's, its entry points' and their helpers' and locals'.
+    pub kernel_names: &'static [&'static str],
     /// The name of the shader's `@compute` entry point (a fresh name, never
     /// found by searching the text, which holds the user's doc comments).
     pub entry: &'static str,
@@ -176,6 +182,7 @@ pub struct KernelInfo {
     /// The model's item table, as in [`Kernel::items`].
     pub items: fn() -> &'static [Item],
     pub kernel_wgsl: &'static str,
+    pub kernel_names: &'static [&'static str],
     pub entry: &'static str,
     pub bench_entry: &'static str,
     pub bench_empty_entry: &'static str,
@@ -193,9 +200,41 @@ impl KernelInfo {
         // alone, which the evaluator reports as a shader error.
         let mut text = select((self.items)(), &[self.name]).unwrap_or_default();
         text.push('\n');
-        text.push_str(self.kernel_wgsl);
+        text.push_str(&self.kernel_text());
         text
     }
+
+    /// The kernel's own WGSL with its names written in (see
+    /// [`Kernel::kernel_wgsl`]).
+    pub fn kernel_text(&self) -> String {
+        fill_names(self.kernel_wgsl, self.kernel_names)
+    }
+}
+
+/// `text` with each `$k` replaced by `names[k]`; a `$` that names nothing
+/// stays as it is (WGSL has no `$`, so naga reports it).
+pub(crate) fn fill_names(text: &str, names: &[&str]) -> String {
+    let mut out = String::with_capacity(text.len() + names.iter().map(|n| n.len()).sum::<usize>());
+    let mut rest = text;
+    while let Some(at) = rest.find('$') {
+        out.push_str(&rest[..at]);
+        let after = &rest[at + 1..];
+        let digits = after.bytes().take_while(u8::is_ascii_digit).count();
+        match after[..digits]
+            .parse::<usize>()
+            .ok()
+            .and_then(|k| names.get(k))
+        {
+            Some(name) => out.push_str(name),
+            None => {
+                out.push('$');
+                out.push_str(&after[..digits]);
+            }
+        }
+        rest = &after[digits..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Anything the evaluator and [`crate::parity::check`] can run: a
@@ -230,6 +269,7 @@ impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
             wgsl_name: self.wgsl_name,
             items: self.items,
             kernel_wgsl: self.kernel_wgsl,
+            kernel_names: self.kernel_names,
             entry: self.entry,
             bench_entry: self.bench_entry,
             bench_empty_entry: self.bench_empty_entry,
@@ -283,6 +323,18 @@ impl<A: GpuArgs, O: GpuValue> Kernel<A, O> {
     pub fn shader(&self) -> String {
         self.info().shader()
     }
+
+    /// The kernel's own WGSL with its names written in: its entry points and
+    /// helpers, without the items.
+    ///
+    /// ```
+    /// let k = lighting_core::light::kernels::attenuation;
+    /// assert!(k.kernel_text().contains(&format!("fn {}(", k.entry)));
+    /// assert!(!k.kernel_text().contains('$'));
+    /// ```
+    pub fn kernel_text(&self) -> String {
+        self.info().kernel_text()
+    }
 }
 
 impl<A: GpuArgs, O: GpuValue> std::fmt::Debug for Kernel<A, O> {
@@ -293,5 +345,22 @@ impl<A: GpuArgs, O: GpuValue> std::fmt::Debug for Kernel<A, O> {
             .field("words_out", &self.words_out)
             .field("ops", &self.ops)
             .finish()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fill_names;
+
+    #[test]
+    fn names_fill_their_places_and_nothing_else() {
+        assert_eq!(
+            fill_names("fn $0() { $1($0); } $10 $9 $ $x", &["a", "b"]),
+            "fn a() { b(a); } $10 $9 $ $x"
+        );
+        let names: Vec<String> = (0..12).map(|i| format!("n{i}")).collect();
+        let names: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+        assert_eq!(fill_names("$11($1, $0)", &names), "n11(n1, n0)");
+        assert_eq!(fill_names("no names", &[]), "no names");
     }
 }

@@ -41,13 +41,22 @@ pub struct Generated {
     pub items: Vec<ItemInfo>,
     pub wgsl: String,
     pub kernels: Vec<KernelInfo>,
+    /// The kernels' own texts, each once: `$0`, `$1`, .. where a kernel's
+    /// own names go (see [`template_of`]).
+    pub templates: Vec<String>,
 }
 
 pub struct KernelInfo {
     pub func: usize,
-    /// The kernel's own WGSL: the bindings, its entry points and helpers
-    /// (the items it needs come from the item table at run time).
-    pub kernel_wgsl: String,
+    /// The kernel's own WGSL, as a template of [`Generated::templates`]:
+    /// the bindings, its entry points and helpers (the items it needs come
+    /// from the item table at run time).
+    pub template: usize,
+    /// The names the template's `$0`, `$1`, .. stand for.
+    pub names: Vec<String>,
+    /// The names this kernel made or took from its function (the function's,
+    /// its entry points', helpers' and locals'), before templating.
+    pub own_names: Vec<String>,
     /// The `@compute` entry point's name (fresh: never a user's name).
     pub entry: String,
     /// The benchmark entry points' names (with the call, without it).
@@ -80,8 +89,24 @@ fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
         ));
     };
     let mut errors = Errors::default();
-    let generated = generate(&module.ident.to_string(), items, &mut errors);
-    Ok(emit(&module, items, &written, generated.as_ref(), errors))
+    let Some((generated, pending)) = start(&module.ident.to_string(), items, &mut errors) else {
+        return Ok(emit(&module, items, &written, None, errors));
+    };
+    // The expansion is written while naga validates; it is kept only if
+    // the WGSL validated.
+    let tokens = emit(
+        &module,
+        items,
+        &written,
+        Some(&generated),
+        Errors::default(),
+    );
+    pending.finish(&mut errors);
+    if errors.is_empty() {
+        Ok(tokens)
+    } else {
+        Ok(emit(&module, items, &written, None, errors))
+    }
 }
 
 /// Parses `mod name { items }` as syn's `ItemMod` does, and keeps the tokens
@@ -134,7 +159,78 @@ fn parse_module(input: syn::parse::ParseStream) -> syn::Result<(syn::ItemMod, Ve
 }
 
 /// Runs the pipeline on a module's items: lower, write WGSL, validate.
+#[cfg(test)]
 pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> Option<Generated> {
+    let (generated, pending) = start(module_name, items, errors)?;
+    pending.finish(errors);
+    errors.is_empty().then_some(generated)
+}
+
+/// naga's validation of a model's texts, running on its own thread while
+/// the expansion is written ([`Pending::finish`] waits for it): it needs no
+/// tokens, only the texts.
+pub struct Pending {
+    work: Result<std::thread::JoinHandle<Validated>, Validated>,
+    /// For each text, the recorded ranges and the fallback its errors go under.
+    places: Vec<(Ranges, Sp)>,
+}
+
+type Validated = Vec<(String, Result<(), valid::Failure>)>;
+
+/// Recorded WGSL byte ranges and the tokens each came from.
+type Ranges = Vec<(usize, usize, Sp)>;
+
+impl Pending {
+    fn new(texts: Vec<(String, Ranges, Sp)>) -> Pending {
+        let (texts, places): (Vec<String>, Vec<_>) =
+            texts.into_iter().map(|(t, s, f)| (t, (s, f))).unzip();
+        let job = move || {
+            texts
+                .into_iter()
+                .map(|t| {
+                    let r = valid::check(&t).map(drop);
+                    (t, r)
+                })
+                .collect::<Validated>()
+        };
+        // Without a thread (none could start), the same work, here.
+        let work = std::thread::Builder::new()
+            .name("naga validation".into())
+            .spawn(job.clone())
+            .map_err(|_| job());
+        Pending { work, places }
+    }
+
+    /// Waits for the validation; each text's failure goes to `errors`, under
+    /// the Rust tokens that produced the offending WGSL.
+    pub fn finish(self, errors: &mut Errors) {
+        let results =
+            match self.work {
+                Ok(handle) => match handle.join() {
+                    Ok(r) => r,
+                    Err(_) => {
+                        errors.push(Sp::call_site().error(
+                            "naga panicked while validating the WGSL generated for this model",
+                        ));
+                        return;
+                    }
+                },
+                Err(r) => r,
+            };
+        for ((text, r), (spans, fallback)) in results.into_iter().zip(self.places) {
+            if let Err(f) = r {
+                errors.push(f.report(&text, &spans, fallback));
+            }
+        }
+    }
+}
+
+/// [`generate`] up to validation, which it starts (see [`Pending`]).
+pub fn start(
+    module_name: &str,
+    items: &[syn::Item],
+    errors: &mut Errors,
+) -> Option<(Generated, Pending)> {
     let model = front::lower(items, errors);
     if !errors.is_empty() {
         return None;
@@ -145,15 +241,15 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     }
     let infos = item_table(&model, &layouts);
     let (wgsl, spans) = join(module_name, &infos, None);
-    for (si, s) in model.structs.iter().enumerate() {
-        if let Err(e) = valid::validate(
-            &round_trip_shader(&model, &layouts, &infos, si).0,
-            &[],
-            s.sp,
-        ) {
-            errors.push(e);
-        }
-    }
+    let mut texts: Vec<(String, Ranges, Sp)> = model
+        .structs
+        .iter()
+        .enumerate()
+        .map(|(si, s)| {
+            let text = round_trip_shader(&model, &layouts, &infos, si).0;
+            (text, Vec::new(), s.sp)
+        })
+        .collect();
     // The model's items and every kernel's entry points in one module: one
     // parse and one validation for all of them (the module comes first, so
     // an error in it is the one naga reports, under the model's tokens). Each kernel ships its
@@ -179,12 +275,14 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
     let helpers = std::cell::RefCell::new(Vec::new());
     let mut kernel_spans = spans.clone();
     let mut kernels = Vec::new();
-    // Kernels of functions with the same signature are the same text up to
-    // a renaming of module-scope names (the kernel's own, the callee's), and
-    // nothing in the subset is valid in one calling context and not in
-    // another (no derivatives, barriers or workgroup memory): one kernel of
-    // each signature is validated, and stands for the others.
-    let mut validated: Vec<Signature> = Vec::new();
+    // Kernels of functions with the same argument and result types are the
+    // same text up to the kernel's own names and the callee's (`$0`, `$1`,
+    // ..: `template_of`). A template holds every type the kernel writes and
+    // the arity of the call, and nothing in the subset is valid in one
+    // calling context and not in another (no derivatives, barriers or
+    // workgroup memory): one kernel of each template is validated, and
+    // stands for the others. Each template is emitted once.
+    let mut templates: Vec<String> = Vec::new();
     for (fi, f) in model.fns.iter().enumerate() {
         let first_helper = helpers.borrow().len();
         let mut chunk = String::new();
@@ -201,51 +299,68 @@ pub fn generate(module_name: &str, items: &[syn::Item], errors: &mut Errors) -> 
                 chunk.push('\n');
                 chunk.push_str(h);
             }
-            let sig = signature(f);
-            if !validated.contains(&sig) {
-                validated.push(sig);
-                kernel_spans.push((all.len(), all.len() + chunk.len(), f.name_sp));
-                all.push_str(&chunk);
-            }
-            // The runtime assembles the shader: the items the function
-            // needs (`lighting_core::select`) and this text.
-            k.kernel_wgsl = format!("{bindings}{chunk}");
+            k.own_names
+                .extend((first_helper..helpers.borrow().len()).map(|i| format!("rs_load_{i}")));
+            let (template, names) = template_of(&format!("{bindings}{chunk}"), &k.own_names);
+            k.template = match templates.iter().position(|t| *t == template) {
+                Some(t) => t,
+                None => {
+                    kernel_spans.push((all.len(), all.len() + chunk.len(), f.name_sp));
+                    all.push_str(&chunk);
+                    templates.push(template);
+                    templates.len() - 1
+                }
+            };
+            k.names = names;
             kernels.push(k);
         }
     }
-    if let Err(e) = valid::validate(&all, &kernel_spans, Sp::call_site()) {
-        errors.push(e);
-    }
-    if !errors.is_empty() {
-        return None;
-    }
-    Some(Generated {
+    texts.push((all, kernel_spans, Sp::call_site()));
+    let generated = Generated {
         model,
         layouts,
         items: infos,
         wgsl,
         kernels,
-    })
+        templates,
+    };
+    Some((generated, Pending::new(texts)))
 }
 
-/// What a kernel's text depends on besides names: the types of the
-/// arguments it reads (slices are bindings, not read) and of its result.
-#[derive(PartialEq)]
-struct Signature {
-    params: Vec<Ty>,
-    ret: Ty,
-}
-
-fn signature(f: &crate::ir::Function) -> Signature {
-    Signature {
-        params: f
-            .params
-            .iter()
-            .filter(|p| !matches!(p.ty, Ty::Slice(_)))
-            .map(|p| p.ty.clone())
-            .collect(),
-        ret: f.ret.clone(),
+/// `text` with each identifier of `own` replaced by `$k`, numbered in the
+/// order of first appearance, and the names in that order: two kernels whose
+/// texts differ only in their own names get the same template, and
+/// `lighting_core`'s `fill_names(template, names)` gives `text` back (an
+/// identifier is a maximal run of alphanumerics and `_`, the same run either
+/// way; generated WGSL has no `$`).
+pub fn template_of(text: &str, own: &[String]) -> (String, Vec<String>) {
+    debug_assert!(!text.contains('$'));
+    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
+    let mut out = String::with_capacity(text.len());
+    let mut names: Vec<String> = Vec::new();
+    let mut rest = text;
+    while let Some(start) = rest.find(is_ident) {
+        out.push_str(&rest[..start]);
+        let word = &rest[start..];
+        let end = word.find(|c: char| !is_ident(c)).unwrap_or(word.len());
+        let (word, tail) = word.split_at(end);
+        if own.iter().any(|n| n == word) {
+            let k = match names.iter().position(|n| n == word) {
+                Some(k) => k,
+                None => {
+                    names.push(word.to_string());
+                    names.len() - 1
+                }
+            };
+            out.push('$');
+            out.push_str(&k.to_string());
+        } else {
+            out.push_str(word);
+        }
+        rest = tail;
     }
+    out.push_str(rest);
+    (out, names)
 }
 
 fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
@@ -767,7 +882,7 @@ fn kernel(
         .filter(|p| !matches!(p.ty, Ty::Slice(_)))
         .collect();
     let mut off = 0;
-    let mut args = Vec::new();
+    let mut args: Vec<String> = Vec::new();
     let mut loads = String::new();
     for p in &vparams {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
@@ -858,9 +973,21 @@ fn kernel(
             "    }}\n    {output}[{i} * {words_out}u] = {acc};\n}}\n"
         ));
     }
+    let mut own_names = vec![
+        f.name.clone(),
+        f.wgsl_name.clone(),
+        main.clone(),
+        bench.clone(),
+        bench_empty.clone(),
+        call,
+        fold,
+    ];
+    own_names.extend(args);
     Some(KernelInfo {
         func: fi,
-        kernel_wgsl: String::new(),
+        template: 0,
+        names: Vec::new(),
+        own_names,
         entry: main,
         bench_entry: bench,
         bench_empty_entry: bench_empty,
@@ -988,6 +1115,22 @@ fn emit(
                 /// The item table: every item's WGSL and what it depends on.
                 pub const ITEMS: &[::lighting_core::Item] = &[#(#entries),*];
             };
+            // The kernels' texts, each once, under names no function takes.
+            let text_names: Vec<syn::Ident> = (0..g.templates.len())
+                .map(|i| {
+                    let mut n = format!("__KERNEL_TEXT_{i}");
+                    while g.model.fns.iter().any(|f| f.name == n) {
+                        n.push('_');
+                    }
+                    format_ident!("{}", n)
+                })
+                .collect();
+            let texts = g.templates.iter().zip(&text_names).map(|(t, n)| {
+                quote! {
+                    const #n: &str = #t;
+                }
+            });
+            let texts = quote!(#(#texts)*);
             let kernels = g.kernels.iter().map(|k| {
                 // A private function's kernel is visible where the
                 // function is (the module), not beyond.
@@ -1000,7 +1143,7 @@ fn emit(
                     })
                     .map(kernel_vis)
                     .unwrap_or_else(|| quote!(pub(super)));
-                kernel_tokens(&g.model, k, &mod_name, vis)
+                kernel_tokens(&g.model, k, &text_names[k.template], &mod_name, vis)
             });
             let (kernels, mut words): (Vec<TokenStream>, Vec<TokenStream>) = kernels.unzip();
             // Kernels of one signature assert the same words: once each.
@@ -1026,7 +1169,11 @@ fn emit(
                     super::ITEMS
                 }
             };
-            (quote!(#wgsl), table, quote!(#items_fn #(#kernels)* #check))
+            (
+                quote!(#wgsl),
+                table,
+                quote!(#items_fn #texts #(#kernels)* #check),
+            )
         }
         None => (
             quote!(""),
@@ -1502,6 +1649,7 @@ fn kernel_vis(v: &syn::Visibility) -> TokenStream {
 fn kernel_tokens(
     model: &Model,
     k: &KernelInfo,
+    text: &syn::Ident,
     module: &str,
     vis: TokenStream,
 ) -> (TokenStream, TokenStream) {
@@ -1557,7 +1705,7 @@ fn kernel_tokens(
             }
         })
         .collect();
-    let kernel_wgsl = &k.kernel_wgsl;
+    let kernel_names = &k.names;
     let entry = &k.entry;
     let bench_entry = &k.bench_entry;
     let bench_empty_entry = &k.bench_empty_entry;
@@ -1584,7 +1732,8 @@ fn kernel_tokens(
         module: #module,
         wgsl_name: #wgsl_name,
         items: ITEMS,
-        kernel_wgsl: #kernel_wgsl,
+        kernel_wgsl: #text,
+        kernel_names: &[#(#kernel_names),*],
         entry: #entry,
         bench_entry: #bench_entry,
         bench_empty_entry: #bench_empty_entry,
@@ -1750,5 +1899,51 @@ mod tests {
         })
         .expect("translates");
         assert!(g.wgsl.contains("var tmp: f32;"), "{}", g.wgsl);
+    }
+
+    /// What `lighting_core`'s `fill_names` does with a template.
+    fn fill(template: &str, names: &[String]) -> String {
+        let mut out = template.to_string();
+        // Highest index first, so `$1` does not eat the start of `$10`.
+        for (k, n) in names.iter().enumerate().rev() {
+            out = out.replace(&format!("${k}"), n);
+        }
+        out
+    }
+
+    #[test]
+    fn kernels_of_one_signature_share_a_template_that_gives_each_text_back() {
+        let g = gen(quote! {
+            mod m {
+                use glam::Vec3;
+                pub fn a(x: f32, v: Vec3) -> f32 { x * v.x }
+                pub fn b(y: f32, w: Vec3) -> f32 { y + w.y }
+                pub fn c(x: f32, v: Vec3) -> Vec3 { v * x }
+                pub fn d(a: [f32; 8]) -> f32 { a[7] }
+                pub fn e(a: [f32; 8]) -> f32 { a[0] }
+            }
+        })
+        .expect("translates");
+        let k = |name: &str| {
+            g.kernels
+                .iter()
+                .find(|k| g.model.fns[k.func].name == name)
+                .expect("kernel")
+        };
+        assert_eq!(k("a").template, k("b").template);
+        assert_ne!(k("a").template, k("c").template);
+        // Long arrays bring helpers of their own (`rs_load_N`): named too.
+        assert_eq!(k("d").template, k("e").template);
+        assert_eq!(g.templates.len(), 3);
+        for name in ["a", "b", "c", "d", "e"] {
+            let k = k(name);
+            let text = fill(&g.templates[k.template], &k.names);
+            assert!(!text.contains('$'), "{text}");
+            assert!(text.contains(&format!("fn {}(", k.entry)), "{text}");
+            assert!(text.contains(&format!("return {name}(")), "{text}");
+            // Each text is what the kernel generator wrote for this function.
+            let (again, names) = template_of(&text, &k.own_names);
+            assert_eq!((&again, &names), (&g.templates[k.template], &k.names));
+        }
     }
 }

@@ -10,14 +10,38 @@ pub fn validate(
     spans: &[(usize, usize, Sp)],
     fallback: Sp,
 ) -> Result<naga::Module, syn::Error> {
+    check(text).map_err(|f| f.report(text, spans, fallback))
+}
+
+/// Why naga rejected a text: its message and labelled byte ranges. Plain
+/// data, so that validation can run on another thread than the one holding
+/// the tokens ([`Failure::report`] puts it under them).
+pub struct Failure {
+    message: String,
+    ranges: Vec<(std::ops::Range<usize>, String)>,
+}
+
+impl Failure {
+    /// The compile error under the Rust tokens that produced the offending
+    /// WGSL (see [`validate`]).
+    pub fn report(&self, text: &str, spans: &[(usize, usize, Sp)], fallback: Sp) -> syn::Error {
+        report(text, spans, fallback, &self.message, &self.ranges)
+    }
+}
+
+/// Parses and validates `text` against the WebGPU baseline (no
+/// capabilities); touches no tokens.
+pub fn check(text: &str) -> Result<naga::Module, Failure> {
     let module = match naga::front::wgsl::parse_str(text) {
         Ok(m) => m,
         Err(e) => {
-            let ranges: Vec<(std::ops::Range<usize>, String)> = e
-                .labels()
-                .filter_map(|(s, l)| s.to_range().map(|r| (r, l.to_string())))
-                .collect();
-            return Err(report(text, spans, fallback, e.message(), &ranges));
+            return Err(Failure {
+                message: e.message().to_string(),
+                ranges: e
+                    .labels()
+                    .filter_map(|(s, l)| s.to_range().map(|r| (r, l.to_string())))
+                    .collect(),
+            });
         }
     };
     let mut validator = naga::valid::Validator::new(
@@ -25,18 +49,20 @@ pub fn validate(
         naga::valid::Capabilities::empty(),
     );
     if let Err(e) = validator.validate(&module) {
-        let mut msg = e.to_string();
+        let mut message = e.to_string();
         let mut src: &dyn std::error::Error = e.as_inner();
         while let Some(next) = src.source() {
-            msg.push_str(": ");
-            msg.push_str(&next.to_string());
+            message.push_str(": ");
+            message.push_str(&next.to_string());
             src = next;
         }
-        let ranges: Vec<(std::ops::Range<usize>, String)> = e
-            .spans()
-            .filter_map(|(s, l)| s.to_range().map(|r| (r, l.clone())))
-            .collect();
-        return Err(report(text, spans, fallback, &msg, &ranges));
+        return Err(Failure {
+            message,
+            ranges: e
+                .spans()
+                .filter_map(|(s, l)| s.to_range().map(|r| (r, l.clone())))
+                .collect(),
+        });
     }
     Ok(module)
 }

@@ -427,6 +427,7 @@ fn the_strict_tier_sees_a_wrong_translation_the_spec_bound_allows() {
         let wrong = lighting_core::Kernel {
             name: h::kernels::ident.name,
             kernel_wgsl: h::kernels::ident.kernel_wgsl,
+            kernel_names: h::kernels::ident.kernel_names,
             entry: h::kernels::ident.entry,
             ..h::kernels::sine
         };
