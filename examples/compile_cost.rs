@@ -6,8 +6,11 @@
 //! For each model size (default 10, 60 and 120 functions) it writes two
 //! small crates under `target/compile-cost/`, builds each once, then edits
 //! one literal and rebuilds both, interleaved, ROUNDS times (default 5), and
-//! reports the median rebuild time of each and their ratio. With
-//! `COMPILE_COST_BASELINE=<another checkout>/lighting-core`, a third crate
+//! reports the median rebuild time of each and their ratio. A third crate
+//! has the attribute without the functions' f64 and error-bound twins
+//! (lighting-core with `default-features = false`: what an application's own
+//! build compiles when its tests alone turn `twins` on). With
+//! `COMPILE_COST_BASELINE=<another checkout>/lighting-core`, a fourth crate
 //! built against that version runs in the same rounds.
 
 use std::path::{Path, PathBuf};
@@ -43,18 +46,31 @@ pub fn falloff_{i}(light_pos: Vec3, frag_pos: Vec3, normal: Vec3, c: f32, l: f32
     s
 }
 
-fn write_crate(dir: &Path, core: &Path, body: &str, with_attribute: bool) {
+/// The crates measured: the plain module, the attribute, the attribute
+/// without twins.
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Plain,
+    Attribute,
+    NoTwins,
+}
+
+fn write_crate(dir: &Path, core: &Path, body: &str, kind: Kind) {
     std::fs::create_dir_all(dir.join("src")).expect("create crate dir");
+    let (name, features) = match kind {
+        Kind::Plain => ("without", ""),
+        Kind::Attribute => ("with", ""),
+        Kind::NoTwins => ("no-twins", ", default-features = false"),
+    };
     std::fs::write(
         dir.join("Cargo.toml"),
         format!(
-            "[package]\nname = \"compile-cost-{}\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n[dependencies]\nlighting-core = {{ path = {:?} }}\n\n[workspace]\n\n[profile.dev.package.naga]\nopt-level = 3\n[profile.dev.build-override]\nopt-level = 3\n",
-            if with_attribute { "with" } else { "without" },
+            "[package]\nname = \"compile-cost-{name}\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n[dependencies]\nlighting-core = {{ path = {:?}{features} }}\n\n[workspace]\n\n[profile.dev.package.naga]\nopt-level = 3\n[profile.dev.build-override]\nopt-level = 3\n",
             core.display().to_string()
         ),
     )
     .expect("write Cargo.toml");
-    let attr = if with_attribute {
+    let attr = if kind != Kind::Plain {
         "#[lighting_core::light_model]\n"
     } else {
         ""
@@ -106,16 +122,27 @@ fn main() {
         (
             base.join("without"),
             core.clone(),
-            false,
+            Kind::Plain,
             base.join("target"),
         ),
-        (base.join("with"), core.clone(), true, base.join("target")),
+        (
+            base.join("with"),
+            core.clone(),
+            Kind::Attribute,
+            base.join("target"),
+        ),
+        (
+            base.join("no-twins"),
+            core.clone(),
+            Kind::NoTwins,
+            base.join("target"),
+        ),
     ];
     if let Some(b) = &baseline {
         crates.push((
             base.join("baseline"),
             b.clone(),
-            true,
+            Kind::Attribute,
             base.join("target-baseline"),
         ));
     }
@@ -125,9 +152,11 @@ fn main() {
     } else {
         ""
     };
-    println!("| functions | lines | plain module s | with #[light_model] s | ratio |{extra}");
     println!(
-        "|---:|---:|---:|---:|---:|{}",
+        "| functions | lines | plain module s | with #[light_model] s | ratio | without twins s | ratio |{extra}"
+    );
+    println!(
+        "|---:|---:|---:|---:|---:|---:|---:|{}",
         if baseline.is_some() { "---:|---:|" } else { "" }
     );
     for functions in sizes {
@@ -145,12 +174,14 @@ fn main() {
         }
         let m: Vec<f64> = times.into_iter().map(median).collect();
         let mut row = format!(
-            "| {functions} | {lines} | {:.3} | {:.3} | {:.2}x |",
+            "| {functions} | {lines} | {:.3} | {:.3} | {:.2}x | {:.3} | {:.2}x |",
             m[0],
             m[1],
-            m[1] / m[0]
+            m[1] / m[0],
+            m[2],
+            m[2] / m[0]
         );
-        if let Some(b) = m.get(2) {
+        if let Some(b) = m.get(3) {
             row.push_str(&format!(" {b:.3} | {:.2}x |", b / m[0]));
         }
         println!("{row}");

@@ -165,10 +165,13 @@ pub struct Kernel<A: GpuArgs, O: GpuValue> {
     /// The CPU function, as written (`fn(A0, A1, ..) -> O`: the model's
     /// function itself; [`GpuArgs::call`] calls it with a tuple).
     pub cpu: A::Fn<O>,
-    /// The f64 twin.
-    pub reference: A::WideFn<O::Wide>,
-    /// The error-bound twin (see [`crate::bound`]).
-    pub bound: A::BoundFn<O::Bound>,
+    /// The f64 twin: `None` when the model was compiled without its
+    /// functions' twins (lighting-core's `twins` feature off), and then
+    /// [`crate::parity::check`], [`crate::report`] and the scene comparisons
+    /// give [`crate::gpu::GpuError::NoTwins`].
+    pub reference: Option<A::WideFn<O::Wide>>,
+    /// The error-bound twin (see [`crate::bound`]); `None` as `reference`.
+    pub bound: Option<A::BoundFn<O::Bound>>,
 }
 
 /// What every kernel descriptor holds besides its functions: names, the
@@ -247,10 +250,12 @@ pub trait KernelRef {
     fn info(&self) -> KernelInfo;
     /// The CPU function.
     fn cpu(&self, a: Self::Args) -> Self::Out;
-    /// The f64 twin.
-    fn reference(&self, a: <Self::Args as GpuArgs>::Wide) -> <Self::Out as GpuValue>::Wide;
-    /// The error-bound twin.
-    fn bound(&self, a: <Self::Args as GpuArgs>::Bound) -> <Self::Out as GpuValue>::Bound;
+    /// The f64 twin (`None`: compiled without twins, see [`Kernel::reference`]).
+    fn reference(&self, a: <Self::Args as GpuArgs>::Wide) -> Option<<Self::Out as GpuValue>::Wide>;
+    /// The error-bound twin (`None`: compiled without twins).
+    fn bound(&self, a: <Self::Args as GpuArgs>::Bound) -> Option<<Self::Out as GpuValue>::Bound>;
+    /// Whether the kernel has both twins.
+    fn has_twins(&self) -> bool;
     /// The storage buffers the kernel reads besides its arguments: for each,
     /// its binding in group [`crate::slices::BINDING_GROUP`], its element
     /// count and its words. None for a plain [`Kernel`].
@@ -281,11 +286,14 @@ impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
     fn cpu(&self, a: A) -> O {
         A::call(self.cpu, a)
     }
-    fn reference(&self, a: A::Wide) -> O::Wide {
-        A::call_wide(self.reference, a)
+    fn reference(&self, a: A::Wide) -> Option<O::Wide> {
+        Some(A::call_wide(self.reference?, a))
     }
-    fn bound(&self, a: A::Bound) -> O::Bound {
-        A::call_bound(self.bound, a)
+    fn bound(&self, a: A::Bound) -> Option<O::Bound> {
+        Some(A::call_bound(self.bound?, a))
+    }
+    fn has_twins(&self) -> bool {
+        self.reference.is_some() && self.bound.is_some()
     }
 }
 
@@ -298,11 +306,14 @@ impl<K: KernelRef + ?Sized> KernelRef for &K {
     fn cpu(&self, a: K::Args) -> K::Out {
         (**self).cpu(a)
     }
-    fn reference(&self, a: <K::Args as GpuArgs>::Wide) -> <K::Out as GpuValue>::Wide {
+    fn reference(&self, a: <K::Args as GpuArgs>::Wide) -> Option<<K::Out as GpuValue>::Wide> {
         (**self).reference(a)
     }
-    fn bound(&self, a: <K::Args as GpuArgs>::Bound) -> <K::Out as GpuValue>::Bound {
+    fn bound(&self, a: <K::Args as GpuArgs>::Bound) -> Option<<K::Out as GpuValue>::Bound> {
         (**self).bound(a)
+    }
+    fn has_twins(&self) -> bool {
+        (**self).has_twins()
     }
     fn storage(&self) -> Vec<(u32, usize, &[u32])> {
         (**self).storage()

@@ -18,8 +18,10 @@ use crate::span::{Errors, Sp};
 use crate::twin;
 use crate::valid;
 
-pub fn light_model(args: TokenStream, item: TokenStream) -> TokenStream {
-    match expand(args, item) {
+/// Expands `#[light_model]`. `twins`: whether models get their f64 and
+/// error-bound twins without asking (`#[light_model(twins)]` always does).
+pub fn light_model(args: TokenStream, item: TokenStream, twins: bool) -> TokenStream {
+    match expand(args, item, twins) {
         Ok(t) => t,
         Err(e) => e.to_compile_error(),
     }
@@ -67,13 +69,20 @@ pub struct KernelInfo {
     pub ops: OpCounts,
 }
 
-fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
-    if !args.is_empty() {
-        return Err(syn::Error::new_spanned(
-            args,
-            "#[light_model] takes no arguments",
-        ));
-    }
+fn expand(args: TokenStream, item: TokenStream, twins: bool) -> syn::Result<TokenStream> {
+    // The one argument: `twins`, for a model whose own crate uses its twins
+    // whatever the features.
+    let twins = match syn::parse2::<Option<syn::Ident>>(args.clone()) {
+        Ok(None) => twins,
+        Ok(Some(i)) if i == "twins" => true,
+        _ => {
+            return Err(syn::Error::new_spanned(
+                args,
+                "#[light_model] takes no arguments but `twins` (`#[light_model(twins)]`: \
+                 the f64 and error-bound twins even without lighting-core's `twins` feature)",
+            ))
+        }
+    };
     let (module, written) =
         match syn::parse::Parser::parse2(parse_module, item.clone()) {
             Ok(m) => m,
@@ -90,7 +99,7 @@ fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
     };
     let mut errors = Errors::default();
     let Some((generated, pending)) = start(&module.ident.to_string(), items, &mut errors) else {
-        return Ok(emit(&module, items, &written, None, errors));
+        return Ok(emit(&module, items, &written, None, twins, errors));
     };
     // The expansion is written while naga validates; it is kept only if
     // the WGSL validated.
@@ -99,13 +108,14 @@ fn expand(args: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
         items,
         &written,
         Some(&generated),
+        twins,
         Errors::default(),
     );
     pending.finish(&mut errors);
     if errors.is_empty() {
         Ok(tokens)
     } else {
-        Ok(emit(&module, items, &written, None, errors))
+        Ok(emit(&module, items, &written, None, twins, errors))
     }
 }
 
@@ -1033,6 +1043,7 @@ fn emit(
     items: &[syn::Item],
     written: &[TokenStream],
     g: Option<&Generated>,
+    twins: bool,
     errors: Errors,
 ) -> TokenStream {
     let attrs: Vec<&syn::Attribute> = module
@@ -1064,29 +1075,41 @@ fn emit(
             }
         })
         .collect();
-    // The twins are written from the tree, `#[inline]` included.
-    let items: Vec<syn::Item> = items
-        .iter()
-        .map(|i| match i {
-            syn::Item::Fn(f) if !f.attrs.iter().any(|a| a.path().is_ident("inline")) => {
-                let mut f = f.clone();
-                f.attrs.push(syn::parse_quote!(#[inline]));
-                syn::Item::Fn(f)
-            }
-            other => other.clone(),
-        })
-        .collect();
     // The twins are derived from code that translated; after an error they
     // would only add misleading errors about types the user never wrote.
-    let (twin_items, bound_items) = match g {
-        Some(_) => (twin::twin(&items), twin::bound_twin(&items)),
+    // Without the functions' twins (no `twins` feature) the crate compiles
+    // only what an application runs: the functions, the WGSL, the kernels;
+    // the twins of structs and constants stay (the structs' `GpuValue`
+    // names them).
+    let without_fns: Vec<syn::Item>;
+    let twin_input = if twins {
+        items
+    } else {
+        without_fns = items
+            .iter()
+            .filter(|i| !matches!(i, syn::Item::Fn(_)))
+            .cloned()
+            .collect();
+        &without_fns
+    };
+    let (mut twin_items, mut bound_items) = match g {
+        Some(_) => (twin::twin(twin_input), twin::bound_twin(twin_input)),
         None => (Vec::new(), Vec::new()),
     };
+    // The twins are written from the tree, `#[inline]` added as on the
+    // user's functions.
+    for i in twin_items.iter_mut().chain(&mut bound_items) {
+        if let syn::Item::Fn(f) = i {
+            if !f.attrs.iter().any(|a| a.path().is_ident("inline")) {
+                f.attrs.push(syn::parse_quote!(#[inline]));
+            }
+        }
+    }
     let compile_errors = errors.into_error().map(|e| e.to_compile_error());
     let mod_name = ident.to_string();
 
     let structs = match g {
-        Some(g) => struct_tokens(g, &items, &mod_name),
+        Some(g) => struct_tokens(g, items, &mod_name),
         None => quote!(),
     };
     let (wgsl, table, kernels) = match g {
@@ -1143,7 +1166,7 @@ fn emit(
                     })
                     .map(kernel_vis)
                     .unwrap_or_else(|| quote!(pub(super)));
-                kernel_tokens(&g.model, k, &text_names[k.template], &mod_name, vis)
+                kernel_tokens(&g.model, k, &text_names[k.template], &mod_name, vis, twins)
             });
             let (kernels, mut words): (Vec<TokenStream>, Vec<TokenStream>) = kernels.unzip();
             // Kernels of one signature assert the same words: once each.
@@ -1652,6 +1675,7 @@ fn kernel_tokens(
     text: &syn::Ident,
     module: &str,
     vis: TokenStream,
+    twins: bool,
 ) -> (TokenStream, TokenStream) {
     let f = &model.fns[k.func];
     let name = names::rust_ident(&f.name, Span::call_site());
@@ -1746,13 +1770,23 @@ fn kernel_tokens(
     if slice_tys.is_empty() {
         // The descriptor holds the model's functions and twins themselves
         // (`GpuArgs::Fn` is the function type of the parameters): no glue.
+        let twin_fields = if twins {
+            quote! {
+                reference: ::core::option::Option::Some(super::f64::#name),
+                bound: ::core::option::Option::Some(super::__bound::#name),
+            }
+        } else {
+            quote! {
+                reference: ::core::option::Option::None,
+                bound: ::core::option::Option::None,
+            }
+        };
         let tokens = quote_spanned! {sp=>
             #[doc = #doc]
             #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
                 #info,
                 cpu: super::#name,
-                reference: super::f64::#name,
-                bound: super::__bound::#name,
+                #twin_fields
             };
         };
         return (tokens, words_cond);
@@ -1760,28 +1794,29 @@ fn kernel_tokens(
     let doc = format!(
         "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
     );
+    let twin_fields = if twins {
+        quote! {
+            reference: ::core::option::Option::Some(#reference),
+            bound: ::core::option::Option::Some(#bound),
+        }
+    } else {
+        quote! {
+            reference: ::core::option::Option::None,
+            bound: ::core::option::Option::None,
+        }
+    };
     let descriptor = quote! {
         #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
             info: ::lighting_core::KernelInfo { #info },
             bindings: &[#(#bindings),*],
             cpu: #cpu,
-            reference: #reference,
-            bound: #bound,
+            #twin_fields
         };
     };
     let s_cpu = quote!(s: &#slices_ty,);
     let s_wide = quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,);
     let s_bound = quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,);
-    let tokens = quote_spanned! {sp=>
-        #[doc = #doc]
-        #descriptor
-        // `#[inline]`: compiled where a kernel is used, not in every crate
-        // that defines a model (the twins they call are `#[inline]` too).
-        #[allow(non_snake_case, unused_variables)]
-        #[inline]
-        fn #cpu(#s_cpu a: #args_ty) -> #ret_ty {
-            super::#name(#(#call_args),*)
-        }
+    let twin_glue = twins.then(|| quote_spanned! {sp=>
         #[allow(non_snake_case, unused_variables)]
         #[inline]
         fn #reference(#s_wide a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
@@ -1792,6 +1827,18 @@ fn kernel_tokens(
         fn #bound(#s_bound a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
             super::__bound::#name(#(#call_args),*)
         }
+    });
+    let tokens = quote_spanned! {sp=>
+        #[doc = #doc]
+        #descriptor
+        // `#[inline]`: compiled where a kernel is used, not in every crate
+        // that defines a model (the twins they call are `#[inline]` too).
+        #[allow(non_snake_case, unused_variables)]
+        #[inline]
+        fn #cpu(#s_cpu a: #args_ty) -> #ret_ty {
+            super::#name(#(#call_args),*)
+        }
+        #twin_glue
     };
     (tokens, words_cond)
 }
@@ -1945,5 +1992,49 @@ mod tests {
             let (again, names) = template_of(&text, &k.own_names);
             assert_eq!((&again, &names), (&g.templates[k.template], &k.names));
         }
+    }
+
+    #[test]
+    fn without_twins_the_functions_have_none_and_the_structs_keep_theirs() {
+        let model = quote! {
+            mod m {
+                #[derive(Clone, Copy, Debug)]
+                pub struct S { pub x: f32 }
+                pub const K: f32 = 2.0;
+                pub fn f(s: S) -> f32 { s.x * K }
+                pub fn g(v: &[f32], i: u32) -> f32 { v[i as usize] }
+            }
+        };
+        let words = |t: TokenStream| t.to_string().replace(' ', "");
+        let without = words(light_model(TokenStream::new(), model.clone(), false));
+        let with = words(light_model(TokenStream::new(), model.clone(), true));
+        // The twins of the functions are not written; those of the struct
+        // and the constant are (the struct's `GpuValue` names them).
+        assert!(with.contains("pubfnf(s:S)->f64"), "{with}");
+        assert!(!without.contains("pubfnf(s:S)->f64"), "{without}");
+        assert!(without.contains("pubmodf64{"), "{without}");
+        assert!(without.contains("pubconstK:f64"), "{without}");
+        assert!(without.contains("pubstructS{pubx:f64"), "{without}");
+        assert!(!without.contains("super::f64::f"), "{without}");
+        assert!(!without.contains("__f64_g"), "{without}");
+        assert_eq!(
+            without
+                .matches("reference:::core::option::Option::None")
+                .count(),
+            2
+        );
+        assert!(
+            with.contains("reference:::core::option::Option::Some(super::f64::f)"),
+            "{with}"
+        );
+        assert!(
+            with.contains("reference:::core::option::Option::Some(__f64_g)"),
+            "{with}"
+        );
+        // `#[light_model(twins)]` asks for them whatever the default.
+        let asked = words(light_model(quote!(twins), model.clone(), false));
+        assert_eq!(asked, with);
+        let wrong = light_model(quote!(twin), model, false).to_string();
+        assert!(wrong.contains("takes no arguments but `twins`"), "{wrong}");
     }
 }

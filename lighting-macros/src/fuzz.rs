@@ -189,7 +189,7 @@ fn mutate(tokens: &[String], rng: &mut Rng) -> Vec<String> {
 fn mutated_models_never_panic_the_macro() {
     let base = TokenStream::from_str(SAMPLE).expect("the sample lexes");
     // The sample itself translates cleanly.
-    let out = crate::expand::light_model(TokenStream::new(), base.clone()).to_string();
+    let out = crate::expand::light_model(TokenStream::new(), base.clone(), true).to_string();
     assert!(!out.contains("compile_error"), "{out}");
     let tokens: Vec<String> = base
         .to_string()
@@ -210,7 +210,7 @@ fn mutated_models_never_panic_the_macro() {
             TokenStream::new()
         };
         let result = catch_unwind(AssertUnwindSafe(|| {
-            crate::expand::light_model(args, ts).to_string()
+            crate::expand::light_model(args, ts, true).to_string()
         }));
         match result {
             Ok(out) => {

@@ -44,5 +44,7 @@ use proc_macro::TokenStream;
 /// the table of Rust-versus-WGSL semantic choices.
 #[proc_macro_attribute]
 pub fn light_model(args: TokenStream, item: TokenStream) -> TokenStream {
-    expand::light_model(args.into(), item.into()).into()
+    // lighting-core's `twins` feature turns this crate's on: the functions'
+    // f64 and error-bound twins, for checks and reports.
+    expand::light_model(args.into(), item.into(), cfg!(feature = "twins")).into()
 }

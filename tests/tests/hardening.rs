@@ -491,3 +491,41 @@ fn a_finite_float_remainder_by_infinity_is_the_dividend_on_the_gpu_too() {
         assert_eq!(r.out_of_domain, 0, "{r}");
     }
 }
+
+#[test]
+fn checks_of_a_kernel_without_twins_are_typed_errors() {
+    use lighting_core::scene::{presets, Shading};
+    // What a model compiled without lighting-core's `twins` feature holds.
+    let k = lighting_core::Kernel {
+        reference: None,
+        bound: None,
+        ..h::kernels::ident
+    };
+    let args = [(0.5f32,)];
+    let no_twins =
+        |e: &GpuError| matches!(e, GpuError::NoTwins { kernel } if kernel.ends_with("::ident"));
+    let e = parity::check_cpu(&k, &args).unwrap_err();
+    assert!(no_twins(&e), "{e}");
+    assert!(e.to_string().contains("`twins` feature"), "{e}");
+    let u = lighting_tests::user_shading::kernels::shade;
+    let eye = presets::default_scene().camera.eye;
+    let shade = lighting_core::Kernel { bound: None, ..u };
+    match Shading::of_model(lighting_tests::user_shading::WGSL, shade, eye) {
+        Err(lighting_core::scene::RenderError::Gpu(GpuError::NoTwins { .. })) => {}
+        Err(e) => panic!("expected NoTwins, got {e}"),
+        Ok(_) => panic!("expected NoTwins, got a shading"),
+    }
+    if let Some(ctx) = gpu() {
+        // The kernel itself runs: evaluation needs no twins.
+        assert_eq!(ctx.eval(k, &args).unwrap(), vec![h::ident(0.5)]);
+        let e = parity::check(&ctx, k, &args).unwrap_err();
+        assert!(no_twins(&e), "{e}");
+        let family =
+            lighting_core::report::Family::new("no twins", vec![k]).domain("d", args.to_vec());
+        let e = lighting_core::report::run(&ctx, &[&family], &|_| {}).unwrap_err();
+        assert!(
+            e.to_string().contains("no f64 and error-bound twins"),
+            "{e}"
+        );
+    }
+}

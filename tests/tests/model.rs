@@ -435,7 +435,7 @@ proptest! {
             let back = light::f64::attenuation(r64, c64, l64, q64);
             prop_assert!(((back - t64) / t64).abs() <= 16.0 * f64::EPSILON, "{back} vs {t64}");
             // The f32 radius is within its derived bound of the f64 one.
-            let s = lighting_core::parity::check_cpu(&light::kernels::cull_radius, &[(c, l, q, t)]);
+            let s = lighting_core::parity::check_cpu(&light::kernels::cull_radius, &[(c, l, q, t)]).unwrap();
             prop_assert_eq!(s.outside_bound, 0, "radius {} vs {}: {:?}", r, r64, s);
         }
     }

@@ -84,7 +84,7 @@ macro_rules! suite_cpu {
         $(
             for d in Domain::ALL {
                 let args = $gen(d, N);
-                $reports.push((stringify!($kernel), d, parity::check_cpu(&k::$kernel, &args)));
+                $reports.push((stringify!($kernel), d, parity::check_cpu(&k::$kernel, &args).unwrap()));
             }
         )*
     };

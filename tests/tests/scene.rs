@@ -81,7 +81,7 @@ fn a_user_model_renders_through_the_same_pipeline() {
     use lighting_tests::user_shading as u;
     let s = presets::default_scene();
     let g = GBuffer::of(&s, W, H);
-    let shading = Shading::of_model(u::WGSL, u::kernels::shade, s.camera.eye);
+    let shading = Shading::of_model(u::WGSL, u::kernels::shade, s.camera.eye).unwrap();
     scene::validate_wgsl(&shading.wgsl).unwrap();
     let cpu = scene::render_cpu(&shading, &g, &|_| {});
     let centre = (H / 2 * W + W / 2) as usize;

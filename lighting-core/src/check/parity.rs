@@ -368,6 +368,11 @@ pub fn check<K: KernelRef>(
     args: &[K::Args],
 ) -> Result<ParityReport, GpuError> {
     let k = kernel.info();
+    if !kernel.has_twins() {
+        return Err(GpuError::NoTwins {
+            kernel: format!("{}::{}", k.module, k.name),
+        });
+    }
     let gpu = ctx.eval(&kernel, args)?;
     let mut report = ParityReport {
         kernel: format!("{}::{}", k.module, k.name),
@@ -403,7 +408,12 @@ pub fn check<K: KernelRef>(
             (c, wide, b, bound::flags(), bound::reasons())
         }));
         let (c, wide, b, flags, reasons) = match cpu_side {
-            Ok(v) => v,
+            Ok((c, Some(wide), Some(b), flags, reasons)) => (c, wide, b, flags, reasons),
+            Ok(_) => {
+                return Err(GpuError::NoTwins {
+                    kernel: report.kernel,
+                })
+            }
             Err(payload) => {
                 let message = payload
                     .downcast_ref::<&str>()
@@ -532,16 +542,26 @@ pub fn check<K: KernelRef>(
 }
 
 /// The same measurement without a GPU: CPU f32 against the f64 twin only,
-/// with the CPU bounds. Useful where no adapter exists.
+/// with the CPU bounds. Useful where no adapter exists. A kernel without
+/// twins is [`GpuError::NoTwins`].
 ///
 /// ```
 /// use lighting_core::{domains::{self, Domain}, light, parity};
 /// let args = domains::attenuation(Domain::Stiff, 200);
-/// let s = parity::check_cpu(&light::kernels::attenuation, &args);
+/// let s = parity::check_cpu(&light::kernels::attenuation, &args)?;
 /// assert_eq!(s.outside_bound, 0, "{s:?}");
 /// assert!(s.max_ulp < 16.0);
+/// # Ok::<(), lighting_core::gpu::GpuError>(())
 /// ```
-pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[A]) -> PairStats {
+pub fn check_cpu<A: GpuArgs, O: GpuValue>(
+    kernel: &crate::Kernel<A, O>,
+    args: &[A],
+) -> Result<PairStats, GpuError> {
+    let (Some(reference), Some(bound)) = (kernel.reference, kernel.bound) else {
+        return Err(GpuError::NoTwins {
+            kernel: format!("{}::{}", kernel.module, kernel.name),
+        });
+    };
     let mut acc = Acc::new();
     let (mut cl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::<B>::new());
     for (i, a) in args.iter().enumerate() {
@@ -549,9 +569,9 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[
         fl.clear();
         bl.clear();
         A::call(kernel.cpu, *a).lanes(&mut cl);
-        O::wide_lanes(&A::call_wide(kernel.reference, a.widen()), &mut fl);
+        O::wide_lanes(&A::call_wide(reference, a.widen()), &mut fl);
         bound::reset_flags();
-        O::bound_lanes(&A::call_bound(kernel.bound, a.to_bound()), &mut bl);
+        O::bound_lanes(&A::call_bound(bound, a.to_bound()), &mut bl);
         let flags = bound::flags();
         for lane in 0..cl.len().min(fl.len()) {
             let (cv, fv) = (lane_f64(&cl[lane]), fl[lane]);
@@ -575,7 +595,7 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(kernel: &crate::Kernel<A, O>, args: &[
             }
         }
     }
-    acc.finish(args)
+    Ok(acc.finish(args))
 }
 
 #[cfg(test)]

@@ -60,6 +60,9 @@ pub enum GpuError {
         expected: usize,
         got: usize,
     },
+    /// A check needs the f64 and error-bound twins of a kernel whose model
+    /// was compiled without them (lighting-core's `twins` feature off).
+    NoTwins { kernel: String },
 }
 
 impl std::fmt::Display for GpuError {
@@ -116,6 +119,12 @@ impl std::fmt::Display for GpuError {
                 "the CPU function of `{kernel}` panicked at input {input}: {message}"
             ),
             GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
+            GpuError::NoTwins { kernel } => write!(
+                f,
+                "kernel `{kernel}` has no f64 and error-bound twins: its model was compiled \
+                 without lighting-core's `twins` feature; turn it on where the check runs \
+                 (`lighting-core = {{ features = [\"twins\"] }}` in `[dev-dependencies]`)"
+            ),
             GpuError::EmptySlice { kernel, binding } => write!(
                 f,
                 "kernel `{kernel}` was given an empty slice for binding {binding} of group {}: \

@@ -145,11 +145,16 @@ pub struct SliceKernel<S: GpuSlices, A: GpuArgs, O: GpuValue> {
     pub bindings: &'static [u32],
     /// The CPU function, as written.
     pub cpu: fn(&S, A) -> O,
-    /// The f64 twin.
-    pub reference: fn(&S::Wide, A::Wide) -> O::Wide,
-    /// The error-bound twin.
-    pub bound: fn(&S::Bound, A::Bound) -> O::Bound,
+    /// The f64 twin (`None`: compiled without twins, see
+    /// [`crate::Kernel::reference`]).
+    pub reference: Option<SliceFn<S::Wide, A::Wide, O::Wide>>,
+    /// The error-bound twin (`None`: compiled without twins).
+    pub bound: Option<SliceFn<S::Bound, A::Bound, O::Bound>>,
 }
+
+/// A function of slices `S` and an argument tuple `A` (a slice kernel's
+/// twins, in their worlds).
+pub type SliceFn<S, A, O> = fn(&S, A) -> O;
 
 // By hand: the fields are `Copy` whatever `S` is.
 impl<S: GpuSlices, A: GpuArgs, O: GpuValue> Clone for SliceKernel<S, A, O> {
@@ -193,8 +198,8 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> std::fmt::Debug for SliceKernel<S, A
 pub struct WithSlices<S: GpuSlices, A: GpuArgs, O: GpuValue> {
     pub kernel: SliceKernel<S, A, O>,
     pub slices: S,
-    wide: S::Wide,
-    bound: S::Bound,
+    pub(crate) wide: S::Wide,
+    pub(crate) bound: S::Bound,
     words: Vec<Vec<u32>>,
 }
 
@@ -216,11 +221,14 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> KernelRef for WithSlices<S, A, O> {
     fn cpu(&self, a: A) -> O {
         (self.kernel.cpu)(&self.slices, a)
     }
-    fn reference(&self, a: A::Wide) -> O::Wide {
-        (self.kernel.reference)(&self.wide, a)
+    fn reference(&self, a: A::Wide) -> Option<O::Wide> {
+        Some((self.kernel.reference?)(&self.wide, a))
     }
-    fn bound(&self, a: A::Bound) -> O::Bound {
-        (self.kernel.bound)(&self.bound, a)
+    fn bound(&self, a: A::Bound) -> Option<O::Bound> {
+        Some((self.kernel.bound?)(&self.bound, a))
+    }
+    fn has_twins(&self) -> bool {
+        self.kernel.reference.is_some() && self.kernel.bound.is_some()
     }
     fn storage(&self) -> Vec<(u32, usize, &[u32])> {
         self.kernel

@@ -14,7 +14,7 @@
 
 use crate::light_model;
 
-#[light_model]
+#[light_model(twins)]
 pub mod light {
     // Light models index fixed arrays in loops: WGSL has no iterators.
     #![allow(clippy::needless_range_loop, clippy::too_many_arguments)]

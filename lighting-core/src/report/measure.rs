@@ -137,7 +137,7 @@ pub struct Report {
     pub calibration: Calibration,
 }
 
-#[crate::light_model]
+#[crate::light_model(twins)]
 mod calibration {
     /// 128 dependent multiply-adds.
     pub fn work_1(x: f32) -> f32 {
@@ -221,6 +221,11 @@ fn errors<A: GpuArgs, O: GpuValue>(
     k: &Kernel<A, O>,
     inputs: &[A],
 ) -> Result<(ErrorStats, ErrorStats, parity::ParityReport), GpuError> {
+    let Some(reference) = k.reference else {
+        return Err(GpuError::NoTwins {
+            kernel: format!("{}::{}", k.module, k.name),
+        });
+    };
     let gpu = ctx.eval(k, inputs)?;
     let (mut cu, mut gu) = (Vec::new(), Vec::new());
     let (mut cn, mut gn) = (0, 0);
@@ -231,7 +236,7 @@ fn errors<A: GpuArgs, O: GpuValue>(
         fl.clear();
         A::call(k.cpu, *a).lanes(&mut cl);
         g.lanes(&mut gl);
-        O::wide_lanes(&A::call_wide(k.reference, a.widen()), &mut fl);
+        O::wide_lanes(&A::call_wide(reference, a.widen()), &mut fl);
         for ((c, g), f) in cl.iter().zip(&gl).zip(&fl) {
             if !f.is_finite() {
                 continue;

@@ -163,7 +163,7 @@ impl<'a> Shading<'a> {
     ///     }
     /// }
     /// let s = scene::presets::default_scene();
-    /// let shading = Shading::of_model(mine::WGSL, mine::kernels::shade, s.camera.eye);
+    /// let shading = Shading::of_model(mine::WGSL, mine::kernels::shade, s.camera.eye)?;
     /// let ctx = lighting_core::gpu::GpuContext::new()?;
     /// let g = GBuffer::of(&s, 64, 48);
     /// let image = scene::render_gpu(&ctx, &shading, &g)?;
@@ -174,12 +174,18 @@ impl<'a> Shading<'a> {
         model_wgsl: &str,
         kernel: Kernel<(Vec3, Vec3, Vec3, Vec3), Vec3>,
         eye: Vec3,
-    ) -> Shading<'static> {
-        Shading {
+    ) -> Result<Shading<'static>, RenderError> {
+        // The comparison runs the f64 and error-bound twins.
+        let (Some(reference), Some(bound)) = (kernel.reference, kernel.bound) else {
+            return Err(RenderError::Gpu(GpuError::NoTwins {
+                kernel: format!("{}::{}", kernel.module, kernel.name),
+            }));
+        };
+        Ok(Shading {
             wgsl: plan::model_wgsl(model_wgsl, kernel.wgsl_name),
             cpu: Box::new(move |t| (kernel.cpu)(t.position, t.normal, t.albedo, eye)),
             reference: Box::new(move |t| {
-                (kernel.reference)(
+                reference(
                     t.position.as_dvec3(),
                     t.normal.as_dvec3(),
                     t.albedo.as_dvec3(),
@@ -187,8 +193,8 @@ impl<'a> Shading<'a> {
                 )
             }),
             bound: Box::new(move |t| {
-                use bound::BVec3;
-                (kernel.bound)(
+                use crate::bound::BVec3;
+                bound(
                     BVec3::input(t.position),
                     BVec3::input(t.normal),
                     BVec3::input(t.albedo),
@@ -203,7 +209,7 @@ impl<'a> Shading<'a> {
                 shininess: 1.0,
             },
             storage: Vec::new(),
-        }
+        })
     }
 
     /// A user model's shading function that takes slices, `fn shade(lights:
@@ -247,6 +253,10 @@ impl<'a> Shading<'a> {
     {
         let info = kernel.info;
         let name = format!("{}::{}", info.module, info.name);
+        // The comparison runs the f64 and error-bound twins.
+        let (Some(reference), Some(bound)) = (kernel.reference, kernel.bound) else {
+            return Err(RenderError::Gpu(GpuError::NoTwins { kernel: name }));
+        };
         let items = crate::select((info.items)(), &[info.name])
             .map_err(|e| RenderError::Shader(e.to_string()))?;
         let k = std::sync::Arc::new(kernel.with(slices));
@@ -269,21 +279,27 @@ impl<'a> Shading<'a> {
             wgsl: plan::model_wgsl(&items, info.wgsl_name),
             cpu: Box::new(move |t| k1.cpu((t.position, t.normal, t.albedo, eye))),
             reference: Box::new(move |t| {
-                k2.reference((
-                    t.position.as_dvec3(),
-                    t.normal.as_dvec3(),
-                    t.albedo.as_dvec3(),
-                    eye.as_dvec3(),
-                ))
+                reference(
+                    &k2.wide,
+                    (
+                        t.position.as_dvec3(),
+                        t.normal.as_dvec3(),
+                        t.albedo.as_dvec3(),
+                        eye.as_dvec3(),
+                    ),
+                )
             }),
             bound: Box::new(move |t| {
-                use bound::BVec3;
-                k3.bound((
-                    BVec3::input(t.position),
-                    BVec3::input(t.normal),
-                    BVec3::input(t.albedo),
-                    BVec3::input(eye),
-                ))
+                use crate::bound::BVec3;
+                bound(
+                    &k3.bound,
+                    (
+                        BVec3::input(t.position),
+                        BVec3::input(t.normal),
+                        BVec3::input(t.albedo),
+                        BVec3::input(eye),
+                    ),
+                )
             }),
             lights: vec![[0.0; 4]],
             codes: Vec::new(),
