@@ -1033,7 +1033,8 @@ pub mod long_arrays {
     }
 
     /// An array result read and written in loops, at a length lavapipe
-    /// builds quickly (`reversed` at 1024 takes minutes there; see the test).
+    /// builds quickly (`reversed` at 1024 takes about 12 minutes there with
+    /// a cold shader cache; see the test).
     pub fn reversed_16(a: [f32; 16]) -> [f32; 16] {
         let mut out = a;
         for i in 0..16 {

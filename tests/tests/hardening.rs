@@ -285,8 +285,10 @@ fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
         w: std::array::from_fn(|i| i as f32 * 0.5),
         tail: 9,
     };
-    // The kernels read and write long arrays in loops: the first evaluation
-    // builds its pipeline quickly (the benchmark reports the time).
+    // The kernels read and write long arrays in loops, so their size does
+    // not grow with the length; lavapipe still compiles a dynamically
+    // indexed 1024-element array slowly (about 2 minutes for `total` with a
+    // cold shader cache: `examples/array_pipelines.rs` reports the times).
     if let Some(ctx) = gpu() {
         let t = std::time::Instant::now();
         assert_eq!(
@@ -295,8 +297,8 @@ fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
         );
         // `reversed` at 1024 validates and runs on the CPU; on lavapipe its
         // pipeline build (an array result of 1024 elements, copied by value
-        // through the function) takes minutes without Mesa's shader cache,
-        // so the GPU check of an array result uses 16 elements.
+        // through the function) takes about 12 minutes without Mesa's shader
+        // cache, so the GPU check of an array result uses 16 elements.
         assert_eq!(la::reversed(a)[0], 1023.0);
         let s: [f32; 16] = std::array::from_fn(|i| i as f32);
         let r = ctx.eval(la::kernels::reversed_16, &[(s,)]).unwrap();
