@@ -23,6 +23,14 @@
 //! assert!(falloff::WGSL.contains("fn attenuation(d: f32, c: f32, l: f32, q: f32) -> f32"));
 //! assert_eq!(falloff::kernels::attenuation.words_in, 4);
 //! ```
+//!
+//! Features: `twins` (default) gives every model function its f64 and
+//! error-bound twins, which [`parity`], [`report`] and the [`scene`]
+//! comparisons run; without it a model compiles faster and those checks
+//! return [`gpu::GpuError::NoTwins`] (`#[light_model(twins)]` keeps a model's
+//! twins whatever the features). `plots`, `naga_oil`, `backends` and `gles`
+//! add the report's plots, naga_oil composition, naga's other back ends and
+//! wgpu's GL back end.
 #![doc = include_str!("../SEMANTICS.md")]
 #![forbid(unsafe_code)]
 
