@@ -558,6 +558,9 @@ pub mod falloff {
 
 /// Visibility: the kernels follow the reach of their functions, and private
 /// items (with an `#[expect(dead_code)]`) compile cleanly with their twins.
+// trybuild builds this crate with `-A dead_code` (and `--cfg trybuild`),
+// where the expectation below cannot be fulfilled.
+#[cfg_attr(trybuild, allow(unfulfilled_lint_expectations))]
 pub mod outer {
     #[lighting_core::light_model]
     pub mod inner {
