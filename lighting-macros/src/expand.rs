@@ -1063,7 +1063,8 @@ fn emit(
     // `#[inline]` lets them inline there as if written in place (the user's
     // own inline attribute, if any, wins). Nothing else changes: the items
     // go out as the tokens they came in.
-    let needs_inline = |i: &syn::Item| matches!(i, syn::Item::Fn(f) if !f.attrs.iter().any(|a| a.path().is_ident("inline")));
+    let has_inline = |attrs: &[syn::Attribute]| attrs.iter().any(|a| a.path().is_ident("inline"));
+    let needs_inline = |i: &syn::Item| matches!(i, syn::Item::Fn(f) if !has_inline(&f.attrs));
     let user_items: Vec<TokenStream> = items
         .iter()
         .zip(written)
@@ -1100,7 +1101,7 @@ fn emit(
     // user's functions.
     for i in twin_items.iter_mut().chain(&mut bound_items) {
         if let syn::Item::Fn(f) = i {
-            if !f.attrs.iter().any(|a| a.path().is_ident("inline")) {
+            if !has_inline(&f.attrs) {
                 f.attrs.push(syn::parse_quote!(#[inline]));
             }
         }
@@ -1765,22 +1766,27 @@ fn kernel_tokens(
         words_out: #wo,
         ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig }
     };
-    // A function with slices takes them first in its glue (`s`), in the
-    // world of each twin.
-    if slice_tys.is_empty() {
-        // The descriptor holds the model's functions and twins themselves
-        // (`GpuArgs::Fn` is the function type of the parameters): no glue.
-        let twin_fields = if twins {
+    // The descriptor's twins: `Some` of the given functions, or `None`
+    // without twins.
+    let twin_fields = |reference: TokenStream, bound: TokenStream| {
+        if twins {
             quote! {
-                reference: ::core::option::Option::Some(super::f64::#name),
-                bound: ::core::option::Option::Some(super::__bound::#name),
+                reference: ::core::option::Option::Some(#reference),
+                bound: ::core::option::Option::Some(#bound),
             }
         } else {
             quote! {
                 reference: ::core::option::Option::None,
                 bound: ::core::option::Option::None,
             }
-        };
+        }
+    };
+    // A function with slices takes them first in its glue (`s`), in the
+    // world of each twin.
+    if slice_tys.is_empty() {
+        // The descriptor holds the model's functions and twins themselves
+        // (`GpuArgs::Fn` is the function type of the parameters): no glue.
+        let twin_fields = twin_fields(quote!(super::f64::#name), quote!(super::__bound::#name));
         let tokens = quote_spanned! {sp=>
             #[doc = #doc]
             #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
@@ -1794,17 +1800,7 @@ fn kernel_tokens(
     let doc = format!(
         "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
     );
-    let twin_fields = if twins {
-        quote! {
-            reference: ::core::option::Option::Some(#reference),
-            bound: ::core::option::Option::Some(#bound),
-        }
-    } else {
-        quote! {
-            reference: ::core::option::Option::None,
-            bound: ::core::option::Option::None,
-        }
-    };
+    let twin_fields = twin_fields(quote!(#reference), quote!(#bound));
     let descriptor = quote! {
         #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
             info: ::lighting_core::KernelInfo { #info },

@@ -153,8 +153,8 @@ impl PartialEq for ShaderText {
     }
 }
 
-/// How many compute shader modules a context keeps (one per light model
-/// whose kernels it runs).
+/// How many compute shader modules a context keeps (one per shader: a
+/// kernel's entry points share one).
 pub const MODULE_CACHE_CAPACITY: usize = 16;
 
 impl PipelineCache {
