@@ -195,6 +195,43 @@ pub struct KernelInfo {
 }
 
 impl KernelInfo {
+    /// A descriptor's names, texts and counts as `#[light_model]` writes
+    /// them: `[wgsl_name, entry, bench_entry, bench_empty_entry]`,
+    /// `[words_in, words_out]` and `[arith, div, sqrt, exp_log, trig]`.
+    #[doc(hidden)]
+    #[allow(clippy::too_many_arguments)]
+    pub const fn __of(
+        items: fn() -> &'static [Item],
+        module: &'static str,
+        name: &'static str,
+        kernel_wgsl: &'static str,
+        kernel_names: &'static [&'static str],
+        [wgsl_name, entry, bench_entry, bench_empty_entry]: [&'static str; 4],
+        [words_in, words_out]: [usize; 2],
+        [arith, div, sqrt, exp_log, trig]: [u32; 5],
+    ) -> KernelInfo {
+        KernelInfo {
+            name,
+            module,
+            wgsl_name,
+            items,
+            kernel_wgsl,
+            kernel_names,
+            entry,
+            bench_entry,
+            bench_empty_entry,
+            words_in,
+            words_out,
+            ops: OpCounts {
+                arith,
+                div,
+                sqrt,
+                exp_log,
+                trig,
+            },
+        }
+    }
+
     /// The complete compute shader: the items the function needs and the
     /// kernel's own WGSL (see [`Kernel::shader`]).
     pub fn shader(&self) -> String {
@@ -321,6 +358,65 @@ impl<K: KernelRef + ?Sized> KernelRef for &K {
 }
 
 impl<A: GpuArgs, O: GpuValue> Kernel<A, O> {
+    /// The descriptor of a model function without its twins, as
+    /// `#[light_model]` writes it (no field names: a model's descriptors
+    /// are a good part of its expansion, which every rebuild compiles).
+    #[doc(hidden)]
+    pub const fn __new(info: KernelInfo, cpu: A::Fn<O>) -> Self {
+        Kernel::__parts(info, cpu, None, None)
+    }
+
+    /// The descriptor of a model function with its f64 and bound twins, as
+    /// `#[light_model]` writes it.
+    #[doc(hidden)]
+    pub const fn __with_twins(
+        info: KernelInfo,
+        cpu: A::Fn<O>,
+        reference: A::WideFn<O::Wide>,
+        bound: A::BoundFn<O::Bound>,
+    ) -> Self {
+        Kernel::__parts(info, cpu, Some(reference), Some(bound))
+    }
+
+    const fn __parts(
+        info: KernelInfo,
+        cpu: A::Fn<O>,
+        reference: Option<A::WideFn<O::Wide>>,
+        bound: Option<A::BoundFn<O::Bound>>,
+    ) -> Self {
+        let KernelInfo {
+            name,
+            module,
+            wgsl_name,
+            items,
+            kernel_wgsl,
+            kernel_names,
+            entry,
+            bench_entry,
+            bench_empty_entry,
+            words_in,
+            words_out,
+            ops,
+        } = info;
+        Kernel {
+            name,
+            module,
+            wgsl_name,
+            items,
+            kernel_wgsl,
+            kernel_names,
+            entry,
+            bench_entry,
+            bench_empty_entry,
+            words_in,
+            words_out,
+            ops,
+            cpu,
+            reference,
+            bound,
+        }
+    }
+
     /// The complete compute shader: the items the function needs (by
     /// [`select`]) and [`Kernel::kernel_wgsl`], assembled on demand (the
     /// evaluator builds it once per context and pipeline).

@@ -10,6 +10,7 @@ use quote::{format_ident, quote, quote_spanned};
 use syn::ext::IdentExt;
 
 use crate::back::{self, Frag};
+use crate::descriptor;
 use crate::front;
 use crate::ir::*;
 use crate::layout::StructLayout;
@@ -1007,37 +1008,6 @@ fn kernel(
     })
 }
 
-/// The Rust type of a model type, by full path.
-fn rust_ty(t: &Ty, model: &Model) -> TokenStream {
-    match t {
-        Ty::Bool => quote!(bool),
-        Ty::I32 | Ty::IntVar(_) => quote!(i32),
-        Ty::U32 => quote!(u32),
-        Ty::F32 => quote!(f32),
-        Ty::Vec(2) => quote!(::lighting_core::glam::Vec2),
-        Ty::Vec(3) => quote!(::lighting_core::glam::Vec3),
-        Ty::Vec(_) => quote!(::lighting_core::glam::Vec4),
-        Ty::Mat(2) => quote!(::lighting_core::glam::Mat2),
-        Ty::Mat(3) => quote!(::lighting_core::glam::Mat3),
-        Ty::Mat(_) => quote!(::lighting_core::glam::Mat4),
-        Ty::Struct(i) => {
-            let n = names::rust_ident(&model.structs[*i].name, Span::call_site());
-            quote!(super::#n)
-        }
-        Ty::Array(e, n) => {
-            let e = rust_ty(e, model);
-            let n = *n as usize;
-            quote!([#e; #n])
-        }
-        // A kernel's slices travel as vectors (`lighting_core::GpuSlices`).
-        Ty::Slice(e) => {
-            let e = rust_ty(e, model);
-            quote!(::std::vec::Vec<#e>)
-        }
-        Ty::Unit | Ty::Never | Ty::Error => quote!(()),
-    }
-}
-
 fn emit(
     module: &syn::ItemMod,
     items: &[syn::Item],
@@ -1093,8 +1063,10 @@ fn emit(
             .collect();
         &without_fns
     };
+    // The bound twin's alias of `::lighting_core::bound` (see `bound_twin`).
+    let lb = twin::bound_alias(items);
     let (mut twin_items, mut bound_items) = match g {
-        Some(_) => (twin::twin(twin_input), twin::bound_twin(twin_input)),
+        Some(_) => (twin::twin(twin_input), twin::bound_twin(twin_input, &lb)),
         None => (Vec::new(), Vec::new()),
     };
     // The twins are written from the tree, `#[inline]` added as on the
@@ -1108,6 +1080,7 @@ fn emit(
     }
     let compile_errors = errors.into_error().map(|e| e.to_compile_error());
     let mod_name = ident.to_string();
+    let lb = format_ident!("{}", lb);
 
     let structs = match g {
         Some(g) => struct_tokens(g, items, &mod_name),
@@ -1117,6 +1090,9 @@ fn emit(
         Some(g) => {
             let wgsl = &g.wgsl;
             let module_name = ident.unraw().to_string();
+            // The table is written as tokens: its text changes with every
+            // edit of an item, and a table lexed from text (a source file
+            // of its own, new at every edit) made rustc check more again.
             let entries = g.items.iter().map(|i| {
                 let module_name = &module_name;
                 let name = &i.name;
@@ -1139,65 +1115,18 @@ fn emit(
                 /// The item table: every item's WGSL and what it depends on.
                 pub const ITEMS: &[::lighting_core::Item] = &[#(#entries),*];
             };
-            // The kernels' texts, each once, under names no function takes.
-            let text_names: Vec<syn::Ident> = (0..g.templates.len())
-                .map(|i| {
-                    let mut n = format!("__KERNEL_TEXT_{i}");
-                    while g.model.fns.iter().any(|f| f.name == n) {
-                        n.push('_');
-                    }
-                    format_ident!("{}", n)
-                })
-                .collect();
-            let texts = g.templates.iter().zip(&text_names).map(|(t, n)| {
-                quote! {
-                    const #n: &str = #t;
-                }
-            });
-            let texts = quote!(#(#texts)*);
-            let kernels = g.kernels.iter().map(|k| {
-                // A private function's kernel is visible where the
-                // function is (the module), not beyond.
-                let name = &g.model.fns[k.func].name;
-                let vis = items
-                    .iter()
-                    .find_map(|i| match i {
-                        syn::Item::Fn(f) if f.sig.ident.unraw() == name => Some(&f.vis),
-                        _ => None,
-                    })
-                    .map(kernel_vis)
-                    .unwrap_or_else(|| quote!(pub(super)));
-                kernel_tokens(&g.model, k, &text_names[k.template], &mod_name, vis, twins)
-            });
-            let (kernels, mut words): (Vec<TokenStream>, Vec<TokenStream>) = kernels.unzip();
-            // Kernels of one signature assert the same words: once each.
-            let mut seen = std::collections::HashSet::new();
-            words.retain(|w| seen.insert(w.to_string()));
-            // The shaders read exactly the words the Rust side writes: one
-            // assertion for the whole model (one constant to evaluate).
-            let check = (!words.is_empty()).then(|| {
-                quote! {
-                    const _: () = ::core::assert!(
-                        #(#words)&&*,
-                        "kernel words differ from the argument and result types' words"
-                    );
-                }
-            });
-            // The descriptors hold the table through a function: a
-            // constant holding the table itself would be evaluated again
-            // (the whole table validated) whenever any item's text changes.
-            let items_fn = quote! {
-                #[allow(non_snake_case)]
-                #[inline]
-                fn ITEMS() -> &'static [::lighting_core::Item] {
-                    super::ITEMS
-                }
-            };
-            (
-                quote!(#wgsl),
-                table,
-                quote!(#items_fn #texts #(#kernels)* #check),
-            )
+            // The descriptors are written as text and lexed once (see
+            // `descriptor`).
+            let kernels: TokenStream = descriptor::kernels(g, items, &mod_name, twins)
+                .parse()
+                .unwrap_or_else(|e| {
+                    syn::Error::new(
+                        Span::call_site(),
+                        format!("the generated kernel descriptors do not lex: {e}"),
+                    )
+                    .to_compile_error()
+                });
+            (quote!(#wgsl), table, kernels)
         }
         None => (
             quote!(""),
@@ -1247,6 +1176,7 @@ fn emit(
             #[doc(hidden)]
             #[allow(dead_code, missing_docs, unused_imports, unused_mut, unused_variables, unused_parens, clippy::all, clippy::pedantic)]
             pub mod __bound {
+                use ::lighting_core::bound as #lb;
                 #(#bound_items)*
             }
         },
@@ -1299,7 +1229,7 @@ fn strip_type(t: &syn::Type) -> &syn::Type {
 }
 
 /// The name an item defines in its module, if it has one.
-fn item_name(i: &syn::Item) -> Option<String> {
+pub fn item_name(i: &syn::Item) -> Option<String> {
     let id = match i {
         syn::Item::Const(c) => &c.ident,
         syn::Item::Fn(f) => &f.sig.ident,
@@ -1652,193 +1582,6 @@ fn {main}() {{
 /// and `pub(in crate::..)` stay; a private function's kernel is visible in the
 /// light-model module (`pub(super)`); a path relative to `super` gets one
 /// more `super`.
-fn kernel_vis(v: &syn::Visibility) -> TokenStream {
-    match v {
-        syn::Visibility::Public(_) => quote!(pub),
-        syn::Visibility::Restricted(r) => {
-            let first = r.path.segments.first().map(|s| s.ident.to_string());
-            let path = &r.path;
-            match first.as_deref() {
-                Some("crate") => quote!(pub(in #path)),
-                Some("super") => quote!(pub(in super::#path)),
-                _ => quote!(pub(super)),
-            }
-        }
-        _ => quote!(pub(super)),
-    }
-}
-
-/// A kernel's descriptor and glue, and the condition that its word counts
-/// are its types' (asserted once for all kernels of the model).
-fn kernel_tokens(
-    model: &Model,
-    k: &KernelInfo,
-    text: &syn::Ident,
-    module: &str,
-    vis: TokenStream,
-    twins: bool,
-) -> (TokenStream, TokenStream) {
-    let f = &model.fns[k.func];
-    let name = names::rust_ident(&f.name, Span::call_site());
-    let cpu = format_ident!("__cpu_{}", f.name);
-    let reference = format_ident!("__f64_{}", f.name);
-    let bound = format_ident!("__bound_{}", f.name);
-    let is_slice = |p: &&crate::ir::Param| matches!(p.ty, Ty::Slice(_));
-    let arg_tys: Vec<TokenStream> = f
-        .params
-        .iter()
-        .filter(|p| !is_slice(p))
-        .map(|p| rust_ty(&p.ty, model))
-        .collect();
-    let slice_tys: Vec<TokenStream> = f
-        .params
-        .iter()
-        .filter(is_slice)
-        .map(|p| rust_ty(&p.ty, model))
-        .collect();
-    let bindings: Vec<u32> = f
-        .params
-        .iter()
-        .filter(is_slice)
-        .map(|p| {
-            model
-                .bindings
-                .iter()
-                .position(|b| b.wgsl_name == p.wgsl_name)
-                .unwrap_or(0) as u32
-        })
-        .collect();
-    let args_ty = quote!((#(#arg_tys,)*));
-    let slices_ty = quote!((#(#slice_tys,)*));
-    let ret_ty = rust_ty(&f.ret, model);
-    // The call's arguments in the signature's order: slices from `s`
-    // (`&s.k`, a `&Vec<T>` that derefs to the `&[T]` parameter), the rest
-    // from the argument tuple `a`.
-    let (mut ns, mut na) = (0usize, 0usize);
-    let call_args: Vec<TokenStream> = f
-        .params
-        .iter()
-        .map(|p| {
-            if matches!(p.ty, Ty::Slice(_)) {
-                let i = syn::Index::from(ns);
-                ns += 1;
-                quote!(&s.#i)
-            } else {
-                let i = syn::Index::from(na);
-                na += 1;
-                quote!(a.#i)
-            }
-        })
-        .collect();
-    let kernel_names = &k.names;
-    let entry = &k.entry;
-    let bench_entry = &k.bench_entry;
-    let bench_empty_entry = &k.bench_empty_entry;
-    let fname = &f.name;
-    let wgsl_name = &f.wgsl_name;
-    let (wi, wo) = (k.words_in, k.words_out);
-    let OpCounts {
-        arith,
-        div,
-        sqrt,
-        exp_log,
-        trig,
-    } = k.ops;
-    let doc = format!("Kernel descriptor of `{module}::{fname}`.");
-    let sp = f.name_sp.start;
-    let words_cond = quote! {
-        (<#args_ty as ::lighting_core::GpuArgs>::WORDS == #wi
-            && <#ret_ty as ::lighting_core::GpuValue>::WORDS == #wo)
-    };
-    // What every descriptor holds besides its functions (`KernelInfo`'s
-    // fields, which `Kernel` also has).
-    let info = quote! {
-        name: #fname,
-        module: #module,
-        wgsl_name: #wgsl_name,
-        items: ITEMS,
-        kernel_wgsl: #text,
-        kernel_names: &[#(#kernel_names),*],
-        entry: #entry,
-        bench_entry: #bench_entry,
-        bench_empty_entry: #bench_empty_entry,
-        words_in: #wi,
-        words_out: #wo,
-        ops: ::lighting_core::OpCounts { arith: #arith, div: #div, sqrt: #sqrt, exp_log: #exp_log, trig: #trig }
-    };
-    // The descriptor's twins: `Some` of the given functions, or `None`
-    // without twins.
-    let twin_fields = |reference: TokenStream, bound: TokenStream| {
-        if twins {
-            quote! {
-                reference: ::core::option::Option::Some(#reference),
-                bound: ::core::option::Option::Some(#bound),
-            }
-        } else {
-            quote! {
-                reference: ::core::option::Option::None,
-                bound: ::core::option::Option::None,
-            }
-        }
-    };
-    // A function with slices takes them first in its glue (`s`), in the
-    // world of each twin.
-    if slice_tys.is_empty() {
-        // The descriptor holds the model's functions and twins themselves
-        // (`GpuArgs::Fn` is the function type of the parameters): no glue.
-        let twin_fields = twin_fields(quote!(super::f64::#name), quote!(super::__bound::#name));
-        let tokens = quote_spanned! {sp=>
-            #[doc = #doc]
-            #vis const #name: ::lighting_core::Kernel<#args_ty, #ret_ty> = ::lighting_core::Kernel {
-                #info,
-                cpu: super::#name,
-                #twin_fields
-            };
-        };
-        return (tokens, words_cond);
-    }
-    let doc = format!(
-        "Kernel descriptor of `{module}::{fname}`, which takes slices: give them with `.with(..)`."
-    );
-    let twin_fields = twin_fields(quote!(#reference), quote!(#bound));
-    let descriptor = quote! {
-        #vis const #name: ::lighting_core::SliceKernel<#slices_ty, #args_ty, #ret_ty> = ::lighting_core::SliceKernel {
-            info: ::lighting_core::KernelInfo { #info },
-            bindings: &[#(#bindings),*],
-            cpu: #cpu,
-            #twin_fields
-        };
-    };
-    let s_cpu = quote!(s: &#slices_ty,);
-    let s_wide = quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Wide,);
-    let s_bound = quote!(s: &<#slices_ty as ::lighting_core::GpuSlices>::Bound,);
-    let twin_glue = twins.then(|| quote_spanned! {sp=>
-        #[allow(non_snake_case, unused_variables)]
-        #[inline]
-        fn #reference(#s_wide a: <#args_ty as ::lighting_core::GpuArgs>::Wide) -> <#ret_ty as ::lighting_core::GpuValue>::Wide {
-            super::f64::#name(#(#call_args),*)
-        }
-        #[allow(non_snake_case, unused_variables)]
-        #[inline]
-        fn #bound(#s_bound a: <#args_ty as ::lighting_core::GpuArgs>::Bound) -> <#ret_ty as ::lighting_core::GpuValue>::Bound {
-            super::__bound::#name(#(#call_args),*)
-        }
-    });
-    let tokens = quote_spanned! {sp=>
-        #[doc = #doc]
-        #descriptor
-        // `#[inline]`: compiled where a kernel is used, not in every crate
-        // that defines a model (the twins they call are `#[inline]` too).
-        #[allow(non_snake_case, unused_variables)]
-        #[inline]
-        fn #cpu(#s_cpu a: #args_ty) -> #ret_ty {
-            super::#name(#(#call_args),*)
-        }
-        #twin_glue
-    };
-    (tokens, words_cond)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -2012,19 +1755,26 @@ mod tests {
         assert!(without.contains("pubconstK:f64"), "{without}");
         assert!(without.contains("pubstructS{pubx:f64"), "{without}");
         assert!(!without.contains("super::f64::f"), "{without}");
-        assert!(!without.contains("__f64_g"), "{without}");
+        assert!(!without.contains("__lc_f64_g"), "{without}");
+        // `f`'s descriptor is built without twins, `g`'s (it takes a
+        // slice) has `None` for them.
+        assert!(
+            without.contains("=__lc_K0::__new(__lc::KernelInfo::__of("),
+            "{without}"
+        );
+        assert!(!without.contains("__with_twins"), "{without}");
         assert_eq!(
             without
                 .matches("reference:::core::option::Option::None")
                 .count(),
-            2
+            1
         );
         assert!(
-            with.contains("reference:::core::option::Option::Some(super::f64::f)"),
+            with.contains(",super::f,super::f64::f,super::__bound::f)"),
             "{with}"
         );
         assert!(
-            with.contains("reference:::core::option::Option::Some(__f64_g)"),
+            with.contains("reference:::core::option::Option::Some(__lc_f64_g)"),
             "{with}"
         );
         // `#[light_model(twins)]` asks for them whatever the default.

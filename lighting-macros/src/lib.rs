@@ -23,6 +23,7 @@
 #![forbid(unsafe_code)]
 
 mod back;
+mod descriptor;
 mod expand;
 mod front;
 mod ir;

@@ -703,14 +703,34 @@ impl Helper {
     }
 }
 
-/// The Rust identifier for a name the front end stored without its `r#`:
-/// raw where the name is a Rust keyword (`loop` -> `r#loop`).
-pub fn rust_ident(name: &str, span: proc_macro2::Span) -> proc_macro2::Ident {
-    if syn::parse_str::<syn::Ident>(name).is_ok() {
-        proc_macro2::Ident::new(name, span)
-    } else if !matches!(name, "self" | "Self" | "super" | "crate" | "_") && !name.is_empty() {
-        proc_macro2::Ident::new_raw(name, span)
+/// Rust's keywords, strict and reserved, of every edition: a name among
+/// them is written raw (`r#loop`), which every edition accepts.
+const RUST_KEYWORDS: &[&str] = &[
+    "abstract", "as", "async", "await", "become", "box", "break", "const", "continue", "do", "dyn",
+    "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if", "impl", "in", "let",
+    "loop", "macro", "match", "mod", "move", "mut", "override", "priv", "pub", "ref", "return",
+    "static", "struct", "trait", "true", "try", "type", "typeof", "unsafe", "unsized", "use",
+    "virtual", "where", "while", "yield",
+];
+
+/// The Rust identifier, as text, for a name the front end stored without
+/// its `r#` (the name of a user's identifier): raw where the name is a Rust
+/// keyword (`loop` -> `r#loop`); `__invalid` for the names no identifier,
+/// raw or not, can take.
+pub fn rust_ident_text(name: &str) -> String {
+    if matches!(name, "self" | "Self" | "super" | "crate" | "_") || name.is_empty() {
+        "__invalid".to_string()
+    } else if RUST_KEYWORDS.contains(&name) {
+        format!("r#{name}")
     } else {
-        proc_macro2::Ident::new("__invalid", span)
+        name.to_string()
+    }
+}
+
+/// [`rust_ident_text`] as an identifier.
+pub fn rust_ident(name: &str, span: proc_macro2::Span) -> proc_macro2::Ident {
+    match rust_ident_text(name).strip_prefix("r#") {
+        Some(raw) => proc_macro2::Ident::new_raw(raw, span),
+        None => proc_macro2::Ident::new(&rust_ident_text(name), span),
     }
 }

@@ -270,7 +270,14 @@ mod tests {
 /// The error-bound twin: `f32 -> lighting_core::bound::B`,
 /// `VecN -> lighting_core::bound::BVecN`, literals to `B::lit`, casts through
 /// `lighting_core::bound::Cast`, constants from their f32/f64 pair.
-pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
+///
+/// Inside function bodies and signatures the paths go through `lb`, the
+/// name under which the caller's `__bound` module imports
+/// `::lighting_core::bound` (an alias no item of the model takes): a
+/// literal is `lb::B::lit(..)`, a third of the tokens of the absolute path,
+/// and a model's twin is mostly literals and scalar types.
+pub fn bound_twin(items: &[syn::Item], lb: &str) -> Vec<syn::Item> {
+    let to_bound = ToBound { lb };
     let mut aliases = std::collections::HashMap::new();
     let mut out = Vec::new();
     for item in items {
@@ -331,7 +338,7 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                     }
                     None => {
                         let mut c = c.clone();
-                        ToBound.visit_item_const_mut(&mut c);
+                        to_bound.clone().visit_item_const_mut(&mut c);
                         quote::quote!(#c)
                     }
                 };
@@ -344,18 +351,39 @@ pub fn bound_twin(items: &[syn::Item]) -> Vec<syn::Item> {
                 s.attrs.retain(|a| !a.path().is_ident("derive"));
                 s.attrs
                     .push(syn::parse_quote!(#[derive(Clone, Copy, Debug, PartialEq)]));
-                ToBound.visit_item_struct_mut(&mut s);
+                to_bound.clone().visit_item_struct_mut(&mut s);
                 out.push(syn::Item::Struct(s));
             }
             other => {
                 let mut other = other.clone();
-                ToBound.visit_item_mut(&mut other);
+                to_bound.clone().visit_item_mut(&mut other);
                 out.push(other);
             }
         }
     }
     make_public(&mut out);
     out
+}
+
+/// The name under which `__bound` imports `::lighting_core::bound`: `__lb`,
+/// or with `_`s added until no item or import of the model takes it.
+pub fn bound_alias(items: &[syn::Item]) -> String {
+    let mut taken = Vec::new();
+    for item in items {
+        match item {
+            syn::Item::Use(u) => {
+                let mut leaves = Vec::new();
+                use_leaves(&u.tree, &mut Vec::new(), &mut leaves);
+                taken.extend(leaves.into_iter().map(|(_, _, alias)| alias));
+            }
+            other => taken.extend(crate::expand::item_name(other)),
+        }
+    }
+    let mut lb = String::from("__lb");
+    while taken.contains(&lb) {
+        lb.push('_');
+    }
+    lb
 }
 
 fn use_leaves(
@@ -404,7 +432,11 @@ fn const_kind(
     }
 }
 
-struct ToBound;
+/// The bound twin's rewriter; `lb` is the alias of `::lighting_core::bound`.
+#[derive(Clone, Copy)]
+struct ToBound<'a> {
+    lb: &'a str,
+}
 
 fn float_digits(d: &str) -> String {
     if d.contains('.') || d.contains('e') || d.contains('E') {
@@ -414,11 +446,11 @@ fn float_digits(d: &str) -> String {
     }
 }
 
-/// The path `::a::b::c` of `s`, built from its segments (every caller
-/// writes an absolute path of identifiers).
+/// The path `a::b::c` of `s` (`::a::b::c` when `s` starts with `::`),
+/// built from its segments (every caller writes a path of identifiers).
 fn bound_path(s: &str) -> syn::Path {
     let mut path = syn::Path {
-        leading_colon: Some(Default::default()),
+        leading_colon: s.starts_with("::").then(Default::default),
         segments: syn::punctuated::Punctuated::new(),
     };
     for seg in s.trim_start_matches("::").split("::") {
@@ -428,7 +460,7 @@ fn bound_path(s: &str) -> syn::Path {
     path
 }
 
-fn rewrite_path(path: &mut syn::Path) {
+fn rewrite_path(path: &mut syn::Path, lb: &str) {
     let segs: Vec<String> = path.segments.iter().map(|s| s.ident.to_string()).collect();
     if segs.is_empty() {
         return;
@@ -439,13 +471,13 @@ fn rewrite_path(path: &mut syn::Path) {
         .position(|w| w[0] == "f32" && w[1] == "consts")
     {
         if let Some(name) = segs.get(i + 2) {
-            *path = bound_path(&format!("::lighting_core::bound::consts::{name}"));
+            *path = bound_path(&format!("{lb}::consts::{name}"));
             return;
         }
     }
     if segs[0] == "f32" && path.leading_colon.is_none() {
         let rest: Vec<String> = segs[1..].to_vec();
-        let mut s = "::lighting_core::bound::B".to_string();
+        let mut s = format!("{lb}::B");
         for r in rest {
             s.push_str("::");
             s.push_str(&r);
@@ -461,7 +493,7 @@ fn rewrite_path(path: &mut syn::Path) {
                 "Mat2" | "Mat3" | "Mat4" => format!("BMat{}", &item[3..]),
                 _ => return,
             };
-            let mut s = format!("::lighting_core::bound::{b}");
+            let mut s = format!("{lb}::{b}");
             for r in &segs[g + 2..] {
                 s.push_str("::");
                 s.push_str(r);
@@ -471,10 +503,10 @@ fn rewrite_path(path: &mut syn::Path) {
     }
 }
 
-impl VisitMut for ToBound {
+impl VisitMut for ToBound<'_> {
     fn visit_path_mut(&mut self, path: &mut syn::Path) {
         visit_mut::visit_path_mut(self, path);
-        rewrite_path(path);
+        rewrite_path(path, self.lb);
     }
 
     fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
@@ -497,8 +529,9 @@ impl VisitMut for ToBound {
                     // The literal's own span: a flag raised by an operation
                     // on it names the model's source line.
                     // Tokens, not a parsed expression: a call, printed as is.
+                    let lb = syn::Ident::new(self.lb, Span::call_site());
                     *e = syn::Expr::Verbatim(
-                        quote::quote_spanned!(l.lit.span()=> ::lighting_core::bound::B::lit(#wide, #narrow)),
+                        quote::quote_spanned!(l.lit.span()=> #lb::B::lit(#wide, #narrow)),
                     );
                 }
             }
@@ -518,9 +551,8 @@ impl VisitMut for ToBound {
                 let f = syn::Ident::new(f, Span::call_site());
                 let inner = &c.expr;
                 let sp = syn::spanned::Spanned::span(&c.as_token);
-                *e = syn::Expr::Verbatim(
-                    quote::quote_spanned!(sp=> ::lighting_core::bound::Cast::#f(#inner)),
-                );
+                let lb = syn::Ident::new(self.lb, Span::call_site());
+                *e = syn::Expr::Verbatim(quote::quote_spanned!(sp=> #lb::Cast::#f(#inner)));
             }
             _ => visit_mut::visit_expr_mut(self, e),
         }
@@ -542,7 +574,7 @@ mod bound_tests {
             fn f(a: f32, n: i32) -> f32 { let v = vec3(1.0, 2.0, 3.0); a * 2.0 + n as f32 + f32::MAX + PI + v.x }
         })
         .unwrap();
-        let out = bound_twin(&items.items);
+        let out = bound_twin(&items.items, "__lb");
         let s = quote!(#(#out)*).to_string();
         assert!(
             s.contains("use :: lighting_core :: bound :: BVec3 as Vec3"),
@@ -561,9 +593,22 @@ mod bound_tests {
             "{s}"
         );
         assert!(s.contains("BVec3 :: from_pair (super :: UP"), "{s}");
-        assert!(s.contains("B :: lit (2.0f64 , 2.0f32)"), "{s}");
-        assert!(s.contains("Cast :: to_b (n)"), "{s}");
-        assert!(s.contains(":: lighting_core :: bound :: B :: MAX"), "{s}");
-        assert!(s.contains("a : :: lighting_core :: bound :: B"), "{s}");
+        assert!(s.contains("__lb :: B :: lit (2.0f64 , 2.0f32)"), "{s}");
+        assert!(s.contains("__lb :: Cast :: to_b (n)"), "{s}");
+        assert!(s.contains("__lb :: B :: MAX"), "{s}");
+        assert!(s.contains("a : __lb :: B"), "{s}");
+        assert!(s.contains("-> __lb :: B"), "{s}");
+    }
+
+    #[test]
+    fn the_alias_of_the_bound_module_is_a_name_the_model_leaves_free() {
+        let items: syn::File = syn::parse2(quote! {
+            use lighting_core::glam::Vec3 as __lb;
+            pub fn __lb_() -> f32 { 1.0 }
+            pub fn f(x: f32) -> f32 { x }
+        })
+        .unwrap();
+        assert_eq!(bound_alias(&items.items), "__lb__");
+        assert_eq!(bound_alias(&items.items[2..]), "__lb");
     }
 }
