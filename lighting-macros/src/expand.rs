@@ -21,8 +21,28 @@ use crate::valid;
 
 /// Expands `#[light_model]`. `twins`: whether models get their f64 and
 /// error-bound twins without asking (`#[light_model(twins)]` always does).
+/// Generated text is lexed by `proc_macro2` (the tests' entry).
+#[cfg(test)]
 pub fn light_model(args: TokenStream, item: TokenStream, twins: bool) -> TokenStream {
-    match expand(args, item, twins) {
+    light_model_with(args, item, twins, |text| {
+        text.parse::<TokenStream>().map_err(|e| e.to_string())
+    })
+}
+
+/// Turns generated Rust text into tokens (see `descriptor`).
+pub type Lex = fn(&str) -> Result<TokenStream, String>;
+
+/// [`light_model`], lexing generated text with `lex`: the compiler's own
+/// lexer in the macro (text this crate writes needs no second lexer to
+/// check it first, which `proc_macro2`'s parse runs), `proc_macro2`'s in
+/// tests.
+pub fn light_model_with(
+    args: TokenStream,
+    item: TokenStream,
+    twins: bool,
+    lex: Lex,
+) -> TokenStream {
+    match expand(args, item, twins, lex) {
         Ok(t) => t,
         Err(e) => e.to_compile_error(),
     }
@@ -70,7 +90,7 @@ pub struct KernelInfo {
     pub ops: OpCounts,
 }
 
-fn expand(args: TokenStream, item: TokenStream, twins: bool) -> syn::Result<TokenStream> {
+fn expand(args: TokenStream, item: TokenStream, twins: bool, lex: Lex) -> syn::Result<TokenStream> {
     // The one argument: `twins`, for a model whose own crate uses its twins
     // whatever the features.
     let twins = match syn::parse2::<Option<syn::Ident>>(args.clone()) {
@@ -100,7 +120,7 @@ fn expand(args: TokenStream, item: TokenStream, twins: bool) -> syn::Result<Toke
     };
     let mut errors = Errors::default();
     let Some((generated, pending)) = start(&module.ident.to_string(), items, &mut errors) else {
-        return Ok(emit(&module, items, &written, None, twins, errors));
+        return Ok(emit(&module, items, &written, None, twins, errors, lex));
     };
     // The expansion is written while naga validates; it is kept only if
     // the WGSL validated.
@@ -111,12 +131,13 @@ fn expand(args: TokenStream, item: TokenStream, twins: bool) -> syn::Result<Toke
         Some(&generated),
         twins,
         Errors::default(),
+        lex,
     );
     pending.finish(&mut errors);
     if errors.is_empty() {
         Ok(tokens)
     } else {
-        Ok(emit(&module, items, &written, None, twins, errors))
+        Ok(emit(&module, items, &written, None, twins, errors, lex))
     }
 }
 
@@ -342,19 +363,28 @@ pub fn start(
 /// order of first appearance, and the names in that order: two kernels whose
 /// texts differ only in their own names get the same template, and
 /// `lighting_core`'s `fill_names(template, names)` gives `text` back (an
-/// identifier is a maximal run of alphanumerics and `_`, the same run either
-/// way; generated WGSL has no `$`).
+/// identifier is a maximal run of ASCII alphanumerics, `_` and non-ASCII
+/// characters; generated WGSL has no `$`).
 pub fn template_of(text: &str, own: &[String]) -> (String, Vec<String>) {
     debug_assert!(!text.contains('$'));
-    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
+    // By bytes: ASCII alphanumerics, `_` and every byte of a non-ASCII
+    // character (what the generator's identifiers are made of; a run
+    // starts and ends on a character boundary).
+    let is_ident = |b: u8| b.is_ascii_alphanumeric() || b == b'_' || b >= 0x80;
+    let bytes = text.as_bytes();
     let mut out = String::with_capacity(text.len());
     let mut names: Vec<String> = Vec::new();
-    let mut rest = text;
-    while let Some(start) = rest.find(is_ident) {
-        out.push_str(&rest[..start]);
-        let word = &rest[start..];
-        let end = word.find(|c: char| !is_ident(c)).unwrap_or(word.len());
-        let (word, tail) = word.split_at(end);
+    let (mut at, mut copied) = (0, 0);
+    while at < bytes.len() {
+        if !is_ident(bytes[at]) {
+            at += 1;
+            continue;
+        }
+        let start = at;
+        while at < bytes.len() && is_ident(bytes[at]) {
+            at += 1;
+        }
+        let word = &text[start..at];
         if own.iter().any(|n| n == word) {
             let k = match names.iter().position(|n| n == word) {
                 Some(k) => k,
@@ -363,14 +393,13 @@ pub fn template_of(text: &str, own: &[String]) -> (String, Vec<String>) {
                     names.len() - 1
                 }
             };
+            out.push_str(&text[copied..start]);
             out.push('$');
-            out.push_str(&k.to_string());
-        } else {
-            out.push_str(word);
+            let _ = std::fmt::Write::write_fmt(&mut out, format_args!("{k}"));
+            copied = at;
         }
-        rest = tail;
     }
-    out.push_str(rest);
+    out.push_str(&text[copied..]);
     (out, names)
 }
 
@@ -858,7 +887,7 @@ fn kernel(
     let call = module_names.name(&format!("kernel_call_{}", f.wgsl_name));
     let fold = module_names.name(&format!("kernel_fold_{}", f.wgsl_name));
     // Locals: never the name of a module-scope item they could shadow.
-    let mut fresh = module_names.clone();
+    let mut fresh = module_names.scope();
     let (input, output, count) = (&io.input, &io.output, &io.count);
     let id = fresh.name("id");
     let i = fresh.name("i");
@@ -1015,6 +1044,7 @@ fn emit(
     g: Option<&Generated>,
     twins: bool,
     errors: Errors,
+    lex: Lex,
 ) -> TokenStream {
     let attrs: Vec<&syn::Attribute> = module
         .attrs
@@ -1117,8 +1147,7 @@ fn emit(
             };
             // The descriptors are written as text and lexed once (see
             // `descriptor`).
-            let kernels: TokenStream = descriptor::kernels(g, items, &mod_name, twins)
-                .parse()
+            let kernels: TokenStream = lex(&descriptor::kernels(g, items, &mod_name, twins))
                 .unwrap_or_else(|e| {
                     syn::Error::new(
                         Span::call_site(),
@@ -1695,6 +1724,28 @@ mod tests {
             out = out.replace(&format!("${k}"), n);
         }
         out
+    }
+
+    #[test]
+    fn templates_replace_whole_identifiers_only() {
+        let own: Vec<String> = ["f", "größe", "k_1"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let text = "fn f(größe: f32) -> f32 { return f_2(größe) + k_1 + k_10 + größer; } // f";
+        let (t, names) = template_of(text, &own);
+        assert_eq!(
+            t,
+            "fn $0($1: f32) -> f32 { return f_2($1) + $2 + k_10 + größer; } // $0"
+        );
+        assert_eq!(names, ["f", "größe", "k_1"]);
+        assert_eq!(fill(&t, &names), text);
+        // Twelve names: `$10` and `$11` are not `$1` followed by a digit.
+        let own: Vec<String> = (0..12).map(|i| format!("n{i}")).collect();
+        let text = own.join(" + ");
+        let (t, names) = template_of(&text, &own);
+        assert!(t.ends_with("$10 + $11"), "{t}");
+        assert_eq!(fill(&t, &names), text);
     }
 
     #[test]

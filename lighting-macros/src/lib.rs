@@ -47,5 +47,10 @@ use proc_macro::TokenStream;
 pub fn light_model(args: TokenStream, item: TokenStream) -> TokenStream {
     // lighting-core's `twins` feature turns this crate's on: the functions'
     // f64 and error-bound twins, for checks and reports.
-    expand::light_model(args.into(), item.into(), cfg!(feature = "twins")).into()
+    expand::light_model_with(args.into(), item.into(), cfg!(feature = "twins"), |text| {
+        text.parse::<TokenStream>()
+            .map(Into::into)
+            .map_err(|e| e.to_string())
+    })
+    .into()
 }

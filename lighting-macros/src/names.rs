@@ -334,20 +334,49 @@ impl Fresh {
 
     /// `base` if free, else `base_1`, `base_2`, ...
     pub fn name(&mut self, base: &str) -> String {
-        if !self.used.contains(base) {
-            self.used.insert(base.to_string());
-            return base.to_string();
-        }
-        let mut i = 1;
-        loop {
-            let candidate = format!("{base}_{i}");
-            if !self.used.contains(&candidate) {
-                self.used.insert(candidate.clone());
-                return candidate;
-            }
-            i += 1;
+        let name = first_free(base, |n| self.used.contains(n));
+        self.used.insert(name.clone());
+        name
+    }
+
+    /// Names for one scope inside this one (a function's locals): free of
+    /// every name here, and of each other, without copying the names here
+    /// (a model's kernels each take a scope of the module's names).
+    pub fn scope(&self) -> Scope<'_> {
+        Scope {
+            outer: self,
+            used: HashSet::new(),
         }
     }
+}
+
+/// Fresh names of an inner scope: see [`Fresh::scope`].
+pub struct Scope<'a> {
+    outer: &'a Fresh,
+    used: HashSet<String>,
+}
+
+impl Scope<'_> {
+    /// `base` if neither this scope nor the outer one took it, else
+    /// `base_1`, `base_2`, ...
+    pub fn name(&mut self, base: &str) -> String {
+        let name = first_free(base, |n| {
+            self.used.contains(n) || self.outer.used.contains(n)
+        });
+        self.used.insert(name.clone());
+        name
+    }
+}
+
+/// `base`, `base_1`, `base_2`, ..: the first that `taken` says is free.
+fn first_free(base: &str, taken: impl Fn(&str) -> bool) -> String {
+    if !taken(base) {
+        return base.to_string();
+    }
+    (1..)
+        .map(|i| format!("{base}_{i}"))
+        .find(|c| !taken(c))
+        .unwrap_or_default()
 }
 
 /// Helper functions emitted into the WGSL where a built-in would not keep
