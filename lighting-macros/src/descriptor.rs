@@ -48,22 +48,22 @@ pub fn rust_ty(t: &Ty, model: &Model) -> String {
 /// A kernel's visibility: a private function's kernel is visible where the
 /// function is (the module, one level up from `kernels`), not beyond.
 fn kernel_vis(v: Option<&syn::Visibility>) -> String {
-    let Some(syn::Visibility::Restricted(r)) = v else {
-        return match v {
-            Some(syn::Visibility::Public(_)) => "pub".into(),
-            _ => "pub(super)".into(),
-        };
-    };
-    let path: Vec<String> = r
-        .path
-        .segments
-        .iter()
-        .map(|s| s.ident.to_string())
-        .collect();
-    let path = path.join("::");
-    match path.split("::").next() {
-        Some("crate") => format!("pub(in {path})"),
-        Some("super") => format!("pub(in super::{path})"),
+    match v {
+        Some(syn::Visibility::Public(_)) => "pub".into(),
+        Some(syn::Visibility::Restricted(r)) => {
+            let path: Vec<String> = r
+                .path
+                .segments
+                .iter()
+                .map(|s| s.ident.to_string())
+                .collect();
+            let path = path.join("::");
+            match path.split("::").next() {
+                Some("crate") => format!("pub(in {path})"),
+                Some("super") => format!("pub(in super::{path})"),
+                _ => "pub(super)".into(),
+            }
+        }
         _ => "pub(super)".into(),
     }
 }
