@@ -49,7 +49,7 @@ fn scene_rows(ctx: &GpuContext, width: u32, height: u32) -> Result<Vec<SceneRow>
     let mut rows = Vec::new();
     for name in presets::NAMES.iter().filter(|n| **n != "default") {
         let s = presets::by_name(name, width, height).ok_or("preset")?;
-        let g = GBuffer::of(&s, width, height);
+        let g = GBuffer::of(&s, width, height).map_err(|e| e.to_string())?;
         let shading = Shading::of_scene(&s).map_err(|e| e.to_string())?;
         let gpu = scene::render_gpu(ctx, &shading, &g).map_err(|e| e.to_string())?;
         let cpu = scene::render_cpu(&shading, &g, &|_| {});

@@ -172,7 +172,7 @@ fn figures_json(
 fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> Result<(), String> {
     let s = presets::by_name(name, width, height)
         .ok_or_else(|| format!("scene `{name}` cannot be built at {width}x{height}"))?;
-    let g = GBuffer::of(&s, width, height);
+    let g = GBuffer::of(&s, width, height).map_err(|e| e.to_string())?;
     let shading = Shading::of_scene(&s).map_err(|e| e.to_string())?;
     let gpu = scene::render_gpu(ctx, &shading, &g).map_err(|e| e.to_string())?;
     // The general (über) shader of the same scene, for comparison.

@@ -75,7 +75,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("| scene | specialised ms | unrolled ms | general ms | general / specialised time | specialised WGSL bytes | unrolled bytes | general WGSL bytes | WGSL ratio | images |");
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
     for s in &scenes {
-        let g = GBuffer::of(s, SIZE, SIZE);
+        let g = GBuffer::of(s, SIZE, SIZE)?;
         let spec = Shading::of_scene(s)?;
         let unrolled = Shading::of_scene_unrolled(s)?;
         let general = Shading::general(s)?;

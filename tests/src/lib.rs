@@ -1408,3 +1408,82 @@ pub mod more_lights {
         s
     }
 }
+
+/// As many slices as a function may take (four), and a render's signature
+/// with two: more storage buffers per stage than WebGPU's downlevel
+/// defaults (four) hold.
+#[light_model]
+pub mod wide_slices {
+    use lighting_core::glam::Vec3;
+
+    /// Four slices of different lengths, each summed, scaled by `x`.
+    pub fn four(a: &[f32], b: &[f32], c: &[f32], d: &[f32], x: f32) -> f32 {
+        let mut s = 0.0;
+        for &v in a {
+            s += v;
+        }
+        for &v in b {
+            s += 2.0 * v;
+        }
+        for &v in c {
+            s += 3.0 * v;
+        }
+        for &v in d {
+            s += 4.0 * v;
+        }
+        s * x
+    }
+
+    /// Point lights at `points`, each with its gain: a render's signature.
+    pub fn surface(
+        gains: &[f32],
+        points: &[Vec3],
+        position: Vec3,
+        normal: Vec3,
+        albedo: Vec3,
+        eye: Vec3,
+    ) -> Vec3 {
+        let mut sum = 0.0;
+        let mut i = 0;
+        while i < gains.len() && i < points.len() {
+            let d = points[i] - position;
+            let d2 = d.dot(d) + 0.25;
+            sum += gains[i] * normal.dot(d).max(0.0) / (d2 * d2.sqrt());
+            i += 1;
+        }
+        let ambient = 0.02 * (eye - position).length().min(1.0);
+        albedo * (sum + ambient)
+    }
+}
+
+/// A variant that overflows f32 where f64 does not: every lane infinite.
+#[light_model]
+pub mod overflow_family {
+    pub fn plain(x: f32) -> f32 {
+        x * 3.0 / 3.0
+    }
+    pub fn overflowing(x: f32) -> f32 {
+        x * 1.0e30 * 1.0e30 / 1.0e30 / 1.0e30
+    }
+}
+
+/// A shading function whose name is a local of the scene's fragment entry.
+#[light_model]
+pub mod named_like_locals {
+    use lighting_core::glam::Vec3;
+
+    pub fn eye(position: Vec3, normal: Vec3, albedo: Vec3, viewer: Vec3) -> Vec3 {
+        let l = (Vec3::new(0.0, 4.0, 0.0) - position).normalize_or_zero();
+        albedo * normal.dot(l).max(0.0) + (viewer - position).normalize_or_zero() * 0.01
+    }
+}
+
+/// A model that takes a name the scene shader keeps (`entry_` prefix).
+#[light_model]
+pub mod named_like_entries {
+    use lighting_core::glam::Vec3;
+
+    pub fn entry_fs(position: Vec3, normal: Vec3, albedo: Vec3, viewer: Vec3) -> Vec3 {
+        albedo * normal.dot(viewer - position).max(0.0)
+    }
+}

@@ -69,7 +69,7 @@ fn an_apps_own_device_runs_eval_and_parity() {
     // And a render, on the same device.
     use lighting_core::scene::{self, presets, GBuffer, Shading};
     let s = presets::default_scene();
-    let g = GBuffer::of(&s, 32, 24);
+    let g = GBuffer::of(&s, 32, 24).expect("a G-buffer of this size");
     let shading = Shading::of_scene(&s).unwrap();
     let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
     let cpu = scene::render_cpu(&shading, &g, &|_| {});
@@ -250,4 +250,66 @@ fn a_struct_and_an_array_bound_through_generated_declarations_read_back_bit_for_
         ]);
     }
     assert_eq!(got, want);
+}
+
+/// On a device with WebGPU's downlevel limits (four storage buffers per
+/// stage), a kernel with four slices (six buffers) and a render with two
+/// (five) are typed errors naming the limit, not a panic in the app's
+/// uncaptured-error handler.
+#[test]
+fn more_storage_buffers_than_the_device_offers_is_a_typed_error() {
+    use lighting_core::scene::{self, presets, GBuffer, RenderError, Shading};
+    use lighting_tests::wide_slices as w;
+    let Some((adapter, _, _)) = app_device() else {
+        return;
+    };
+    let (device, queue) = pollster_block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        required_limits: wgpu::Limits::downlevel_defaults(),
+        ..Default::default()
+    }))
+    .expect("a device with the downlevel limits");
+    assert_eq!(device.limits().max_storage_buffers_per_shader_stage, 4);
+    let ctx = GpuContext::from_wgpu(&adapter, device, queue).unwrap();
+    let one = vec![1.0f32];
+    let k = w::kernels::four.with((one.clone(), one.clone(), one.clone(), one.clone()));
+    match ctx.eval(&k, &[(1.0,)]) {
+        Err(
+            e @ GpuError::TooManyBindings {
+                storage_buffers: 6,
+                max: 4,
+                ..
+            },
+        ) => {
+            assert!(
+                e.to_string()
+                    .contains("max_storage_buffers_per_shader_stage"),
+                "{e}"
+            )
+        }
+        other => panic!("expected TooManyBindings, got {other:?}"),
+    }
+    // A render with two slices: five buffers in the fragment stage.
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, 8, 6).expect("a G-buffer of this size");
+    let shading = Shading::of_model_slices(
+        w::kernels::surface,
+        (one.clone(), vec![lighting_core::glam::Vec3::Y]),
+        s.camera.eye,
+    )
+    .unwrap();
+    match scene::render_gpu(&ctx, &shading, &g) {
+        Err(RenderError::Gpu(GpuError::TooManyBindings {
+            storage_buffers: 5,
+            max: 4,
+            ..
+        })) => {}
+        other => panic!("expected TooManyBindings, got {:?}", other.err()),
+    }
+    // What fits (one slice: three buffers) still runs on the same context.
+    let near =
+        lighting_tests::many_lights::kernels::nearest.with((vec![lighting_core::glam::Vec3::X],));
+    let d = ctx
+        .eval(&near, &[(lighting_core::glam::Vec3::ZERO,)])
+        .unwrap();
+    assert_eq!(d, vec![1.0]);
 }

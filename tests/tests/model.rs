@@ -222,6 +222,35 @@ fn bad_lights_are_typed_errors() {
         Err(LightError::CutoffOutOfRange { .. })
     ));
     assert!(SpotCone::from_degrees(90.0).is_ok());
+    // Narrower than MIN_DEGREES, 1 - cos(cutoff) is subnormal in f32 and
+    // the fade's scale overflows: an error, not a cone of infinities.
+    for deg in [1e-18, 5e-30, f64::MIN_POSITIVE] {
+        assert!(
+            matches!(
+                SpotCone::from_degrees(deg),
+                Err(LightError::CutoffTooNarrow { .. })
+            ),
+            "{deg}"
+        );
+        let p = PointLight::new(
+            Vec3::ONE,
+            0.0,
+            Vec3::Y,
+            1.0,
+            Attenuation::new(1.0, 0.0, 0.0).unwrap(),
+        )
+        .unwrap();
+        assert!(
+            matches!(
+                SpotLight::new(p, Vec3::NEG_Y, deg),
+                Err(LightError::CutoffTooNarrow { .. })
+            ),
+            "{deg}"
+        );
+    }
+    let narrowest = SpotCone::from_degrees(SpotCone::MIN_DEGREES).unwrap();
+    assert!(narrowest.one_minus_cos.is_normal() && narrowest.scale.is_finite());
+    assert!(narrowest.offset.is_finite());
     assert!(matches!(
         DirectionalLight::new(Vec3::ONE, 0.0, Vec3::ZERO, 1.0),
         Err(LightError::ZeroDirection { .. })

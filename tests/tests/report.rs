@@ -149,3 +149,46 @@ fn the_context_times_with_timestamps_exactly_where_the_device_has_them() {
         t(1024, false)
     );
 }
+
+/// A variant whose f32 result overflows to infinity on every lane, where
+/// the f64 twin is finite, is reported as about 30 bits wrong, never as
+/// exact; the table shows its non-finite lanes.
+#[test]
+fn a_variant_that_overflows_is_reported_wrong_not_exact() {
+    use lighting_tests::overflow_family as o;
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    let inputs: Vec<(f32,)> = (0..64).map(|i| (1.0 + 0.125 * i as f32,)).collect();
+    let family = Family::new("overflow", vec![o::kernels::plain, o::kernels::overflowing])
+        .domain("ones", inputs);
+    let r = report::run(&ctx, &[&family], &|_| {}).unwrap();
+    let row = |v: &str| r.rows.iter().find(|x| x.variant == v).unwrap();
+    let (plain, over) = (row("plain"), row("overflowing"));
+    for side in [over.cpu, over.gpu] {
+        assert_eq!(side.non_finite, 64, "{over:?}");
+        // inf against f32 values in [1, 9]: 2^30 ULPs apart from 1 in
+        // f32's ordering (0x7f800000 - 0x3f800000), a little less from 9.
+        assert_eq!(side.ulp_max, 2f64.powi(30), "{side:?}");
+        assert!(side.bits_mean > 29.9, "{side:?}");
+    }
+    assert!(over.cpu.bits_mean > plain.cpu.bits_mean + 28.0);
+    assert_eq!(plain.cpu.non_finite, 0);
+    assert!(
+        r.to_markdown().contains("| 64 / 64 |"),
+        "{}",
+        r.to_markdown()
+    );
+}
+
+#[test]
+fn an_empty_domain_is_a_typed_error_naming_it() {
+    use lighting_core::gpu::GpuError;
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    let family = Family::new("f", vec![u::kernels::naive]).domain("nothing", Vec::new());
+    let e = report::run(&ctx, &[&family], &|_| {}).unwrap_err();
+    assert!(matches!(e, GpuError::NoItems { .. }), "{e:?}");
+    assert!(e.to_string().contains("domain `nothing`"), "{e}");
+}

@@ -19,7 +19,7 @@ const W: u32 = 64;
 const H: u32 = 48;
 
 fn render(ctx: &GpuContext, s: &Scene) -> scene::Comparison {
-    let g = GBuffer::of(s, W, H);
+    let g = GBuffer::of(s, W, H).expect("a G-buffer of this size");
     let shading = Shading::of_scene(s).unwrap();
     scene::validate_wgsl(&shading.wgsl).unwrap();
     let gpu = scene::render_gpu(ctx, &shading, &g).unwrap();
@@ -80,7 +80,7 @@ fn the_lecture_spot_at_a_twentieth_of_a_degree_is_ill_conditioned_and_the_stable
 fn a_user_model_renders_through_the_same_pipeline() {
     use lighting_tests::user_shading as u;
     let s = presets::default_scene();
-    let g = GBuffer::of(&s, W, H);
+    let g = GBuffer::of(&s, W, H).expect("a G-buffer of this size");
     let shading = Shading::of_model(u::WGSL, u::kernels::shade, s.camera.eye).unwrap();
     scene::validate_wgsl(&shading.wgsl).unwrap();
     let cpu = scene::render_cpu(&shading, &g, &|_| {});
@@ -276,7 +276,7 @@ fn more_lights_than_the_device_binds_is_a_typed_error_before_any_dispatch() {
         })
         .collect();
     let s = build(lights).unwrap();
-    let g = GBuffer::of(&s, 8, 8);
+    let g = GBuffer::of(&s, 8, 8).expect("a G-buffer of this size");
     let shading = Shading::of_scene(&s).unwrap();
     match scene::render_gpu(&ctx, &shading, &g) {
         Err(RenderError::Scene(SceneError::TooManyLights {
@@ -292,7 +292,7 @@ fn specialised_and_general_shaders_validate_and_render_the_same_images() {
     let Some(ctx) = gpu() else { return };
     for name in presets::NAMES {
         let s = presets::by_name(name, W, H).unwrap();
-        let g = GBuffer::of(&s, W, H);
+        let g = GBuffer::of(&s, W, H).expect("a G-buffer of this size");
         let spec = Shading::of_scene(&s).unwrap();
         let general = Shading::general(&s).unwrap();
         scene::validate_wgsl(&spec.wgsl).unwrap();
@@ -369,7 +369,7 @@ fn a_point_only_scene_has_no_spot_directional_or_cone_item_and_pipelines_are_cac
         .any(|l| l.trim_start().starts_with("switch ")));
     assert!(!spec.wgsl.contains("entry_codes"));
     let Some(ctx) = gpu() else { return };
-    let g = GBuffer::of(&s, 16, 12);
+    let g = GBuffer::of(&s, 16, 12).expect("a G-buffer of this size");
     let first = scene::GpuFrame::new(&ctx, &spec, &g).unwrap();
     let again = scene::GpuFrame::new(&ctx, &Shading::of_scene(&s).unwrap(), &g).unwrap();
     assert!(!first.cached_pipeline || again.cached_pipeline);
@@ -428,10 +428,55 @@ fn user_text_and_degenerate_scenes_neither_change_the_shader_nor_panic() {
     // No lights, no pixels: no panic, and a dark image.
     let dark = build(vec![]).unwrap();
     let shading = Shading::of_scene(&dark).unwrap();
-    let empty = GBuffer::of(&dark, 0, 4);
+    let empty = GBuffer::of(&dark, 0, 4).expect("a G-buffer of this size");
     assert!(scene::render_cpu(&shading, &empty, &|_| {}).cpu.is_empty());
     let Some(ctx) = gpu() else { return };
-    let g = GBuffer::of(&dark, 8, 6);
+    let g = GBuffer::of(&dark, 8, 6).expect("a G-buffer of this size");
     let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
     assert!(image.linear.iter().all(|p| *p == Vec3::ZERO));
+}
+
+/// Frames wider than WebGPU's downlevel 2048 texels render where the
+/// adapter offers them (the context asks for the adapter's limits), and a
+/// frame past any texture is a typed error before anything is cast.
+#[test]
+fn a_frame_wider_than_the_downlevel_limit_renders() {
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, 2100, 3).expect("a G-buffer of this size");
+    let shading = Shading::of_scene(&s).unwrap();
+    let Some(ctx) = gpu() else { return };
+    let max = ctx.device().limits().max_texture_dimension_2d;
+    let image = scene::render_gpu(&ctx, &shading, &g);
+    if max >= 2100 {
+        let image = image.expect("the adapter's texture limit holds 2100 texels");
+        let cpu = scene::render_cpu(&shading, &g, &|_| {});
+        assert_eq!(scene::compare(&g, &image, &cpu).outside_bound, 0);
+    } else {
+        assert!(matches!(image, Err(RenderError::Size { .. })));
+    }
+    let e = GBuffer::of(&s, 70_000, 70_000).unwrap_err();
+    assert!(e.to_string().contains("70000 × 70000"), "{e}");
+}
+
+/// A user's shading function may be named like a local of the fragment
+/// entry (`eye`): the entry's own locals are prefixed. A model that takes
+/// a name the scene shader keeps is a typed error naming it.
+#[test]
+fn a_models_names_never_meet_the_scene_shaders_own() {
+    use lighting_tests::{named_like_entries as e, named_like_locals as l};
+    let s = presets::default_scene();
+    let shading = Shading::of_model(l::WGSL, l::kernels::eye, s.camera.eye).unwrap();
+    scene::validate_wgsl(&shading.wgsl).unwrap();
+    let g = GBuffer::of(&s, 24, 18).expect("a G-buffer of this size");
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    if let Some(ctx) = gpu() {
+        let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
+        assert_eq!(scene::compare(&g, &image, &cpu).outside_bound, 0);
+    }
+    let err = Shading::of_model(e::WGSL, e::kernels::entry_fs, s.camera.eye).err();
+    let err = err.expect("a reserved name is an error").to_string();
+    assert!(
+        err.contains("`entry_fs`") && err.contains("entry_"),
+        "{err}"
+    );
 }

@@ -155,7 +155,7 @@ fn a_render_shades_every_light_of_a_runtime_sized_buffer() {
     use lighting_core::scene::{self, presets, GBuffer, Shading};
     let s = presets::default_scene();
     let (w, h) = (48, 36);
-    let g = GBuffer::of(&s, w, h);
+    let g = GBuffer::of(&s, w, h).expect("a G-buffer of this size");
     let ls: Vec<m::Light> = lights(40)
         .into_iter()
         .map(|l| m::Light {
@@ -204,4 +204,48 @@ fn a_render_shades_every_light_of_a_runtime_sized_buffer() {
     // No lights: a typed error, before any GPU work.
     let e = Shading::of_model_slices(m::kernels::surface, (Vec::new(),), s.camera.eye).err();
     assert!(e.is_some_and(|e| e.to_string().contains("empty slice")));
+}
+
+/// Four slices beside the kernel's two buffers: six storage buffers in the
+/// compute stage, which the device offers (the adapter's limits, not
+/// WebGPU's downlevel four).
+#[test]
+fn four_slices_evaluate_beside_the_kernels_own_buffers() {
+    use lighting_tests::wide_slices as w;
+    let Some(ctx) = gpu() else { return };
+    let slice = |n: usize, k: f32| (0..n).map(|i| k + 0.125 * i as f32).collect::<Vec<f32>>();
+    let (a, b, c, d) = (slice(3, 1.0), slice(5, -2.0), slice(1, 0.5), slice(9, 4.0));
+    let k = w::kernels::four.with((a.clone(), b.clone(), c.clone(), d.clone()));
+    let xs: Vec<(f32,)> = (0..40).map(|i| (i as f32 * 0.25 - 3.0,)).collect();
+    let g = ctx.eval(&k, &xs).expect("four slices fit the device");
+    assert_eq!(g.len(), xs.len());
+    assert_eq!(g[12], w::four(&a, &b, &c, &d, xs[12].0));
+    let r = parity::check(&ctx, &k, &xs).unwrap();
+    r.assert_within_bounds();
+    assert!(r.bounded > 0, "{r}");
+}
+
+/// A render whose shading reads two slices: five storage buffers in the
+/// fragment stage (G-buffer, lights, codes, and the two).
+#[test]
+fn a_render_reads_two_slices() {
+    use lighting_core::scene::{self, presets, GBuffer, Shading};
+    use lighting_tests::wide_slices as w;
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, 40, 30).expect("a G-buffer of this size");
+    let gains = vec![3.0, 1.5, 6.0];
+    let points = vec![
+        Vec3::new(0.0, 3.0, 0.0),
+        Vec3::new(2.0, 1.0, 1.0),
+        Vec3::new(-2.0, 2.0, -1.0),
+    ];
+    let shading =
+        Shading::of_model_slices(w::kernels::surface, (gains, points), s.camera.eye).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    let Some(ctx) = gpu() else { return };
+    let image = scene::render_gpu(&ctx, &shading, &g).expect("two slices fit the device");
+    let c = scene::compare(&g, &image, &cpu);
+    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.bounded_pixels > c.pixels / 2, "{c:?}");
+    assert!(image.linear.iter().any(|p| p.max_element() > 0.05));
 }

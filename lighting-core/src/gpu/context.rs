@@ -189,7 +189,12 @@ impl PipelineCache {
         Some(p)
     }
 
+    /// Keeps `p` as the pipeline of `(shader, entry)`. Two threads that
+    /// missed the cache together both build it: the second replaces the
+    /// first, so a key is never held twice.
     fn insert(&mut self, shader: &ShaderText, entry: &'static str, p: wgpu::ComputePipeline) {
+        self.entries
+            .retain(|(s, e, _)| !(*e == entry && s == shader));
         if self.entries.len() >= PIPELINE_CACHE_CAPACITY {
             self.entries.remove(0);
         }
@@ -333,8 +338,13 @@ impl GpuContext {
             });
         };
         let info = adapter.get_info();
+        // The device gets every limit the adapter offers: WebGPU's
+        // downlevel defaults (4 storage buffers per stage, 2048-texel
+        // textures, 16 KiB uniforms) would refuse kernels with three or
+        // four slices, renders with slices, wide frames and large struct
+        // round trips that the adapter runs. `GpuOptions` lowers two of them.
         let limits = adapter.limits();
-        let base = wgpu::Limits::downlevel_defaults();
+        let base = limits.clone();
         let storage = options
             .max_storage_binding_bytes
             .map_or(limits.max_storage_buffer_binding_size, |b| {
@@ -629,11 +639,19 @@ impl GpuContext {
         }
         let (p, l) = make()?;
         let mut cache = lock(&self.render_pipelines);
+        // Another thread may have built the same one meanwhile: replace it.
+        cache.retain(|(k, _, _)| k != wgsl);
         if cache.len() >= RENDER_PIPELINE_CACHE_CAPACITY {
             cache.remove(0);
         }
         cache.push((wgsl.to_string(), p.clone(), l.clone()));
         Ok((p, l, false))
+    }
+
+    /// Drops the render pipeline of `wgsl` from the cache (it raised an
+    /// error: the next frame builds it again).
+    pub(crate) fn forget_render_pipeline(&self, wgsl: &str) {
+        lock(&self.render_pipelines).retain(|(k, _, _)| k != wgsl);
     }
 
     /// How many pipelines the cache holds now (at most
@@ -743,9 +761,23 @@ impl GpuContext {
                 });
             }
         }
+        // The kernel's input and output buffers, then one per slice.
+        let needed = 2 + storage.len() as u32;
+        if needed > self.limits.max_storage_buffers_per_shader_stage {
+            return Err(GpuError::TooManyBindings {
+                kernel: name.to_string(),
+                storage_buffers: needed,
+                max: self.limits.max_storage_buffers_per_shader_stage,
+            });
+        }
         let key: Vec<u32> = storage.iter().map(|s| s.0).collect();
+        // Errors of the layouts and the bind group come back typed (an
+        // app's device would otherwise hand them to its uncaptured-error
+        // handler, wgpu's default panics), and a layout that failed is not
+        // cached.
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let (group_layout, layout) = {
-            let mut cache = lock(&self.slice_layouts);
+            let cache = lock(&self.slice_layouts);
             match cache.iter().find(|(k, _, _)| *k == key) {
                 Some((_, g, l)) => (g.clone(), l.clone()),
                 None => {
@@ -773,7 +805,6 @@ impl GpuContext {
                             bind_group_layouts: &[Some(&self.layouts.kernel_group), Some(&g)],
                             immediate_size: 0,
                         });
-                    cache.push((key, g.clone(), l.clone()));
                     (g, l)
                 }
             }
@@ -783,6 +814,16 @@ impl GpuContext {
             &group_layout,
             storage.iter().map(|(b, _, w)| (*b, *w)),
         );
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Shader {
+                kernel: name.to_string(),
+                message: e.to_string(),
+            });
+        }
+        let mut cache = lock(&self.slice_layouts);
+        if !cache.iter().any(|(k, _, _)| *k == key) {
+            cache.push((key, group_layout, layout.clone()));
+        }
         Ok(Some(StorageGroup { layout, group }))
     }
 
@@ -805,6 +846,7 @@ impl GpuContext {
             return Err(GpuError::TooManyItems {
                 kernel: name.to_string(),
                 items,
+                max: u32::MAX as usize,
             });
         }
         let max_words = self.limits.max_storage_buffer_binding_size / 4;
@@ -871,10 +913,15 @@ impl GpuContext {
         let k = kernel.info();
         let name = format!("benchmark of {}::{}", k.module, k.name);
         let n = args.len();
-        if n == 0 || n > self.chunk_items(k.words_in, k.words_out) {
+        if n == 0 {
+            return Err(GpuError::NoItems { kernel: name });
+        }
+        let max = self.chunk_items(k.words_in, k.words_out);
+        if n > max {
             return Err(GpuError::TooManyItems {
                 kernel: name,
                 items: n,
+                max,
             });
         }
         let entry = if call {

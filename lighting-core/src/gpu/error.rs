@@ -18,8 +18,17 @@ pub enum GpuError {
         words_per_item: usize,
         max_words: u64,
     },
-    /// More argument tuples than a `u32` count can address.
-    TooManyItems { kernel: String, items: usize },
+    /// More argument tuples than one call takes: `max` (a `u32` count for
+    /// an evaluation, which is split into dispatches; one dispatch's worth
+    /// for a benchmark).
+    TooManyItems {
+        kernel: String,
+        items: usize,
+        max: usize,
+    },
+    /// A call that needs at least one argument tuple got none (a benchmark,
+    /// or a report's domain).
+    NoItems { kernel: String },
     /// The device was lost.
     DeviceLost(String),
     /// Submitting, waiting or reading back failed.
@@ -47,6 +56,13 @@ pub enum GpuError {
     /// no empty buffer, and a runtime-sized array holds at least one
     /// element.
     EmptySlice { kernel: String, binding: u32 },
+    /// A kernel or render needs more storage buffers in one shader stage
+    /// than the device offers (its own buffers plus one per slice).
+    TooManyBindings {
+        kernel: String,
+        storage_buffers: u32,
+        max: u32,
+    },
     /// A slice is larger than a storage binding holds on this device.
     SliceTooLarge {
         kernel: String,
@@ -99,10 +115,23 @@ impl std::fmt::Display for GpuError {
                 "kernel `{kernel}` needs {words_per_item} words per item, more than a storage \
                  binding holds on this device ({max_words} words)"
             ),
-            GpuError::TooManyItems { kernel, items } => write!(
+            GpuError::TooManyItems { kernel, items, max } => write!(
                 f,
-                "kernel `{kernel}` got {items} argument tuples; at most {} fit in one call",
-                u32::MAX
+                "kernel `{kernel}` got {items} argument tuples; at most {max} fit in one call"
+            ),
+            GpuError::NoItems { kernel } => write!(
+                f,
+                "`{kernel}` got no argument tuples; it needs at least one"
+            ),
+            GpuError::TooManyBindings {
+                kernel,
+                storage_buffers,
+                max,
+            } => write!(
+                f,
+                "`{kernel}` needs {storage_buffers} storage buffers in one shader stage (one per \
+                 slice beside its own); this device offers {max} \
+                 (max_storage_buffers_per_shader_stage)"
             ),
             GpuError::DeviceLost(m) => write!(f, "the GPU device was lost: {m}"),
             GpuError::InvalidOptions(m) => write!(f, "invalid GPU options: {m}"),

@@ -19,6 +19,10 @@ pub enum LightError {
         parameter: &'static str,
         degrees: f64,
     },
+    /// A spot cut-off so narrow that `1 - cos(cutoff)` is not a normal
+    /// f32 (below about 8.8e-18 deg): the fade's scale `1 / (1 - cos)`
+    /// would overflow to infinity.
+    CutoffTooNarrow { degrees: f64 },
     /// The inner cone is wider than the outer cone.
     InnerWiderThanOuter {
         inner_degrees: f64,
@@ -51,6 +55,12 @@ impl std::fmt::Display for LightError {
             LightError::CutoffOutOfRange { parameter, degrees } => {
                 write!(f, "`{parameter}` is {degrees} deg; a spot cut-off must lie in (0, 90] deg")
             }
+            LightError::CutoffTooNarrow { degrees } => write!(
+                f,
+                "the spot cut-off {degrees:e} deg is too narrow: 1 - cos(cutoff) is not a normal f32 \
+                 and the fade's scale 1 / (1 - cos) overflows; take at least {:e} deg",
+                SpotCone::MIN_DEGREES
+            ),
             LightError::InnerWiderThanOuter { inner_degrees, outer_degrees } => write!(
                 f,
                 "the inner cone ({inner_degrees} deg) is wider than the outer cone ({outer_degrees} deg)"
@@ -328,11 +338,21 @@ pub struct SpotCone {
 }
 
 impl SpotCone {
+    /// The narrowest cut-off, in degrees, whose `1 - cos` is a normal f32
+    /// (`2 asin(sqrt(f32::MIN_POSITIVE / 2))`, about 8.8e-18 deg): every
+    /// parameter of a narrower cone would be infinite or subnormal.
+    pub const MIN_DEGREES: f64 = 8.82e-18;
+
+    /// Every parameter is finite, and `one_minus_cos` a normal f32, or the
+    /// cut-off is an error ([`LightError::CutoffOutOfRange`] outside (0, 90]
+    /// deg, [`LightError::CutoffTooNarrow`] below [`SpotCone::MIN_DEGREES`]).
+    ///
     /// ```
     /// let c = lighting_core::SpotCone::from_degrees(0.01).unwrap();
     /// assert_eq!(c.cos_cutoff, 1.0);            // f32 cannot tell cos(0.01 deg) from 1
     /// assert!(c.one_minus_cos > 1.5e-8);       // but 1 - cos is still exact
     /// assert!(lighting_core::SpotCone::from_degrees(95.0).is_err());
+    /// assert!(lighting_core::SpotCone::from_degrees(1e-18).is_err());
     /// ```
     pub fn from_degrees(cutoff_degrees: f64) -> Result<SpotCone, LightError> {
         if !cutoff_degrees.is_finite() || cutoff_degrees <= 0.0 || cutoff_degrees > 90.0 {
@@ -346,12 +366,18 @@ impl SpotCone {
         let one_minus_cos = 2.0 * half * half;
         let scale = 1.0 / one_minus_cos;
         let cos = theta.cos();
-        Ok(SpotCone {
+        let cone = SpotCone {
             cos_cutoff: cos as f32,
             one_minus_cos: one_minus_cos as f32,
             scale: scale as f32,
             offset: (-cos * scale) as f32,
-        })
+        };
+        if !cone.one_minus_cos.is_normal() || !cone.scale.is_finite() || !cone.offset.is_finite() {
+            return Err(LightError::CutoffTooNarrow {
+                degrees: cutoff_degrees,
+            });
+        }
+        Ok(cone)
     }
 }
 

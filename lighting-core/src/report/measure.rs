@@ -54,7 +54,12 @@ pub trait Runnable {
     fn steps(&self) -> usize;
 }
 
-/// Error of one side against the f64 twin, over the finite lanes.
+/// Error of one side against the f64 twin, over every lane where the f64
+/// twin is finite. A lane that is infinite there counts as its distance
+/// from the f64 result rounded to f32 in f32's ordering (infinity where
+/// the result is 1 is 2^30 ULPs, 30 bits), a NaN lane as 2^32 ULPs (32
+/// bits, more than any f32 can be wrong): a variant that overflows is
+/// never reported as exact.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ErrorStats {
     pub ulp_p50: f64,
@@ -65,6 +70,15 @@ pub struct ErrorStats {
     pub bits_max: f64,
     /// Lanes that are NaN or infinite where f64 is finite.
     pub non_finite: usize,
+}
+
+/// The ULPs of a NaN or infinite lane `x` against a finite f64 result
+/// (see [`ErrorStats`]).
+fn non_finite_ulps(x: f64, reference: f64) -> f64 {
+    if x.is_nan() {
+        return 2f64.powi(32);
+    }
+    parity::ulp_distance(x as f32, reference as f32) as f64
 }
 
 fn stats(mut ulps: Vec<f64>, non_finite: usize) -> ErrorStats {
@@ -250,11 +264,13 @@ fn errors<A: GpuArgs, O: GpuValue>(
             if cv.is_finite() {
                 cu.push(ulps_from_reference(cv, *f));
             } else {
+                cu.push(non_finite_ulps(cv, *f));
                 cn += 1;
             }
             if gv.is_finite() {
                 gu.push(ulps_from_reference(gv, *f));
             } else {
+                gu.push(non_finite_ulps(gv, *f));
                 gn += 1;
             }
         }
@@ -271,6 +287,11 @@ impl<A: GpuArgs, O: GpuValue> Runnable for Family<A, O> {
     fn rows(&self, ctx: &GpuContext, progress: &dyn Fn(&str)) -> Result<Vec<Row>, GpuError> {
         let mut rows = Vec::new();
         for (dname, inputs) in &self.domains {
+            if inputs.is_empty() {
+                return Err(GpuError::NoItems {
+                    kernel: format!("domain `{dname}` of family `{}`", self.name),
+                });
+            }
             let mut here = Vec::new();
             for (vi, k) in self.variants.iter().enumerate() {
                 progress(&format!("{} / {} / {}", self.name, k.name, dname));
@@ -492,11 +513,11 @@ impl Report {
                 "THE COST METHOD FAILED: a 4x kernel did not measure between 2x and 8x, so the costs below are not trustworthy"
             }
         ));
-        s.push_str("| family | variant | domain | CPU ns/eval | CPU vs base | GPU ns/eval | GPU vs base | CPU ULP p50 / p99 / max | GPU ULP p50 / p99 / max | CPU bits mean / max | GPU bits mean / max | bounded / ambiguous / out of domain | Pareto CPU / GPU |\n");
-        s.push_str("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+        s.push_str("| family | variant | domain | CPU ns/eval | CPU vs base | GPU ns/eval | GPU vs base | CPU ULP p50 / p99 / max | GPU ULP p50 / p99 / max | CPU bits mean / max | GPU bits mean / max | non-finite CPU / GPU | bounded / ambiguous / out of domain | Pareto CPU / GPU |\n");
+        s.push_str("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
         for r in &self.rows {
             s.push_str(&format!(
-                "| {} | `{}`{} | {} | {:.2} | {:.2}x | {:.3} | {:.2}x | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} / {} of {} | {} / {} |\n",
+                "| {} | `{}`{} | {} | {:.2} | {:.2}x | {:.3} | {:.2}x | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} | {} / {} / {} of {} | {} / {} |\n",
                 r.family,
                 r.variant,
                 if r.baseline { " (base)" } else { "" },
@@ -515,6 +536,8 @@ impl Report {
                 r.cpu.bits_max,
                 r.gpu.bits_mean,
                 r.gpu.bits_max,
+                r.cpu.non_finite,
+                r.gpu.non_finite,
                 r.bounded,
                 r.ambiguous,
                 r.out_of_domain,

@@ -2,7 +2,7 @@
 //! albedo), ray cast once on the CPU. The GPU and the CPU shade exactly
 //! these values, so their images differ only by the lighting.
 
-use super::describe::{Camera, Object, Scene};
+use super::describe::{Camera, Object, Scene, SceneError};
 use crate::glam::Vec3;
 
 /// One visible surface point.
@@ -22,10 +22,37 @@ pub struct GBuffer {
     pub texels: Vec<Option<Texel>>,
 }
 
+/// The most pixels a G-buffer holds: a 16384 × 16384 frame, the largest
+/// texture a GPU renders into.
+pub const MAX_PIXELS: u64 = 16384 * 16384;
+
 impl GBuffer {
     /// Ray casts `scene`'s objects through the centre of every pixel.
-    pub fn of(scene: &Scene, width: u32, height: u32) -> GBuffer {
-        let mut texels = Vec::with_capacity((width * height) as usize);
+    ///
+    /// A frame of more than [`MAX_PIXELS`] pixels is
+    /// [`SceneError::Other`] (part `G-buffer`), before anything is cast or
+    /// allocated.
+    ///
+    /// ```
+    /// use lighting_core::scene::{presets, GBuffer};
+    /// let s = presets::default_scene();
+    /// let g = GBuffer::of(&s, 32, 24)?;
+    /// assert_eq!(g.texels.len(), 32 * 24);
+    /// assert!(GBuffer::of(&s, 70_000, 70_000).is_err());
+    /// # Ok::<(), lighting_core::scene::SceneError>(())
+    /// ```
+    pub fn of(scene: &Scene, width: u32, height: u32) -> Result<GBuffer, SceneError> {
+        let pixels = width as u64 * height as u64;
+        if pixels > MAX_PIXELS {
+            return Err(SceneError::Other {
+                part: "G-buffer".to_string(),
+                field: "width × height",
+                problem: format!(
+                    "{width} × {height} is {pixels} pixels; at most {MAX_PIXELS} (16384 × 16384)"
+                ),
+            });
+        }
+        let mut texels = Vec::with_capacity(pixels as usize);
         let rays = Rays::new(&scene.camera, width, height);
         for y in 0..height {
             for x in 0..width {
@@ -33,11 +60,11 @@ impl GBuffer {
                 texels.push(hit(&scene.objects, scene.camera.eye, d));
             }
         }
-        GBuffer {
+        Ok(GBuffer {
             width,
             height,
             texels,
-        }
+        })
     }
 
     /// Pixels that show a surface.

@@ -11,7 +11,7 @@
 //! ```no_run
 //! use lighting_core::{gpu::GpuContext, scene::{self, GBuffer, Shading}};
 //! let s = scene::presets::default_scene();
-//! let g = GBuffer::of(&s, 160, 120);
+//! let g = GBuffer::of(&s, 160, 120)?;
 //! let shading = Shading::of_scene(&s)?;
 //! let ctx = GpuContext::new()?;
 //! let gpu = scene::render_gpu(&ctx, &shading, &g)?;

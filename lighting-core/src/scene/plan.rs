@@ -140,27 +140,62 @@ fn entry_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
 }
 
 /// The fragment entry's head: the pixel's G-buffer texel, background black.
-fn fragment_head() -> &'static str {
-    "
+/// Its locals are `p`, `n`, `albedo` and `eye` (and `width`, `g`, `g0`,
+/// `frag`), each after `local`: a scene's own bodies name them plainly; a
+/// user model's shader prefixes them with `entry_`, which no name of the
+/// model may start with ([`reserved_name`]).
+fn fragment_head(local: &str) -> String {
+    format!(
+        "
 @fragment
-fn entry_fs(@builtin(position) frag: vec4<f32>) -> EntryOut {
-    let width = u32(entry_frame[1].y);
-    let g = (u32(frag.y) * width + u32(frag.x)) * 3u;
-    let g0 = entry_gbuffer[g];
-    if g0.w == 0.0 {
+fn entry_fs(@builtin(position) {local}frag: vec4<f32>) -> EntryOut {{
+    let {local}width = u32(entry_frame[1].y);
+    let {local}g = (u32({local}frag.y) * {local}width + u32({local}frag.x)) * 3u;
+    let {local}g0 = entry_gbuffer[{local}g];
+    if {local}g0.w == 0.0 {{
         return EntryOut(vec4<f32>(0.0, 0.0, 0.0, 1.0), vec4<f32>(0.0, 0.0, 0.0, 1.0));
-    }
-    let p = g0.xyz;
-    let n = entry_gbuffer[g + 1u].xyz;
-    let albedo = entry_gbuffer[g + 2u].xyz;
-    let eye = entry_frame[0].xyz;
+    }}
+    let {local}p = {local}g0.xyz;
+    let {local}n = entry_gbuffer[{local}g + 1u].xyz;
+    let {local}albedo = entry_gbuffer[{local}g + 2u].xyz;
+    let {local}eye = entry_frame[0].xyz;
 "
+    )
 }
 
-fn fragment_tail(colour: &str) -> String {
+fn fragment_tail(local: &str, colour: &str) -> String {
     format!(
-        "    let c = {colour};\n    return EntryOut(vec4<f32>(c, 1.0), vec4<f32>(c, 1.0));\n}}\n"
+        "    let {local}c = {colour};\n    return EntryOut(vec4<f32>({local}c, 1.0), vec4<f32>({local}c, 1.0));\n}}\n"
     )
+}
+
+/// The first name in `model_wgsl` (comments aside) that the scene shader
+/// keeps for itself: `EntryOut`, or one that starts with `entry_` (its
+/// bindings, entry points and the fragment entry's locals).
+pub(crate) fn reserved_name(model_wgsl: &str) -> Option<String> {
+    let mut code = String::with_capacity(model_wgsl.len());
+    let mut rest = model_wgsl;
+    while !rest.is_empty() {
+        match (rest.find("//"), rest.find("/*")) {
+            (Some(l), b) if b.is_none_or(|b| l < b) => {
+                code.push_str(&rest[..l]);
+                rest = rest[l..].find('\n').map_or("", |e| &rest[l + e..]);
+            }
+            (_, Some(b)) => {
+                code.push_str(&rest[..b]);
+                rest = rest[b + 2..]
+                    .find("*/")
+                    .map_or("", |e| &rest[b + 2 + e + 2..]);
+            }
+            _ => {
+                code.push_str(rest);
+                rest = "";
+            }
+        }
+    }
+    code.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+        .find(|w| *w == "EntryOut" || w.starts_with("entry_"))
+        .map(str::to_string)
 }
 
 /// Lights in a row with the same choices this many or more share a loop.
@@ -384,8 +419,8 @@ pub(crate) fn scene_wgsl(scene: &Scene, loop_min: usize) -> Result<String, crate
         name,
         scene.lights.len(),
         entry_prelude(),
-        fragment_head(),
-        fragment_tail("surface_colour(albedo, total)")
+        fragment_head(""),
+        fragment_tail("", "surface_colour(albedo, total)")
     ))
 }
 
@@ -547,8 +582,8 @@ pub(crate) fn general_wgsl() -> Result<String, crate::SelectError> {
     Ok(format!(
         "// General shader: every light kind and formula, chosen per light at run time.\n{model}\n{}\n@group(0) @binding(3) var<storage, read> entry_codes: array<vec4<u32>>;\n{}{body}{}",
         entry_prelude(),
-        fragment_head(),
-        fragment_tail("surface_colour(albedo, total)")
+        fragment_head(""),
+        fragment_tail("", "surface_colour(albedo, total)")
     ))
 }
 
@@ -558,8 +593,11 @@ pub(crate) fn model_wgsl(model_wgsl: &str, wgsl_name: &str) -> String {
     format!(
         "{model_wgsl}\n{}{}{}",
         entry_prelude(),
-        fragment_head(),
-        fragment_tail(&format!("{wgsl_name}(p, n, albedo, eye)"))
+        fragment_head("entry_"),
+        fragment_tail(
+            "entry_",
+            &format!("{wgsl_name}(entry_p, entry_n, entry_albedo, entry_eye)")
+        )
     )
 }
 
@@ -674,3 +712,22 @@ scene_eval!(
     crate::bound::B::input,
     crate::bound::BVec3::input
 );
+
+#[cfg(test)]
+mod tests {
+    use super::reserved_name;
+
+    #[test]
+    fn reserved_names_are_found_in_code_and_not_in_comments() {
+        assert_eq!(reserved_name("fn entry_fs() {}"), Some("entry_fs".into()));
+        assert_eq!(
+            reserved_name("struct EntryOut { x: f32 }"),
+            Some("EntryOut".into())
+        );
+        assert_eq!(reserved_name("// entry_fs\n/* EntryOut */ fn f() {}"), None);
+        assert_eq!(reserved_name("fn entryway() {} // ends in a comment"), None);
+        assert_eq!(reserved_name("/* open comment entry_x"), None);
+        // The scene shaders' own model passes.
+        assert_eq!(reserved_name(crate::light::WGSL), None);
+    }
+}

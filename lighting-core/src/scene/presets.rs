@@ -219,8 +219,8 @@ pub fn by_name(name: &str, width: u32, height: u32) -> Option<Scene> {
     } else if name.starts_with("light-on-surface") {
         // Where the centre pixel's ray meets the scene.
         let probe = Scene::new("probe", vec![], material(), close, objects()).ok()?;
-        let g = GBuffer::of(&probe, width, height);
-        let centre = (height / 2 * width + width / 2) as usize;
+        let g = GBuffer::of(&probe, width, height).ok()?;
+        let centre = (height / 2) as usize * width as usize + (width / 2) as usize;
         let at = g.texels.get(centre).copied().flatten()?.position;
         let (g, f) = formulas(stable, att(1.0, 0.7, 1.8));
         let point = light(

@@ -165,7 +165,7 @@ impl<'a> Shading<'a> {
     /// let s = scene::presets::default_scene();
     /// let shading = Shading::of_model(mine::WGSL, mine::kernels::shade, s.camera.eye)?;
     /// let ctx = lighting_core::gpu::GpuContext::new()?;
-    /// let g = GBuffer::of(&s, 64, 48);
+    /// let g = GBuffer::of(&s, 64, 48)?;
     /// let image = scene::render_gpu(&ctx, &shading, &g)?;
     /// assert_eq!(image.linear.len(), 64 * 48);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -181,6 +181,7 @@ impl<'a> Shading<'a> {
                 kernel: format!("{}::{}", kernel.module, kernel.name),
             }));
         };
+        reserved(model_wgsl)?;
         Ok(Shading {
             wgsl: plan::model_wgsl(model_wgsl, kernel.wgsl_name),
             cpu: Box::new(move |t| (kernel.cpu)(t.position, t.normal, t.albedo, eye)),
@@ -237,7 +238,7 @@ impl<'a> Shading<'a> {
     /// let lights = vec![Vec3::new(0.0, 4.0, 0.0), Vec3::new(3.0, 2.0, 1.0)];
     /// let shading = Shading::of_model_slices(mine::kernels::shade, (lights,), s.camera.eye)?;
     /// let ctx = lighting_core::gpu::GpuContext::new()?;
-    /// let g = GBuffer::of(&s, 64, 48);
+    /// let g = GBuffer::of(&s, 64, 48)?;
     /// let image = scene::render_gpu(&ctx, &shading, &g)?;
     /// assert_eq!(image.linear.len(), 64 * 48);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -274,6 +275,7 @@ impl<'a> Shading<'a> {
                 }
             })
             .collect::<Result<_, _>>()?;
+        reserved(&items)?;
         let (k1, k2, k3) = (k.clone(), k.clone(), k);
         Ok(Shading {
             wgsl: plan::model_wgsl(&items, info.wgsl_name),
@@ -366,6 +368,16 @@ impl<'c> GpuFrame<'c> {
             });
         }
         validate_wgsl(&shading.wgsl)?;
+        // The G-buffer, the lights and their codes, then one per slice.
+        let needed = 3 + shading.storage.len() as u32;
+        let max_buffers = device.limits().max_storage_buffers_per_shader_stage;
+        if needed > max_buffers {
+            return Err(RenderError::Gpu(GpuError::TooManyBindings {
+                kernel: "the scene's fragment shader".to_string(),
+                storage_buffers: needed,
+                max: max_buffers,
+            }));
+        }
         let gwords = g.words();
         let storage_max = device.limits().max_storage_buffer_binding_size as usize;
         let light_bytes = shading.lights.len() * 16;
@@ -468,6 +480,8 @@ impl<'c> GpuFrame<'c> {
         let linear_view = linear_tex.create_view(&Default::default());
         let view_view = view_tex.create_view(&Default::default());
         if let Some(e) = pollster::block_on(scope.pop()) {
+            // A pipeline that raised an error is not kept for the next frame.
+            ctx.forget_render_pipeline(&shading.wgsl);
             return Err(RenderError::Shader(e.to_string()));
         }
         Ok(GpuFrame {
@@ -637,6 +651,18 @@ pub fn render_gpu(
 }
 
 /// A texture's texels, rows unpadded.
+/// A model whose WGSL takes a name the scene shader keeps is a typed
+/// error naming it, not a redefinition naga reports in the composed shader.
+fn reserved(model_wgsl: &str) -> Result<(), RenderError> {
+    match plan::reserved_name(model_wgsl) {
+        Some(name) => Err(RenderError::Shader(format!(
+            "the model's WGSL names `{name}`: the scene shader keeps `EntryOut` and every name \
+             starting with `entry_` for its bindings, entry points and locals; rename it"
+        ))),
+        None => Ok(()),
+    }
+}
+
 fn read_texture(
     ctx: &GpuContext,
     texture: &wgpu::Texture,
@@ -647,9 +673,20 @@ fn read_texture(
     let row = size.width * texel_bytes;
     let padded =
         row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    // In u64: a 16384-texel-wide frame of 16-byte texels is 2^32 bytes.
+    let bytes = padded as u64 * size.height as u64;
+    let max = device.limits().max_buffer_size;
+    if bytes > max {
+        return Err(GpuError::Readback(format!(
+            "reading back a {}x{} frame takes a {bytes}-byte buffer; this device's \
+             max_buffer_size is {max}",
+            size.width, size.height
+        )));
+    }
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("texture readback"),
-        size: (padded * size.height) as u64,
+        size: bytes,
         usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
@@ -672,6 +709,9 @@ fn read_texture(
         size,
     );
     let index = ctx.queue().submit([encoder.finish()]);
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(GpuError::Readback(e.to_string()));
+    }
     let (tx, rx) = std::sync::mpsc::channel();
     buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
@@ -685,7 +725,7 @@ fn read_texture(
     rx.recv()
         .map_err(|e| GpuError::Readback(e.to_string()))?
         .map_err(|e| GpuError::Readback(e.to_string()))?;
-    let mut out = Vec::with_capacity((row * size.height) as usize);
+    let mut out = Vec::with_capacity(row as usize * size.height as usize);
     {
         let view = buffer
             .get_mapped_range(..)
