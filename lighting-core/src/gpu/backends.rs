@@ -74,11 +74,24 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
     use naga::back::glsl;
     let (m, info) = module(wgsl)?;
     // Explicit binding slots (group * 16 + binding), so the output states
-    // its bindings as WGSL does.
+    // its bindings as WGSL does. A binding the formula cannot give its own
+    // slot (16 or more, or a slot past 255) is an error, never a slot that
+    // another binding shares or a truncated one.
     let mut binding_map = glsl::BindingMap::default();
     for (_, g) in m.global_variables.iter() {
         if let Some(rb) = &g.binding {
-            binding_map.insert(*rb, (rb.group * 16 + rb.binding) as u8);
+            let slot = u64::from(rb.group) * 16 + u64::from(rb.binding);
+            if rb.binding >= 16 || slot > u64::from(u8::MAX) {
+                return Err(BackendError::Write {
+                    backend: "GLSL",
+                    message: format!(
+                        "@group({}) @binding({}) has no GLSL slot of its own: slots are \
+                         group * 16 + binding, for bindings below 16 and slots up to 255",
+                        rb.group, rb.binding
+                    ),
+                });
+            }
+            binding_map.insert(*rb, slot as u8);
         }
     }
     let options = glsl::Options {
@@ -235,5 +248,30 @@ mod tests {
         assert!(hlsl(&shader).unwrap().contains("ByteAddressBuffer"));
         assert!(msl(&shader).unwrap().contains("kernel void"));
         assert_eq!(spirv(&shader).unwrap()[0], 0x0723_0203);
+    }
+
+    #[test]
+    fn a_binding_without_a_glsl_slot_of_its_own_is_an_error() {
+        let shader = |group: u32, binding: u32| {
+            format!(
+                "@group(0) @binding(0) var<storage, read_write> a: array<u32>;\n\
+                 @group({group}) @binding({binding}) var<storage, read_write> b: array<u32>;\n\
+                 @compute @workgroup_size(1) fn main() {{ a[0] = b[0]; }}"
+            )
+        };
+        // Binding 16 of group 0 would take slot 16, group 1's binding 0.
+        for (group, binding) in [(0, 16), (16, 0), (3, 40)] {
+            match glsl(&shader(group, binding), "main", Stage::Compute) {
+                Err(BackendError::Write { message, .. }) => {
+                    assert!(
+                        message.contains(&format!("@binding({binding})")),
+                        "{message}"
+                    )
+                }
+                other => panic!("({group}, {binding}): {other:?}"),
+            }
+        }
+        let ok = glsl(&shader(1, 15), "main", Stage::Compute).unwrap();
+        assert!(ok.contains("binding = 31"), "{ok}");
     }
 }
