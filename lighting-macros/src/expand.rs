@@ -1300,14 +1300,23 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
         let mut asserts = Vec::new();
         let mut cursor = 0u32;
         let mut pad = 0usize;
+        // Padding fields take names none of the struct's own fields has
+        // (a hand-written `_pad0` is common in GPU structs).
+        let field_names: Vec<String> = fnames.iter().map(|f| f.unraw().to_string()).collect();
+        let pad_name = |pad: &mut usize| loop {
+            let name = format!("_pad{pad}");
+            *pad += 1;
+            if !field_names.contains(&name) {
+                return format_ident!("{}", name);
+            }
+        };
         for (i, f) in s.fields.iter().enumerate() {
             let off = l.offsets.get(i).copied().unwrap_or(cursor);
             if off > cursor {
-                let p = format_ident!("_pad{}", pad);
+                let p = pad_name(&mut pad);
                 let words = ((off - cursor) / 4) as usize;
                 twin_fields.push(quote!(pub #p: [u32; #words]));
                 conv.push(quote!(#p: [0; #words]));
-                pad += 1;
             }
             let fname = fnames[i];
             let (ty, size, value) = gpu_field(&f.ty, model, &g.layouts, quote!(self.#fname));
@@ -1325,7 +1334,7 @@ fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) -> TokenStrea
             cursor = off + size;
         }
         if l.size > cursor {
-            let p = format_ident!("_pad{}", pad);
+            let p = pad_name(&mut pad);
             let words = ((l.size - cursor) / 4) as usize;
             twin_fields.push(quote!(pub #p: [u32; #words]));
             conv.push(quote!(#p: [0; #words]));

@@ -4,6 +4,7 @@
 //! algorithm evaluated in f64: the reference for every accuracy figure.
 
 use proc_macro2::Span;
+use syn::ext::IdentExt;
 use syn::visit_mut::{self, VisitMut};
 
 struct ToF64;
@@ -40,7 +41,12 @@ fn rewrite_f64_path(path: &mut syn::Path) {
     }
     let mut after_glam = false;
     for k in 0..n {
-        let ident = path.segments[k].ident.to_string();
+        let ident = path.segments[k].ident.unraw().to_string();
+        // `glam::f32::Vec3` is `glam::f64::DVec3`.
+        if after_glam && ident == "f32" {
+            path.segments[k].ident = syn::Ident::new("f64", path.segments[k].ident.span());
+            continue;
+        }
         if after_glam {
             if let Some(d) = glam_f64(&ident) {
                 path.segments[k].ident = syn::Ident::new(d, path.segments[k].ident.span());
@@ -52,7 +58,7 @@ fn rewrite_f64_path(path: &mut syn::Path) {
         let next_is_consts = path
             .segments
             .get(k + 1)
-            .is_some_and(|s| s.ident == "consts");
+            .is_some_and(|s| s.ident.unraw() == "consts");
         let first = k == 0 && path.leading_colon.is_none();
         if ident == "f32" && (first || next_is_consts) {
             path.segments[k].ident = syn::Ident::new("f64", path.segments[k].ident.span());
@@ -63,7 +69,11 @@ fn rewrite_f64_path(path: &mut syn::Path) {
 impl VisitMut for ToF64 {
     fn visit_type_mut(&mut self, t: &mut syn::Type) {
         if let syn::Type::Path(p) = t {
-            if p.qself.is_none() && p.path.is_ident("f32") {
+            if p.qself.is_none()
+                && p.path.leading_colon.is_none()
+                && p.path.segments.len() == 1
+                && p.path.segments[0].ident.unraw() == "f32"
+            {
                 *t = syn::Type::Path(syn::TypePath {
                     qself: None,
                     path: syn::Ident::new("f64", Span::call_site()).into(),
@@ -80,7 +90,7 @@ impl VisitMut for ToF64 {
                 .path
                 .segments
                 .iter()
-                .map(|s| s.ident.to_string())
+                .map(|s| s.ident.unraw().to_string())
                 .collect();
             if p.qself.is_none()
                 && p.path.leading_colon.is_none()
@@ -90,6 +100,23 @@ impl VisitMut for ToF64 {
             {
                 let c = &p.path.segments[1].ident;
                 *e = syn::parse_quote!((::core::primitive::f32::#c as ::core::primitive::f64));
+                return;
+            }
+            // `Vec3::MAX` (or `glam::Vec3::MIN`, or an alias's): f32's
+            // extremes in every lane, not DVec3's, as `f32::MAX` above.
+            let n = segs.len();
+            let scalar = ["f32", "f64", "i32", "u32", "usize", "isize", "i64", "u64"];
+            if p.qself.is_none()
+                && n >= 2
+                && (segs[n - 1] == "MAX" || segs[n - 1] == "MIN")
+                && !scalar.contains(&segs[n - 2].as_str())
+            {
+                let c = p.path.segments[n - 1].ident.clone();
+                let mut ty = p.path.clone();
+                ty.segments.pop();
+                ty.segments.pop_punct();
+                rewrite_f64_path(&mut ty);
+                *e = syn::parse_quote!(#ty::splat(::core::primitive::f32::#c as ::core::primitive::f64));
                 return;
             }
         }
@@ -145,16 +172,23 @@ impl VisitMut for ToF64 {
 fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
     match tree {
         syn::UseTree::Path(p) => {
-            if p.ident == "f32" && matches!(&*p.tree, syn::UseTree::Path(q) if q.ident == "consts")
+            if p.ident.unraw() == "f32"
+                && matches!(&*p.tree, syn::UseTree::Path(q) if q.ident.unraw() == "consts")
             {
                 p.ident = syn::Ident::new("f64", p.ident.span());
             }
-            let glam = p.ident == "glam";
+            // `glam::f32::Vec3` is `glam::f64::DVec3`.
+            if after_glam && p.ident.unraw() == "f32" {
+                p.ident = syn::Ident::new("f64", p.ident.span());
+                rewrite_use(&mut p.tree, true);
+                return;
+            }
+            let glam = p.ident.unraw() == "glam";
             rewrite_use(&mut p.tree, glam);
         }
         syn::UseTree::Group(g) => g.items.iter_mut().for_each(|t| rewrite_use(t, after_glam)),
         syn::UseTree::Name(n) if after_glam => {
-            if let Some(d) = glam_f64(&n.ident.to_string()) {
+            if let Some(d) = glam_f64(&n.ident.unraw().to_string()) {
                 let rename = n.ident.clone();
                 *tree = syn::UseTree::Rename(syn::UseRename {
                     ident: syn::Ident::new(d, rename.span()),
@@ -164,7 +198,7 @@ fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
             }
         }
         syn::UseTree::Rename(r) if after_glam => {
-            if let Some(d) = glam_f64(&r.ident.to_string()) {
+            if let Some(d) = glam_f64(&r.ident.unraw().to_string()) {
                 r.ident = syn::Ident::new(d, r.ident.span());
             }
         }
@@ -393,17 +427,21 @@ fn use_leaves(
 ) {
     match tree {
         syn::UseTree::Path(p) => {
-            prefix.push(p.ident.to_string());
+            prefix.push(p.ident.unraw().to_string());
             use_leaves(&p.tree, prefix, out);
             prefix.pop();
         }
         syn::UseTree::Group(g) => g.items.iter().for_each(|t| use_leaves(t, prefix, out)),
-        syn::UseTree::Name(n) => {
-            out.push((prefix.clone(), n.ident.to_string(), n.ident.to_string()))
-        }
-        syn::UseTree::Rename(r) => {
-            out.push((prefix.clone(), r.ident.to_string(), r.rename.to_string()))
-        }
+        syn::UseTree::Name(n) => out.push((
+            prefix.clone(),
+            n.ident.unraw().to_string(),
+            n.ident.to_string(),
+        )),
+        syn::UseTree::Rename(r) => out.push((
+            prefix.clone(),
+            r.ident.unraw().to_string(),
+            r.rename.to_string(),
+        )),
         syn::UseTree::Glob(_) => {}
     }
 }
@@ -414,8 +452,8 @@ fn const_kind(
     aliases: &std::collections::HashMap<String, String>,
 ) -> Option<String> {
     let syn::Type::Path(p) = ty else { return None };
-    let last = p.path.segments.last()?.ident.to_string();
-    let glam = p.path.segments.iter().any(|s| s.ident == "glam");
+    let last = p.path.segments.last()?.ident.unraw().to_string();
+    let glam = p.path.segments.iter().any(|s| s.ident.unraw() == "glam");
     let resolved = if p.path.segments.len() == 1 {
         if last == "f32" {
             return Some("::lighting_core::bound::B".into());
@@ -461,7 +499,11 @@ fn bound_path(s: &str) -> syn::Path {
 }
 
 fn rewrite_path(path: &mut syn::Path, lb: &str) {
-    let segs: Vec<String> = path.segments.iter().map(|s| s.ident.to_string()).collect();
+    let segs: Vec<String> = path
+        .segments
+        .iter()
+        .map(|s| s.ident.unraw().to_string())
+        .collect();
     if segs.is_empty() {
         return;
     }
@@ -486,6 +528,12 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
         return;
     }
     if let Some(g) = segs.iter().position(|s| s == "glam") {
+        // `glam::f32::Vec3` names `glam::Vec3`.
+        let g = if segs.get(g + 1).is_some_and(|s| s == "f32") {
+            g + 1
+        } else {
+            g
+        };
         if let Some(item) = segs.get(g + 1) {
             let b = match item.as_str() {
                 "Vec2" | "Vec3" | "Vec4" => format!("BVec{}", &item[3..]),
@@ -538,9 +586,17 @@ impl VisitMut for ToBound<'_> {
             syn::Expr::Cast(c) => {
                 self.visit_expr_mut(&mut c.expr);
                 let target = match &*c.ty {
-                    syn::Type::Path(p) => p.path.segments.last().map(|s| s.ident.to_string()),
+                    syn::Type::Path(p) => {
+                        p.path.segments.last().map(|s| s.ident.unraw().to_string())
+                    }
                     _ => None,
                 };
+                // `4000000000 as u32`: rustc types the literal by the cast;
+                // a call would make it an `i32` that overflows.
+                let int_lit = matches!(&*c.expr, syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if i.suffix().is_empty());
+                if int_lit && matches!(target.as_deref(), Some("i32" | "u32" | "usize")) {
+                    return;
+                }
                 let f = match target.as_deref() {
                     Some("f32") => "to_b",
                     Some("i32") => "to_i32",

@@ -1487,3 +1487,64 @@ pub mod named_like_entries {
         albedo * normal.dot(viewer - position).max(0.0)
     }
 }
+
+/// Constructs a review of the translator found mistranslated or refused:
+/// each must mean on the GPU and in both twins what it means in Rust.
+#[light_model]
+pub mod review_cases {
+    use lighting_core::glam::f32::Vec3 as V3;
+    use lighting_core::glam::Vec3;
+
+    /// f32's extremes in every lane, in the twins too (not DVec3's).
+    pub fn far(x: f32) -> f32 {
+        Vec3::MAX.x.min(x * 1.0e38) + Vec3::MIN.y.max(-x)
+    }
+
+    /// Raw identifiers in paths and casts.
+    #[allow(clippy::unnecessary_cast)]
+    pub fn raw(a: f32, b: f32) -> f32 {
+        f32::r#max(a, b) + (a as r#f32) * std::f32::consts::r#PI
+    }
+
+    /// `^` on bools, and `^=`.
+    pub fn differ(a: f32, b: f32) -> u32 {
+        let mut x = (a > 0.0) ^ (b > 0.0);
+        x ^= a > b;
+        if x {
+            1
+        } else {
+            0
+        }
+    }
+
+    /// A literal cast to `u32` is a `u32`.
+    #[allow(clippy::unnecessary_cast)]
+    pub fn big(x: u32) -> u32 {
+        (4000000000 as u32) / 2 + x
+    }
+
+    /// `%` in a constant.
+    pub const REM: f32 = 7.5 % 2.0;
+
+    pub fn with_rem(x: f32) -> f32 {
+        x + REM
+    }
+
+    /// glam's `f32` module path.
+    pub fn via_f32_module(a: V3, b: V3) -> f32 {
+        (a + b).dot(lighting_core::glam::f32::Vec3::ONE)
+    }
+
+    /// A hand-written padding field: the GPU twin's own padding keeps
+    /// other names.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Padded {
+        pub color: Vec3,
+        pub _pad0: f32,
+        pub intensity: f32,
+    }
+
+    pub fn padded(p: Padded) -> f32 {
+        p.color.x + p._pad0 + p.intensity
+    }
+}

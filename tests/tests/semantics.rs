@@ -439,3 +439,65 @@ fn and_and_or_evaluate_their_right_side_only_when_needed() {
         assert_eq!(bits(&g), bits(&or), "|| on {}", ctx.adapter_name());
     }
 }
+
+/// What a review of the translator found: f32's vector extremes in the f64
+/// twin, raw identifiers in paths, bool `^`, literals under `as u32`, `%`
+/// in a constant, glam's `f32::` path, a hand-written `_pad0` field. The
+/// GPU, the CPU and the f64 twin agree.
+#[test]
+fn review_cases_mean_what_rust_means() {
+    use lighting_tests::review_cases as r;
+    // The f64 twin keeps f32's extremes: the same as the CPU, not 1.8e308.
+    assert_eq!(r::far(1.0), f32::MAX.min(1.0e38) - 1.0);
+    // (The twin takes the literal 1e38 in f64, the CPU rounds it to f32.)
+    let (cpu, twin) = (r::far(4.0) as f64, r::f64::far(4.0));
+    assert_eq!(cpu, f32::MAX as f64 - 4.0);
+    assert_eq!(
+        twin,
+        f32::MAX as f64 - 4.0,
+        "the f64 twin's Vec3::MAX is f32::MAX"
+    );
+    assert_eq!(r::raw(1.0, 2.0), 2.0 + std::f32::consts::PI);
+    assert_eq!(
+        [
+            r::differ(1.0, -1.0),
+            r::differ(1.0, 1.0),
+            r::differ(-1.0, 1.0)
+        ],
+        [0, 0, 1]
+    );
+    assert_eq!(r::big(1), 2_000_000_001);
+    assert_eq!(r::REM, 1.5);
+    let p = r::Padded {
+        color: Vec3::new(1.0, 2.0, 3.0),
+        _pad0: 0.5,
+        intensity: 4.0,
+    };
+    assert_eq!(r::padded(p), 5.5);
+    let Some(ctx) = gpu() else { return };
+    let xs = [(1.0f32,), (3.0e38,), (-2.0,)];
+    let g = ctx.eval(r::kernels::far, &xs).unwrap();
+    let c: Vec<f32> = xs.iter().map(|x| r::far(x.0)).collect();
+    assert_eq!(bits(&g), bits(&c));
+    parity::check(&ctx, r::kernels::far, &xs)
+        .unwrap()
+        .assert_within_bounds();
+    let ab = [(1.0f32, 2.0f32), (-3.0, 0.5)];
+    parity::check(&ctx, r::kernels::raw, &ab)
+        .unwrap()
+        .assert_within_bounds();
+    let d = [(1.0f32, -1.0f32), (1.0, 1.0), (-1.0, 1.0), (0.5, 0.25)];
+    let want: Vec<u32> = d.iter().map(|(a, b)| r::differ(*a, *b)).collect();
+    assert_eq!(ctx.eval(r::kernels::differ, &d).unwrap(), want);
+    assert_eq!(
+        ctx.eval(r::kernels::big, &[(1u32,)]).unwrap(),
+        [2_000_000_001]
+    );
+    assert_eq!(ctx.eval(r::kernels::with_rem, &[(1.0f32,)]).unwrap(), [2.5]);
+    let v = [(Vec3::new(1.0, 2.0, 3.0), Vec3::new(-0.5, 0.25, 4.0))];
+    assert_eq!(
+        ctx.eval(r::kernels::via_f32_module, &v).unwrap(),
+        [r::via_f32_module(v[0].0, v[0].1)]
+    );
+    assert_eq!(ctx.eval(r::kernels::padded, &[(p,)]).unwrap(), [5.5]);
+}

@@ -194,6 +194,9 @@ impl<'a> FnCx<'a> {
 
     pub(super) fn local(&mut self, l: &syn::Local) -> Option<Stmt> {
         let sp = Sp::of_local(l);
+        // `#[cfg]` on a statement would remove it from the CPU function and
+        // not from the WGSL: only the allowed attributes pass.
+        super::check_attrs(&l.attrs, self.errors);
         let (pat, ty) = match &l.pat {
             syn::Pat::Type(pt) => (&*pt.pat, Some(&*pt.ty)),
             p => (p, None),
@@ -308,6 +311,7 @@ impl<'a> FnCx<'a> {
 
     pub(super) fn expr_inner(&mut self, e: &syn::Expr, expected: Option<&Ty>) -> Expr {
         let sp = Sp::of_expr(e);
+        super::check_attrs(expr_attrs(e), self.errors);
         let mk = |kind, ty| Expr { kind, ty, sp };
         match e {
             syn::Expr::Paren(p) => self.expr_inner(&p.expr, expected),
@@ -398,7 +402,15 @@ impl<'a> FnCx<'a> {
             syn::Expr::Cast(c) => {
                 let target = lower_type(&c.ty, self.cx, self.errors, TypeUse::Value);
                 let target = if is_usize(&c.ty) { Ty::U32 } else { target };
-                let value = self.operand(&c.expr, None);
+                // Like rustc, an unsuffixed integer literal cast to an
+                // integer type is of that type (`4000000000 as u32` is a
+                // u32, not an out-of-range i32).
+                let unsuffixed_int = matches!(
+                    &*c.expr,
+                    syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if i.suffix().is_empty()
+                );
+                let hint = (unsuffixed_int && matches!(target, Ty::I32 | Ty::U32)).then(|| target.clone());
+                let value = self.operand(&c.expr, hint.as_ref());
                 let from = self.resolve(&value.ty);
                 let ok = matches!(
                     (&from, &target),
@@ -430,6 +442,15 @@ impl<'a> FnCx<'a> {
                 }
                 mk(ExprKind::Cast(Box::new(value), target.clone()), target)
             }
+            // A WGSL constant is one expression: an `if` or a block would
+            // need statements in front of it, which a constant has nowhere
+            // to keep.
+            syn::Expr::If(_) | syn::Expr::Block(_) if self.const_mode => self.err(
+                sp,
+                "`if` and blocks are not supported in a constant of a light model (a WGSL \
+                 constant is one expression); give each case its own constant, or compute the \
+                 value in a function",
+            ),
             syn::Expr::If(i) => self.if_expr(i, sp, expected),
             syn::Expr::Block(b) => {
                 if let Some(l) = &b.label {
@@ -785,7 +806,22 @@ impl<'a> FnCx<'a> {
             let pt = place.ty.clone();
             let result = self.binary_ty(op, &pt, &rhs.ty.clone(), sp);
             self.unify(&result, &pt, sp);
-            if op == BinOp::Rem && self.resolve(&result) == Ty::F32 {
+            if op == BinOp::BitXor && self.resolve(&result) == Ty::Bool {
+                // WGSL has no `^` on bools: `a ^= b` is `a = a != b`.
+                let value = Expr {
+                    kind: ExprKind::Binary(BinOp::Ne, Box::new(place.clone()), Box::new(rhs)),
+                    ty: Ty::Bool,
+                    sp,
+                };
+                return Expr {
+                    kind: ExprKind::Assign(Box::new(place), None, Box::new(value)),
+                    ty: Ty::Unit,
+                    sp,
+                };
+            }
+            // In a constant, naga's evaluator computes `%` as Rust does
+            // (fmod); the helper is a function, which a constant cannot call.
+            if op == BinOp::Rem && self.resolve(&result) == Ty::F32 && !self.const_mode {
                 // `x %= y` as `x = rs_rem(x, y)`: places have no side effects.
                 self.deps_helpers.insert(Helper::Rem);
                 let value = Expr {
@@ -808,7 +844,13 @@ impl<'a> FnCx<'a> {
         let lhs = self.operand(&b.left, None);
         let rhs = self.operand(&b.right, None);
         let ty = self.binary_ty(op, &lhs.ty.clone(), &rhs.ty.clone(), sp);
-        if op == BinOp::Rem && self.resolve(&ty) == Ty::F32 {
+        // WGSL has no `^` on bools; `!=` is the same function.
+        let op = if op == BinOp::BitXor && self.resolve(&ty) == Ty::Bool {
+            BinOp::Ne
+        } else {
+            op
+        };
+        if op == BinOp::Rem && self.resolve(&ty) == Ty::F32 && !self.const_mode {
             self.deps_helpers.insert(Helper::Rem);
             return Expr {
                 kind: ExprKind::Helper(Helper::Rem, vec![lhs, rhs]),
@@ -891,6 +933,17 @@ impl<'a> FnCx<'a> {
             Ty::Error
         };
         match op {
+            BinOp::Rem if l == Ty::Vec(4) || r == Ty::Vec(4) => {
+                self.errors.at(
+                    sp,
+                    "operator `%` on `Vec4` is not one function on every CPU: where glam's Vec4 \
+                     is a SIMD type (x86-64, aarch64, wasm with simd128) it computes \
+                     `a - floor(a / b) * b`, elsewhere Rust's truncating `%` lane by lane, as \
+                     WGSL does; write the one you mean lane by lane, e.g. \
+                     `Vec4::new(v.x % b, v.y % b, v.z % b, v.w % b)`",
+                );
+                Ty::Error
+            }
             BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::Rem => {
                 if op == BinOp::Div {
                     if l.is_float_like() || r.is_float_like() {
@@ -1083,6 +1136,7 @@ impl<'a> FnCx<'a> {
         let fields = self.cx.struct_fields[si].clone();
         let mut values: Vec<Option<Expr>> = vec![None; fields.len()];
         for fv in &s.fields {
+            super::check_attrs(&fv.attrs, self.errors);
             let fname = match &fv.member {
                 syn::Member::Named(n) => n.unraw().to_string(),
                 syn::Member::Unnamed(_) => {
@@ -1526,5 +1580,53 @@ impl<'a> FnCx<'a> {
             }
         }
         self.err(sp, format!("`{}` cannot be called in a light model; a light model can call its own functions, glam constructors, and the supported methods", segs.join("::")))
+    }
+}
+
+/// An expression's own attributes (`#[cfg(..)] x = 1.0;` puts them on the
+/// assignment).
+fn expr_attrs(e: &syn::Expr) -> &[syn::Attribute] {
+    use syn::Expr as E;
+    match e {
+        E::Array(x) => &x.attrs,
+        E::Assign(x) => &x.attrs,
+        E::Async(x) => &x.attrs,
+        E::Await(x) => &x.attrs,
+        E::Binary(x) => &x.attrs,
+        E::Block(x) => &x.attrs,
+        E::Break(x) => &x.attrs,
+        E::Call(x) => &x.attrs,
+        E::Cast(x) => &x.attrs,
+        E::Closure(x) => &x.attrs,
+        E::Const(x) => &x.attrs,
+        E::Continue(x) => &x.attrs,
+        E::Field(x) => &x.attrs,
+        E::ForLoop(x) => &x.attrs,
+        E::Group(x) => &x.attrs,
+        E::If(x) => &x.attrs,
+        E::Index(x) => &x.attrs,
+        E::Infer(x) => &x.attrs,
+        E::Let(x) => &x.attrs,
+        E::Lit(x) => &x.attrs,
+        E::Loop(x) => &x.attrs,
+        E::Macro(x) => &x.attrs,
+        E::Match(x) => &x.attrs,
+        E::MethodCall(x) => &x.attrs,
+        E::Paren(x) => &x.attrs,
+        E::Path(x) => &x.attrs,
+        E::Range(x) => &x.attrs,
+        E::RawAddr(x) => &x.attrs,
+        E::Reference(x) => &x.attrs,
+        E::Repeat(x) => &x.attrs,
+        E::Return(x) => &x.attrs,
+        E::Struct(x) => &x.attrs,
+        E::Try(x) => &x.attrs,
+        E::TryBlock(x) => &x.attrs,
+        E::Tuple(x) => &x.attrs,
+        E::Unary(x) => &x.attrs,
+        E::Unsafe(x) => &x.attrs,
+        E::While(x) => &x.attrs,
+        E::Yield(x) => &x.attrs,
+        _ => &[],
     }
 }

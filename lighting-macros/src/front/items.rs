@@ -294,6 +294,9 @@ pub(super) fn lower_fn(
     let mut params = Vec::new();
     for (arg, ty) in sig.inputs.iter().zip(&s.params) {
         if let syn::FnArg::Typed(pt) = arg {
+            // `#[cfg]` on a parameter would remove it from the CPU function
+            // and not from the WGSL: only the allowed attributes pass.
+            super::check_attrs(&pt.attrs, fx.errors);
             let (name, mutable, name_sp) = match &*pt.pat {
                 syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => (
                     pi.ident.unraw().to_string(),

@@ -119,7 +119,25 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     };
     let mut model = Model::default();
     let mut taken: HashMap<String, Sp> = HashMap::new();
+    // WGSL names of module items, with the Rust name that took each: two
+    // Rust names can spell one WGSL name (`abs` is reserved and becomes
+    // `abs_`, which an item `abs_` also is).
+    let mut wgsl_taken: HashMap<String, String> = HashMap::new();
     let mut claim = |name: &syn::Ident, errors: &mut Errors| {
+        let rust = name.unraw().to_string();
+        let wgsl = names::wgsl_ident(&rust);
+        match wgsl_taken.get(&wgsl) {
+            Some(other) if *other != rust => errors.at(
+                Sp::of(name),
+                format!(
+                    "`{rust}` and `{other}` would both be `{wgsl}` in the WGSL (names that WGSL \
+                     reserves get a `_` added, `__` names a `u` in front); rename one of them"
+                ),
+            ),
+            _ => {
+                wgsl_taken.insert(wgsl, rust);
+            }
+        }
         let s = name.to_string();
         if GENERATED.contains(&s.as_str()) {
             errors.at(
