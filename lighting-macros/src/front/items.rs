@@ -138,8 +138,23 @@ pub(super) fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Erro
                 };
                 collect_struct_refs(&ty, &mut structs);
                 let name = f.ident.as_ref().map(|i| i.unraw().to_string()).unwrap_or_default();
+                let wgsl_name = names::wgsl_ident(&name);
+                // `r#loop` and `loop_` would both be the WGSL field `loop_`.
+                if let Some(other) = fields
+                    .iter()
+                    .find(|o: &&Field| o.wgsl_name == wgsl_name && o.name != name)
+                {
+                    errors.at(
+                        Sp::of(f),
+                        format!(
+                            "fields `{name}` and `{}` would both be `{wgsl_name}` in the WGSL \
+                             (names that WGSL reserves get a `_` added); rename one of them",
+                            other.name
+                        ),
+                    );
+                }
                 fields.push(Field {
-                    wgsl_name: names::wgsl_ident(&name),
+                    wgsl_name,
                     name,
                     ty,
                     sp: Sp::of(f),
