@@ -1535,6 +1535,15 @@ pub mod review_cases {
         (a + b).dot(lighting_core::glam::f32::Vec3::ONE)
     }
 
+    pub fn twice(x: f32) -> f32 {
+        2.0 * x
+    }
+
+    /// `[f(x); N]` calls `f` once, as Rust does.
+    pub fn repeated(x: f32) -> [f32; 3] {
+        [twice(x); 3]
+    }
+
     /// A hand-written padding field: the GPU twin's own padding keeps
     /// other names.
     #[derive(Clone, Copy, Debug, PartialEq)]

@@ -474,7 +474,16 @@ fn review_cases_mean_what_rust_means() {
         intensity: 4.0,
     };
     assert_eq!(r::padded(p), 5.5);
+    // One call in the WGSL of `repeated`, whatever the length.
+    let body = r::WGSL.split("fn repeated(").nth(1).unwrap();
+    let body = &body[..body.find("\n}").unwrap()];
+    assert_eq!(body.matches("twice(").count(), 1, "{body}");
+    assert_eq!(r::repeated(1.5), [3.0; 3]);
     let Some(ctx) = gpu() else { return };
+    assert_eq!(
+        ctx.eval(r::kernels::repeated, &[(1.5f32,)]).unwrap(),
+        [[3.0; 3]]
+    );
     let xs = [(1.0f32,), (3.0e38,), (-2.0,)];
     let g = ctx.eval(r::kernels::far, &xs).unwrap();
     let c: Vec<f32> = xs.iter().map(|x| r::far(x.0)).collect();

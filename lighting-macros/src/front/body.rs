@@ -559,6 +559,40 @@ impl<'a> FnCx<'a> {
                 };
                 let v = self.operand(&r.expr, elem_ty.as_ref());
                 let ty = Ty::Array(Box::new(v.ty.clone()), n);
+                // `[f(x); N]` evaluates `f(x)` once, as Rust does: a block
+                // that binds it, then N copies of the local (a constant
+                // holds no calls, and literals or locals cost nothing to
+                // repeat).
+                let trivial = matches!(
+                    v.kind,
+                    ExprKind::Local(_) | ExprKind::Lit(..) | ExprKind::Const(_)
+                );
+                if n > 1 && !trivial && !self.const_mode {
+                    let local = self.locals.len();
+                    self.locals.push(Local {
+                        wgsl_name: self.fresh.name("repeated"),
+                        ty: v.ty.clone(),
+                        mutable: false,
+                    });
+                    let elem = Expr {
+                        kind: ExprKind::Local(local),
+                        ty: v.ty.clone(),
+                        sp: v.sp,
+                    };
+                    let block = Block {
+                        stmts: vec![Stmt::Let {
+                            local,
+                            init: Some(v),
+                            sp,
+                        }],
+                        tail: Some(mk(
+                            ExprKind::Construct(ty.clone(), vec![elem; n as usize]),
+                            ty.clone(),
+                        )),
+                        sp,
+                    };
+                    return mk(ExprKind::Block(Box::new(block)), ty);
+                }
                 mk(ExprKind::Construct(ty.clone(), vec![v; n as usize]), ty)
             }
             syn::Expr::Closure(_) => self.err(
