@@ -374,9 +374,27 @@ pub fn check<K: KernelRef>(
         });
     }
     let gpu = ctx.eval(&kernel, args)?;
+    check_against(ctx.adapter_name(), kernel, args, &gpu)
+}
+
+/// [`check`] on GPU results already evaluated (`gpu[i]` of `args[i]` on
+/// the adapter `adapter`): the report runs the GPU once for its own
+/// statistics and the parity counts.
+pub(crate) fn check_against<K: KernelRef>(
+    adapter: &str,
+    kernel: K,
+    args: &[K::Args],
+    gpu: &[K::Out],
+) -> Result<ParityReport, GpuError> {
+    let k = kernel.info();
+    if !kernel.has_twins() {
+        return Err(GpuError::NoTwins {
+            kernel: format!("{}::{}", k.module, k.name),
+        });
+    }
     let mut report = ParityReport {
         kernel: format!("{}::{}", k.module, k.name),
-        adapter: ctx.adapter_name().to_string(),
+        adapter: adapter.to_string(),
         inputs: args.len(),
         lanes: 0,
         cpu_vs_gpu: PairStats::default(),
@@ -393,7 +411,7 @@ pub fn check<K: KernelRef>(
     };
     let (mut cg, mut cf, mut gf) = (Acc::new(), Acc::new(), Acc::new());
     let (mut cl, mut gl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::new(), Vec::<B>::new());
-    for (i, (a, g)) in args.iter().zip(&gpu).enumerate() {
+    for (i, (a, g)) in args.iter().zip(gpu).enumerate() {
         cl.clear();
         gl.clear();
         fl.clear();

@@ -275,7 +275,8 @@ fn errors<A: GpuArgs, O: GpuValue>(
             }
         }
     }
-    let p = parity::check(ctx, k, inputs)?;
+    // The same GPU results for the parity counts: one evaluation.
+    let p = parity::check_against(ctx.adapter_name(), k, inputs, &gpu)?;
     Ok((stats(cu, cn), stats(gu, gn), p))
 }
 
