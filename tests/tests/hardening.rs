@@ -531,3 +531,23 @@ fn checks_of_a_kernel_without_twins_are_typed_errors() {
         );
     }
 }
+
+/// A tuple of scalars and arrays of scalars is read as a struct, whole
+/// (no copy in function memory indexed at run time); one with vectors (whose
+/// WGSL alignment would pad the struct) word by word in a loop.
+#[test]
+fn array_arguments_are_read_whole_where_the_layout_is_the_words() {
+    use lighting_tests::long_arrays as la;
+    let total = la::kernels::total.kernel_text();
+    assert!(total.contains("a: array<f32, 1024>,"), "{total}");
+    assert!(total.contains("kernel_in_total[tuple].a"), "{total}");
+    assert!(!total.contains("rs_load_"), "{total}");
+    let lanes = la::kernels::last_lane.kernel_text();
+    assert!(
+        lanes.contains("rs_load_") && !lanes.contains("struct kernel_args"),
+        "{lanes}"
+    );
+    // Sixteen elements are past the four read unrolled: a struct too.
+    let short = lighting_tests::long_arrays::kernels::reversed_16.kernel_text();
+    assert!(short.contains("struct kernel_args"), "{short}");
+}
