@@ -160,12 +160,21 @@ pub fn compose_with_names(
     // Binding numbers taken so far, with the declaration that holds each
     // (identical declarations are one binding, as they are one item).
     let mut bindings: Vec<(u32, String)> = Vec::new();
+    // The number each binding item got, by its module and name: a model
+    // selected twice keeps the number its first selection was given.
+    let mut numbered: Vec<(&'static str, &'static str, u32, String)> = Vec::new();
     for (t, item) in &chosen {
         let composed =
             lookup(&renamed, *t, item.wgsl_name).unwrap_or_else(|| item.wgsl_name.to_string());
         let mut text = rename_idents(item.wgsl, &|id| lookup(&renamed, *t, id));
         let mut binding = None;
-        if item.kind == ItemKind::Binding {
+        let again = numbered
+            .iter()
+            .find(|(m, n, _, _)| *m == item.module && *n == item.wgsl_name);
+        if let Some((_, _, number, first_text)) = again.filter(|_| item.kind == ItemKind::Binding) {
+            text = first_text.clone();
+            binding = Some(*number);
+        } else if item.kind == ItemKind::Binding {
             if let Some(b) = binding_number(&text) {
                 let number = match bindings.iter().find(|x| x.0 == b) {
                     Some((_, held)) if *held == text => b,
@@ -186,6 +195,7 @@ pub fn compose_with_names(
                 if !bindings.iter().any(|x| x.0 == number) {
                     bindings.push((number, text.clone()));
                 }
+                numbered.push((item.module, item.wgsl_name, number, text.clone()));
                 binding = Some(number);
             }
         }
@@ -248,6 +258,30 @@ pub(crate) fn rename_idents(text: &str, rename: &dyn Fn(&str) -> Option<String>)
             i = end;
             continue;
         }
+        // A number is one token, its suffix and exponent included (`2.0f`,
+        // `1e-5f`, `3u`, `0x1p4f`): never an identifier to rename.
+        if c.is_ascii_digit() {
+            let start = i;
+            let hex = text[i..].starts_with("0x") || text[i..].starts_with("0X");
+            i += 1;
+            while i < b.len() {
+                let d = b[i];
+                let exponent_sign = (d == b'+' || d == b'-')
+                    && if hex {
+                        matches!(b[i - 1], b'p' | b'P')
+                    } else {
+                        matches!(b[i - 1], b'e' | b'E')
+                    };
+                if d.is_ascii_alphanumeric() || d == b'_' || d == b'.' || exponent_sign {
+                    i += 1;
+                } else {
+                    break;
+                }
+            }
+            out.push_str(&text[start..i]);
+            prev_significant = b'0';
+            continue;
+        }
         if c.is_ascii_alphabetic() || c == b'_' || c >= 0x80 {
             let start = i;
             while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_' || b[i] >= 0x80) {
@@ -260,8 +294,10 @@ pub(crate) fn rename_idents(text: &str, rename: &dyn Fn(&str) -> Option<String>)
                 && rest.starts_with(':')
                 && !rest.starts_with("::");
             let member_use = prev_significant == b'.';
+            // `@size(..)`, `@group(..)`: attribute names are WGSL's own.
+            let attribute = prev_significant == b'@';
             match rename(word) {
-                Some(n) if !member_decl && !member_use => out.push_str(&n),
+                Some(n) if !member_decl && !member_use && !attribute => out.push_str(&n),
                 _ => out.push_str(word),
             }
             prev_significant = b'a';
@@ -317,5 +353,18 @@ mod tests {
         assert!(r.contains("    PointLight: f32,"), "{r}");
         assert!(r.contains("fn f(l: m_PointLight)"), "{r}");
         assert!(r.contains("l.PointLight + PointLight_2"), "{r}");
+    }
+
+    #[test]
+    fn numbers_and_attribute_names_are_never_renamed() {
+        let text = "struct S {\n    @align(16) @size(16) v: f32,\n}\nfn g(x: f32) -> f32 {\n    return f(x) * 2.0f + 1e-5f + f32(3u) + 0x1p4f + 1e+3f;\n}\n";
+        let r = rename_idents(text, &|n| {
+            matches!(n, "f" | "u" | "e" | "size" | "align" | "p").then(|| format!("m_{n}"))
+        });
+        assert!(r.contains("@align(16) @size(16) v: f32"), "{r}");
+        assert!(
+            r.contains("return m_f(x) * 2.0f + 1e-5f + f32(3u) + 0x1p4f + 1e+3f;"),
+            "{r}"
+        );
     }
 }

@@ -1557,3 +1557,42 @@ pub mod review_cases {
         p.color.x + p._pad0 + p.intensity
     }
 }
+
+/// Two models whose items take short names (`f`, `size`) that WGSL's
+/// number suffixes and attributes also spell: composed together, the
+/// names are renamed and `2.0f` or `@size` are not.
+#[light_model]
+pub mod short_names_a {
+    use lighting_core::glam::Vec3;
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Inner {
+        pub v: Vec3,
+        pub w: f32,
+    }
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Outer {
+        pub a: f32,
+        pub inner: Inner,
+    }
+
+    pub fn f(x: f32) -> f32 {
+        x * 2.0
+    }
+
+    pub fn size(o: Outer) -> f32 {
+        f(o.a) + o.inner.w * 1.0e-5 + 3.0
+    }
+}
+
+#[light_model]
+pub mod short_names_b {
+    pub fn f(x: f32) -> f32 {
+        x + 1.0
+    }
+
+    pub fn size(x: f32) -> f32 {
+        f(x) * 0.5
+    }
+}

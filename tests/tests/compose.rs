@@ -122,3 +122,58 @@ fn storage_bindings_of_two_models_are_renumbered_not_doubled() {
     assert_eq!(binding("gains"), Some(1));
     assert_eq!(binding("shade"), None);
 }
+
+/// Items named `f` and `size` in two models: renamed where they are names,
+/// never inside a number (`2.0f`, `1e-5f`) or an attribute (`@size`).
+#[test]
+fn short_names_are_renamed_but_not_inside_numbers_or_attributes() {
+    use lighting_tests::{short_names_a as a, short_names_b as b};
+    let (wgsl, names) = compose_with_names(&[(a::ITEMS, &["size"][..]), (b::ITEMS, &["size"][..])])
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        wgsl.contains("fn short_names_a_f(") && wgsl.contains("fn short_names_b_f("),
+        "{wgsl}"
+    );
+    assert!(wgsl.contains("2f") || wgsl.contains("2.0f"), "{wgsl}");
+    assert!(
+        !wgsl.contains("short_names_a_size(16)") && !wgsl.contains("@short"),
+        "{wgsl}"
+    );
+    let composed = |m: &str, n: &str| {
+        names
+            .iter()
+            .find(|c| c.module == m && c.name == n)
+            .map(|c| c.composed.clone())
+    };
+    assert_eq!(
+        composed("short_names_b", "size").as_deref(),
+        Some("short_names_b_size")
+    );
+}
+
+/// A model selected twice, after its binding was renumbered, keeps the
+/// number its first selection got.
+#[test]
+fn a_model_selected_twice_keeps_its_renumbered_binding() {
+    use lighting_tests::{many_lights, more_lights};
+    let (wgsl, names) = compose_with_names(&[
+        (many_lights::ITEMS, &["shade"][..]),
+        (more_lights::ITEMS, &["glow"][..]),
+        (more_lights::ITEMS, &["glow"][..]),
+    ])
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        wgsl.matches("var<storage, read> gains").count(),
+        1,
+        "{wgsl}"
+    );
+    let gains: Vec<Option<u32>> = names
+        .iter()
+        .filter(|c| c.name == "gains")
+        .map(|c| c.binding)
+        .collect();
+    assert!(
+        gains.len() == 2 && gains[0] == gains[1] && gains[0] == Some(1),
+        "{gains:?}"
+    );
+}
