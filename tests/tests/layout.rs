@@ -196,6 +196,14 @@ fn array_declarations_validate_with_the_struct() {
         buffers::uniform_array_bytes(&p, 100_000),
         Err(buffers::ArrayError::TooLarge { .. })
     ));
+    // A capacity whose product with the stride would wrap: too large, not
+    // a panic and not a small buffer.
+    for capacity in [usize::MAX, usize::MAX / 16 + 2] {
+        assert!(matches!(
+            buffers::uniform_array_bytes(&p, capacity),
+            Err(buffers::ArrayError::TooLarge { .. })
+        ));
+    }
 }
 
 round_trip!(point_light, lighting_core::light::PointLight, |x| {

@@ -92,8 +92,8 @@ fn uniform_array_size<T: GpuStruct>(capacity: usize) -> Result<usize, ArrayError
     if capacity == 0 {
         return Err(ArrayError::ZeroCapacity);
     }
-    // Checked: a capacity near usize::MAX would wrap to a small size.
-    let bytes = capacity.checked_mul(stride::<T>()).unwrap_or(usize::MAX);
+    // Saturating: a capacity near usize::MAX would wrap to a small size.
+    let bytes = capacity.saturating_mul(stride::<T>());
     if bytes > MAX_UNIFORM_BYTES {
         return Err(ArrayError::TooLarge {
             bytes,
