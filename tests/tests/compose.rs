@@ -177,3 +177,53 @@ fn a_model_selected_twice_keeps_its_renumbered_binding() {
         "{gains:?}"
     );
 }
+
+/// A buffer of the user's struct, declared under the name compose gave it
+/// where two models' structs collide: the composed shader validates.
+#[test]
+fn a_buffer_declares_the_composed_name_of_its_struct() {
+    use lighting_core::buffers::{Binding, BindingKind};
+    use lighting_core::glam::Vec3;
+    let (wgsl, names) = compose_with_names(&[
+        (light::ITEMS, &["spot_light_stable"][..]),
+        (user_lights::ITEMS, &["intensity_at"][..]),
+    ])
+    .unwrap();
+    let composed = &names
+        .iter()
+        .find(|n| n.module == "user_lights" && n.name == "PointLight")
+        .unwrap()
+        .composed;
+    let l = user_lights::PointLight {
+        position: Vec3::ONE,
+        power: 2.0,
+    };
+    let b = Binding::of_array(
+        &[l, l],
+        "lamps",
+        1,
+        0,
+        BindingKind::Storage,
+        lighting_core::wgpu::ShaderStages::FRAGMENT,
+    )
+    .unwrap()
+    .with_type_name::<user_lights::PointLight>(composed)
+    .unwrap();
+    assert!(
+        b.wgsl.ends_with("array<user_lights_PointLight>;"),
+        "{}",
+        b.wgsl
+    );
+    let full = format!(
+        "{wgsl}\n{}\nfn total() -> f32 {{ return lamps[0].power; }}\n",
+        b.wgsl
+    );
+    let module = naga::front::wgsl::parse_str(&full)
+        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&full)));
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap();
+}

@@ -241,6 +241,42 @@ fn layout_entry(
 }
 
 impl Binding {
+    /// The same binding with the struct `T` named `type_name` in its
+    /// declaration: the name [`crate::compose_with_names`] gave `T` where
+    /// two models' structs collided (`mine_PointLight`). `type_name` must
+    /// be a plain WGSL identifier.
+    ///
+    /// ```
+    /// use lighting_core::{buffers::{self, BindingKind}, glam::Vec3, light::PointLight, ogre, wgpu};
+    /// let p = PointLight::new(Vec3::ONE, 0.1, Vec3::ZERO, 1.0, ogre::RANGE_20.attenuation).unwrap();
+    /// let l = [p; 2];
+    /// let b = buffers::Binding::of_array(&l, "lamps", 0, 1, BindingKind::Storage, wgpu::ShaderStages::FRAGMENT)?
+    ///     .with_type_name::<PointLight>("light_PointLight")?;
+    /// assert_eq!(b.wgsl, "@group(0) @binding(1) var<storage, read> lamps: array<light_PointLight>;");
+    /// assert!(buffers::Binding::of_array(&l, "lamps", 0, 1, BindingKind::Storage, wgpu::ShaderStages::FRAGMENT)?
+    ///     .with_type_name::<PointLight>("x; y").is_err());
+    /// # Ok::<(), buffers::ArrayError>(())
+    /// ```
+    pub fn with_type_name<T: GpuStruct>(mut self, type_name: &str) -> Result<Binding, ArrayError> {
+        let type_name = check_name(type_name)?;
+        // The declaration is `... name: T;`, `: array<T>;` or
+        // `: array<T, N>;`: the type follows the last `: `.
+        if let Some(at) = self.wgsl.rfind(": ") {
+            let ty = &self.wgsl[at + 2..];
+            let renamed = ty
+                .strip_prefix(T::WGSL_NAME)
+                .map(|rest| format!("{type_name}{rest}"))
+                .or_else(|| {
+                    ty.strip_prefix(&format!("array<{}", T::WGSL_NAME))
+                        .map(|rest| format!("array<{type_name}{rest}"))
+                });
+            if let Some(r) = renamed {
+                self.wgsl.replace_range(at + 2.., &r);
+            }
+        }
+        Ok(self)
+    }
+
     /// One struct.
     pub fn of_struct<T: GpuStruct>(
         value: &T,
