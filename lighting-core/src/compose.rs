@@ -233,7 +233,7 @@ pub fn compose_with_names(
 }
 
 /// The `N` of the `@binding(N)` a binding item's text declares.
-fn binding_number(text: &str) -> Option<u32> {
+pub(crate) fn binding_number(text: &str) -> Option<u32> {
     let at = text.find("@binding(")? + "@binding(".len();
     let end = text[at..].find(')')? + at;
     text[at..end].trim().parse().ok()

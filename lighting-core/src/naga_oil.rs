@@ -76,18 +76,94 @@ use crate::Item;
 
 /// Texts made for `'static` descriptors, one per table and name (a table's
 /// text is made once, however often it is asked for).
-static SOURCES: Mutex<Vec<((usize, usize), String, &'static str, &'static str)>> =
+static SOURCES: Mutex<Vec<((usize, usize, u32), String, &'static str, &'static str)>> =
     Mutex::new(Vec::new());
 
 /// The model's items (all of them, in table order) as a naga_oil module
 /// named `name`, whose items a shader imports with `#import name::{..}`.
+/// Its slices' storage bindings keep their numbers (`@group(1)
+/// @binding(k)`, k from 0); [`descriptor_with_first_binding`] moves them.
 pub fn descriptor(items: &'static [Item], name: &str) -> ComposableModuleDescriptor<'static> {
-    let key = (items.as_ptr() as usize, items.len());
+    descriptor_with_first_binding(items, name, 0)
+}
+
+/// [`descriptor`] with the model's slice binding `k` at `first + k`: two
+/// models with slices imported into one shader need bindings of their own
+/// (naga rejects two globals at one binding in an entry point), and the app
+/// binds its buffers at the numbers it chose.
+///
+/// ```
+/// use lighting_core::{light_model, naga_oil::{descriptor, descriptor_with_first_binding}};
+/// use naga_oil::compose::{Composer, NagaModuleDescriptor};
+/// #[light_model]
+/// mod lamps {
+///     pub fn glow(gains: &[f32], x: f32) -> f32 {
+///         let mut s = 0.0;
+///         for &g in gains {
+///             s += g * x;
+///         }
+///         s
+///     }
+/// }
+/// #[light_model]
+/// mod tints {
+///     pub fn tint(weights: &[f32], x: f32) -> f32 {
+///         let mut s = 0.0;
+///         for &w in weights {
+///             s += w + x;
+///         }
+///         s
+///     }
+/// }
+/// let mut composer = Composer::default();
+/// composer.add_composable_module(descriptor(lamps::ITEMS, "lighting::lamps")).unwrap();
+/// // Both models' slice is binding 0 of group 1: the second moves to 1.
+/// let moved = descriptor_with_first_binding(tints::ITEMS, "lighting::tints", 1);
+/// assert!(moved.source.contains("@group(1) @binding(1) var<storage, read> weights"));
+/// composer.add_composable_module(moved).unwrap();
+/// let shader = "
+/// #import lighting::lamps::glow
+/// #import lighting::tints::tint
+/// @fragment
+/// fn main(@location(0) p: vec3<f32>) -> @location(0) vec4<f32> {
+///     return vec4<f32>(vec3<f32>(glow(p.x) + tint(p.y)), 1.0);
+/// }";
+/// let module = composer
+///     .make_naga_module(NagaModuleDescriptor { source: shader, file_path: "two.wgsl", ..Default::default() })
+///     .unwrap();
+/// let mut bindings: Vec<(u32, u32)> = module
+///     .global_variables
+///     .iter()
+///     .filter_map(|(_, g)| g.binding.clone().map(|b| (b.group, b.binding)))
+///     .collect();
+/// bindings.sort();
+/// assert_eq!(bindings, [(1, 0), (1, 1)]);
+/// naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+///     .validate(&module)
+///     .unwrap();
+/// ```
+pub fn descriptor_with_first_binding(
+    items: &'static [Item],
+    name: &str,
+    first: u32,
+) -> ComposableModuleDescriptor<'static> {
+    let key = (items.as_ptr() as usize, items.len(), first);
     let mut cache = SOURCES.lock().unwrap_or_else(|p| p.into_inner());
     let (source, path) = match cache.iter().find(|(k, n, _, _)| *k == key && n == name) {
         Some((_, _, s, p)) => (*s, *p),
         None => {
-            let text: String = items.iter().map(|i| i.wgsl).collect::<Vec<_>>().join("\n");
+            let text: String = items
+                .iter()
+                .map(|i| match crate::compose::binding_number(i.wgsl) {
+                    Some(k) if i.kind == crate::ItemKind::Binding && first > 0 => i.wgsl.replacen(
+                        &format!("@binding({k})"),
+                        &format!("@binding({})", k.saturating_add(first)),
+                        1,
+                    ),
+                    _ => i.wgsl.to_string(),
+                })
+                .collect::<Vec<_>>()
+                .join("\n");
             let source: &'static str = Box::leak(text.into_boxed_str());
             let path: &'static str = Box::leak(format!("{name}.wgsl").into_boxed_str());
             cache.push((key, name.to_string(), source, path));
