@@ -76,8 +76,11 @@ use crate::Item;
 
 /// Texts made for `'static` descriptors, one per table and name (a table's
 /// text is made once, however often it is asked for).
-static SOURCES: Mutex<Vec<((usize, usize, u32), String, &'static str, &'static str)>> =
-    Mutex::new(Vec::new());
+static SOURCES: Mutex<Vec<Source>> = Mutex::new(Vec::new());
+
+/// One made text: (table address, table length, first binding), the
+/// module's name, its source and its file path.
+type Source = ((usize, usize, u32), String, &'static str, &'static str);
 
 /// The model's items (all of them, in table order) as a naga_oil module
 /// named `name`, whose items a shader imports with `#import name::{..}`.
