@@ -1596,3 +1596,44 @@ pub mod short_names_b {
         f(x) * 0.5
     }
 }
+
+/// Cases where the error-bound twin's first analysis was wrong: libm
+/// functions less accurate than 1 ULP, square roots and inverse cosines of
+/// values whose bound crosses their domain's edge, a twin that panics
+/// where the f32 function does not, vector `%` by infinity.
+#[light_model]
+pub mod bound_review {
+    use lighting_core::glam::Vec3;
+
+    pub fn tanh(x: f32) -> f32 {
+        x.tanh()
+    }
+
+    pub fn sinh(x: f32) -> f32 {
+        x.sinh()
+    }
+
+    pub fn atan2(y: f32, x: f32) -> f32 {
+        y.atan2(x)
+    }
+
+    /// `sqrt(1 - |a|^2)`: NaN on the CPU where f32's dot rounds past 1.
+    pub fn lift(a: Vec3) -> f32 {
+        (1.0 - a.dot(a)).sqrt()
+    }
+
+    pub fn acos_of_product(a: f32, b: f32) -> f32 {
+        (a * b).acos()
+    }
+
+    /// An index computed in f32 that the f64 twin computes one higher.
+    #[allow(clippy::cast_sign_loss)]
+    pub fn pick(a: f32, b: f32, c: f32) -> f32 {
+        let t = [1.0, 2.0, 3.0, 4.0];
+        t[(a * b * c * 4.0) as u32 as usize]
+    }
+
+    pub fn wrap(v: Vec3, m: Vec3) -> Vec3 {
+        v % m
+    }
+}

@@ -194,6 +194,16 @@ fn every_light_model_function_agrees_with_the_cpu_on_every_domain() {
             r.kernel,
             d.name()
         );
+        // And most of it is held to a bound: a twin that flagged every
+        // input ambiguous would pass the checks above vacuously.
+        assert!(
+            r.bounded * 10 >= r.inputs * 9,
+            "{} on {}: only {} of {} inputs bounded",
+            r.kernel,
+            d.name(),
+            r.bounded,
+            r.inputs
+        );
     }
 }
 
@@ -229,4 +239,76 @@ fn a_user_module_outside_lighting_core_is_checked_the_same_way() {
     r3.assert_within_bounds();
     assert_eq!(falloff::window_falloff(0.0, 20.0), 1.0);
     assert_eq!(falloff::window_falloff(25.0, 20.0), 0.0);
+}
+
+/// What a review of the error bounds found: the CPU bound of libm
+/// functions glibc gets wrong by more than 1 ULP holds; a square root or
+/// an inverse cosine whose operand's bound crosses the domain's edge is
+/// ambiguous, not a violation; a twin that panics where the f32 function
+/// does not leaves that input without a reference, not the batch; vector
+/// `%` by infinity (NaN in WGSL) is out of domain.
+#[test]
+fn review_cases_of_the_bounds_hold_or_are_flagged() {
+    use lighting_core::glam::Vec3;
+    use lighting_tests::bound_review as r;
+    let held = |s: parity::PairStats| assert_eq!(s.outside_bound, 0, "{s:?}");
+    // Measured on glibc 2.36: 2.10, 1.62 and 1.41 ULP from the exact value
+    // (more than the 1 ULP the bound assumed for every libm function).
+    for (k, x, more_than) in [
+        (r::kernels::tanh, 0.234_726_79f32, 2.0),
+        (r::kernels::sinh, 0.750_071_6, 1.5),
+    ] {
+        let s = parity::check_cpu(&k, &[(x,)]).unwrap();
+        assert!(s.max_ulp > more_than, "{s:?}");
+        held(s);
+    }
+    let s = parity::check_cpu(&r::kernels::atan2, &[(1.583_336_7, 6.259_121_4)]).unwrap();
+    assert!(s.max_ulp > 1.3, "{s:?}");
+    held(s);
+    let a = Vec3::new(-0.7349066, -0.651_709_44, -0.187_582_18);
+    assert!(r::lift(a).is_nan(), "f32's dot rounds past 1 here");
+    held(parity::check_cpu(&r::kernels::lift, &[(a,)]).unwrap());
+    held(parity::check_cpu(&r::kernels::acos_of_product, &[(0.808_397_3, 1.237_015_5)]).unwrap());
+    let p = (1.361_856_8f32, 1.799_788_5f32, 0.407_987_7f32);
+    assert_eq!(r::pick(p.0, p.1, p.2), 4.0, "index 3 in f32");
+    let quiet = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let twin = std::panic::catch_unwind(|| r::f64::pick(p.0 as f64, p.1 as f64, p.2 as f64));
+    let cpu_only = parity::check_cpu(&r::kernels::pick, &[p, (0.5, 0.5, 0.5)]);
+    std::panic::set_hook(quiet);
+    assert!(twin.is_err(), "the f64 twin's index is 4");
+    let cpu_only = cpu_only.expect("a twin's panic is not the CPU's");
+    assert!(cpu_only.outside_bound == 0, "{cpu_only:?}");
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    let quiet = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let rep = parity::check(&ctx, r::kernels::pick, &[p, (0.5, 0.5, 0.5)]);
+    std::panic::set_hook(quiet);
+    let rep = rep.unwrap();
+    assert_eq!((rep.ambiguous, rep.bounded), (1, 1), "{rep}");
+    assert!(
+        rep.unbounded
+            .iter()
+            .any(|u| u.reason.why.contains("twin panicked")),
+        "{rep}"
+    );
+    rep.assert_within_bounds();
+    let rep = parity::check(
+        &ctx,
+        r::kernels::lift,
+        &[(a,), (Vec3::new(0.5, 0.25, 0.125),)],
+    )
+    .unwrap();
+    assert!(rep.ambiguous >= 1, "{rep}");
+    rep.assert_within_bounds();
+    let rep = parity::check(
+        &ctx,
+        r::kernels::wrap,
+        &[(Vec3::new(3.0, 1.0, 1.0), Vec3::new(f32::INFINITY, 1.0, 1.0))],
+    )
+    .unwrap();
+    assert_eq!(rep.out_of_domain, 1, "{rep}");
+    rep.assert_within_bounds();
 }

@@ -360,6 +360,18 @@ fn lane_f64(l: &Lane) -> f64 {
     }
 }
 
+/// Why an input whose f64 or bound twin panicked is not held to a bound.
+const TWIN_PANICKED: &str = "the f64 or error-bound twin panicked where the f32 function did not \
+     (a value computed in f64 that the f32 code does not reach, such as an index one past the end)";
+
+fn panic_message(payload: Box<dyn std::any::Any + Send>) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic without a message".to_string())
+}
+
 /// Evaluates `kernel` on the CPU, on the GPU and in f64 over `args`, and
 /// measures every pair against the others and against the derived bounds.
 pub fn check<K: KernelRef>(
@@ -416,33 +428,58 @@ pub(crate) fn check_against<K: KernelRef>(
         gl.clear();
         fl.clear();
         bl.clear();
-        // The CPU function and its twins are user code: a panic (integer
-        // overflow in a debug build) is this input's typed error.
-        let cpu_side = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let c = kernel.cpu(*a);
+        // The CPU function is user code: a panic (integer overflow in a
+        // debug build) is this input's typed error.
+        let c = match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| kernel.cpu(*a))) {
+            Ok(c) => c,
+            Err(payload) => {
+                return Err(GpuError::CpuPanicked {
+                    kernel: report.kernel,
+                    input: format!("{a:?}"),
+                    message: panic_message(payload),
+                })
+            }
+        };
+        // The twins evaluate the same code on other values: one may panic
+        // where the f32 function does not (an index computed in f64 that
+        // lands one past the end). That input has no reference: ambiguous.
+        let twins = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let wide = kernel.reference(a.widen());
             bound::reset_flags();
             let b = kernel.bound(a.to_bound());
-            (c, wide, b, bound::flags(), bound::reasons())
+            (wide, b, bound::flags(), bound::reasons())
         }));
-        let (c, wide, b, flags, reasons) = match cpu_side {
-            Ok((c, Some(wide), Some(b), flags, reasons)) => (c, wide, b, flags, reasons),
+        let (wide, b, flags, reasons) = match twins {
+            Ok((Some(wide), Some(b), flags, reasons)) => (wide, b, flags, reasons),
             Ok(_) => {
                 return Err(GpuError::NoTwins {
                     kernel: report.kernel,
                 })
             }
-            Err(payload) => {
-                let message = payload
-                    .downcast_ref::<&str>()
-                    .map(|s| s.to_string())
-                    .or_else(|| payload.downcast_ref::<String>().cloned())
-                    .unwrap_or_else(|| "a panic without a message".to_string());
-                return Err(GpuError::CpuPanicked {
-                    kernel: report.kernel,
-                    input: format!("{a:?}"),
-                    message,
-                });
+            Err(_) => {
+                report.ambiguous += 1;
+                let reason = bound::Reason {
+                    ambiguous: true,
+                    why: TWIN_PANICKED,
+                    file: "",
+                    line: 0,
+                    column: 0,
+                    operand: f64::NAN,
+                };
+                match report
+                    .unbounded
+                    .iter_mut()
+                    .find(|u| u.reason.why == TWIN_PANICKED)
+                {
+                    Some(u) => u.inputs += 1,
+                    None => report.unbounded.push(Unbounded {
+                        reason,
+                        inputs: 1,
+                        first_index: i,
+                        first_input: format!("{a:?}"),
+                    }),
+                }
+                continue;
             }
         };
         let mut seen: Vec<(bool, &str, &str, u32, u32)> = Vec::new();
@@ -586,11 +623,26 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(
         cl.clear();
         fl.clear();
         bl.clear();
-        A::call(kernel.cpu, *a).lanes(&mut cl);
-        O::wide_lanes(&A::call_wide(reference, a.widen()), &mut fl);
-        bound::reset_flags();
-        O::bound_lanes(&A::call_bound(bound, a.to_bound()), &mut bl);
-        let flags = bound::flags();
+        let c = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| A::call(kernel.cpu, *a)))
+            .map_err(|payload| GpuError::CpuPanicked {
+                kernel: format!("{}::{}", kernel.module, kernel.name),
+                input: format!("{a:?}"),
+                message: panic_message(payload),
+            })?;
+        c.lanes(&mut cl);
+        // A twin that panics where the f32 function does not: no reference
+        // for this input (see `check`).
+        let twins = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let wide = A::call_wide(reference, a.widen());
+            bound::reset_flags();
+            let b = A::call_bound(bound, a.to_bound());
+            (wide, b, bound::flags())
+        }));
+        let Ok((wide, b, flags)) = twins else {
+            continue;
+        };
+        O::wide_lanes(&wide, &mut fl);
+        O::bound_lanes(&b, &mut bl);
         for lane in 0..cl.len().min(fl.len()) {
             let (cv, fv) = (lane_f64(&cl[lane]), fl[lane]);
             if !(cv.is_finite() && fv.is_finite()) {

@@ -8,7 +8,8 @@
 //!
 //! - `ec`: how far the CPU's f32 evaluation may be from the exact result
 //!   (IEEE 754: `+ - * / sqrt` correctly rounded, 0.5 ULP; libm's
-//!   transcendental functions 1 ULP);
+//!   transcendental functions 1 ULP, the inverse trigonometric ones and
+//!   `tan` 2, the hyperbolic ones 3, from glibc's measured errors);
 //! - `eg`: how far a GPU's f32 evaluation may be, by the WGSL accuracy rules
 //!   (`+ - *` correctly rounded, which WGSL defines as either neighbouring
 //!   f32, so 1 ULP unless exact; division 2.5 ULP, `sqrt` inherited from `1/inverseSqrt`, `exp` 3+2|x| ULP,
@@ -193,6 +194,18 @@ pub struct B {
     pub ef: f64,
 }
 
+/// The CPU's libm accuracy in ULPs (of f32 for the function, of f64 for
+/// the twin): 1 for `exp`, `ln`, `powf`, `sin`, `cos` (glibc's tables);
+/// more for these, measured against f64 results on glibc 2.36 (200,000
+/// inputs each): `atan2f` 1.41 ULP (`atan2f(1.5833367, 6.2591214)`;
+/// `tanf`, `asinf`, `acosf`, `atanf` below 0.92), so 2 for the inverse
+/// trigonometric functions and `tan`; `tanhf` 2.10
+/// (`tanhf(0.23472679)`), `sinhf` 1.62, `coshf` 1.003, so 3 for the
+/// hyperbolic ones, with room for other platforms' libms.
+const LIBM_ULPS: f64 = 1.0;
+const LIBM_INV_TRIG_ULPS: f64 = 2.0;
+const LIBM_HYPERBOLIC_ULPS: f64 = 3.0;
+
 /// Rounding added by one operation with result `r`: CPU `cpu_ulps` and GPU
 /// `gpu_ulps` of f32, f64 `f64_ulps` of f64.
 #[track_caller]
@@ -336,7 +349,17 @@ impl B {
     pub fn sqrt(self) -> B {
         if self.v < 0.0 {
             flag_domain("sqrt of a negative value", self.v);
+        } else if self.v - self.worst() < 0.0 {
+            // An evaluation may be negative: NaN there.
+            flag_ambiguous("sqrt of a value whose bound reaches below 0", self.v);
         }
+        self.sqrt_of_nonnegative()
+    }
+    /// `sqrt` of a value that is never negative on any side (a sum of
+    /// squares: `length`, `distance`), so no flag for a bound that reaches
+    /// below zero.
+    #[track_caller]
+    fn sqrt_of_nonnegative(self) -> B {
         let r = self.v.max(0.0).sqrt();
         let prop = self.map(|e| {
             if self.v > e {
@@ -358,7 +381,7 @@ impl B {
     fn exp_with(self, base_ln: f64, f: impl Fn(f64) -> f64) -> B {
         let r = f(self.v);
         let prop = self.map(|e| r * ((base_ln * e).exp() - 1.0));
-        rounded(r, prop, 1.0, 3.0 + 2.0 * self.v.abs(), 1.0)
+        rounded(r, prop, LIBM_ULPS, 3.0 + 2.0 * self.v.abs(), LIBM_ULPS)
     }
     #[track_caller]
     pub fn exp(self) -> B {
@@ -387,7 +410,7 @@ impl B {
                 f64::INFINITY
             }
         });
-        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
         if (0.5..=2.0).contains(&self.v) {
             out.eg += 2f64.powi(-21);
         } else {
@@ -461,7 +484,7 @@ impl B {
         let dx = (yv * r / x).abs();
         let dy = (r * x.ln()).abs();
         let prop = [dx * self.ec + dy * y.ec, 0.0, dx * self.ef + dy * y.ef];
-        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
         // GPU: inherited from exp2(y * log2(x)).
         out.eg = (y * self.log2()).exp2().eg;
         out
@@ -492,7 +515,7 @@ impl B {
     fn trig(self, f: impl Fn(f64) -> f64, lipschitz: f64) -> B {
         let r = f(self.v);
         let prop = self.map(|e| (lipschitz * e).min(2.0));
-        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
         if self.v.abs() <= std::f64::consts::PI {
             out.eg += 2f64.powi(-11);
         } else {
@@ -516,13 +539,19 @@ impl B {
     pub fn tan(self) -> B {
         let r = self.v.tan();
         let d = 1.0 + r * r;
-        let mut out = rounded(r, self.map(|e| d * e), 1.0, 0.0, 1.0);
+        let mut out = rounded(
+            r,
+            self.map(|e| d * e),
+            LIBM_INV_TRIG_ULPS,
+            0.0,
+            LIBM_INV_TRIG_ULPS,
+        );
         out.eg = (self.sin() / self.cos()).eg;
         out
     }
     #[track_caller]
     fn atan_like(r: f64, prop: [f64; 3]) -> B {
-        rounded(r, prop, 1.0, 4096.0, 1.0)
+        rounded(r, prop, LIBM_INV_TRIG_ULPS, 4096.0, LIBM_INV_TRIG_ULPS)
     }
     #[track_caller]
     pub fn atan(self) -> B {
@@ -571,17 +600,17 @@ impl B {
     fn inv_trig(self, f: impl Fn(f64) -> f64, gpu: impl Fn(B) -> B) -> B {
         if self.v.abs() > 1.0 {
             flag_domain("asin/acos beyond [-1, 1]", self.v);
+        } else if self.v.abs() + self.worst() > 1.0 {
+            // An evaluation may land beyond 1 (NaN) or on it.
+            flag_ambiguous("asin/acos of a value whose bound reaches past +-1", self.v);
         }
         let r = f(self.v);
-        let s = (1.0 - self.v * self.v).max(0.0).sqrt();
-        let prop = self.map(|e| {
-            if s > e {
-                e / (s - e)
-            } else {
-                std::f64::consts::PI
-            }
-        });
-        let mut out = rounded(r, prop, 1.0, 0.0, 1.0);
+        // The interval's image (asin and acos change by as much): exact
+        // near +-1, where the slope has no bound.
+        let a = |x: f64| x.clamp(-1.0, 1.0).asin();
+        let v = self.v;
+        let prop = self.map(|e| (a(v + e) - a(v)).max(a(v) - a(v - e)));
+        let mut out = rounded(r, prop, LIBM_INV_TRIG_ULPS, 0.0, LIBM_INV_TRIG_ULPS);
         out.eg = gpu(self).eg;
         out
     }
@@ -597,7 +626,13 @@ impl B {
     #[track_caller]
     fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, gpu: B) -> B {
         let r = f(self.v);
-        let mut out = rounded(r, self.map(|e| d * e * (1.0 + e)), 1.0, 0.0, 1.0);
+        let mut out = rounded(
+            r,
+            self.map(|e| d * e * (1.0 + e)),
+            LIBM_HYPERBOLIC_ULPS,
+            0.0,
+            LIBM_HYPERBOLIC_ULPS,
+        );
         out.eg = gpu.eg;
         out
     }
@@ -1101,7 +1136,7 @@ macro_rules! bvec {
             #[track_caller]
             pub fn length_squared(self) -> B { self.dot(self) }
             #[track_caller]
-            pub fn length(self) -> B { self.dot(self).sqrt() }
+            pub fn length(self) -> B { self.dot(self).sqrt_of_nonnegative() }
             #[track_caller]
             pub fn distance(self, o: $name) -> B { (self - o).length() }
             #[track_caller]
@@ -1168,14 +1203,16 @@ macro_rules! bvec {
             pub fn min_element(self) -> B {
                 let l = [$(self.$c),*];
                 let mut m = l[$n - 1];
-                for x in l[..$n - 1].iter().rev() { m = if *x < m { *x } else { m }; }
+                // As `min`: continuous, so a tie within the bounds takes the
+                // larger bound instead of a flag (`x < m` on B would flag it).
+                for x in l[..$n - 1].iter().rev() { m = x.pick(m, x.v < m.v); }
                 m
             }
             #[track_caller]
             pub fn max_element(self) -> B {
                 let l = [$(self.$c),*];
                 let mut m = l[$n - 1];
-                for x in l[..$n - 1].iter().rev() { m = if *x > m { *x } else { m }; }
+                for x in l[..$n - 1].iter().rev() { m = x.pick(m, x.v > m.v); }
                 m
             }
         }
@@ -1183,12 +1220,14 @@ macro_rules! bvec {
         impl Sub for $name { type Output = $name; #[track_caller] fn sub(self, o: $name) -> $name { $name { $($c: self.$c - o.$c),* } } }
         impl Mul for $name { type Output = $name; #[track_caller] fn mul(self, o: $name) -> $name { $name { $($c: self.$c * o.$c),* } } }
         impl Div for $name { type Output = $name; #[track_caller] fn div(self, o: $name) -> $name { $name { $($c: self.$c / o.$c),* } } }
-        impl Rem for $name { type Output = $name; #[track_caller] fn rem(self, o: $name) -> $name { $name { $($c: self.$c % o.$c),* } } }
+        // WGSL's vector `%` (no helper): a lane divided by infinity is NaN
+        // there, the dividend in Rust.
+        impl Rem for $name { type Output = $name; #[track_caller] fn rem(self, o: $name) -> $name { $(if o.$c.v.is_infinite() { flag_domain("vector % by an infinite lane (NaN in WGSL)", o.$c.v); })* $name { $($c: self.$c % o.$c),* } } }
         impl Add<B> for $name { type Output = $name; #[track_caller] fn add(self, s: B) -> $name { $name { $($c: self.$c + s),* } } }
         impl Sub<B> for $name { type Output = $name; #[track_caller] fn sub(self, s: B) -> $name { $name { $($c: self.$c - s),* } } }
         impl Mul<B> for $name { type Output = $name; #[track_caller] fn mul(self, s: B) -> $name { $name { $($c: self.$c * s),* } } }
         impl Div<B> for $name { type Output = $name; #[track_caller] fn div(self, s: B) -> $name { $name { $($c: self.$c / s),* } } }
-        impl Rem<B> for $name { type Output = $name; #[track_caller] fn rem(self, s: B) -> $name { $name { $($c: self.$c % s),* } } }
+        impl Rem<B> for $name { type Output = $name; #[track_caller] fn rem(self, s: B) -> $name { if s.v.is_infinite() { flag_domain("vector % by an infinite lane (NaN in WGSL)", s.v); } $name { $($c: self.$c % s),* } } }
         impl Add<$name> for B { type Output = $name; #[track_caller] fn add(self, v: $name) -> $name { $name { $($c: self + v.$c),* } } }
         impl Sub<$name> for B { type Output = $name; #[track_caller] fn sub(self, v: $name) -> $name { $name { $($c: self - v.$c),* } } }
         impl Mul<$name> for B { type Output = $name; #[track_caller] fn mul(self, v: $name) -> $name { $name { $($c: self * v.$c),* } } }
