@@ -279,6 +279,19 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
     assert!(twin.is_err(), "the f64 twin's index is 4");
     let cpu_only = cpu_only.expect("a twin's panic is not the CPU's");
     assert!(cpu_only.outside_bound == 0, "{cpu_only:?}");
+    // A finite result whose GPU allowance reaches past f32::MAX (exp's
+    // 3 + 2|x| ULP at x = 88.72283: 180 ULP, the result 123 below MAX) may
+    // be infinite on the GPU: out of domain, not bounded.
+    use lighting_core::bound;
+    bound::reset_flags();
+    let e = bound::B::input(88.722_83).exp();
+    assert!(
+        e.v < f32::MAX as f64 && bound::flags().out_of_domain > 0,
+        "{e:?}"
+    );
+    bound::reset_flags();
+    let _ = bound::B::input(10.0).exp();
+    assert_eq!(bound::flags(), bound::Flags::default());
     let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
         return;
     };

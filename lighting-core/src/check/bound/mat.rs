@@ -8,8 +8,10 @@
 //!   columns, as glam and WGSL write them.
 //! - `determinant` holds for any evaluation as a signed sum of products of
 //!   entries (cofactor expansion along any row or column, glam's products of
-//!   2x2 minors, fused or not): each of its `n!` terms passes through at most
-//!   `(n - 1) + n (n - 1) / 2` roundings (2, 5 and 9 for n = 2, 3, 4), so the
+//!   2x2 minors, the Leibniz sum of all `n!` products, fused or not): a
+//!   term passes through at most `n - 1` roundings in its product and
+//!   `n! - 1` in the sum (2, 7 and 26 for n = 2, 3, 4; a cofactor expansion
+//!   takes fewer, Sarrus's rule for a 3x3 all 7), so the
 //!   rounding error is at most that many units of the permanent of `|M|`;
 //!   an entry's own error moves the result by at most the permanent of the
 //!   absolute minor times that error. glam's scalar and SIMD `Mat4`
@@ -29,7 +31,13 @@ const F64_HALF_ULP: f64 = 1.0 / 9_007_199_254_740_992.0; // 2^-53
 
 /// Roundings a term of an `n x n` determinant passes through.
 const fn roundings(n: usize) -> f64 {
-    ((n - 1) + n * (n - 1) / 2) as f64
+    let mut terms = 1;
+    let mut k = 2;
+    while k <= n {
+        terms *= k;
+        k += 1;
+    }
+    ((n - 1) + (terms - 1)) as f64
 }
 
 /// The permanent of `a` restricted to rows `rows` and columns `cols` (the

@@ -220,7 +220,10 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     if prop.iter().any(|p| p.is_infinite()) {
         flag_domain("the first-order error bound is not finite", r);
     }
+    // Each side rounds the value it holds, which may be up to its bound
+    // away from `r` (and in a larger binade): its unit is taken there.
     let u = ulp32(r);
+    let unit = |side: usize| ulp32(r.abs() + prop[side]).max(u);
     // Any result may be flushed to zero on the GPU if it is subnormal.
     // An exact GPU result is `r` itself: flushing loses at most |r| (nothing
     // for an exact zero); otherwise the GPU's value may be any subnormal.
@@ -234,14 +237,22 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     } else {
         0.0
     };
-    let mut eg = prop[1] + gpu_ulps * u + flush;
+    let mut eg = prop[1] + gpu_ulps * unit(1) + flush;
     // A normal result whose GPU value may be subnormal may flush as well.
     if r.abs() >= F32_MIN_NORMAL && r.abs() - eg < F32_MIN_NORMAL {
         eg += F32_MIN_NORMAL;
     }
+    let ec = prop[0] + cpu_ulps * unit(0);
+    // A finite result whose bound reaches past f32's range may be infinite
+    // on that side.
+    if r.abs() <= f32::MAX as f64
+        && (r.abs() + eg > f32::MAX as f64 || r.abs() + ec > f32::MAX as f64)
+    {
+        flag_domain("the result may overflow f32 within its error bound", r);
+    }
     B {
         v: r,
-        ec: prop[0] + cpu_ulps * u,
+        ec,
         eg,
         ef: prop[2] + f64_ulps * ulp64(r),
     }
