@@ -1636,4 +1636,10 @@ pub mod bound_review {
     pub fn wrap(v: Vec3, m: Vec3) -> Vec3 {
         v % m
     }
+
+    /// A large exponent: the base's rounding error is amplified past the
+    /// first-order bound.
+    pub fn pow_big(a: f32, b: f32) -> f32 {
+        (a * b).powf(65536.0)
+    }
 }

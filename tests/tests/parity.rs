@@ -265,6 +265,7 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
     let s = parity::check_cpu(&r::kernels::atan2, &[(1.583_336_7, 6.259_121_4)]).unwrap();
     assert!(s.max_ulp > 1.3, "{s:?}");
     held(s);
+    held(parity::check_cpu(&r::kernels::pow_big, &[(0.800_184_7, 1.249_128_8)]).unwrap());
     let a = Vec3::new(-0.7349066, -0.651_709_44, -0.187_582_18);
     assert!(r::lift(a).is_nan(), "f32's dot rounds past 1 here");
     held(parity::check_cpu(&r::kernels::lift, &[(a,)]).unwrap());

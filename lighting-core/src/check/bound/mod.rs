@@ -492,9 +492,26 @@ impl B {
             }
         }
         let r = x.powf(yv);
-        let dx = (yv * r / x).abs();
+        // The interval's image, not the slope alone: a base off by `e`
+        // moves x^y by up to r ((x + e) / x)^|y| - r (or from below), which
+        // grows faster than the first-order y r e / x for large |y| (as for
+        // `log` and `sqrt`); the exponent's error through x^y ln x.
+        let base = |e: f64| {
+            if e == 0.0 {
+                0.0
+            } else if x > e {
+                let up = (((x + e) / x).powf(yv) - 1.0).abs();
+                let down = (((x - e) / x).powf(yv) - 1.0).abs();
+                r * up.max(down).max((yv * e / x).abs())
+            } else if yv > 0.0 {
+                // The base may be zero: the result lies in [0, (x + e)^y].
+                r.max((x + e).powf(yv) - r)
+            } else {
+                f64::INFINITY
+            }
+        };
         let dy = (r * x.ln()).abs();
-        let prop = [dx * self.ec + dy * y.ec, 0.0, dx * self.ef + dy * y.ef];
+        let prop = [base(self.ec) + dy * y.ec, 0.0, base(self.ef) + dy * y.ef];
         let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
         // GPU: inherited from exp2(y * log2(x)).
         out.eg = (y * self.log2()).exp2().eg;
