@@ -290,6 +290,15 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
         e.v < f32::MAX as f64 && bound::flags().out_of_domain > 0,
         "{e:?}"
     );
+    // Products near 1e-38 whose partial sum in another order is subnormal
+    // (1.0e-39, flushed on a GPU) where the source order's is not: the
+    // GPU bound covers the flush.
+    let (a3, b3) = (
+        Vec3::new(1.14e-19, 1e-18, 1.095e-19),
+        Vec3::new(1.14e-19, 1e-19, -1.095e-19),
+    );
+    let d = bound::BVec3::input(a3).dot(bound::BVec3::input(b3));
+    assert!(d.eg >= 1.0e-39, "{d:?}");
     bound::reset_flags();
     let _ = bound::B::input(10.0).exp();
     assert_eq!(bound::flags(), bound::Flags::default());

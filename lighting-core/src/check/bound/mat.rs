@@ -113,6 +113,14 @@ fn determinant(e: [[B; 4]; 4], n: usize, v: f64) -> B {
         ec += F32_MIN_NORMAL;
         eg += F32_MIN_NORMAL;
     }
+    // A partial sum of the terms may be subnormal and flushed even where
+    // the terms and the result are normal: only where a term is below
+    // 2^-102 (a difference of two f32 values of larger magnitude is a
+    // multiple of their unit, 2^-125 or more). Every one of the `k`
+    // roundings may then lose up to the smallest normal.
+    if per > 0.0 && small < 2f64.powi(-102) {
+        eg += k * F32_MIN_NORMAL;
+    }
     B { v, ec, eg, ef }
 }
 

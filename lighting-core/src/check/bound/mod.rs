@@ -1140,8 +1140,10 @@ macro_rules! bvec {
                 let (mut abs_g, mut abs_c) = (0.0f64, 0.0f64);
                 let (mut eg, mut ec) = (0.0f64, 0.0f64);
                 let mut n = 0u32;
+                let mut tiny = false;
                 $(
                     let p = self.$c * o.$c;
+                    tiny |= p.v != 0.0 && p.v.abs() < 2f64.powi(-102);
                     abs_g += p.v.abs() + p.eg;
                     abs_c += p.v.abs() + p.ec;
                     eg += p.eg;
@@ -1158,6 +1160,14 @@ macro_rules! bvec {
                 }
                 if out.v.abs() < F32_MIN_NORMAL && out.eg > 0.0 {
                     out.eg = out.eg.max(F32_MIN_NORMAL);
+                }
+                // In an order other than the source's, a partial sum may be
+                // subnormal and flushed where the final one is normal: only
+                // where a product is below 2^-102 (a difference of larger
+                // f32 values is a multiple of 2^-125 or more), up to the
+                // smallest normal per addition.
+                if tiny {
+                    out.eg += (n - 1) as f64 * F32_MIN_NORMAL;
                 }
                 out
             }
