@@ -1637,6 +1637,10 @@ pub mod bound_review {
         v % m
     }
 
+    pub fn sine(x: f32) -> f32 {
+        x.sin()
+    }
+
     /// A large exponent: the base's rounding error is amplified past the
     /// first-order bound.
     pub fn pow_big(a: f32, b: f32) -> f32 {

@@ -266,6 +266,15 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
     assert!(s.max_ulp > 1.3, "{s:?}");
     held(s);
     held(parity::check_cpu(&r::kernels::pow_big, &[(0.800_184_7, 1.249_128_8)]).unwrap());
+    // Beyond [-pi, pi] only WGSL's accuracy rule ends: the CPU is still held
+    // to its bound (each lane measured against it), the GPU is not.
+    let far: Vec<(f32,)> = [5.0f32, 7.5, -9.0, 100.0].iter().map(|&x| (x,)).collect();
+    let s = parity::check_cpu(&r::kernels::sine, &far).unwrap();
+    assert!(
+        s.worst_bound_ratio > 0.0,
+        "the CPU lanes are bounded: {s:?}"
+    );
+    held(s);
     let a = Vec3::new(-0.7349066, -0.651_709_44, -0.187_582_18);
     assert!(r::lift(a).is_nan(), "f32's dot rounds past 1 here");
     held(parity::check_cpu(&r::kernels::lift, &[(a,)]).unwrap());

@@ -517,7 +517,10 @@ pub(crate) fn check_against<K: KernelRef>(
         if flags.out_of_domain > 0 {
             report.out_of_domain += 1;
         }
-        let bounded = flags.ambiguous == 0 && flags.out_of_domain == 0;
+        let bounded = flags.bounded();
+        // A GPU-only domain exit (`sin` beyond pi) leaves the CPU and f64
+        // results bounded: their pair is still checked.
+        let cpu_bounded = flags.cpu_bounded();
         if bounded {
             report.bounded += 1;
         }
@@ -551,7 +554,7 @@ pub(crate) fn check_against<K: KernelRef>(
             // Where the analysis bounds the result (a finite reference), a NaN
             // or infinity on one side is an infinite difference: a violation
             // unless its bound is infinite too.
-            if !bounded || !fv.is_finite() {
+            if !cpu_bounded || !fv.is_finite() {
                 continue;
             }
             let diff = |x: f64, y: f64| {
@@ -567,6 +570,9 @@ pub(crate) fn check_against<K: KernelRef>(
                 ("cpu vs f64", &mut cf, diff(cv, fv), e.ec + e.ef),
                 ("gpu vs f64", &mut gf, diff(gv, fv), e.eg + e.ef),
             ] {
+                if !bounded && pair != "cpu vs f64" {
+                    continue;
+                }
                 // A lane with a non-finite value holds only its infinite pairs
                 // to their bounds.
                 if !finite && (diff.is_finite() || !allowed.is_finite()) {
@@ -647,7 +653,7 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(
             let (cv, fv) = (lane_f64(&cl[lane]), fl[lane]);
             if !(cv.is_finite() && fv.is_finite()) {
                 let e = bl.get(lane).copied().unwrap_or_default();
-                if fv.is_finite() && flags.ambiguous == 0 && flags.out_of_domain == 0 {
+                if fv.is_finite() && flags.cpu_bounded() {
                     // A bounded finite reference: a NaN or infinity is a violation.
                     acc.bound(f64::INFINITY, e.ec + e.ef);
                 }
@@ -659,7 +665,7 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(
                 (cv - fv).abs()
             };
             acc.add(i, lane, u, cv, fv);
-            if flags.ambiguous == 0 && flags.out_of_domain == 0 {
+            if flags.cpu_bounded() {
                 let e = bl.get(lane).copied().unwrap_or_default();
                 acc.bound((cv - fv).abs(), e.ec + e.ef);
             }

@@ -23,7 +23,7 @@
 
 use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use super::{flag_domain, BVec2, BVec3, BVec4, B, F32_MIN_NORMAL};
+use super::{flag_domain, flag_domain_gpu, BVec2, BVec3, BVec4, B, F32_MIN_NORMAL};
 
 const F32_HALF_ULP: f64 = 1.0 / 16_777_216.0; // 2^-24: correctly rounded
 const F32_ULP: f64 = 1.0 / 8_388_608.0; // 2^-23: WGSL's either neighbour
@@ -86,7 +86,8 @@ fn determinant(e: [[B; 4]; 4], n: usize, v: f64) -> B {
     // A partial product that may be subnormal (and flushed on the GPU) or
     // overflow takes the input outside the domain of the analysis.
     if per > 0.0 && small < F32_MIN_NORMAL {
-        flag_domain("a product of determinant entries may be subnormal", small);
+        // Flushed on the GPU; the CPU keeps subnormals.
+        flag_domain_gpu("a product of determinant entries may be subnormal", small);
     }
     if big > f32::MAX as f64 || per > f32::MAX as f64 {
         flag_domain("a product of determinant entries may overflow f32", big);

@@ -43,6 +43,7 @@ use std::ops::{
 thread_local! {
     static AMBIGUOUS: Cell<u32> = const { Cell::new(0) };
     static OUT_OF_DOMAIN: Cell<u32> = const { Cell::new(0) };
+    static GPU_ONLY: Cell<u32> = const { Cell::new(0) };
 }
 
 /// What the running analysis noticed during one evaluation.
@@ -53,12 +54,30 @@ pub struct Flags {
     /// Operations outside their WGSL accuracy domain (f32 overflow,
     /// `sin` beyond [-π, π], `pow` of a non-positive base, ...).
     pub out_of_domain: u32,
+    /// Of `out_of_domain`, those outside WGSL's accuracy domain alone
+    /// (`sin` beyond [-π, π], division by a subnormal, a subnormal the GPU
+    /// may flush): the CPU's and the f64 twin's results are still bounded,
+    /// and the CPU checks hold them to it.
+    pub gpu_only: u32,
+}
+
+impl Flags {
+    /// No flag touches the CPU and f64 results: held to their bounds.
+    pub fn cpu_bounded(&self) -> bool {
+        self.ambiguous == 0 && self.out_of_domain == self.gpu_only
+    }
+
+    /// No flag at all: every side held to its bound.
+    pub fn bounded(&self) -> bool {
+        self.ambiguous == 0 && self.out_of_domain == 0
+    }
 }
 
 /// Clears the flags (call before evaluating one input).
 pub fn reset_flags() {
     AMBIGUOUS.with(|c| c.set(0));
     OUT_OF_DOMAIN.with(|c| c.set(0));
+    GPU_ONLY.with(|c| c.set(0));
     REASONS.with(|r| r.borrow_mut().clear());
 }
 
@@ -67,6 +86,7 @@ pub fn flags() -> Flags {
     Flags {
         ambiguous: AMBIGUOUS.with(|c| c.get()),
         out_of_domain: OUT_OF_DOMAIN.with(|c| c.get()),
+        gpu_only: GPU_ONLY.with(|c| c.get()),
     }
 }
 
@@ -146,6 +166,13 @@ fn flag_ambiguous(why: &'static str, operand: f64) {
 fn flag_domain(why: &'static str, operand: f64) {
     OUT_OF_DOMAIN.with(|c| c.set(c.get() + 1));
     record(false, why, operand);
+}
+
+/// [`flag_domain`] for a domain that only WGSL's accuracy rules limit.
+#[track_caller]
+fn flag_domain_gpu(why: &'static str, operand: f64) {
+    GPU_ONLY.with(|c| c.set(c.get() + 1));
+    flag_domain(why, operand);
 }
 
 const F32_MIN_NORMAL: f64 = 1.175_494_350_822_287_5e-38;
@@ -547,7 +574,7 @@ impl B {
         if self.v.abs() <= std::f64::consts::PI {
             out.eg += 2f64.powi(-11);
         } else {
-            flag_domain(
+            flag_domain_gpu(
                 "sin/cos/tan beyond [-pi, pi], outside WGSL's accuracy domain",
                 self.v,
             );
@@ -597,7 +624,7 @@ impl B {
         }
         let tiny = |v: f64| v != 0.0 && v.abs() < F32_MIN_NORMAL;
         if tiny(xv) || tiny(yv) || xv.abs() > 2f64.powi(126) {
-            flag_domain("atan2 with a subnormal or huge operand", xv);
+            flag_domain_gpu("atan2 with a subnormal or huge operand", xv);
         }
         if yv == 0.0 && xv <= 0.0 {
             // ±π or ±0 by the sign of a zero, which WGSL may not keep.
@@ -927,7 +954,8 @@ impl Div for B {
         // WGSL: 2.5 ULP for |y| in [2^-126, 2^126], unbounded outside.
         let in_range = (F32_MIN_NORMAL..=2f64.powi(126)).contains(&b);
         if !in_range {
-            flag_domain("division by a zero, subnormal or huge divisor", o.v);
+            // A zero divisor's CPU bound is infinite and flags itself.
+            flag_domain_gpu("division by a zero, subnormal or huge divisor", o.v);
         }
         let mut out = rounded(
             r,
@@ -1260,12 +1288,12 @@ macro_rules! bvec {
         impl Div for $name { type Output = $name; #[track_caller] fn div(self, o: $name) -> $name { $name { $($c: self.$c / o.$c),* } } }
         // WGSL's vector `%` (no helper): a lane divided by infinity is NaN
         // there, the dividend in Rust.
-        impl Rem for $name { type Output = $name; #[track_caller] fn rem(self, o: $name) -> $name { $(if o.$c.v.is_infinite() { flag_domain("vector % by an infinite lane (NaN in WGSL)", o.$c.v); })* $name { $($c: self.$c % o.$c),* } } }
+        impl Rem for $name { type Output = $name; #[track_caller] fn rem(self, o: $name) -> $name { $(if o.$c.v.is_infinite() { flag_domain_gpu("vector % by an infinite lane (NaN in WGSL)", o.$c.v); })* $name { $($c: self.$c % o.$c),* } } }
         impl Add<B> for $name { type Output = $name; #[track_caller] fn add(self, s: B) -> $name { $name { $($c: self.$c + s),* } } }
         impl Sub<B> for $name { type Output = $name; #[track_caller] fn sub(self, s: B) -> $name { $name { $($c: self.$c - s),* } } }
         impl Mul<B> for $name { type Output = $name; #[track_caller] fn mul(self, s: B) -> $name { $name { $($c: self.$c * s),* } } }
         impl Div<B> for $name { type Output = $name; #[track_caller] fn div(self, s: B) -> $name { $name { $($c: self.$c / s),* } } }
-        impl Rem<B> for $name { type Output = $name; #[track_caller] fn rem(self, s: B) -> $name { if s.v.is_infinite() { flag_domain("vector % by an infinite lane (NaN in WGSL)", s.v); } $name { $($c: self.$c % s),* } } }
+        impl Rem<B> for $name { type Output = $name; #[track_caller] fn rem(self, s: B) -> $name { if s.v.is_infinite() { flag_domain_gpu("vector % by an infinite lane (NaN in WGSL)", s.v); } $name { $($c: self.$c % s),* } } }
         impl Add<$name> for B { type Output = $name; #[track_caller] fn add(self, v: $name) -> $name { $name { $($c: self + v.$c),* } } }
         impl Sub<$name> for B { type Output = $name; #[track_caller] fn sub(self, v: $name) -> $name { $name { $($c: self - v.$c),* } } }
         impl Mul<$name> for B { type Output = $name; #[track_caller] fn mul(self, v: $name) -> $name { $name { $($c: self * v.$c),* } } }
