@@ -311,6 +311,14 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
     bound::reset_flags();
     let _ = bound::B::input(10.0).exp();
     assert_eq!(bound::flags(), bound::Flags::default());
+    // The light at the fragment: a zero vector's length is exactly 0, so
+    // `normalize_or_zero` decides without a flag; `acos(-1)` is pi with no
+    // sign of a zero to decide.
+    bound::reset_flags();
+    let z = bound::BVec3::input(Vec3::ZERO).normalize_or_zero();
+    let pi = bound::B::input(-1.0).acos();
+    assert_eq!(bound::flags(), bound::Flags::default(), "{z:?} {pi:?}");
+    assert_eq!((z.x.v, z.x.eg, pi.v), (0.0, 0.0, std::f64::consts::PI));
     let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
         return;
     };

@@ -168,6 +168,24 @@ fn flag_domain(why: &'static str, operand: f64) {
     record(false, why, operand);
 }
 
+/// `f()` with the ambiguity flags it raises taken back (its domain flags
+/// stay).
+fn without_ambiguity<T>(f: impl FnOnce() -> T) -> T {
+    let before = AMBIGUOUS.with(|c| c.get());
+    let kept = REASONS.with(|r| r.borrow().len());
+    let out = f();
+    AMBIGUOUS.with(|c| c.set(before));
+    REASONS.with(|r| {
+        let mut r = r.borrow_mut();
+        let mut k = 0;
+        r.retain(|x| {
+            k += 1;
+            k <= kept || !x.ambiguous
+        });
+    });
+    out
+}
+
 /// [`flag_domain`] for a domain that only WGSL's accuracy rules limit.
 #[track_caller]
 fn flag_domain_gpu(why: &'static str, operand: f64) {
@@ -398,6 +416,12 @@ impl B {
     /// below zero.
     #[track_caller]
     fn sqrt_of_nonnegative(self) -> B {
+        // An exact zero: the square root is that zero on every side (WGSL's
+        // `1 / inverseSqrt(0)` is `1 / inf`), so a zero vector's length is
+        // exactly 0 and `normalize_or_zero` decides it without a flag.
+        if self.v == 0.0 && self.worst() == 0.0 {
+            return B::exact(self.v);
+        }
         let r = self.v.max(0.0).sqrt();
         let prop = self.map(|e| {
             if self.v > e {
@@ -666,7 +690,11 @@ impl B {
         let v = self.v;
         let prop = self.map(|e| (a(v + e) - a(v)).max(a(v) - a(v - e)));
         let mut out = rounded(r, prop, LIBM_INV_TRIG_ULPS, 0.0, LIBM_INV_TRIG_ULPS);
-        out.eg = gpu(self).eg;
+        // The inherited formula gives the GPU's accuracy; its helper's
+        // decisions on the sign of a zero (`atan2(0, -1)` for `acos(-1)`)
+        // are not WGSL's `asin`/`acos`, which decide nothing: no ambiguity
+        // from them.
+        out.eg = without_ambiguity(|| gpu(self)).eg;
         out
     }
     #[track_caller]
