@@ -142,6 +142,8 @@ pub fn check_name(name: &str) -> Result<&str, ArrayError> {
 }
 
 /// `@group(g) @binding(b) var<uniform> name: array<T, capacity>;`
+/// (after [`crate::compose_with_names`] renamed `T`, take
+/// [`Binding::of_array`] and [`Binding::with_type_name`]).
 pub fn uniform_array_wgsl<T: GpuStruct>(
     group: u32,
     binding: u32,
@@ -156,7 +158,8 @@ pub fn uniform_array_wgsl<T: GpuStruct>(
     ))
 }
 
-/// `@group(g) @binding(b) var<storage, read> name: array<T>;`
+/// `@group(g) @binding(b) var<storage, read> name: array<T>;` (under a
+/// composed name: [`Binding::with_type_name`]).
 ///
 /// ```
 /// use lighting_core::{buffers, light::SpotLight};
