@@ -183,11 +183,7 @@ pub fn compose_with_names(
                         while bindings.iter().any(|x| x.0 == free) {
                             free += 1;
                         }
-                        text = text.replacen(
-                            &format!("@binding({b})"),
-                            &format!("@binding({free})"),
-                            1,
-                        );
+                        text = with_binding_number(&text, b, free);
                         free
                     }
                     None => b,
@@ -230,6 +226,11 @@ pub fn compose_with_names(
     .validate(&module)
     .map_err(|e| ComposeError::Invalid(e.emit_to_string(&out)))?;
     Ok((out, names))
+}
+
+/// A binding item's text with its `@binding(from)` as `@binding(to)`.
+pub(crate) fn with_binding_number(text: &str, from: u32, to: u32) -> String {
+    text.replacen(&format!("@binding({from})"), &format!("@binding({to})"), 1)
 }
 
 /// The `N` of the `@binding(N)` a binding item's text declares.

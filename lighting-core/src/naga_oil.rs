@@ -158,11 +158,9 @@ pub fn descriptor_with_first_binding(
             let text: String = items
                 .iter()
                 .map(|i| match crate::compose::binding_number(i.wgsl) {
-                    Some(k) if i.kind == crate::ItemKind::Binding && first > 0 => i.wgsl.replacen(
-                        &format!("@binding({k})"),
-                        &format!("@binding({})", k.saturating_add(first)),
-                        1,
-                    ),
+                    Some(k) if i.kind == crate::ItemKind::Binding && first > 0 => {
+                        crate::compose::with_binding_number(i.wgsl, k, k.saturating_add(first))
+                    }
                     _ => i.wgsl.to_string(),
                 })
                 .collect::<Vec<_>>()

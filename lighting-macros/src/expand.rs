@@ -932,6 +932,21 @@ fn kernel(
     let words_in: usize = f.params.iter().map(|p| words(&p.ty, layouts)).sum();
     let words_out = words(&f.ret, layouts);
     let ret_ty = back::wgsl_ty(&f.ret, model);
+    // Typed reads: the tuple's struct and its view of binding 0.
+    if let Some((st, view)) = &typed_view {
+        let fields: Vec<String> = value_params
+            .iter()
+            .map(|p| format!("    {}: {},\n", p.wgsl_name, back::wgsl_ty(&p.ty, model)))
+            .collect();
+        shader.push_str(&format!(
+            "\n// The argument tuple of `{name}` as a struct: its words are the tuple's \
+             ({words_in}, no padding), read whole from binding 0.\n\
+             struct {st} {{\n{}}}\n\
+             @group(0) @binding(0) var<storage, read> {view}: array<{st}>;\n",
+            fields.concat(),
+            name = f.name
+        ));
+    }
     // The arguments of one tuple, read from the words at `base_in`, and the
     // call: one function that the evaluation entry and the benchmark entry
     // share. Slice parameters are the model's storage bindings: the call
@@ -950,53 +965,22 @@ fn kernel(
         helpers,
         xor: None,
     };
-    // The reads, written once and used by both functions below.
-    let vparams: Vec<&crate::ir::Param> = f
-        .params
-        .iter()
-        .filter(|p| !matches!(p.ty, Ty::Slice(_)))
-        .collect();
+    // The reads, written once and used by both functions below: from the
+    // typed view (see `typed_args`), or word by word.
     let mut off = 0;
     let mut args: Vec<String> = Vec::new();
     let mut loads = String::new();
-    // Typed reads (see `typed_args`): the tuple as a struct of the
-    // parameters, each loaded whole from the storage buffer.
-    let typed = typed_view.is_some();
-    let mut typed_names = Vec::new();
-    if let Some((st, view)) = typed_view {
-        let fields: Vec<String> = vparams
-            .iter()
-            .map(|p| format!("    {}: {},\n", p.wgsl_name, back::wgsl_ty(&p.ty, model)))
-            .collect();
-        shader.insert_str(
-            shader
-                .rfind("\n// Reads one argument tuple")
-                .unwrap_or(shader.len()),
-            &format!(
-                "\n// The argument tuple of `{name}` as a struct: its words are the tuple's \
-                 ({words_in}, no padding), read whole from binding 0.\n\
-                 struct {st} {{\n{}}}\n\
-                 @group(0) @binding(0) var<storage, read> {view}: array<{st}>;\n",
-                fields.concat(),
-                name = f.name
-            ),
-        );
+    let tuple = typed_view.as_ref().map(|_| {
         let t = fresh.name("tuple");
         loads.push_str(&format!("    let {t} = {base_in} / {words_in}u;\n"));
-        for p in &vparams {
-            let a = fresh.name(&format!("arg_{}", p.wgsl_name));
-            loads.push_str(&format!(
-                "    let {a}: {} = {view}[{t}].{};\n",
-                back::wgsl_ty(&p.ty, model),
-                p.wgsl_name
-            ));
-            args.push(a);
-        }
-        typed_names = vec![st, view];
-    }
-    for p in vparams.iter().filter(|_| !typed) {
+        t
+    });
+    for p in &value_params {
         let a = fresh.name(&format!("arg_{}", p.wgsl_name));
-        let l = src.load(&p.ty, &mut off, false);
+        let l = match (&typed_view, &tuple) {
+            (Some((_, view)), Some(t)) => format!("{view}[{t}].{}", p.wgsl_name),
+            _ => src.load(&p.ty, &mut off, false),
+        };
         loads.push_str(&format!(
             "    let {a}: {} = {l};\n",
             back::wgsl_ty(&p.ty, model)
@@ -1023,7 +1007,7 @@ fn kernel(
         base: base_in.clone(),
         ..src
     };
-    for (p, a) in vparams.iter().zip(&args) {
+    for (p, a) in value_params.iter().zip(&args) {
         sink.store(&p.ty, a, &mut 0, false, shader);
     }
     shader.push_str(&format!("    return {acc};\n}}\n"));
@@ -1093,7 +1077,7 @@ fn kernel(
         fold,
     ];
     own_names.extend(args);
-    own_names.extend(typed_names);
+    own_names.extend(typed_view.into_iter().flat_map(|(st, view)| [st, view]));
     Some(KernelInfo {
         func: fi,
         template: 0,

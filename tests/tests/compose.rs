@@ -218,12 +218,5 @@ fn a_buffer_declares_the_composed_name_of_its_struct() {
         "{wgsl}\n{}\nfn total() -> f32 {{ return lamps[0].power; }}\n",
         b.wgsl
     );
-    let module = naga::front::wgsl::parse_str(&full)
-        .unwrap_or_else(|e| panic!("{}", e.emit_to_string(&full)));
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap();
+    lighting_core::scene::validate_wgsl(&full).unwrap_or_else(|e| panic!("{e}"));
 }

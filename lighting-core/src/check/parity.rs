@@ -364,6 +364,29 @@ fn lane_f64(l: &Lane) -> f64 {
 const TWIN_PANICKED: &str = "the f64 or error-bound twin panicked where the f32 function did not \
      (a value computed in f64 that the f32 code does not reach, such as an index one past the end)";
 
+/// Counts one more input not held to a bound for `reason` (grouped by
+/// kind, operation and source place), keeping the first such input.
+fn count_reason(
+    unbounded: &mut Vec<Unbounded>,
+    reason: bound::Reason,
+    index: usize,
+    input: &impl std::fmt::Debug,
+) {
+    let key = |r: &bound::Reason| (r.ambiguous, r.why, r.file, r.line, r.column);
+    match unbounded
+        .iter_mut()
+        .find(|u| key(&u.reason) == key(&reason))
+    {
+        Some(u) => u.inputs += 1,
+        None => unbounded.push(Unbounded {
+            reason,
+            inputs: 1,
+            first_index: index,
+            first_input: format!("{input:?}"),
+        }),
+    }
+}
+
 fn panic_message(payload: Box<dyn std::any::Any + Send>) -> String {
     payload
         .downcast_ref::<&str>()
@@ -379,14 +402,20 @@ pub fn check<K: KernelRef>(
     kernel: K,
     args: &[K::Args],
 ) -> Result<ParityReport, GpuError> {
-    let k = kernel.info();
-    if !kernel.has_twins() {
-        return Err(GpuError::NoTwins {
-            kernel: format!("{}::{}", k.module, k.name),
-        });
-    }
+    // Before any GPU work: a kernel without twins has nothing to check.
+    require_twins(&kernel)?;
     let gpu = ctx.eval(&kernel, args)?;
     check_against(ctx.adapter_name(), kernel, args, &gpu)
+}
+
+fn require_twins<K: KernelRef>(kernel: &K) -> Result<(), GpuError> {
+    if kernel.has_twins() {
+        return Ok(());
+    }
+    let k = kernel.info();
+    Err(GpuError::NoTwins {
+        kernel: format!("{}::{}", k.module, k.name),
+    })
 }
 
 /// [`check`] on GPU results already evaluated (`gpu[i]` of `args[i]` on
@@ -398,12 +427,8 @@ pub(crate) fn check_against<K: KernelRef>(
     args: &[K::Args],
     gpu: &[K::Out],
 ) -> Result<ParityReport, GpuError> {
+    require_twins(&kernel)?;
     let k = kernel.info();
-    if !kernel.has_twins() {
-        return Err(GpuError::NoTwins {
-            kernel: format!("{}::{}", k.module, k.name),
-        });
-    }
     let mut report = ParityReport {
         kernel: format!("{}::{}", k.module, k.name),
         adapter: adapter.to_string(),
@@ -466,19 +491,7 @@ pub(crate) fn check_against<K: KernelRef>(
                     column: 0,
                     operand: f64::NAN,
                 };
-                match report
-                    .unbounded
-                    .iter_mut()
-                    .find(|u| u.reason.why == TWIN_PANICKED)
-                {
-                    Some(u) => u.inputs += 1,
-                    None => report.unbounded.push(Unbounded {
-                        reason,
-                        inputs: 1,
-                        first_index: i,
-                        first_input: format!("{a:?}"),
-                    }),
-                }
+                count_reason(&mut report.unbounded, reason, i, a);
                 continue;
             }
         };
@@ -489,23 +502,7 @@ pub(crate) fn check_against<K: KernelRef>(
                 continue;
             }
             seen.push(key);
-            match report.unbounded.iter_mut().find(|u| {
-                (
-                    u.reason.ambiguous,
-                    u.reason.why,
-                    u.reason.file,
-                    u.reason.line,
-                    u.reason.column,
-                ) == key
-            }) {
-                Some(u) => u.inputs += 1,
-                None => report.unbounded.push(Unbounded {
-                    reason: r,
-                    inputs: 1,
-                    first_index: i,
-                    first_input: format!("{a:?}"),
-                }),
-            }
+            count_reason(&mut report.unbounded, r, i, a);
         }
         c.lanes(&mut cl);
         g.lanes(&mut gl);

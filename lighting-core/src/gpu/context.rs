@@ -648,6 +648,20 @@ impl GpuContext {
         Ok((p, l, false))
     }
 
+    /// [`GpuError::TooManyBindings`] unless one shader stage of this device
+    /// holds `needed` storage buffers (`what` names the shader).
+    pub(crate) fn check_storage_buffers(&self, what: &str, needed: usize) -> Result<(), GpuError> {
+        let max = self.limits.max_storage_buffers_per_shader_stage;
+        if needed > max as usize {
+            return Err(GpuError::TooManyBindings {
+                kernel: what.to_string(),
+                storage_buffers: needed as u32,
+                max,
+            });
+        }
+        Ok(())
+    }
+
     /// Drops the render pipeline of `wgsl` from the cache (it raised an
     /// error: the next frame builds it again).
     pub(crate) fn forget_render_pipeline(&self, wgsl: &str) {
@@ -762,14 +776,7 @@ impl GpuContext {
             }
         }
         // The kernel's input and output buffers, then one per slice.
-        let needed = 2 + storage.len() as u32;
-        if needed > self.limits.max_storage_buffers_per_shader_stage {
-            return Err(GpuError::TooManyBindings {
-                kernel: name.to_string(),
-                storage_buffers: needed,
-                max: self.limits.max_storage_buffers_per_shader_stage,
-            });
-        }
+        self.check_storage_buffers(name, 2 + storage.len())?;
         let key: Vec<u32> = storage.iter().map(|s| s.0).collect();
         // Errors of the layouts and the bind group come back typed (an
         // app's device would otherwise hand them to its uncaptured-error

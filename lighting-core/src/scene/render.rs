@@ -369,15 +369,7 @@ impl<'c> GpuFrame<'c> {
         }
         validate_wgsl(&shading.wgsl)?;
         // The G-buffer, the lights and their codes, then one per slice.
-        let needed = 3 + shading.storage.len() as u32;
-        let max_buffers = device.limits().max_storage_buffers_per_shader_stage;
-        if needed > max_buffers {
-            return Err(RenderError::Gpu(GpuError::TooManyBindings {
-                kernel: "the scene's fragment shader".to_string(),
-                storage_buffers: needed,
-                max: max_buffers,
-            }));
-        }
+        ctx.check_storage_buffers("the scene's fragment shader", 3 + shading.storage.len())?;
         let gwords = g.words();
         let storage_max = device.limits().max_storage_buffer_binding_size as usize;
         let light_bytes = shading.lights.len() * 16;

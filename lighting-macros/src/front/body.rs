@@ -840,29 +840,28 @@ impl<'a> FnCx<'a> {
             let pt = place.ty.clone();
             let result = self.binary_ty(op, &pt, &rhs.ty.clone(), sp);
             self.unify(&result, &pt, sp);
-            if op == BinOp::BitXor && self.resolve(&result) == Ty::Bool {
-                // WGSL has no `^` on bools: `a ^= b` is `a = a != b`.
-                let value = Expr {
-                    kind: ExprKind::Binary(BinOp::Ne, Box::new(place.clone()), Box::new(rhs)),
-                    ty: Ty::Bool,
-                    sp,
-                };
-                return Expr {
-                    kind: ExprKind::Assign(Box::new(place), None, Box::new(value)),
-                    ty: Ty::Unit,
-                    sp,
-                };
-            }
-            // In a constant, naga's evaluator computes `%` as Rust does
-            // (fmod); the helper is a function, which a constant cannot call.
-            if op == BinOp::Rem && self.resolve(&result) == Ty::F32 && !self.const_mode {
-                // `x %= y` as `x = rs_rem(x, y)`: places have no side effects.
-                self.deps_helpers.insert(Helper::Rem);
-                let value = Expr {
-                    kind: ExprKind::Helper(Helper::Rem, vec![place.clone(), rhs]),
-                    ty: Ty::F32,
-                    sp,
-                };
+            // `x op= y` as `x = f(x, y)` where WGSL has no such operator
+            // (places have no side effects): bool `^` is `!=`; f32 `%` is
+            // the helper, except in a constant, where naga's evaluator
+            // computes `%` as Rust does (fmod) and no function is callable.
+            let rt = self.resolve(&result);
+            let rewritten = match rt {
+                Ty::Bool if op == BinOp::BitXor => Some(ExprKind::Binary(
+                    BinOp::Ne,
+                    Box::new(place.clone()),
+                    Box::new(rhs.clone()),
+                )),
+                Ty::F32 if op == BinOp::Rem && !self.const_mode => {
+                    self.deps_helpers.insert(Helper::Rem);
+                    Some(ExprKind::Helper(
+                        Helper::Rem,
+                        vec![place.clone(), rhs.clone()],
+                    ))
+                }
+                _ => None,
+            };
+            if let Some(kind) = rewritten {
+                let value = Expr { kind, ty: rt, sp };
                 return Expr {
                     kind: ExprKind::Assign(Box::new(place), None, Box::new(value)),
                     ty: Ty::Unit,
