@@ -404,10 +404,11 @@ pub fn template_of(text: &str, own: &[String]) -> (String, Vec<String>) {
 }
 
 fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
+    let scope = back::module_scope(model);
     let fns: Vec<(Frag, Vec<Helper>)> = model
         .fns
         .iter()
-        .map(|f| back::write_fn_helpers(f, model))
+        .map(|f| back::write_fn_in(f, model, &scope))
         .collect();
     let mut helpers: Vec<Helper> = model
         .fns
@@ -1156,10 +1157,11 @@ fn emit(
     };
     // The twins are written from the tree, `#[inline]` added as on the
     // user's functions.
+    let inline: syn::Attribute = syn::parse_quote!(#[inline]);
     for i in twin_items.iter_mut().chain(&mut bound_items) {
         if let syn::Item::Fn(f) = i {
             if !has_inline(&f.attrs) {
-                f.attrs.push(syn::parse_quote!(#[inline]));
+                f.attrs.push(inline.clone());
             }
         }
     }
@@ -1183,7 +1185,7 @@ fn emit(
                 let name = &i.name;
                 let wname = &i.wgsl_name;
                 let kind = format_ident!("{}", i.kind);
-                let text = &i.text.text;
+                let text = text_lit(&i.text.text, lex);
                 let deps = &i.deps;
                 quote! {
                     ::lighting_core::Item {
@@ -1210,6 +1212,7 @@ fn emit(
                     )
                     .to_compile_error()
                 });
+            let wgsl = text_lit(wgsl, lex);
             (quote!(#wgsl), table, kernels)
         }
         None => (
@@ -1300,6 +1303,23 @@ fn emit(
             #kernels_item
         }
     }
+}
+
+/// A string literal of generated text (WGSL), written raw (`r#"..."#`)
+/// and lexed by `lex` (the compiler's lexer, in one step), where
+/// `Literal::string` escapes the text character by character on the way.
+/// Text with a carriage return, which a raw string cannot hold, is escaped.
+fn text_lit(s: &str, lex: Lex) -> TokenStream {
+    if !s.contains('\r') {
+        let mut hashes = String::from("#");
+        while s.contains(&format!("\"{hashes}")) {
+            hashes.push('#');
+        }
+        if let Ok(t) = lex(&format!("r{hashes}\"{s}\"{hashes}")) {
+            return t;
+        }
+    }
+    quote!(#s)
 }
 
 /// A type without the parentheses and invisible groups (`macro_rules!`

@@ -2,6 +2,7 @@
 //! give WGSL Rust's meaning where the two languages differ.
 
 use std::collections::HashSet;
+use std::rc::Rc;
 
 /// WGSL keywords and reserved words (WGSL spec, "Keyword and Token Summary"
 /// and "Reserved Words"), plus the predeclared types and built-in functions a
@@ -318,14 +319,32 @@ pub fn wgsl_ident(rust: &str) -> String {
 /// Hands out names that collide neither with each other nor with `taken`.
 #[derive(Default, Clone, Debug)]
 pub struct Fresh {
+    /// Names taken for every `Fresh` of a module (its items' names), shared
+    /// rather than copied into each function's.
+    base: Rc<HashSet<String>>,
     used: HashSet<String>,
 }
 
 impl Fresh {
     pub fn with_taken<'a>(taken: impl IntoIterator<Item = &'a String>) -> Fresh {
         Fresh {
+            base: Rc::default(),
             used: taken.into_iter().cloned().collect(),
         }
+    }
+
+    /// Names free of `base` and of each other; `base` is shared, so a
+    /// function's names cost what the function holds, not what its module
+    /// does.
+    pub fn over(base: &Rc<HashSet<String>>) -> Fresh {
+        Fresh {
+            base: Rc::clone(base),
+            used: HashSet::new(),
+        }
+    }
+
+    fn taken(&self, name: &str) -> bool {
+        self.used.contains(name) || self.base.contains(name)
     }
 
     pub fn reserve(&mut self, name: &str) {
@@ -334,7 +353,7 @@ impl Fresh {
 
     /// `base` if free, else `base_1`, `base_2`, ...
     pub fn name(&mut self, base: &str) -> String {
-        let name = first_free(base, |n| self.used.contains(n));
+        let name = first_free(base, |n| self.taken(n));
         self.used.insert(name.clone());
         name
     }
@@ -360,9 +379,7 @@ impl Scope<'_> {
     /// `base` if neither this scope nor the outer one took it, else
     /// `base_1`, `base_2`, ...
     pub fn name(&mut self, base: &str) -> String {
-        let name = first_free(base, |n| {
-            self.used.contains(n) || self.outer.used.contains(n)
-        });
+        let name = first_free(base, |n| self.used.contains(n) || self.outer.taken(n));
         self.used.insert(name.clone());
         name
     }

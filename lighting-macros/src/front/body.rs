@@ -42,7 +42,7 @@ impl<'a> FnCx<'a> {
         errors: &'a mut Errors,
         const_mode: bool,
     ) -> FnCx<'a> {
-        let mut fresh = Fresh::with_taken(&cx.module_names);
+        let mut fresh = Fresh::over(&cx.module_set);
         fresh.reserve("unused");
         FnCx {
             cx,

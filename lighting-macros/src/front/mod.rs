@@ -98,6 +98,8 @@ struct ModuleCx {
     struct_fields: Vec<Vec<(String, Ty)>>,
     /// Every WGSL name at module scope: locals must not shadow them.
     module_names: Vec<String>,
+    /// The same names as a set, shared by every function's fresh names.
+    module_set: std::rc::Rc<std::collections::HashSet<String>>,
     /// Module `const`s with an integer literal value: usable as array lengths.
     int_consts: HashMap<String, u128>,
 }
@@ -115,6 +117,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         structs: HashMap::new(),
         struct_fields: Vec::new(),
         module_names: Vec::new(),
+        module_set: Default::default(),
         int_consts: HashMap::new(),
     };
     let mut model = Model::default();
@@ -331,6 +334,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     }
     cx.module_names
         .extend(model.bindings.iter().map(|b| b.wgsl_name.clone()));
+    cx.module_set = std::rc::Rc::new(cx.module_names.iter().cloned().collect());
 
     // Pass 2: values and bodies.
     for (i, c) in const_items.iter().enumerate() {

@@ -12,14 +12,16 @@ pub(super) enum TypeUse {
 }
 
 pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usage: TypeUse) -> Ty {
-    let sp = Sp::of(ty);
+    // Only errors need the extent: writing the type out as tokens for
+    // every type lowered costs more than lowering it.
+    let sp = || Sp::of(ty);
     match ty {
         syn::Type::Paren(p) => lower_type(&p.elem, cx, errors, usage),
         syn::Type::Group(g) => lower_type(&g.elem, cx, errors, usage),
         syn::Type::Tuple(t) if t.elems.is_empty() => Ty::Unit,
         syn::Type::Tuple(_) => {
             errors.at(
-                sp,
+                sp(),
                 "tuples are not supported in a light model; use a struct of this module",
             );
             Ty::Error
@@ -61,7 +63,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                 ""
             };
             errors.at(
-                sp,
+                sp(),
                 format!(
                     "references and pointers are not supported in a light model; pass values \
                      (every light-model type is `Copy`){slices}"
@@ -106,7 +108,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                     ),
                     _ => format!("generic types are not supported in a light model (WGSL has no generics); use {SUPPORTED_TYPES}"),
                 };
-                errors.at(sp, msg);
+                errors.at(sp(), msg);
                 return Ty::Error;
             }
             let t = if segs.len() == 1 {
@@ -135,7 +137,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                 Some(t) => {
                     if last == "usize" && usage != TypeUse::Value {
                         errors.at(
-                            sp,
+                            sp(),
                             "`usize` has no GPU counterpart of the same width; use `u32` here \
                              (`usize` is allowed for locals, casts and array indices)",
                         );
@@ -143,7 +145,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                     }
                     if usage == TypeUse::Field && t == Ty::Bool {
                         errors.at(
-                            sp,
+                            sp(),
                             "`bool` cannot be stored in a GPU buffer (it is not host-shareable in \
                              WGSL); use `u32` with 0 and 1",
                         );
@@ -193,14 +195,14 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                             ty.to_token_stream().to_string().replace(' ', "")
                         ),
                     };
-                    errors.at(sp, msg);
+                    errors.at(sp(), msg);
                     Ty::Error
                 }
             }
         }
         _ => {
             errors.at(
-                sp,
+                sp(),
                 format!("this type is not supported in a light model; use {SUPPORTED_TYPES}"),
             );
             Ty::Error

@@ -1072,7 +1072,13 @@ pub mod consts {
 }
 
 /// `as` casts in the bound twin.
-pub trait Cast: Copy {
+///
+/// No supertrait: in `Cast::to_b(j)` with `j` an integer of a type not yet
+/// inferred (`for j in 0..3`), rustc tries the obligation again at every
+/// step of type checking, and a `Copy` supertrait made each try search every
+/// `Copy` implementation in scope (three times the type-checking cost of the
+/// function, for every such cast).
+pub trait Cast {
     #[track_caller]
     fn to_b(self) -> B;
     #[track_caller]
