@@ -131,12 +131,10 @@ impl VisitMut for ToF64 {
     fn visit_lit_mut(&mut self, lit: &mut syn::Lit) {
         match lit {
             syn::Lit::Float(f) if f.suffix() == "f32" => {
-                let digits = f.base10_digits().to_string();
-                *f = syn::LitFloat::new(&format!("{digits}f64"), f.span());
+                *f = float_lit(f.base10_digits(), true, f.span()).into();
             }
             syn::Lit::Int(i) if i.suffix() == "f32" => {
-                let digits = i.base10_digits().to_string();
-                *lit = syn::Lit::Float(syn::LitFloat::new(&format!("{digits}f64"), i.span()));
+                *lit = syn::Lit::Float(float_lit(i.base10_digits(), true, i.span()).into());
             }
             _ => {}
         }
@@ -281,11 +279,42 @@ mod tests {
         let s = quote!(#(#out)*).to_string();
         assert!(s.contains("a : f64"), "{s}");
         assert!(s.contains("v : Vec3"), "{s}");
-        assert!(s.contains("2.0f64"), "{s}");
+        // Literals are made from their values: `2.0f32` is `2f64`.
+        assert!(s.contains("let k = 2f64"), "{s}");
         assert!(s.contains("f64 :: sqrt"), "{s}");
         assert!(s.contains("Vec3 :: ONE"), "{s}");
         assert!(s.contains("std :: f64 :: consts :: PI"), "{s}");
         assert!(s.contains("vec3 (1.0"), "{s}");
+    }
+
+    #[test]
+    fn literals_made_from_values_keep_the_values_of_their_digits() {
+        for d in [
+            "0.1",
+            "2.0",
+            "1",
+            "16777217",
+            "0.30000000000000004",
+            "3.4028235e38",
+            "3.4028236e38",
+            "1e-45",
+            "7e-46",
+            "1.17549435e-38",
+            "123456789.123456789e-3",
+            "1e39",
+            "1e309",
+        ] {
+            for wide in [true, false] {
+                let text = float_lit(d, wide, Span::call_site()).to_string();
+                let (digits, suffix) = text.split_at(text.len() - 3);
+                assert_eq!(suffix, if wide { "f64" } else { "f32" }, "{d}: {text}");
+                if wide {
+                    assert_eq!(digits.parse::<f64>(), d.parse::<f64>(), "{d}: {text}");
+                } else {
+                    assert_eq!(digits.parse::<f32>(), d.parse::<f32>(), "{d}: {text}");
+                }
+            }
+        }
     }
 
     #[test]
@@ -476,6 +505,25 @@ struct ToBound<'a> {
     lb: &'a str,
 }
 
+/// The `f64` (`wide`) or `f32` literal of the decimal `digits` at `span`.
+///
+/// Built from the value (`str::parse` rounds correctly, as rustc does a
+/// literal), which makes the literal without lexing it again; a value
+/// beyond the type's range keeps its digits (rustc reports it).
+fn float_lit(digits: &str, wide: bool, span: Span) -> proc_macro2::Literal {
+    let mut lit = match (wide, digits.parse::<f64>(), digits.parse::<f32>()) {
+        (true, Ok(v), _) if v.is_finite() => proc_macro2::Literal::f64_suffixed(v),
+        (false, _, Ok(v)) if v.is_finite() => proc_macro2::Literal::f32_suffixed(v),
+        _ => {
+            let suffix = if wide { "f64" } else { "f32" };
+            let digits = float_digits(digits);
+            return syn::LitFloat::new(&format!("{digits}{suffix}"), span).token();
+        }
+    };
+    lit.set_span(span);
+    lit
+}
+
 fn float_digits(d: &str) -> String {
     if d.contains('.') || d.contains('e') || d.contains('E') {
         d.to_string()
@@ -572,8 +620,8 @@ impl VisitMut for ToBound<'_> {
                 };
                 if let Some(d) = digits {
                     let d = float_digits(&d);
-                    let wide = syn::LitFloat::new(&format!("{d}f64"), l.lit.span());
-                    let narrow = syn::LitFloat::new(&format!("{d}f32"), l.lit.span());
+                    let wide = float_lit(&d, true, l.lit.span());
+                    let narrow = float_lit(&d, false, l.lit.span());
                     // The literal's own span: a flag raised by an operation
                     // on it names the model's source line.
                     // Tokens, not a parsed expression: a call, printed as is.
@@ -649,7 +697,7 @@ mod bound_tests {
             "{s}"
         );
         assert!(s.contains("BVec3 :: from_pair (super :: UP"), "{s}");
-        assert!(s.contains("__lb :: B :: lit (2.0f64 , 2.0f32)"), "{s}");
+        assert!(s.contains("__lb :: B :: lit (2f64 , 2f32)"), "{s}");
         assert!(s.contains("__lb :: Cast :: to_b (n)"), "{s}");
         assert!(s.contains("__lb :: B :: MAX"), "{s}");
         assert!(s.contains("a : __lb :: B"), "{s}");
