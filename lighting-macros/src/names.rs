@@ -316,6 +316,17 @@ pub fn wgsl_ident(rust: &str) -> String {
     }
 }
 
+/// An identifier's name without `r#` (`unraw().to_string()` in one step:
+/// every conversion of a compiler identifier to text goes through the
+/// compiler's symbol table, and the front end asks for thousands).
+pub fn plain(ident: &proc_macro2::Ident) -> String {
+    let s = ident.to_string();
+    match s.strip_prefix("r#") {
+        Some(r) => r.to_string(),
+        None => s,
+    }
+}
+
 /// Hands out names that collide neither with each other nor with `taken`.
 #[derive(Default, Clone, Debug)]
 pub struct Fresh {

@@ -4,7 +4,8 @@
 //! algorithm evaluated in f64: the reference for every accuracy figure.
 
 use proc_macro2::Span;
-use syn::ext::IdentExt;
+
+use crate::names;
 use syn::visit_mut::{self, VisitMut};
 
 struct ToF64;
@@ -41,7 +42,7 @@ fn rewrite_f64_path(path: &mut syn::Path) {
     }
     let mut after_glam = false;
     for k in 0..n {
-        let ident = path.segments[k].ident.unraw().to_string();
+        let ident = names::plain(&path.segments[k].ident);
         // `glam::f32::Vec3` is `glam::f64::DVec3`.
         if after_glam && ident == "f32" {
             path.segments[k].ident = syn::Ident::new("f64", path.segments[k].ident.span());
@@ -58,7 +59,7 @@ fn rewrite_f64_path(path: &mut syn::Path) {
         let next_is_consts = path
             .segments
             .get(k + 1)
-            .is_some_and(|s| s.ident.unraw() == "consts");
+            .is_some_and(|s| names::plain(&s.ident) == "consts");
         let first = k == 0 && path.leading_colon.is_none();
         if ident == "f32" && (first || next_is_consts) {
             path.segments[k].ident = syn::Ident::new("f64", path.segments[k].ident.span());
@@ -72,7 +73,7 @@ impl VisitMut for ToF64 {
             if p.qself.is_none()
                 && p.path.leading_colon.is_none()
                 && p.path.segments.len() == 1
-                && p.path.segments[0].ident.unraw() == "f32"
+                && names::plain(&p.path.segments[0].ident) == "f32"
             {
                 *t = syn::Type::Path(syn::TypePath {
                     qself: None,
@@ -90,7 +91,7 @@ impl VisitMut for ToF64 {
                 .path
                 .segments
                 .iter()
-                .map(|s| s.ident.unraw().to_string())
+                .map(|s| names::plain(&s.ident))
                 .collect();
             if p.qself.is_none()
                 && p.path.leading_colon.is_none()
@@ -170,23 +171,23 @@ impl VisitMut for ToF64 {
 fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
     match tree {
         syn::UseTree::Path(p) => {
-            if p.ident.unraw() == "f32"
-                && matches!(&*p.tree, syn::UseTree::Path(q) if q.ident.unraw() == "consts")
+            if names::plain(&p.ident) == "f32"
+                && matches!(&*p.tree, syn::UseTree::Path(q) if names::plain(&q.ident) == "consts")
             {
                 p.ident = syn::Ident::new("f64", p.ident.span());
             }
             // `glam::f32::Vec3` is `glam::f64::DVec3`.
-            if after_glam && p.ident.unraw() == "f32" {
+            if after_glam && names::plain(&p.ident) == "f32" {
                 p.ident = syn::Ident::new("f64", p.ident.span());
                 rewrite_use(&mut p.tree, true);
                 return;
             }
-            let glam = p.ident.unraw() == "glam";
+            let glam = names::plain(&p.ident) == "glam";
             rewrite_use(&mut p.tree, glam);
         }
         syn::UseTree::Group(g) => g.items.iter_mut().for_each(|t| rewrite_use(t, after_glam)),
         syn::UseTree::Name(n) if after_glam => {
-            if let Some(d) = glam_f64(&n.ident.unraw().to_string()) {
+            if let Some(d) = glam_f64(&names::plain(&n.ident)) {
                 let rename = n.ident.clone();
                 *tree = syn::UseTree::Rename(syn::UseRename {
                     ident: syn::Ident::new(d, rename.span()),
@@ -196,7 +197,7 @@ fn rewrite_use(tree: &mut syn::UseTree, after_glam: bool) {
             }
         }
         syn::UseTree::Rename(r) if after_glam => {
-            if let Some(d) = glam_f64(&r.ident.unraw().to_string()) {
+            if let Some(d) = glam_f64(&names::plain(&r.ident)) {
                 r.ident = syn::Ident::new(d, r.ident.span());
             }
         }
@@ -456,21 +457,17 @@ fn use_leaves(
 ) {
     match tree {
         syn::UseTree::Path(p) => {
-            prefix.push(p.ident.unraw().to_string());
+            prefix.push(names::plain(&p.ident));
             use_leaves(&p.tree, prefix, out);
             prefix.pop();
         }
         syn::UseTree::Group(g) => g.items.iter().for_each(|t| use_leaves(t, prefix, out)),
-        syn::UseTree::Name(n) => out.push((
-            prefix.clone(),
-            n.ident.unraw().to_string(),
-            n.ident.to_string(),
-        )),
-        syn::UseTree::Rename(r) => out.push((
-            prefix.clone(),
-            r.ident.unraw().to_string(),
-            r.rename.to_string(),
-        )),
+        syn::UseTree::Name(n) => {
+            out.push((prefix.clone(), names::plain(&n.ident), n.ident.to_string()))
+        }
+        syn::UseTree::Rename(r) => {
+            out.push((prefix.clone(), names::plain(&r.ident), r.rename.to_string()))
+        }
         syn::UseTree::Glob(_) => {}
     }
 }
@@ -481,8 +478,12 @@ fn const_kind(
     aliases: &std::collections::HashMap<String, String>,
 ) -> Option<String> {
     let syn::Type::Path(p) = ty else { return None };
-    let last = p.path.segments.last()?.ident.unraw().to_string();
-    let glam = p.path.segments.iter().any(|s| s.ident.unraw() == "glam");
+    let last = names::plain(&p.path.segments.last()?.ident);
+    let glam = p
+        .path
+        .segments
+        .iter()
+        .any(|s| names::plain(&s.ident) == "glam");
     let resolved = if p.path.segments.len() == 1 {
         if last == "f32" {
             return Some("::lighting_core::bound::B".into());
@@ -550,7 +551,7 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
     let segs: Vec<String> = path
         .segments
         .iter()
-        .map(|s| s.ident.unraw().to_string())
+        .map(|s| names::plain(&s.ident))
         .collect();
     if segs.is_empty() {
         return;
@@ -634,9 +635,7 @@ impl VisitMut for ToBound<'_> {
             syn::Expr::Cast(c) => {
                 self.visit_expr_mut(&mut c.expr);
                 let target = match &*c.ty {
-                    syn::Type::Path(p) => {
-                        p.path.segments.last().map(|s| s.ident.unraw().to_string())
-                    }
+                    syn::Type::Path(p) => p.path.segments.last().map(|s| names::plain(&s.ident)),
                     _ => None,
                 };
                 // `4000000000 as u32`: rustc types the literal by the cast;

@@ -393,7 +393,7 @@ fn emit(
     let (wgsl, table, kernels) = match g {
         Some(g) => {
             let wgsl = &g.wgsl;
-            let module_name = ident.unraw().to_string();
+            let module_name = names::plain(ident);
             // The table is written as tokens: its text changes with every
             // edit of an item, and a table lexed from text (a source file
             // of its own, new at every edit) made rustc check more again.

@@ -11,7 +11,7 @@ pub(super) fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) ->
     let mut impls = Vec::new();
     for (si, (s, l)) in model.structs.iter().zip(&g.layouts).enumerate() {
         let Some(item) = items.iter().find_map(|i| match i {
-            syn::Item::Struct(st) if st.ident.unraw() == s.name => Some(st),
+            syn::Item::Struct(st) if names::plain(&st.ident) == s.name => Some(st),
             _ => None,
         }) else {
             continue;
@@ -31,7 +31,7 @@ pub(super) fn struct_tokens(g: &Generated, items: &[syn::Item], module: &str) ->
         let mut pad = 0usize;
         // Padding fields take names none of the struct's own fields has
         // (a hand-written `_pad0` is common in GPU structs).
-        let field_names: Vec<String> = fnames.iter().map(|f| f.unraw().to_string()).collect();
+        let field_names: Vec<String> = fnames.iter().map(|f| names::plain(f)).collect();
         let pad_name = |pad: &mut usize| loop {
             let name = format!("_pad{pad}");
             *pad += 1;

@@ -203,7 +203,7 @@ impl<'a> FnCx<'a> {
         };
         let (name, mutable) = match pat {
             syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => {
-                (pi.ident.unraw().to_string(), pi.mutability.is_some())
+                (names::plain(&pi.ident), pi.mutability.is_some())
             }
             syn::Pat::Wild(_) => ("_".to_string(), false),
             other => {
@@ -702,7 +702,7 @@ impl<'a> FnCx<'a> {
             .path
             .segments
             .iter()
-            .map(|s| s.ident.unraw().to_string())
+            .map(|s| names::plain(&s.ident))
             .collect();
         if segs.len() == 1 {
             let name = &segs[0];
@@ -910,7 +910,7 @@ impl<'a> FnCx<'a> {
                 ..
             }) => i.suffix() == "u32",
             syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
-                let name = p.path.segments[0].ident.unraw().to_string();
+                let name = names::plain(&p.path.segments[0].ident);
                 self.lookup(&name)
                     .is_some_and(|l| self.u32_locals.contains(&l))
             }
@@ -933,7 +933,7 @@ impl<'a> FnCx<'a> {
                 ..
             }) => i.suffix() == "usize",
             syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
-                let name = p.path.segments[0].ident.unraw().to_string();
+                let name = names::plain(&p.path.segments[0].ident);
                 self.lookup(&name)
                     .is_some_and(|l| self.usize_locals.contains(&l))
             }
@@ -1063,7 +1063,7 @@ impl<'a> FnCx<'a> {
         match e {
             syn::Expr::Paren(p) => self.place(&p.expr),
             syn::Expr::Path(p) if p.path.segments.len() == 1 && p.qself.is_none() => {
-                let name = p.path.segments[0].ident.unraw().to_string();
+                let name = names::plain(&p.path.segments[0].ident);
                 match self.lookup(&name) {
                     Some(l) => {
                         self.locals[l].mutable = true;
@@ -1098,7 +1098,7 @@ impl<'a> FnCx<'a> {
             return base;
         }
         let name = match member {
-            syn::Member::Named(n) => n.unraw().to_string(),
+            syn::Member::Named(n) => names::plain(n),
             syn::Member::Unnamed(_) => {
                 return self.err(sp, "tuple fields are not supported in a light model");
             }
@@ -1157,7 +1157,7 @@ impl<'a> FnCx<'a> {
             .path
             .segments
             .last()
-            .map(|s| s.ident.unraw().to_string())
+            .map(|s| names::plain(&s.ident))
             .unwrap_or_default();
         let Some(&si) = self.cx.structs.get(&name) else {
             return self.err(
@@ -1171,7 +1171,7 @@ impl<'a> FnCx<'a> {
         for fv in &s.fields {
             super::check_attrs(&fv.attrs, self.errors);
             let fname = match &fv.member {
-                syn::Member::Named(n) => n.unraw().to_string(),
+                syn::Member::Named(n) => names::plain(n),
                 syn::Member::Unnamed(_) => {
                     self.errors.at(
                         Sp::of(fv),
@@ -1261,7 +1261,7 @@ impl<'a> FnCx<'a> {
         if p.qself.is_some() || p.path.segments.len() != 1 {
             return None;
         }
-        let slice_name = p.path.segments[0].ident.unraw().to_string();
+        let slice_name = names::plain(&p.path.segments[0].ident);
         let sl = self.lookup(&slice_name)?;
         let Ty::Slice(elem) = self.locals[sl].ty.clone() else {
             return None;
@@ -1274,7 +1274,7 @@ impl<'a> FnCx<'a> {
                 syn::Pat::Ident(pi)
                     if pi.by_ref.is_none() && pi.subpat.is_none() && pi.mutability.is_none() =>
                 {
-                    pi.ident.unraw().to_string()
+                    names::plain(&pi.ident)
                 }
                 syn::Pat::Wild(_) => "_".to_string(),
                 other => {
@@ -1375,7 +1375,7 @@ impl<'a> FnCx<'a> {
             syn::Pat::Ident(pi)
                 if pi.by_ref.is_none() && pi.subpat.is_none() && pi.mutability.is_none() =>
             {
-                (pi.ident.unraw().to_string(), Sp::of(pi))
+                (names::plain(&pi.ident), Sp::of(pi))
             }
             syn::Pat::Wild(w) => ("_".to_string(), Sp::of(w)),
             other => {
@@ -1470,7 +1470,7 @@ impl<'a> FnCx<'a> {
         let want = self.cx.sig_param_names[fi][k].clone();
         let is_same = match a {
             syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
-                let n = p.path.segments[0].ident.unraw().to_string();
+                let n = names::plain(&p.path.segments[0].ident);
                 n == want
                     && self.lookup(&n).is_some_and(|l| {
                         self.param_locals.contains(&l) && matches!(self.locals[l].ty, Ty::Slice(_))
@@ -1502,7 +1502,7 @@ impl<'a> FnCx<'a> {
             .path
             .segments
             .iter()
-            .map(|s| s.ident.unraw().to_string())
+            .map(|s| names::plain(&s.ident))
             .collect();
         if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
             return self.err(sp, "generic arguments are not supported in a light model");

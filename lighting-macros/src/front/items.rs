@@ -10,7 +10,7 @@ pub(super) fn collect_use(
 ) {
     match tree {
         syn::UseTree::Path(p) => {
-            prefix.push(p.ident.unraw().to_string());
+            prefix.push(names::plain(&p.ident));
             collect_use(&p.tree, prefix, cx, errors);
             prefix.pop();
         }
@@ -53,7 +53,7 @@ pub(super) fn use_leaf(
     cx: &mut ModuleCx,
     errors: &mut Errors,
 ) {
-    let name = ident.unraw().to_string();
+    let name = names::plain(ident);
     let is_glam = prefix.iter().any(|s| s == "glam");
     let is_consts = prefix.len() >= 2
         && prefix[prefix.len() - 1] == "consts"
@@ -113,7 +113,7 @@ pub(super) fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Erro
                 derived.extend(
                     paths
                         .iter()
-                        .filter_map(|p| p.segments.last().map(|s| s.ident.unraw().to_string())),
+                        .filter_map(|p| p.segments.last().map(|s| names::plain(&s.ident))),
                 );
             }
         }
@@ -137,7 +137,7 @@ pub(super) fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Erro
                     lower_type(&f.ty, cx, errors, TypeUse::Field)
                 };
                 collect_struct_refs(&ty, &mut structs);
-                let name = f.ident.as_ref().map(|i| i.unraw().to_string()).unwrap_or_default();
+                let name = f.ident.as_ref().map(names::plain).unwrap_or_default();
                 let wgsl_name = names::wgsl_ident(&name);
                 // `r#loop` and `loop_` would both be the WGSL field `loop_`.
                 if let Some(other) = fields
@@ -192,7 +192,7 @@ pub(super) fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Erro
             ),
         );
     }
-    let name = s.ident.unraw().to_string();
+    let name = names::plain(&s.ident);
     Struct {
         wgsl_name: names::wgsl_ident(&name),
         name,
@@ -253,7 +253,7 @@ pub(super) fn lower_const(c: &syn::ItemConst, ty: Ty, cx: &ModuleCx, errors: &mu
     let structs = f.deps_structs.iter().copied().collect();
     let mut value = value;
     f.zonk_expr(&mut value);
-    let name = c.ident.unraw().to_string();
+    let name = names::plain(&c.ident);
     Const {
         wgsl_name: names::wgsl_ident(&name),
         name,
@@ -314,7 +314,7 @@ pub(super) fn lower_fn(
             super::check_attrs(&pt.attrs, fx.errors);
             let (name, mutable, name_sp) = match &*pt.pat {
                 syn::Pat::Ident(pi) if pi.by_ref.is_none() && pi.subpat.is_none() => (
-                    pi.ident.unraw().to_string(),
+                    names::plain(&pi.ident),
                     pi.mutability.is_some(),
                     Sp::of(&pi.ident),
                 ),
@@ -375,7 +375,7 @@ pub(super) fn lower_fn(
         collect_struct_refs(&l.ty, &mut used_structs);
     }
     fx.deps_structs.extend(used_structs);
-    let name = sig.ident.unraw().to_string();
+    let name = names::plain(&sig.ident);
     let func = Function {
         wgsl_name: names::wgsl_ident(&name),
         name,

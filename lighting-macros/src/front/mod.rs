@@ -8,7 +8,6 @@
 use std::collections::{BTreeSet, HashMap};
 
 use quote::ToTokens;
-use syn::ext::IdentExt;
 use syn::spanned::Spanned;
 
 use crate::ir::*;
@@ -127,7 +126,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     // `abs_`, which an item `abs_` also is).
     let mut wgsl_taken: HashMap<String, String> = HashMap::new();
     let mut claim = |name: &syn::Ident, errors: &mut Errors| {
-        let rust = name.unraw().to_string();
+        let rust = names::plain(name);
         let wgsl = names::wgsl_ident(&rust);
         match wgsl_taken.get(&wgsl) {
             Some(other) if *other != rust => errors.at(
@@ -184,7 +183,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     }
 
     for (i, s) in struct_items.iter().enumerate() {
-        cx.structs.insert(s.ident.unraw().to_string(), i);
+        cx.structs.insert(names::plain(&s.ident), i);
     }
     // Rust takes array lengths of type `usize` only.
     for c in &const_items {
@@ -195,7 +194,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         {
             if is_usize(&c.ty) && matches!(i.suffix(), "" | "usize") {
                 if let Ok(v) = i.base10_parse::<u128>() {
-                    cx.int_consts.insert(c.ident.unraw().to_string(), v);
+                    cx.int_consts.insert(names::plain(&c.ident), v);
                 }
             }
         }
@@ -219,7 +218,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     check_struct_cycles(&model, errors);
 
     for (i, c) in const_items.iter().enumerate() {
-        cx.consts.insert(c.ident.unraw().to_string(), i);
+        cx.consts.insert(names::plain(&c.ident), i);
         let mut ty = lower_type(&c.ty, &cx, errors, TypeUse::Value);
         if has_mat(&ty) {
             errors.at(Sp::of(&c.ty), builtins::MAT_CONST);
@@ -228,7 +227,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         cx.const_tys.push(ty);
     }
     for (i, f) in fn_items.iter().enumerate() {
-        cx.fns.insert(f.sig.ident.unraw().to_string(), i);
+        cx.fns.insert(names::plain(&f.sig.ident), i);
         if let Some(extra) = f.sig.inputs.iter().nth(MAX_PARAMS) {
             errors.at(
                 Sp::of(extra),
@@ -295,7 +294,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
                 .iter()
                 .map(|a| match a {
                     syn::FnArg::Typed(pt) => match &*pt.pat {
-                        syn::Pat::Ident(pi) => pi.ident.unraw().to_string(),
+                        syn::Pat::Ident(pi) => names::plain(&pi.ident),
                         _ => String::new(),
                     },
                     syn::FnArg::Receiver(_) => String::new(),
@@ -311,12 +310,12 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         .chain(
             const_items
                 .iter()
-                .map(|c| names::wgsl_ident(&c.ident.unraw().to_string())),
+                .map(|c| names::wgsl_ident(&names::plain(&c.ident))),
         )
         .chain(
             fn_items
                 .iter()
-                .map(|f| names::wgsl_ident(&f.sig.ident.unraw().to_string())),
+                .map(|f| names::wgsl_ident(&names::plain(&f.sig.ident))),
         )
         .collect();
     // A binding is a module-scope name too: no item may share it.
@@ -402,7 +401,7 @@ fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
             .path()
             .segments
             .first()
-            .map(|s| s.ident.unraw().to_string())
+            .map(|s| names::plain(&s.ident))
             .unwrap_or_default();
         if !ALLOWED_ATTRS.contains(&name.as_str()) {
             errors.at(
@@ -489,7 +488,7 @@ pub fn block_ty(b: &Block) -> Ty {
 
 fn pattern_idents(p: &syn::Pat, out: &mut Vec<String>) {
     match p {
-        syn::Pat::Ident(i) => out.push(i.ident.unraw().to_string()),
+        syn::Pat::Ident(i) => out.push(names::plain(&i.ident)),
         syn::Pat::Tuple(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
         syn::Pat::TupleStruct(t) => t.elems.iter().for_each(|e| pattern_idents(e, out)),
         syn::Pat::Struct(s) => s.fields.iter().for_each(|f| pattern_idents(&f.pat, out)),
@@ -510,7 +509,7 @@ fn macro_msg(m: &syn::Macro) -> String {
         .path
         .segments
         .last()
-        .map(|s| s.ident.unraw().to_string())
+        .map(|s| names::plain(&s.ident))
         .unwrap_or_default();
     format!(
         "macros are not supported in a light model (`{name}!` has no WGSL counterpart); write the \
@@ -540,7 +539,7 @@ fn array_len(e: &syn::Expr, cx: &ModuleCx) -> Option<u32> {
         }) => i.base10_parse::<u32>().ok(),
         syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => cx
             .int_consts
-            .get(&p.path.segments[0].ident.unraw().to_string())
+            .get(&names::plain(&p.path.segments[0].ident))
             .and_then(|v| u32::try_from(*v).ok()),
         _ => None,
     }
@@ -622,7 +621,7 @@ fn collect_bindings(
                 "a slice parameter cannot be `mut`: it is the module-scope storage binding of its name",
             );
         }
-        let name = pi.ident.unraw().to_string();
+        let name = names::plain(&pi.ident);
         let wgsl_name = names::wgsl_ident(&name);
         match bindings.iter().find(|b| b.wgsl_name == wgsl_name) {
             Some(b) if b.elem != **elem && **elem != Ty::Error && b.elem != Ty::Error => {

@@ -95,7 +95,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                 .path
                 .segments
                 .iter()
-                .map(|s| s.ident.unraw().to_string())
+                .map(|s| names::plain(&s.ident))
                 .collect();
             let last = segs.last().cloned().unwrap_or_default();
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
