@@ -20,6 +20,9 @@ pub fn template_of(text: &str, own: &[String]) -> (String, Vec<String>) {
     let bytes = text.as_bytes();
     let mut out = String::with_capacity(text.len());
     let mut names: Vec<String> = Vec::new();
+    // The lengths of `own`'s names (a bit each, up to 63): most words of a
+    // kernel are WGSL's, and their lengths rule them out at once.
+    let lengths = own.iter().fold(0u64, |m, n| m | (1u64 << n.len().min(63)));
     let (mut at, mut copied) = (0, 0);
     while at < bytes.len() {
         if !is_ident(bytes[at]) {
@@ -31,7 +34,7 @@ pub fn template_of(text: &str, own: &[String]) -> (String, Vec<String>) {
             at += 1;
         }
         let word = &text[start..at];
-        if own.iter().any(|n| n == word) {
+        if lengths & (1u64 << word.len().min(63)) != 0 && own.iter().any(|n| n == word) {
             let k = match names.iter().position(|n| n == word) {
                 Some(k) => k,
                 None => {
