@@ -725,6 +725,18 @@ pub mod hardening {
         let __tmp = x * 3.0;
         __tmp + 1.0
     }
+
+    /// `n` steps of a loop the GPU cannot shorten (each step needs the last):
+    /// work that takes as long as its argument says.
+    pub fn spin(n: u32) -> f32 {
+        let mut x = 0.0;
+        let mut i = 0u32;
+        while i < n {
+            x = x * 0.5 + 1.0;
+            i += 1;
+        }
+        x
+    }
 }
 
 /// A user struct named like glam's vector: the twins must not take it for glam's.

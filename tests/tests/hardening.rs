@@ -551,3 +551,31 @@ fn array_arguments_are_read_whole_where_the_layout_is_the_words() {
     let short = lighting_tests::long_arrays::kernels::reversed_16.kernel_text();
     assert!(short.contains("struct kernel_args"), "{short}");
 }
+
+#[test]
+fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
+    let Some(mut ctx) = gpu() else { return };
+    assert_eq!(ctx.wait_timeout(), None);
+    // The pipeline is built first: building is not covered by the limit.
+    assert_eq!(
+        ctx.eval(h::kernels::spin, &[(3,)]).unwrap(),
+        vec![h::spin(3)]
+    );
+    // 2e7 dependent steps per invocation: milliseconds at the least on any
+    // GPU, far more than the limit of one microsecond.
+    ctx.set_wait_timeout(Some(std::time::Duration::from_micros(1)));
+    let r = ctx.eval(h::kernels::spin, &[(20_000_000,); 64]);
+    assert_eq!(
+        r,
+        Err(GpuError::Timeout {
+            waited: std::time::Duration::from_micros(1)
+        })
+    );
+    assert!(r.unwrap_err().to_string().contains("set_wait_timeout"));
+    // Without the limit the context goes on: the next call waits behind
+    // the unfinished one and gives the CPU's results.
+    ctx.set_wait_timeout(None);
+    let args = [(5u32,), (40,)];
+    let cpu: Vec<f32> = args.iter().map(|&(n,)| h::spin(n)).collect();
+    assert_eq!(ctx.eval(h::kernels::spin, &args).unwrap(), cpu);
+}

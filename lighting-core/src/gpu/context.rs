@@ -41,6 +41,8 @@ pub struct GpuContext {
     render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
     /// Layouts of kernels with storage bindings, by the bindings they use.
     slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
+    /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
+    wait_timeout: Option<std::time::Duration>,
 }
 
 /// A kernel's storage bindings (group [`crate::slices::BINDING_GROUP`]):
@@ -490,6 +492,7 @@ impl GpuContext {
             pipelines: Mutex::new(PipelineCache::default()),
             render_pipelines: Mutex::new(Vec::new()),
             slice_layouts: Mutex::new(Vec::new()),
+            wait_timeout: None,
         }
     }
 
@@ -502,6 +505,33 @@ impl GpuContext {
     /// The queue this context submits to.
     pub fn queue(&self) -> &wgpu::Queue {
         &self.queue
+    }
+
+    /// At most how long a call waits for the GPU to finish its work before
+    /// it returns [`GpuError::Timeout`]; `None` (the default) waits as long
+    /// as the work takes. Without a limit, a model function that never
+    /// returns on some input (a loop whose condition stays true) makes
+    /// `eval` wait forever. Building a pipeline is not covered: wgpu builds
+    /// it on the calling thread, and on lavapipe a large kernel takes
+    /// minutes.
+    ///
+    /// After a timeout the work may still be running; later calls on this
+    /// context wait behind it.
+    ///
+    /// ```no_run
+    /// use lighting_core::gpu::GpuContext;
+    /// let mut ctx = GpuContext::new()?;
+    /// ctx.set_wait_timeout(Some(std::time::Duration::from_secs(10)));
+    /// assert_eq!(ctx.wait_timeout(), Some(std::time::Duration::from_secs(10)));
+    /// # Ok::<(), lighting_core::gpu::GpuError>(())
+    /// ```
+    pub fn set_wait_timeout(&mut self, timeout: Option<std::time::Duration>) {
+        self.wait_timeout = timeout;
+    }
+
+    /// The limit [`GpuContext::set_wait_timeout`] set.
+    pub fn wait_timeout(&self) -> Option<std::time::Duration> {
+        self.wait_timeout
     }
 
     /// How [`GpuContext::time_kernel`] measures a dispatch on this device:
@@ -987,7 +1017,13 @@ impl GpuContext {
                 }
                 pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
             }
-            let ms = super::timing::submit_timed(device, &self.queue, encoder, stamps.as_ref())?;
+            let ms = super::timing::submit_timed(
+                device,
+                &self.queue,
+                encoder,
+                stamps.as_ref(),
+                self.wait_timeout,
+            )?;
             if s > 0 {
                 times.push(ms);
             }
@@ -1174,12 +1210,7 @@ impl GpuContext {
         readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        self.device
-            .poll(wgpu::PollType::Wait {
-                submission_index: Some(index),
-                timeout: None,
-            })
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        super::timing::wait(&self.device, index, self.wait_timeout)?;
         self.check_lost()?;
         rx.recv()
             .map_err(|e| GpuError::Readback(e.to_string()))?

@@ -33,6 +33,10 @@ pub enum GpuError {
     DeviceLost(String),
     /// Submitting, waiting or reading back failed.
     Readback(String),
+    /// The GPU did not finish a call's work within the context's wait
+    /// limit ([`GpuContext::set_wait_timeout`](super::GpuContext::set_wait_timeout));
+    /// the work may still be running.
+    Timeout { waited: std::time::Duration },
     /// [`GpuContext::run_words`](super::GpuContext::run_words) was given a different number of input
     /// words than `items * words_in`.
     InputMismatch {
@@ -100,6 +104,12 @@ impl std::fmt::Display for GpuError {
                 }
             }
             GpuError::RequestDevice(m) => write!(f, "the adapter could not open a device: {m}"),
+            GpuError::Timeout { waited } => write!(
+                f,
+                "the GPU did not finish within {waited:?} (the context's wait limit, \
+                 GpuContext::set_wait_timeout); the work may still be running, and later calls \
+                 on the context wait behind it"
+            ),
             GpuError::Shader { kernel, message } => {
                 write!(
                     f,

@@ -20,5 +20,5 @@ pub(crate) mod value;
 pub(crate) use context::buffers_bind_group;
 pub use context::*;
 pub use error::GpuError;
-pub(crate) use timing::{submit_timed, Timestamps};
+pub(crate) use timing::{submit_timed, wait, Timestamps};
 pub use timing::{timestamp_ms, GpuTiming};

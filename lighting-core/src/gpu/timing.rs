@@ -6,23 +6,38 @@ use super::{GpuContext, GpuError};
 /// Submits `encoder` (resolving `stamps` into it first) and waits for it:
 /// the pass's milliseconds by its timestamps where there are any, else the
 /// submission's wall time.
+/// Waits for submission `index` to finish, at most `timeout` (`None`: as
+/// long as it takes; see [`GpuContext::set_wait_timeout`]).
+pub(crate) fn wait(
+    device: &wgpu::Device,
+    index: wgpu::SubmissionIndex,
+    timeout: Option<std::time::Duration>,
+) -> Result<(), GpuError> {
+    match device.poll(wgpu::PollType::Wait {
+        submission_index: Some(index),
+        timeout,
+    }) {
+        Ok(_) => Ok(()),
+        Err(wgpu::PollError::Timeout) => Err(GpuError::Timeout {
+            waited: timeout.unwrap_or_default(),
+        }),
+        Err(e) => Err(GpuError::Readback(e.to_string())),
+    }
+}
+
 pub(crate) fn submit_timed(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     mut encoder: wgpu::CommandEncoder,
     stamps: Option<&Timestamps>,
+    timeout: Option<std::time::Duration>,
 ) -> Result<f64, GpuError> {
     if let Some(t) = stamps {
         t.resolve(&mut encoder);
     }
     let start = std::time::Instant::now();
     let index = queue.submit([encoder.finish()]);
-    device
-        .poll(wgpu::PollType::Wait {
-            submission_index: Some(index),
-            timeout: None,
-        })
-        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    wait(device, index, timeout)?;
     let wall = start.elapsed().as_secs_f64() * 1e3;
     match stamps {
         Some(t) => t.ms(device, wall),

@@ -526,7 +526,13 @@ impl<'c> GpuFrame<'c> {
             }
             rp.draw(0..3, 0..1);
         }
-        let ms = crate::gpu::submit_timed(device, self.ctx.queue(), encoder, stamps.as_ref())?;
+        let ms = crate::gpu::submit_timed(
+            device,
+            self.ctx.queue(),
+            encoder,
+            stamps.as_ref(),
+            self.ctx.wait_timeout(),
+        )?;
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Shader(e.to_string()));
         }
@@ -708,12 +714,7 @@ fn read_texture(
     buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
-    device
-        .poll(wgpu::PollType::Wait {
-            submission_index: Some(index),
-            timeout: None,
-        })
-        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    crate::gpu::wait(device, index, ctx.wait_timeout())?;
     rx.recv()
         .map_err(|e| GpuError::Readback(e.to_string()))?
         .map_err(|e| GpuError::Readback(e.to_string()))?;
