@@ -16,8 +16,12 @@ use crate::span::{Errors, Sp};
 
 mod body;
 mod builtins;
+mod call;
+mod control;
+mod expr;
 mod infer;
 mod items;
+mod place;
 mod types;
 
 use body::FnCx;
