@@ -569,6 +569,24 @@ pub fn item_name(i: &syn::Item) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn generated_text_goes_out_as_a_literal_of_the_same_value() {
+        let lex: Lex = |t| t.parse::<TokenStream>().map_err(|e| e.to_string());
+        for s in [
+            "fn f() {}",
+            "a \"# b",
+            "a \"## b \"# c",
+            "ends with \"",
+            "carriage\r\nreturn",
+            "back\\slash \\n not an escape",
+            "",
+        ] {
+            let tokens = text_lit(s, lex);
+            let lit: syn::LitStr = syn::parse2(tokens).expect("one string literal");
+            assert_eq!(lit.value(), s);
+        }
+    }
     use quote::quote;
 
     fn gen(tokens: TokenStream) -> Result<Generated, String> {
