@@ -726,16 +726,47 @@ pub mod hardening {
         __tmp + 1.0
     }
 
-    /// `n` steps of a loop the GPU cannot shorten (each step needs the last):
-    /// work that takes as long as its argument says.
+    /// `n` rounds of 1000 square roots, each of the last plus one, in two
+    /// nested loops (lavapipe ends a single loop after 65535 iterations;
+    /// see `count`): work no compiler can shorten, as long as `n` says.
     pub fn spin(n: u32) -> f32 {
-        let mut x = 0.0;
+        let mut x = 0.0f32;
         let mut i = 0u32;
         while i < n {
-            x = x * 0.5 + 1.0;
+            let mut j = 0u32;
+            while j < 1000 {
+                x = (x + 1.0).sqrt();
+                j += 1;
+            }
             i += 1;
         }
         x
+    }
+
+    /// `n` rounds of an inner loop of 1000 iterations, counted.
+    pub fn count_rounds(n: u32) -> u32 {
+        let mut c = 0u32;
+        let mut i = 0u32;
+        while i < n {
+            let mut j = 0u32;
+            while j < 1000 {
+                c += 1;
+                j += 1;
+            }
+            i += 1;
+        }
+        c
+    }
+
+    /// One loop of `n` iterations whose result counts them.
+    pub fn count(n: u32) -> u32 {
+        let mut c = 0u32;
+        let mut i = 0u32;
+        while i < n {
+            c += 1 + (i & 1);
+            i += 1;
+        }
+        c
     }
 }
 

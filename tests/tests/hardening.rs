@@ -557,14 +557,14 @@ fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
     let Some(mut ctx) = gpu() else { return };
     assert_eq!(ctx.wait_timeout(), None);
     // The pipeline is built first: building is not covered by the limit.
-    assert_eq!(
-        ctx.eval(h::kernels::spin, &[(3,)]).unwrap(),
-        vec![h::spin(3)]
-    );
-    // 2e7 dependent steps per invocation: milliseconds at the least on any
-    // GPU, far more than the limit of one microsecond.
+    let golden = ctx.eval(h::kernels::spin, &[(1,)]).unwrap()[0];
+    assert!((golden - h::spin(1)).abs() < 1e-5, "{golden}");
+    // 16384 invocations of 2e7 dependent square roots (20000 rounds of
+    // 1000; lavapipe stops each after about 65535 iterations in all, see
+    // below): a large fraction of a second on lavapipe and on a GPU, far
+    // more than the limit of one microsecond.
     ctx.set_wait_timeout(Some(std::time::Duration::from_micros(1)));
-    let r = ctx.eval(h::kernels::spin, &[(20_000_000,); 64]);
+    let r = ctx.eval(h::kernels::spin, &vec![(20_000,); 16384]);
     assert_eq!(
         r,
         Err(GpuError::Timeout {
@@ -575,7 +575,33 @@ fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
     // Without the limit the context goes on: the next call waits behind
     // the unfinished one and gives the CPU's results.
     ctx.set_wait_timeout(None);
-    let args = [(5u32,), (40,)];
-    let cpu: Vec<f32> = args.iter().map(|&(n,)| h::spin(n)).collect();
-    assert_eq!(ctx.eval(h::kernels::spin, &args).unwrap(), cpu);
+    let args = [(10u32,), (1000,)];
+    let cpu: Vec<u32> = args.iter().map(|&(n,)| h::count(n)).collect();
+    assert_eq!(ctx.eval(h::kernels::count, &args).unwrap(), cpu);
+}
+
+#[test]
+fn loops_run_to_the_end_except_on_lavapipe_which_ends_them_after_65535_iterations() {
+    let Some(ctx) = gpu() else { return };
+    let ns = [1u32, 65534, 65535, 65536, 100_000, 1_000_000];
+    let args: Vec<(u32,)> = ns.iter().map(|&n| (n,)).collect();
+    let gpu = ctx.eval(h::kernels::count, &args).unwrap();
+    let rounds = ctx
+        .eval(h::kernels::count_rounds, &[(10,), (100,)])
+        .unwrap();
+    // Mesa's llvmpipe ends an invocation's loops after 65535 iterations in
+    // all (its guard against shaders that never end): longer loops, or
+    // nested loops that iterate more in total, end early there, silently.
+    // Everywhere else the GPU runs them to their end.
+    let name = &ctx.adapter_info().name;
+    if name.contains("llvmpipe") {
+        let capped: Vec<u32> = ns.iter().map(|&n| h::count(n.min(65535))).collect();
+        assert_eq!(gpu, capped, "{name}");
+        assert_eq!(rounds[0], 10_000, "{name}");
+        assert!(rounds[1] < 66_000, "{name}: {rounds:?}");
+    } else {
+        let cpu: Vec<u32> = ns.iter().map(|&n| h::count(n)).collect();
+        assert_eq!(gpu, cpu, "{name}");
+        assert_eq!(rounds, [10_000, 100_000], "{name}");
+    }
 }
