@@ -4,9 +4,6 @@
 //! of the WGSL it produced and which Rust tokens it came from, so a naga error
 //! in the generated text can be reported under the user's code.
 
-use std::collections::HashSet;
-use std::rc::Rc;
-
 use crate::ir::*;
 use crate::names::{Fresh, Helper, Pad};
 use crate::span::Sp;
@@ -176,29 +173,11 @@ pub fn write_const(c: &Const, model: &Model) -> Frag {
     out
 }
 
-/// The names at a model's module scope, which no function's local may take.
-pub fn module_scope(model: &Model) -> Rc<HashSet<String>> {
-    Rc::new(
-        model
-            .structs
-            .iter()
-            .map(|s| s.wgsl_name.clone())
-            .chain(model.consts.iter().map(|c| c.wgsl_name.clone()))
-            .chain(model.fns.iter().map(|f| f.wgsl_name.clone()))
-            .chain(model.bindings.iter().map(|b| b.wgsl_name.clone()))
-            .collect(),
-    )
-}
-
 /// A function's WGSL and the helpers its text uses beyond `f.helpers`
-/// (conversions of padded struct fields). `scope`: the module's names
-/// ([`module_scope`]), computed once for all its functions.
-pub fn write_fn_in(
-    f: &Function,
-    model: &Model,
-    scope: &Rc<HashSet<String>>,
-) -> (Frag, Vec<Helper>) {
-    let mut fresh = Fresh::over(scope);
+/// (conversions of padded struct fields). Its locals' fresh names are
+/// taken over the module's names (`Model::scope`).
+pub fn write_fn_helpers(f: &Function, model: &Model) -> (Frag, Vec<Helper>) {
+    let mut fresh = Fresh::over(&model.scope);
     for n in f
         .locals
         .iter()

@@ -296,4 +296,8 @@ pub struct Model {
     pub fns: Vec<Function>,
     /// Storage bindings of slice parameters, in order of first appearance.
     pub bindings: Vec<Binding>,
+    /// Every WGSL name at module scope (items and bindings), which no
+    /// function's local may take: one set, shared by every function's fresh
+    /// names in the front end and the WGSL writer.
+    pub scope: std::rc::Rc<std::collections::HashSet<String>>,
 }

@@ -327,6 +327,11 @@ pub fn plain(ident: &proc_macro2::Ident) -> String {
     }
 }
 
+/// A path's segments by their plain names (`r#` removed).
+pub fn segments(path: &syn::Path) -> Vec<String> {
+    path.segments.iter().map(|s| plain(&s.ident)).collect()
+}
+
 /// Hands out names that collide neither with each other nor with `taken`.
 #[derive(Default, Clone, Debug)]
 pub struct Fresh {

@@ -87,12 +87,7 @@ impl VisitMut for ToF64 {
 
     fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
         if let syn::Expr::Path(p) = e {
-            let segs: Vec<String> = p
-                .path
-                .segments
-                .iter()
-                .map(|s| names::plain(&s.ident))
-                .collect();
+            let segs = names::segments(&p.path);
             if p.qself.is_none()
                 && p.path.leading_colon.is_none()
                 && segs.len() == 2
@@ -548,11 +543,7 @@ fn bound_path(s: &str) -> syn::Path {
 }
 
 fn rewrite_path(path: &mut syn::Path, lb: &str) {
-    let segs: Vec<String> = path
-        .segments
-        .iter()
-        .map(|s| names::plain(&s.ident))
-        .collect();
+    let segs = names::segments(path);
     if segs.is_empty() {
         return;
     }
@@ -620,7 +611,6 @@ impl VisitMut for ToBound<'_> {
                     _ => None,
                 };
                 if let Some(d) = digits {
-                    let d = float_digits(&d);
                     let wide = float_lit(&d, true, l.lit.span());
                     let narrow = float_lit(&d, false, l.lit.span());
                     // The literal's own span: a flag raised by an operation

@@ -4,11 +4,10 @@
 use super::*;
 
 pub(super) fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
-    let scope = back::module_scope(model);
     let fns: Vec<(Frag, Vec<Helper>)> = model
         .fns
         .iter()
-        .map(|f| back::write_fn_in(f, model, &scope))
+        .map(|f| back::write_fn_helpers(f, model))
         .collect();
     let mut helpers: Vec<Helper> = model
         .fns

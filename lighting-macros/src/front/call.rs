@@ -39,12 +39,7 @@ impl FnCx<'_> {
         let syn::Expr::Path(p) = &*c.func else {
             return self.err(Sp::of(&c.func), "only functions of this module and glam constructors can be called in a light model");
         };
-        let segs: Vec<String> = p
-            .path
-            .segments
-            .iter()
-            .map(|s| names::plain(&s.ident))
-            .collect();
+        let segs = names::segments(&p.path);
         if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
             return self.err(sp, "generic arguments are not supported in a light model");
         }

@@ -406,12 +406,7 @@ impl FnCx<'_> {
         if p.qself.is_some() {
             return self.err(sp, "qualified paths (`<T as Trait>::...`) are not supported in a light model; call the method on the value, e.g. `x.sqrt()`");
         }
-        let segs: Vec<String> = p
-            .path
-            .segments
-            .iter()
-            .map(|s| names::plain(&s.ident))
-            .collect();
+        let segs = names::segments(&p.path);
         if segs.len() == 1 {
             let name = &segs[0];
             if let Some(l) = self.lookup(name) {

@@ -338,6 +338,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     cx.module_names
         .extend(model.bindings.iter().map(|b| b.wgsl_name.clone()));
     cx.module_set = std::rc::Rc::new(cx.module_names.iter().cloned().collect());
+    model.scope = std::rc::Rc::clone(&cx.module_set);
 
     // Pass 2: values and bodies.
     for (i, c) in const_items.iter().enumerate() {

@@ -91,12 +91,7 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
             }
         }
         syn::Type::Path(p) if p.qself.is_none() => {
-            let segs: Vec<String> = p
-                .path
-                .segments
-                .iter()
-                .map(|s| names::plain(&s.ident))
-                .collect();
+            let segs = names::segments(&p.path);
             let last = segs.last().cloned().unwrap_or_default();
             if p.path.segments.iter().any(|s| !s.arguments.is_empty()) {
                 let msg = match last.as_str() {
