@@ -3,7 +3,9 @@
 //! call by call in one run. Both start from the same argument tuples and end
 //! with the results in a `Vec` on the CPU; the minimal host creates its
 //! pipeline once, packs the words with a plain loop, and creates its buffers
-//! per call, as a straightforward host does.
+//! per call, as a straightforward host does. A third column times `eval`
+//! with its kept buffers released before each call (`release_buffers`), so
+//! that what the kept buffers save shows in the same run.
 //!
 //! ```text
 //! cargo run -p lighting-examples --example eval_throughput --release [-- ROUNDS]
@@ -123,7 +125,7 @@ fn bench<K: KernelRef + Copy>(
     kernel: K,
     args: &[K::Args],
     rounds: usize,
-) -> (f64, f64)
+) -> (f64, f64, f64)
 where
     K::Out: PartialEq + std::fmt::Debug,
 {
@@ -138,16 +140,20 @@ where
             .all(|(x, y)| format!("{x:?}") == format!("{y:?}")),
         "same shader, same results"
     );
-    let (mut te, mut tm) = (Vec::new(), Vec::new());
+    let (mut te, mut tf, mut tm) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..rounds {
         let t = Instant::now();
         std::hint::black_box(ctx.eval(kernel, args).expect("eval"));
         te.push(t.elapsed().as_secs_f64() * 1e3);
+        ctx.release_buffers();
+        let t = Instant::now();
+        std::hint::black_box(ctx.eval(kernel, args).expect("eval"));
+        tf.push(t.elapsed().as_secs_f64() * 1e3);
         let t = Instant::now();
         std::hint::black_box(minimal.eval::<K>(ctx, args));
         tm.push(t.elapsed().as_secs_f64() * 1e3);
     }
-    (median(te), median(tm))
+    (median(te), median(tf), median(tm))
 }
 
 fn main() {
@@ -160,18 +166,25 @@ fn main() {
         "adapter: {}; median of {rounds} interleaved calls\n",
         ctx.adapter_name()
     );
-    println!("| kernel | inputs | eval (ms) | minimal host (ms) | ratio |");
-    println!("|---|---:|---:|---:|---:|");
+    println!(
+        "| kernel | inputs | eval (ms) | eval, buffers released (ms) | minimal host (ms) | eval / host | released / host |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|");
     let _ = light::WGSL;
     for &n in &[1_000usize, 100_000, 1_000_000] {
         let att = domains::attenuation(domains::Domain::Typical, n);
-        let (e, m) = bench(&ctx, k::attenuation, &att, rounds);
-        println!("| attenuation | {n} | {e:.2} | {m:.2} | {:.2}x |", e / m);
-        let spot = domains::spot_light_args(domains::Domain::Typical, n);
-        let (e, m) = bench(&ctx, k::spot_light_stable, &spot, rounds);
+        let (e, f, m) = bench(&ctx, k::attenuation, &att, rounds);
         println!(
-            "| spot_light_stable | {n} | {e:.2} | {m:.2} | {:.2}x |",
-            e / m
+            "| attenuation | {n} | {e:.2} | {f:.2} | {m:.2} | {:.2}x | {:.2}x |",
+            e / m,
+            f / m
+        );
+        let spot = domains::spot_light_args(domains::Domain::Typical, n);
+        let (e, f, m) = bench(&ctx, k::spot_light_stable, &spot, rounds);
+        println!(
+            "| spot_light_stable | {n} | {e:.2} | {f:.2} | {m:.2} | {:.2}x | {:.2}x |",
+            e / m,
+            f / m
         );
     }
 }

@@ -10,6 +10,11 @@ fn gpu() -> Option<GpuContext> {
     test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
 }
 
+fn gpu_with(options: GpuOptions) -> Option<GpuContext> {
+    lighting_core::gpu::test_context_with(options)
+        .expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter")
+}
+
 fn bits(v: &[f32]) -> Vec<u32> {
     v.iter().map(|x| x.to_bits()).collect()
 }
@@ -564,6 +569,7 @@ fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
     // below): a large fraction of a second on lavapipe and on a GPU, far
     // more than the limit of one microsecond.
     ctx.set_wait_timeout(Some(std::time::Duration::from_micros(1)));
+    let kept = ctx.kept_buffers();
     let r = ctx.eval(h::kernels::spin, &vec![(20_000,); 16384]);
     assert_eq!(
         r,
@@ -572,6 +578,8 @@ fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
         })
     );
     assert!(r.unwrap_err().to_string().contains("set_wait_timeout"));
+    // The unfinished call's buffers are not kept: the GPU may still use them.
+    assert_eq!(ctx.kept_buffers(), kept);
     // Without the limit the context goes on: the next call waits behind
     // the unfinished one and gives the CPU's results.
     ctx.set_wait_timeout(None);
@@ -604,4 +612,51 @@ fn loops_run_to_the_end_except_on_lavapipe_which_ends_them_after_65535_iteration
         assert_eq!(gpu, cpu, "{name}");
         assert_eq!(rounds, [10_000, 100_000], "{name}");
     }
+}
+
+#[test]
+fn kept_buffers_are_reused_and_carry_nothing_from_one_call_into_the_next() {
+    let Some(ctx) = gpu() else { return };
+    let cpu = |args: &[(u32,)]| -> Vec<u32> { args.iter().map(|&(n,)| h::count(n)).collect() };
+    let a: Vec<(u32,)> = (0..100).map(|n| (n,)).collect();
+    let b: Vec<(u32,)> = (0..100).map(|n| (200 - n,)).collect();
+    assert_eq!(ctx.kept_buffers(), (0, 0));
+    assert_eq!(ctx.eval(h::kernels::count, &a).unwrap(), cpu(&a));
+    let (sets, bytes) = ctx.kept_buffers();
+    assert_eq!(sets, 1);
+    // 100 words in and 100 out, rounded up to 512 bytes each, the
+    // read-back copy of the results and the 16-byte count.
+    assert_eq!(bytes, 512 * 3 + 16);
+    // The same set serves the next call, which sees only its own values.
+    assert_eq!(ctx.eval(h::kernels::count, &b).unwrap(), cpu(&b));
+    assert_eq!(ctx.kept_buffers(), (1, bytes));
+    // A smaller call fits the set: its results end where its items do.
+    assert_eq!(ctx.eval(h::kernels::count, &b[..3]).unwrap(), cpu(&b[..3]));
+    assert_eq!(ctx.kept_buffers(), (1, bytes));
+    // A larger one makes a set of its own; the small calls still take the
+    // smallest that fits.
+    let big: Vec<(u32,)> = (0..5000).map(|n| (n % 7,)).collect();
+    assert_eq!(ctx.eval(h::kernels::count, &big).unwrap(), cpu(&big));
+    assert_eq!(ctx.kept_buffers().0, 2);
+    assert_eq!(ctx.eval(h::kernels::count, &a).unwrap(), cpu(&a));
+    assert_eq!(ctx.kept_buffers().0, 2);
+    ctx.release_buffers();
+    assert_eq!(ctx.kept_buffers(), (0, 0));
+    assert_eq!(ctx.eval(h::kernels::count, &b).unwrap(), cpu(&b));
+}
+
+#[test]
+fn batches_split_over_several_dispatches_reuse_one_set_of_buffers() {
+    // Storage bindings of 4 KiB: 3000 one-word items take three dispatches.
+    let Some(ctx) = gpu_with(GpuOptions {
+        max_storage_binding_bytes: Some(4096),
+        ..GpuOptions::default()
+    }) else {
+        return;
+    };
+    let args: Vec<(u32,)> = (0..3000).map(|n| (n % 50,)).collect();
+    let cpu: Vec<u32> = args.iter().map(|&(n,)| h::count(n)).collect();
+    assert_eq!(ctx.eval(h::kernels::count, &args).unwrap(), cpu);
+    // One set, of the binding limit, served every chunk.
+    assert_eq!(ctx.kept_buffers(), (1, 4096 * 3 + 16));
 }

@@ -41,6 +41,8 @@ pub struct GpuContext {
     render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
     /// Layouts of kernels with storage bindings, by the bindings they use.
     slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
+    /// Dispatch buffers kept between calls (see [`super::pool`]).
+    buffers: Mutex<super::pool::BufferPool>,
     /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
     wait_timeout: Option<std::time::Duration>,
 }
@@ -492,6 +494,7 @@ impl GpuContext {
             pipelines: Mutex::new(PipelineCache::default()),
             render_pipelines: Mutex::new(Vec::new()),
             slice_layouts: Mutex::new(Vec::new()),
+            buffers: Mutex::new(super::pool::BufferPool::default()),
             wait_timeout: None,
         }
     }
@@ -597,6 +600,7 @@ impl GpuContext {
     /// # Ok::<(), GpuError>(())
     /// ```
     pub fn destroy(&self) {
+        lock(&self.buffers).clear();
         self.device.destroy();
         // The loss callback may run later (or not at all on some back ends):
         // record the loss here so that no call reaches a destroyed device.
@@ -702,6 +706,34 @@ impl GpuContext {
     /// [`PIPELINE_CACHE_CAPACITY`]).
     pub fn cached_pipelines(&self) -> usize {
         lock(&self.pipelines).entries.len()
+    }
+
+    /// How many sets of dispatch buffers the context keeps for its next
+    /// calls, and the bytes they hold: at most
+    /// [`BUFFER_POOL_SETS`](super::pool::BUFFER_POOL_SETS) sets and
+    /// [`BUFFER_POOL_BYTES`](super::pool::BUFFER_POOL_BYTES) bytes. A call
+    /// takes the smallest kept set its arguments and results fit (sizes are
+    /// rounded up to powers of two) and gives it back when its results are
+    /// read; a call that fails drops its set.
+    ///
+    /// ```no_run
+    /// use lighting_core::{gpu::GpuContext, light};
+    /// let ctx = GpuContext::new()?;
+    /// ctx.eval(light::kernels::attenuation, &[(2.0, 1.0, 0.09, 0.032); 100])?;
+    /// assert_eq!(ctx.kept_buffers().0, 1);
+    /// ctx.release_buffers();
+    /// assert_eq!(ctx.kept_buffers(), (0, 0));
+    /// # Ok::<(), lighting_core::gpu::GpuError>(())
+    /// ```
+    pub fn kept_buffers(&self) -> (usize, u64) {
+        let pool = lock(&self.buffers);
+        (pool.len(), pool.bytes())
+    }
+
+    /// Drops the dispatch buffers the context keeps between calls (see
+    /// [`GpuContext::kept_buffers`]); the next call makes new ones.
+    pub fn release_buffers(&self) {
+        lock(&self.buffers).clear();
     }
 
     /// Evaluates `kernel` once per argument tuple, on the GPU: the arguments
@@ -1052,25 +1084,30 @@ impl GpuContext {
         let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         // Bindings may not be empty: pad to one word.
         let inp = if input.is_empty() { &[0u32][..] } else { input };
+        let in_bytes = (inp.len() * 4) as u64;
         let out_bytes = ((items * words_out).max(1) * 4) as u64;
-        let src = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("kernel input"),
-            contents: bytemuck::cast_slice(inp),
-            usage: wgpu::BufferUsages::STORAGE,
+        // Buffers from the pool where a kept set fits (see `pool`).
+        let taken = lock(&self.buffers).take(in_bytes, out_bytes);
+        let set = taken.unwrap_or_else(|| {
+            let max = self
+                .limits
+                .max_storage_buffer_binding_size
+                .min(self.limits.max_buffer_size);
+            super::pool::DispatchBuffers::new(
+                device,
+                &self.layouts.kernel_group,
+                in_bytes,
+                out_bytes,
+                max,
+            )
         });
-        let count = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("kernel count"),
-            contents: bytemuck::cast_slice(&[items as u32, 0, 0, 0]),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let dst = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("kernel output"),
-            size: out_bytes,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let layout = &self.layouts.kernel_group;
-        let bind = buffers_bind_group(device, layout, "kernel bindings", &[&src, &dst, &count]);
+        self.queue
+            .write_buffer(&set.input, 0, bytemuck::cast_slice(inp));
+        self.queue.write_buffer(
+            &set.count,
+            0,
+            bytemuck::cast_slice(&[items as u32, 0, 0, 0]),
+        );
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("kernel"),
         });
@@ -1080,7 +1117,7 @@ impl GpuContext {
                 timestamp_writes: None,
             });
             pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, &bind, &[]);
+            pass.set_bind_group(0, &set.bind, &[]);
             if let Some(g) = slices {
                 pass.set_bind_group(crate::slices::BINDING_GROUP, g, &[]);
             }
@@ -1089,7 +1126,11 @@ impl GpuContext {
         if let Some(e) = pollster::block_on(oom.pop()) {
             return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
         }
-        let mut words = self.read_back(name, encoder, &dst, out_bytes, scope)?;
+        // A set whose dispatch failed or timed out is dropped here, not
+        // kept: the GPU may still use it.
+        let mut words =
+            self.read_back(name, encoder, &set.output, &set.readback, out_bytes, scope)?;
+        lock(&self.buffers).give(set);
         let n = items * words_out;
         if words.len() < n {
             return Err(GpuError::ShapeMismatch {
@@ -1172,7 +1213,13 @@ impl GpuContext {
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(1, 1, 1);
         }
-        let out = self.read_back(&name, encoder, &dst, out_bytes, scope)?;
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("round trip readback"),
+            size: out_bytes,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let out = self.read_back(&name, encoder, &dst, &readback, out_bytes, scope)?;
         let half = 4 * T::WORDS;
         match (out.get(..half), out.get(half..words)) {
             (Some(u), Some(s)) => Ok((u.to_vec(), s.to_vec())),
@@ -1189,16 +1236,11 @@ impl GpuContext {
         name: &str,
         mut encoder: wgpu::CommandEncoder,
         src: &wgpu::Buffer,
+        readback: &wgpu::Buffer,
         bytes: u64,
         scope: wgpu::ErrorScopeGuard,
     ) -> Result<Vec<u32>, GpuError> {
-        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: bytes,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        encoder.copy_buffer_to_buffer(src, 0, &readback, 0, bytes);
+        encoder.copy_buffer_to_buffer(src, 0, readback, 0, bytes);
         let index = self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(GpuError::Shader {
@@ -1207,9 +1249,11 @@ impl GpuContext {
             });
         }
         let (tx, rx) = std::sync::mpsc::channel();
-        readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
+        readback
+            .slice(..bytes)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = tx.send(r);
+            });
         super::timing::wait(&self.device, index, self.wait_timeout)?;
         self.check_lost()?;
         rx.recv()
@@ -1217,7 +1261,7 @@ impl GpuContext {
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         let words = {
             let view = readback
-                .get_mapped_range(..)
+                .get_mapped_range(..bytes)
                 .map_err(|e| GpuError::Readback(e.to_string()))?;
             bytemuck::cast_slice::<u8, u32>(&view).to_vec()
         };

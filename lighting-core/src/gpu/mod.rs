@@ -13,6 +13,7 @@ pub mod backends;
 pub mod buffers;
 mod context;
 mod error;
+pub mod pool;
 pub mod slices;
 mod timing;
 pub(crate) mod value;
