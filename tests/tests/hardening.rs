@@ -660,3 +660,43 @@ fn batches_split_over_several_dispatches_reuse_one_set_of_buffers() {
     // One set, of the binding limit, served every chunk.
     assert_eq!(ctx.kept_buffers(), (1, 4096 * 3 + 16));
 }
+
+#[test]
+fn a_wait_limit_covers_building_a_pipeline_which_goes_on_and_caches_it() {
+    let Some(mut ctx) = gpu() else { return };
+    let limit = std::time::Duration::from_micros(1);
+    ctx.set_wait_timeout(Some(limit));
+    // No pipeline is built yet: the build (a shader module parsed and
+    // validated, a pipeline created) takes far longer than a microsecond.
+    assert_eq!(ctx.cached_pipelines(), 0);
+    let r = ctx.eval(h::kernels::count, &[(3,)]);
+    assert_eq!(r, Err(GpuError::Timeout { waited: limit }));
+    // The build goes on on its own thread and caches its pipeline.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+    while ctx.cached_pipelines() == 0 && std::time::Instant::now() < deadline {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert_eq!(ctx.cached_pipelines(), 1, "the build ended without caching");
+    ctx.set_wait_timeout(Some(std::time::Duration::from_secs(300)));
+    assert_eq!(ctx.eval(h::kernels::count, &[(3,)]).unwrap(), [h::count(3)]);
+    assert_eq!(ctx.cached_pipelines(), 1);
+    // A shader error under a limit still comes back typed, from the build's
+    // thread, and is not cached.
+    let r = ctx.run_words(
+        "broken",
+        "@compute @workgroup_size(64) fn entry() { let x: u32 = 1.5; }",
+        "entry",
+        &[0],
+        1,
+        1,
+        1,
+    );
+    match r {
+        Err(GpuError::Shader { kernel, message }) => {
+            assert_eq!(kernel, "broken");
+            assert!(!message.is_empty());
+        }
+        other => panic!("expected a shader error, got {other:?}"),
+    }
+    assert_eq!(ctx.cached_pipelines(), 1);
+}

@@ -34,7 +34,9 @@ pub struct GpuContext {
     limits: wgpu::Limits,
     lost: Arc<Mutex<Option<String>>>,
     layouts: Layouts,
-    pipelines: Mutex<PipelineCache>,
+    /// Shared with pipeline builds that outlast a wait limit (see
+    /// [`GpuContext::set_wait_timeout`]): they cache what they build.
+    pipelines: Arc<Mutex<PipelineCache>>,
     /// Render pipelines of scene shaders, by shader text (see
     /// [`crate::scene`]), least recently used first, at most
     /// [`RENDER_PIPELINE_CACHE_CAPACITY`].
@@ -491,7 +493,7 @@ impl GpuContext {
             limits,
             lost,
             layouts,
-            pipelines: Mutex::new(PipelineCache::default()),
+            pipelines: Arc::new(Mutex::new(PipelineCache::default())),
             render_pipelines: Mutex::new(Vec::new()),
             slice_layouts: Mutex::new(Vec::new()),
             buffers: Mutex::new(super::pool::BufferPool::default()),
@@ -514,9 +516,13 @@ impl GpuContext {
     /// it returns [`GpuError::Timeout`]; `None` (the default) waits as long
     /// as the work takes. Without a limit, a model function that never
     /// returns on some input (a loop whose condition stays true) makes
-    /// `eval` wait forever. Building a pipeline is not covered: wgpu builds
-    /// it on the calling thread, and on lavapipe a large kernel takes
-    /// minutes.
+    /// `eval` wait forever. Building a compute pipeline is covered too: under
+    /// a limit a pipeline the context has not built yet is built on a thread
+    /// of its own (a driver may compile for seconds there; lavapipe compiles
+    /// at the first dispatch instead, which the wait covers). A build that
+    /// outlasts the limit goes on and caches its pipeline for a later call.
+    /// Render pipelines of scenes are built on the calling thread, without a
+    /// limit.
     ///
     /// After a timeout the work may still be running; later calls on this
     /// context wait behind it.
@@ -617,6 +623,11 @@ impl GpuContext {
         }
     }
 
+    /// The compute pipeline of `(shader, entry)`: from the cache, or built
+    /// and cached. Under a wait limit (see [`GpuContext::set_wait_timeout`])
+    /// the build runs on a thread of its own and the call waits for it at
+    /// most that long; a build that outlasts the limit goes on and caches
+    /// its pipeline for a later call.
     fn pipeline(
         &self,
         name: &str,
@@ -627,32 +638,28 @@ impl GpuContext {
         if let Some(p) = lock(&self.pipelines).get(shader, entry) {
             return Ok(p);
         }
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = lock(&self.pipelines).module(shader, || {
-            self.device
-                .create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(name),
-                    source: wgpu::ShaderSource::Wgsl((*shader.text).into()),
-                })
-        });
-        let pipeline = self
-            .device
-            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(name),
-                layout: Some(layout),
-                module: &module,
-                entry_point: Some(entry),
-                compilation_options: Default::default(),
-                cache: None,
-            });
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Shader {
-                kernel: name.to_string(),
-                message: e.to_string(),
-            });
+        let Some(limit) = self.wait_timeout else {
+            return build_pipeline(&self.device, &self.pipelines, name, shader, entry, layout);
+        };
+        let (device, cache) = (self.device.clone(), Arc::clone(&self.pipelines));
+        let (name, shader, layout) = (name.to_string(), shader.clone(), layout.clone());
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::Builder::new()
+            .name("lighting-core pipeline build".to_string())
+            .spawn(move || {
+                let built = build_pipeline(&device, &cache, &name, &shader, entry, &layout);
+                let _ = tx.send(built);
+            })
+            .map_err(|e| GpuError::Readback(format!("no thread for a pipeline build: {e}")))?;
+        match rx.recv_timeout(limit) {
+            Ok(built) => built,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                Err(GpuError::Timeout { waited: limit })
+            }
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(GpuError::Readback(
+                "the pipeline build ended without a result".to_string(),
+            )),
         }
-        lock(&self.pipelines).insert(shader, entry, pipeline.clone());
-        Ok(pipeline)
     }
 
     /// The render pipeline (and its bind group layout) built for `wgsl`:
@@ -1268,6 +1275,43 @@ impl GpuContext {
         readback.unmap();
         Ok(words)
     }
+}
+
+/// Builds the compute pipeline of `(shader, entry)` on `device` (its shader
+/// module from `cache` where the same text was built before) and caches it;
+/// a validation error comes back as [`GpuError::Shader`] and is not cached.
+fn build_pipeline(
+    device: &wgpu::Device,
+    cache: &Mutex<PipelineCache>,
+    name: &str,
+    shader: &ShaderText,
+    entry: &'static str,
+    layout: &wgpu::PipelineLayout,
+) -> Result<wgpu::ComputePipeline, GpuError> {
+    // Error scopes are the thread's own: this one catches this build's.
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = lock(cache).module(shader, || {
+        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(name),
+            source: wgpu::ShaderSource::Wgsl((*shader.text).into()),
+        })
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(name),
+        layout: Some(layout),
+        module: &module,
+        entry_point: Some(entry),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(GpuError::Shader {
+            kernel: name.to_string(),
+            message: e.to_string(),
+        });
+    }
+    lock(cache).insert(shader, entry, pipeline.clone());
+    Ok(pipeline)
 }
 
 /// For tests: a context, or `None` after saying loudly why there is none.

@@ -33,8 +33,9 @@ pub enum GpuError {
     DeviceLost(String),
     /// Submitting, waiting or reading back failed.
     Readback(String),
-    /// The GPU did not finish a call's work within the context's wait
-    /// limit ([`GpuContext::set_wait_timeout`](super::GpuContext::set_wait_timeout));
+    /// The GPU did not finish a call's work, or the device a compute
+    /// pipeline's build, within the context's wait limit
+    /// ([`GpuContext::set_wait_timeout`](super::GpuContext::set_wait_timeout));
     /// the work may still be running.
     Timeout { waited: std::time::Duration },
     /// [`GpuContext::run_words`](super::GpuContext::run_words) was given a different number of input
@@ -107,8 +108,8 @@ impl std::fmt::Display for GpuError {
             GpuError::Timeout { waited } => write!(
                 f,
                 "the GPU did not finish within {waited:?} (the context's wait limit, \
-                 GpuContext::set_wait_timeout); the work may still be running, and later calls \
-                 on the context wait behind it"
+                 GpuContext::set_wait_timeout): its work or a pipeline's build may still be \
+                 running, and later calls on the context wait behind it"
             ),
             GpuError::Shader { kernel, message } => {
                 write!(
