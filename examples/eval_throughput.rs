@@ -7,6 +7,11 @@
 //! with its kept buffers released before each call (`release_buffers`), so
 //! that what the kept buffers save shows in the same run.
 //!
+//! A second table splits batches into several dispatches (storage bindings
+//! of 4 MiB) and times one `eval` over the batch, which submits each chunk
+//! before reading the one before it, against the same chunks evaluated one
+//! `eval` call after another, which waits for each.
+//!
 //! ```text
 //! cargo run -p lighting-examples --example eval_throughput --release [-- ROUNDS]
 //! ```
@@ -14,7 +19,7 @@
 use std::time::Instant;
 
 use lighting_core::bytemuck;
-use lighting_core::gpu::{GpuContext, KernelRef, WORKGROUP_SIZE};
+use lighting_core::gpu::{GpuContext, GpuOptions, KernelRef, WORKGROUP_SIZE};
 use lighting_core::light::{self, kernels as k};
 use lighting_core::wgpu::{self, util::DeviceExt};
 use lighting_core::{domains, GpuArgs, GpuValue};
@@ -156,6 +161,38 @@ where
     (median(te), median(tf), median(tm))
 }
 
+/// One `eval` over `args` (its chunks overlapped) against one `eval` per
+/// chunk in turn, medians of `rounds` interleaved calls, and the chunks.
+fn chunked<K: KernelRef + Copy>(
+    ctx: &GpuContext,
+    kernel: K,
+    args: &[K::Args],
+    rounds: usize,
+) -> (f64, f64, usize)
+where
+    K::Out: PartialEq + std::fmt::Debug,
+{
+    let per = ctx.max_items_per_dispatch(kernel);
+    let whole = ctx.eval(kernel, args).expect("eval");
+    let mut parts = Vec::new();
+    for c in args.chunks(per) {
+        parts.extend(ctx.eval(kernel, c).expect("eval"));
+    }
+    assert!(whole == parts, "the same chunks, the same results");
+    let (mut to, mut ts) = (Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        let t = Instant::now();
+        std::hint::black_box(ctx.eval(kernel, args).expect("eval"));
+        to.push(t.elapsed().as_secs_f64() * 1e3);
+        let t = Instant::now();
+        for c in args.chunks(per) {
+            std::hint::black_box(ctx.eval(kernel, c).expect("eval"));
+        }
+        ts.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    (median(to), median(ts), args.len().div_ceil(per))
+}
+
 fn main() {
     let rounds: usize = std::env::args()
         .nth(1)
@@ -187,4 +224,25 @@ fn main() {
             f / m
         );
     }
+    let split = GpuContext::with_options(GpuOptions {
+        max_storage_binding_bytes: Some(4 << 20),
+        ..GpuOptions::default()
+    })
+    .expect("a GPU adapter");
+    println!("\nStorage bindings of 4 MiB: batches in several dispatches.\n");
+    println!("| kernel | inputs | dispatches | one eval, chunks overlapped (ms) | one eval per chunk (ms) | ratio |");
+    println!("|---|---:|---:|---:|---:|---:|");
+    let n = 1_000_000;
+    let att = domains::attenuation(domains::Domain::Typical, n);
+    let (o, q, c) = chunked(&split, k::attenuation, &att, rounds);
+    println!(
+        "| attenuation | {n} | {c} | {o:.2} | {q:.2} | {:.2}x |",
+        o / q
+    );
+    let spot = domains::spot_light_args(domains::Domain::Typical, n);
+    let (o, q, c) = chunked(&split, k::spot_light_stable, &spot, rounds);
+    println!(
+        "| spot_light_stable | {n} | {c} | {o:.2} | {q:.2} | {:.2}x |",
+        o / q
+    );
 }

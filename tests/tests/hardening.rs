@@ -646,7 +646,7 @@ fn kept_buffers_are_reused_and_carry_nothing_from_one_call_into_the_next() {
 }
 
 #[test]
-fn batches_split_over_several_dispatches_reuse_one_set_of_buffers() {
+fn batches_split_over_several_dispatches_keep_two_chunks_in_flight_on_two_sets_of_buffers() {
     // Storage bindings of 4 KiB: 3000 one-word items take three dispatches.
     let Some(ctx) = gpu_with(GpuOptions {
         max_storage_binding_bytes: Some(4096),
@@ -657,8 +657,14 @@ fn batches_split_over_several_dispatches_reuse_one_set_of_buffers() {
     let args: Vec<(u32,)> = (0..3000).map(|n| (n % 50,)).collect();
     let cpu: Vec<u32> = args.iter().map(|&(n,)| h::count(n)).collect();
     assert_eq!(ctx.eval(h::kernels::count, &args).unwrap(), cpu);
-    // One set, of the binding limit, served every chunk.
-    assert_eq!(ctx.kept_buffers(), (1, 4096 * 3 + 16));
+    // Chunk k + 1 is submitted before chunk k is read: two sets of the
+    // binding limit's size, used in turn, served the three chunks.
+    assert_eq!(ctx.kept_buffers(), (2, 2 * (4096 * 3 + 16)));
+    // The results of every chunk are in order, whatever the chunk count.
+    let odd: Vec<(u32,)> = (0..2049).map(|n| (n % 13,)).collect();
+    let cpu: Vec<u32> = odd.iter().map(|&(n,)| h::count(n)).collect();
+    assert_eq!(ctx.eval(h::kernels::count, &odd).unwrap(), cpu);
+    assert_eq!(ctx.kept_buffers().0, 2);
 }
 
 #[test]
@@ -699,4 +705,32 @@ fn a_wait_limit_covers_building_a_pipeline_which_goes_on_and_caches_it() {
         other => panic!("expected a shader error, got {other:?}"),
     }
     assert_eq!(ctx.cached_pipelines(), 1);
+}
+
+#[test]
+fn eval_splits_a_batch_into_dispatches_of_at_most_eval_chunk_bytes() {
+    let Some(ctx) = gpu() else { return };
+    use lighting_core::gpu::EVAL_CHUNK_BYTES;
+    let k = lighting_core::light::kernels::attenuation;
+    // Four words in and one out per item: a chunk holds EVAL_CHUNK_BYTES /
+    // 16 items, within lavapipe's and any GPU's limits for one dispatch.
+    let per = (EVAL_CHUNK_BYTES / 16) as usize;
+    assert!(ctx.max_items_per_dispatch(k) > per);
+    let args: Vec<(f32, f32, f32, f32)> = (0..per + per / 2)
+        .map(|n| ((n % 1000) as f32 * 0.1, 1.0, 0.09, 0.032))
+        .collect();
+    let whole = ctx.eval(k, &args).unwrap();
+    // Two dispatches, each with a set of its own (the second submitted
+    // before the first was read): the first of EVAL_CHUNK_BYTES of
+    // arguments, a quarter of that of results and of their read-back copy,
+    // and the count; the second of half as many items.
+    let set = |bytes: u64| bytes + 2 * (bytes / 4) + 16;
+    assert_eq!(
+        ctx.kept_buffers(),
+        (2, set(EVAL_CHUNK_BYTES) + set(EVAL_CHUNK_BYTES / 2))
+    );
+    // The same results, in order, as the two halves evaluated apart.
+    let mut parts = ctx.eval(k, &args[..per]).unwrap();
+    parts.extend(ctx.eval(k, &args[per..]).unwrap());
+    assert!(whole.len() == args.len() && whole == parts);
 }

@@ -5,9 +5,9 @@ use std::sync::{Arc, Mutex};
 
 use wgpu::util::DeviceExt;
 
-use crate::value::{GpuArgs, GpuValue};
+use crate::value::GpuValue;
 
-use super::{GpuError, GpuTiming, Timestamps};
+use super::{GpuError, GpuTiming};
 
 /// Invocations per workgroup in every kernel shader (`@workgroup_size(64)`).
 pub const WORKGROUP_SIZE: u32 = 64;
@@ -28,12 +28,12 @@ pub const WORKGROUP_SIZE: u32 = 64;
 /// # Ok::<(), lighting_core::gpu::GpuError>(())
 /// ```
 pub struct GpuContext {
-    device: wgpu::Device,
-    queue: wgpu::Queue,
+    pub(super) device: wgpu::Device,
+    pub(super) queue: wgpu::Queue,
     info: wgpu::AdapterInfo,
-    limits: wgpu::Limits,
+    pub(super) limits: wgpu::Limits,
     lost: Arc<Mutex<Option<String>>>,
-    layouts: Layouts,
+    pub(super) layouts: Layouts,
     /// Shared with pipeline builds that outlast a wait limit (see
     /// [`GpuContext::set_wait_timeout`]): they cache what they build.
     pipelines: Arc<Mutex<PipelineCache>>,
@@ -42,19 +42,11 @@ pub struct GpuContext {
     /// [`RENDER_PIPELINE_CACHE_CAPACITY`].
     render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
     /// Layouts of kernels with storage bindings, by the bindings they use.
-    slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
+    pub(super) slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
     /// Dispatch buffers kept between calls (see [`super::pool`]).
-    buffers: Mutex<super::pool::BufferPool>,
+    pub(super) buffers: Mutex<super::pool::BufferPool>,
     /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
-    wait_timeout: Option<std::time::Duration>,
-}
-
-/// A kernel's storage bindings (group [`crate::slices::BINDING_GROUP`]):
-/// the pipeline layout that declares them and the bind group of the
-/// buffers that hold them.
-struct StorageGroup {
-    layout: wgpu::PipelineLayout,
-    group: wgpu::BindGroup,
+    pub(super) wait_timeout: Option<std::time::Duration>,
 }
 
 /// How many scene render pipelines a context keeps.
@@ -64,9 +56,9 @@ pub const RENDER_PIPELINE_CACHE_CAPACITY: usize = 16;
 /// rather than derived from the shader: a kernel that reads none of its
 /// arguments (a function without parameters) keeps binding 0.
 #[derive(Debug)]
-struct Layouts {
-    kernel: wgpu::PipelineLayout,
-    kernel_group: wgpu::BindGroupLayout,
+pub(super) struct Layouts {
+    pub(super) kernel: wgpu::PipelineLayout,
+    pub(super) kernel_group: wgpu::BindGroupLayout,
     round_trip: wgpu::PipelineLayout,
     round_trip_group: wgpu::BindGroupLayout,
 }
@@ -136,13 +128,13 @@ struct PipelineCache {
 /// kernels whose own parts are equal (a function of the same name and
 /// signature in two models) call different functions.
 #[derive(Clone)]
-struct ShaderText {
+pub(super) struct ShaderText {
     hash: u64,
     text: Arc<str>,
 }
 
 impl ShaderText {
-    fn new(text: &str) -> ShaderText {
+    pub(super) fn new(text: &str) -> ShaderText {
         use std::hash::{Hash, Hasher};
         let mut h = std::collections::hash_map::DefaultHasher::new();
         text.hash(&mut h);
@@ -218,7 +210,7 @@ impl std::fmt::Debug for GpuContext {
 
 pub use crate::items::KernelRef;
 
-fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+pub(super) fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
@@ -275,13 +267,15 @@ impl GpuContext {
     }
 
     /// The most argument tuples of `kernel` one dispatch takes on this
-    /// context; larger batches are split.
+    /// context's limits: what [`GpuContext::time_kernel`] takes at most.
+    /// [`GpuContext::eval`] splits larger batches, and splits at
+    /// [`EVAL_CHUNK_BYTES`](super::EVAL_CHUNK_BYTES) where that is fewer.
     pub fn max_items_per_dispatch<K: KernelRef>(&self, kernel: K) -> usize {
         let k = kernel.info();
         self.chunk_items(k.words_in, k.words_out)
     }
 
-    fn chunk_items(&self, words_in: usize, words_out: usize) -> usize {
+    pub(super) fn chunk_items(&self, words_in: usize, words_out: usize) -> usize {
         let max_words = self.limits.max_storage_buffer_binding_size / 4;
         let widest = words_in.max(words_out).max(1) as u64;
         let max_groups = self.limits.max_compute_workgroups_per_dimension as u64;
@@ -616,7 +610,7 @@ impl GpuContext {
         }
     }
 
-    fn check_lost(&self) -> Result<(), GpuError> {
+    pub(super) fn check_lost(&self) -> Result<(), GpuError> {
         match lock(&self.lost).clone() {
             Some(m) => Err(GpuError::DeviceLost(m)),
             None => Ok(()),
@@ -628,7 +622,7 @@ impl GpuContext {
     /// the build runs on a thread of its own and the call waits for it at
     /// most that long; a build that outlasts the limit goes on and caches
     /// its pipeline for a later call.
-    fn pipeline(
+    pub(super) fn pipeline(
         &self,
         name: &str,
         shader: &ShaderText,
@@ -713,441 +707,6 @@ impl GpuContext {
     /// [`PIPELINE_CACHE_CAPACITY`]).
     pub fn cached_pipelines(&self) -> usize {
         lock(&self.pipelines).entries.len()
-    }
-
-    /// How many sets of dispatch buffers the context keeps for its next
-    /// calls, and the bytes they hold: at most
-    /// [`BUFFER_POOL_SETS`](super::pool::BUFFER_POOL_SETS) sets and
-    /// [`BUFFER_POOL_BYTES`](super::pool::BUFFER_POOL_BYTES) bytes. A call
-    /// takes the smallest kept set its arguments and results fit (sizes are
-    /// rounded up to powers of two) and gives it back when its results are
-    /// read; a call that fails drops its set.
-    ///
-    /// ```no_run
-    /// use lighting_core::{gpu::GpuContext, light};
-    /// let ctx = GpuContext::new()?;
-    /// ctx.eval(light::kernels::attenuation, &[(2.0, 1.0, 0.09, 0.032); 100])?;
-    /// assert_eq!(ctx.kept_buffers().0, 1);
-    /// ctx.release_buffers();
-    /// assert_eq!(ctx.kept_buffers(), (0, 0));
-    /// # Ok::<(), lighting_core::gpu::GpuError>(())
-    /// ```
-    pub fn kept_buffers(&self) -> (usize, u64) {
-        let pool = lock(&self.buffers);
-        (pool.len(), pool.bytes())
-    }
-
-    /// Drops the dispatch buffers the context keeps between calls (see
-    /// [`GpuContext::kept_buffers`]); the next call makes new ones.
-    pub fn release_buffers(&self) {
-        lock(&self.buffers).clear();
-    }
-
-    /// Evaluates `kernel` once per argument tuple, on the GPU: the arguments
-    /// go to a storage buffer (structs as their GPU twins), the kernel's
-    /// compute shader calls the function once per tuple, the results come
-    /// back in order. Batches larger than one dispatch are split.
-    ///
-    /// ```no_run
-    /// use lighting_core::{gpu::GpuContext, light};
-    /// let ctx = GpuContext::new()?;
-    /// let d: Vec<(f32, f32, f32, f32)> = (0..8).map(|i| (i as f32, 1.0, 0.09, 0.032)).collect();
-    /// let gpu = ctx.eval(light::kernels::attenuation, &d)?;
-    /// assert_eq!(gpu.len(), 8);
-    /// assert_eq!(gpu[0], 1.0);
-    /// # Ok::<(), lighting_core::gpu::GpuError>(())
-    /// ```
-    pub fn eval<K: KernelRef>(&self, kernel: K, args: &[K::Args]) -> Result<Vec<K::Out>, GpuError> {
-        let k = kernel.info();
-        let name = format!("{}::{}", k.module, k.name);
-        // A hand-built descriptor may declare other widths than its types.
-        let (wi, wo) = (<K::Args as GpuArgs>::WORDS, <K::Out as GpuValue>::WORDS);
-        if k.words_in != wi || k.words_out != wo {
-            return Err(GpuError::ShapeMismatch {
-                kernel: name,
-                expected: wi + wo,
-                got: k.words_in + k.words_out,
-            });
-        }
-        let mut words = Vec::with_capacity(args.len() * k.words_in);
-        for a in args {
-            a.write_words(&mut words);
-        }
-        let storage = kernel.storage();
-        let out = self.run_source(
-            &name,
-            &ShaderText::new(&k.shader()),
-            k.entry,
-            &words,
-            args.len(),
-            (k.words_in, k.words_out),
-            &storage,
-        )?;
-        Ok(out
-            .chunks_exact(k.words_out.max(1))
-            .map(K::Out::read_words)
-            .collect())
-    }
-
-    /// Runs a kernel shader over `items` items of `words_in` input words each
-    /// and returns `items * words_out` words. Splits the batch into chunks
-    /// that fit the device's dispatch and binding limits. `entry` names the
-    /// shader's `@compute` entry point; its bindings are those of
-    /// [`crate::Kernel::kernel_wgsl`].
-    #[allow(clippy::too_many_arguments)]
-    pub fn run_words(
-        &self,
-        name: &str,
-        shader: &'static str,
-        entry: &'static str,
-        input: &[u32],
-        items: usize,
-        words_in: usize,
-        words_out: usize,
-    ) -> Result<Vec<u32>, GpuError> {
-        self.run_source(
-            name,
-            &ShaderText::new(shader),
-            entry,
-            input,
-            items,
-            (words_in, words_out),
-            &[],
-        )
-    }
-
-    /// The layout and bind group of a kernel's storage bindings (none for
-    /// a kernel without slices), each slice checked: not empty, not larger
-    /// than a binding.
-    fn storage_group(
-        &self,
-        name: &str,
-        storage: &[(u32, usize, &[u32])],
-    ) -> Result<Option<StorageGroup>, GpuError> {
-        if storage.is_empty() {
-            return Ok(None);
-        }
-        for &(binding, n, words) in storage {
-            if n == 0 || words.is_empty() {
-                return Err(GpuError::EmptySlice {
-                    kernel: name.to_string(),
-                    binding,
-                });
-            }
-            let bytes = words.len() as u64 * 4;
-            if bytes > self.limits.max_storage_buffer_binding_size {
-                return Err(GpuError::SliceTooLarge {
-                    kernel: name.to_string(),
-                    binding,
-                    bytes,
-                    max_bytes: self.limits.max_storage_buffer_binding_size,
-                });
-            }
-        }
-        // The kernel's input and output buffers, then one per slice.
-        self.check_storage_buffers(name, 2 + storage.len())?;
-        let key: Vec<u32> = storage.iter().map(|s| s.0).collect();
-        // Errors of the layouts and the bind group come back typed (an
-        // app's device would otherwise hand them to its uncaptured-error
-        // handler, wgpu's default panics), and a layout that failed is not
-        // cached.
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let (group_layout, layout) = {
-            let cache = lock(&self.slice_layouts);
-            match cache.iter().find(|(k, _, _)| *k == key) {
-                Some((_, g, l)) => (g.clone(), l.clone()),
-                None => {
-                    let entries: Vec<wgpu::BindGroupLayoutEntry> = key
-                        .iter()
-                        .map(|&b| {
-                            crate::buffers::buffer_entry(
-                                b,
-                                wgpu::ShaderStages::COMPUTE,
-                                wgpu::BufferBindingType::Storage { read_only: true },
-                                0,
-                            )
-                        })
-                        .collect();
-                    let g =
-                        self.device
-                            .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                                label: Some("storage bindings of slice parameters"),
-                                entries: &entries,
-                            });
-                    let l = self
-                        .device
-                        .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                            label: Some("kernel with slices"),
-                            bind_group_layouts: &[Some(&self.layouts.kernel_group), Some(&g)],
-                            immediate_size: 0,
-                        });
-                    (g, l)
-                }
-            }
-        };
-        let group = super::slices::bind_group(
-            &self.device,
-            &group_layout,
-            storage.iter().map(|(b, _, w)| (*b, *w)),
-        );
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Shader {
-                kernel: name.to_string(),
-                message: e.to_string(),
-            });
-        }
-        let mut cache = lock(&self.slice_layouts);
-        if !cache.iter().any(|(k, _, _)| *k == key) {
-            cache.push((key, group_layout, layout.clone()));
-        }
-        Ok(Some(StorageGroup { layout, group }))
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn run_source(
-        &self,
-        name: &str,
-        shader: &ShaderText,
-        entry: &'static str,
-        input: &[u32],
-        items: usize,
-        (words_in, words_out): (usize, usize),
-        storage: &[(u32, usize, &[u32])],
-    ) -> Result<Vec<u32>, GpuError> {
-        self.check_lost()?;
-        if items == 0 {
-            return Ok(Vec::new());
-        }
-        if items > u32::MAX as usize {
-            return Err(GpuError::TooManyItems {
-                kernel: name.to_string(),
-                items,
-                max: u32::MAX as usize,
-            });
-        }
-        let max_words = self.limits.max_storage_buffer_binding_size / 4;
-        let widest = words_in.max(words_out).max(1);
-        let chunk = self.chunk_items(words_in, words_out);
-        if chunk == 0 {
-            return Err(GpuError::BatchTooLarge {
-                kernel: name.to_string(),
-                words_per_item: widest,
-                max_words,
-            });
-        }
-        if input.len() != items * words_in {
-            return Err(GpuError::InputMismatch {
-                kernel: name.to_string(),
-                expected: items * words_in,
-                got: input.len(),
-            });
-        }
-        let slices = self.storage_group(name, storage)?;
-        let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
-        let pipeline = self.pipeline(name, shader, entry, layout)?;
-        let slices = slices.as_ref().map(|s| &s.group);
-        if items <= chunk {
-            // One dispatch: its words are the result, no copy.
-            let out = self.dispatch(name, &pipeline, slices, input, items, words_out)?;
-            self.check_lost()?;
-            return Ok(out);
-        }
-        let mut out = Vec::with_capacity(items * words_out);
-        let mut start = 0;
-        while start < items {
-            let n = chunk.min(items - start);
-            let inp = &input[start * words_in..(start + n) * words_in];
-            let got = self.dispatch(name, &pipeline, slices, inp, n, words_out)?;
-            if got.len() != n * words_out {
-                return Err(GpuError::ShapeMismatch {
-                    kernel: name.to_string(),
-                    expected: n * words_out,
-                    got: got.len(),
-                });
-            }
-            out.extend_from_slice(&got);
-            start += n;
-        }
-        self.check_lost()?;
-        Ok(out)
-    }
-
-    /// Times the kernel's benchmark entry over `args` (one invocation per
-    /// tuple, at most one dispatch): `reps` evaluations per invocation on
-    /// distinct inputs, with the call (`call`) or the same loop without it.
-    /// Returns the milliseconds from submission to completion, the least
-    /// of `samples` dispatches after one warm-up (noise only adds time).
-    pub fn time_kernel<K: KernelRef>(
-        &self,
-        kernel: K,
-        args: &[K::Args],
-        reps: u32,
-        call: bool,
-        samples: usize,
-    ) -> Result<f64, GpuError> {
-        self.check_lost()?;
-        let k = kernel.info();
-        let name = format!("benchmark of {}::{}", k.module, k.name);
-        let n = args.len();
-        if n == 0 {
-            return Err(GpuError::NoItems { kernel: name });
-        }
-        let max = self.chunk_items(k.words_in, k.words_out);
-        if n > max {
-            return Err(GpuError::TooManyItems {
-                kernel: name,
-                items: n,
-                max,
-            });
-        }
-        let entry = if call {
-            k.bench_entry
-        } else {
-            k.bench_empty_entry
-        };
-        let storage = kernel.storage();
-        let slices = self.storage_group(&name, &storage)?;
-        let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
-        let pipeline = self.pipeline(&name, &ShaderText::new(&k.shader()), entry, layout)?;
-        let mut words = Vec::with_capacity(n * k.words_in);
-        for a in args {
-            a.write_words(&mut words);
-        }
-        if words.is_empty() {
-            words.push(0);
-        }
-        let device = &self.device;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let src = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("benchmark input"),
-            contents: bytemuck::cast_slice(&words),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
-        let count = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("benchmark count"),
-            contents: bytemuck::cast_slice(&[n as u32, reps, call as u32, 0]),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let dst = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("benchmark output"),
-            size: ((n * k.words_out).max(1) * 4) as u64,
-            usage: wgpu::BufferUsages::STORAGE,
-            mapped_at_creation: false,
-        });
-        let bind = buffers_bind_group(
-            device,
-            &self.layouts.kernel_group,
-            "benchmark bindings",
-            &[&src, &dst, &count],
-        );
-        let stamps = Timestamps::of(self);
-        let mut times = Vec::with_capacity(samples);
-        for s in 0..=samples.max(1) {
-            let mut encoder = device.create_command_encoder(&Default::default());
-            {
-                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some("benchmark"),
-                    timestamp_writes: stamps.as_ref().map(|t| t.writes()),
-                });
-                pass.set_pipeline(&pipeline);
-                pass.set_bind_group(0, &bind, &[]);
-                if let Some(s) = &slices {
-                    pass.set_bind_group(crate::slices::BINDING_GROUP, &s.group, &[]);
-                }
-                pass.dispatch_workgroups((n as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
-            }
-            let ms = super::timing::submit_timed(
-                device,
-                &self.queue,
-                encoder,
-                stamps.as_ref(),
-                self.wait_timeout,
-            )?;
-            if s > 0 {
-                times.push(ms);
-            }
-        }
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Shader {
-                kernel: name,
-                message: e.to_string(),
-            });
-        }
-        self.check_lost()?;
-        Ok(times.into_iter().fold(f64::INFINITY, f64::min))
-    }
-
-    fn dispatch(
-        &self,
-        name: &str,
-        pipeline: &wgpu::ComputePipeline,
-        slices: Option<&wgpu::BindGroup>,
-        input: &[u32],
-        items: usize,
-        words_out: usize,
-    ) -> Result<Vec<u32>, GpuError> {
-        let device = &self.device;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let oom = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        // Bindings may not be empty: pad to one word.
-        let inp = if input.is_empty() { &[0u32][..] } else { input };
-        let in_bytes = (inp.len() * 4) as u64;
-        let out_bytes = ((items * words_out).max(1) * 4) as u64;
-        // Buffers from the pool where a kept set fits (see `pool`).
-        let taken = lock(&self.buffers).take(in_bytes, out_bytes);
-        let set = taken.unwrap_or_else(|| {
-            let max = self
-                .limits
-                .max_storage_buffer_binding_size
-                .min(self.limits.max_buffer_size);
-            super::pool::DispatchBuffers::new(
-                device,
-                &self.layouts.kernel_group,
-                in_bytes,
-                out_bytes,
-                max,
-            )
-        });
-        self.queue
-            .write_buffer(&set.input, 0, bytemuck::cast_slice(inp));
-        self.queue.write_buffer(
-            &set.count,
-            0,
-            bytemuck::cast_slice(&[items as u32, 0, 0, 0]),
-        );
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("kernel"),
-        });
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("kernel"),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, &set.bind, &[]);
-            if let Some(g) = slices {
-                pass.set_bind_group(crate::slices::BINDING_GROUP, g, &[]);
-            }
-            pass.dispatch_workgroups((items as u32).div_ceil(WORKGROUP_SIZE), 1, 1);
-        }
-        if let Some(e) = pollster::block_on(oom.pop()) {
-            return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
-        }
-        // A set whose dispatch failed or timed out is dropped here, not
-        // kept: the GPU may still use it.
-        let mut words =
-            self.read_back(name, encoder, &set.output, &set.readback, out_bytes, scope)?;
-        lock(&self.buffers).give(set);
-        let n = items * words_out;
-        if words.len() < n {
-            return Err(GpuError::ShapeMismatch {
-                kernel: name.to_string(),
-                expected: n,
-                got: words.len(),
-            });
-        }
-        words.truncate(n);
-        Ok(words)
     }
 }
 
