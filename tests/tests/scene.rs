@@ -480,3 +480,32 @@ fn a_models_names_never_meet_the_scene_shaders_own() {
         "{err}"
     );
 }
+
+#[test]
+fn a_wait_limit_covers_building_a_scene_render_pipeline() {
+    let Some(mut ctx) = gpu() else { return };
+    let s = presets::by_name(presets::NAMES[0], W, H).unwrap();
+    let g = GBuffer::of(&s, W, H).expect("a G-buffer of this size");
+    let shading = Shading::of_scene(&s).unwrap();
+    // The render pipeline is not built yet: a microsecond is far less than
+    // its build (a shader module parsed and validated, a pipeline created).
+    let limit = std::time::Duration::from_micros(1);
+    ctx.set_wait_timeout(Some(limit));
+    match scene::render_gpu(&ctx, &shading, &g) {
+        Err(RenderError::Gpu(lighting_core::gpu::GpuError::Timeout { waited })) => {
+            assert_eq!(waited, limit)
+        }
+        other => panic!("expected a timeout, got {other:?}"),
+    }
+    // Without the limit the frame renders as it does on any context.
+    ctx.set_wait_timeout(None);
+    let gpu = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    let fresh = gpu_ctx_render(&shading, &g);
+    assert_eq!(gpu.linear, fresh.linear);
+}
+
+/// `shading` rendered on a context of its own, without a limit.
+fn gpu_ctx_render(shading: &Shading<'_>, g: &GBuffer) -> scene::Image {
+    let ctx = gpu().expect("a GPU: the caller had one");
+    scene::render_gpu(&ctx, shading, g).unwrap()
+}

@@ -40,7 +40,7 @@ pub struct GpuContext {
     /// Render pipelines of scene shaders, by shader text (see
     /// [`crate::scene`]), least recently used first, at most
     /// [`RENDER_PIPELINE_CACHE_CAPACITY`].
-    render_pipelines: Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>,
+    render_pipelines: RenderPipelines,
     /// Layouts of kernels with storage bindings, by the bindings they use.
     pub(super) slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
     /// Dispatch buffers kept between calls (see [`super::pool`]).
@@ -48,6 +48,10 @@ pub struct GpuContext {
     /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
     pub(super) wait_timeout: Option<std::time::Duration>,
 }
+
+/// Render pipelines and their bind group layouts by shader text, least
+/// recently used first; shared with builds that outlast a wait limit.
+type RenderPipelines = Arc<Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>>;
 
 /// How many scene render pipelines a context keeps.
 pub const RENDER_PIPELINE_CACHE_CAPACITY: usize = 16;
@@ -488,7 +492,7 @@ impl GpuContext {
             lost,
             layouts,
             pipelines: Arc::new(Mutex::new(PipelineCache::default())),
-            render_pipelines: Mutex::new(Vec::new()),
+            render_pipelines: Arc::new(Mutex::new(Vec::new())),
             slice_layouts: Mutex::new(Vec::new()),
             buffers: Mutex::new(super::pool::BufferPool::default()),
             wait_timeout: None,
@@ -515,8 +519,7 @@ impl GpuContext {
     /// of its own (a driver may compile for seconds there; lavapipe compiles
     /// at the first dispatch instead, which the wait covers). A build that
     /// outlasts the limit goes on and caches its pipeline for a later call.
-    /// Render pipelines of scenes are built on the calling thread, without a
-    /// limit.
+    /// Scene render pipelines are built the same way.
     ///
     /// After a timeout the work may still be running; later calls on this
     /// context wait behind it.
@@ -657,12 +660,18 @@ impl GpuContext {
     }
 
     /// The render pipeline (and its bind group layout) built for `wgsl`:
-    /// from the cache when the same text was built before, else `make`'s.
+    /// from the cache when the same text was built before, else `make`'s,
+    /// cached. Under a wait limit (see [`GpuContext::set_wait_timeout`])
+    /// `make` runs on a thread of its own, as compute pipeline builds do,
+    /// and a build that outlasts the limit goes on and caches its pipeline.
     pub(crate) fn render_pipeline<E>(
         &self,
         wgsl: &str,
-        make: impl FnOnce() -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), E>,
-    ) -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout, bool), E> {
+        make: impl FnOnce() -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), E> + Send + 'static,
+    ) -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout, bool), E>
+    where
+        E: From<GpuError> + Send + 'static,
+    {
         {
             let mut cache = lock(&self.render_pipelines);
             if let Some(i) = cache.iter().position(|(k, _, _)| k == wgsl) {
@@ -672,14 +681,45 @@ impl GpuContext {
                 return Ok(out);
             }
         }
-        let (p, l) = make()?;
-        let mut cache = lock(&self.render_pipelines);
-        // Another thread may have built the same one meanwhile: replace it.
-        cache.retain(|(k, _, _)| k != wgsl);
-        if cache.len() >= RENDER_PIPELINE_CACHE_CAPACITY {
-            cache.remove(0);
-        }
-        cache.push((wgsl.to_string(), p.clone(), l.clone()));
+        let cache = Arc::clone(&self.render_pipelines);
+        let key = wgsl.to_string();
+        let build = move || -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), E> {
+            let (p, l) = make()?;
+            let mut cache = lock(&cache);
+            // Another thread may have built the same one meanwhile: replace it.
+            cache.retain(|(k, _, _)| *k != key);
+            if cache.len() >= RENDER_PIPELINE_CACHE_CAPACITY {
+                cache.remove(0);
+            }
+            cache.push((key, p.clone(), l.clone()));
+            Ok((p, l))
+        };
+        let (p, l) = match self.wait_timeout {
+            None => build()?,
+            Some(limit) => {
+                let (tx, rx) = std::sync::mpsc::channel();
+                std::thread::Builder::new()
+                    .name("lighting-core render pipeline build".to_string())
+                    .spawn(move || {
+                        let _ = tx.send(build());
+                    })
+                    .map_err(|e| {
+                        GpuError::Readback(format!("no thread for a pipeline build: {e}"))
+                    })?;
+                match rx.recv_timeout(limit) {
+                    Ok(built) => built?,
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                        return Err(GpuError::Timeout { waited: limit }.into())
+                    }
+                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                        return Err(GpuError::Readback(
+                            "the pipeline build ended without a result".to_string(),
+                        )
+                        .into())
+                    }
+                }
+            }
+        };
         Ok((p, l, false))
     }
 

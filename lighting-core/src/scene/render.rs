@@ -389,10 +389,23 @@ impl<'c> GpuFrame<'c> {
         }
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         use wgpu::util::DeviceExt;
-        let (pipeline, group_layout, cached_pipeline) = ctx
-            .render_pipeline(&shading.wgsl, || {
-                Ok::<_, RenderError>(build_pipeline(device, &shading.wgsl, &shading.storage))
-            })?;
+        // The build catches its own errors (it may run on a thread of its
+        // own, under a wait limit): one that raised any is not cached.
+        let build = {
+            let device = device.clone();
+            let wgsl = shading.wgsl.to_string();
+            let slots: Vec<u32> = shading.storage.iter().map(|(b, _)| *b).collect();
+            move || {
+                let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+                let built = build_pipeline(&device, &wgsl, &slots);
+                match pollster::block_on(scope.pop()) {
+                    Some(e) => Err(RenderError::Shader(e.to_string())),
+                    None => Ok(built),
+                }
+            }
+        };
+        let (pipeline, group_layout, cached_pipeline) =
+            ctx.render_pipeline(&shading.wgsl, build)?;
         let buffer = |label, contents: &[u8], usage| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some(label),
@@ -561,7 +574,7 @@ impl<'c> GpuFrame<'c> {
 fn build_pipeline(
     device: &wgpu::Device,
     wgsl: &str,
-    storage: &[(u32, Vec<u32>)],
+    storage: &[u32],
 ) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("scene"),
@@ -581,8 +594,7 @@ fn build_pipeline(
             entry(3, ro),
         ],
     });
-    let slices: Vec<wgpu::BindGroupLayoutEntry> =
-        storage.iter().map(|(b, _)| entry(*b, ro)).collect();
+    let slices: Vec<wgpu::BindGroupLayoutEntry> = storage.iter().map(|&b| entry(b, ro)).collect();
     let slice_layout = (!slices.is_empty()).then(|| {
         device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("slice bindings"),
