@@ -3,9 +3,6 @@
 
 use super::{GpuContext, GpuError};
 
-/// Submits `encoder` (resolving `stamps` into it first) and waits for it:
-/// the pass's milliseconds by its timestamps where there are any, else the
-/// submission's wall time.
 /// Waits for submission `index` to finish, at most `timeout` (`None`: as
 /// long as it takes; see [`GpuContext::set_wait_timeout`]).
 pub(crate) fn wait(
@@ -25,6 +22,9 @@ pub(crate) fn wait(
     }
 }
 
+/// Submits `encoder` (resolving `stamps` into it first) and waits for it:
+/// the pass's milliseconds by its timestamps where there are any, else the
+/// submission's wall time.
 pub(crate) fn submit_timed(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -37,10 +37,10 @@ pub(crate) fn submit_timed(
     }
     let start = std::time::Instant::now();
     let index = queue.submit([encoder.finish()]);
-    wait(device, index, timeout)?;
+    wait(device, index.clone(), timeout)?;
     let wall = start.elapsed().as_secs_f64() * 1e3;
     match stamps {
-        Some(t) => t.ms(device, wall),
+        Some(t) => t.ms(device, index, wall, timeout),
         None => Ok(wall),
     }
 }
@@ -155,22 +155,32 @@ impl Timestamps {
     /// The pass's milliseconds, after the submission that resolved the
     /// stamps completed; `wall`, the submission's wall time, if the counter
     /// was reset between the two stamps (it only adds time).
-    pub(crate) fn ms(&self, device: &wgpu::Device, wall: f64) -> Result<f64, GpuError> {
-        let (a, b) = self.read(device)?;
+    pub(crate) fn ms(
+        &self,
+        device: &wgpu::Device,
+        index: wgpu::SubmissionIndex,
+        wall: f64,
+        timeout: Option<std::time::Duration>,
+    ) -> Result<f64, GpuError> {
+        let (a, b) = self.read(device, index, timeout)?;
         Ok(timestamp_ms(a, b, self.period_ns).unwrap_or(wall))
     }
 
-    /// The two raw timestamps, after the submission that resolved them completed.
-    fn read(&self, device: &wgpu::Device) -> Result<(u64, u64), GpuError> {
+    /// The two raw timestamps, after submission `index`, which resolved
+    /// them, completed (the mapping's wait under the same limit).
+    fn read(
+        &self,
+        device: &wgpu::Device,
+        index: wgpu::SubmissionIndex,
+        timeout: Option<std::time::Duration>,
+    ) -> Result<(u64, u64), GpuError> {
         let (tx, rx) = std::sync::mpsc::channel();
         self.readback
             .slice(..)
             .map_async(wgpu::MapMode::Read, move |r| {
                 let _ = tx.send(r);
             });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        wait(device, index, timeout)?;
         rx.recv()
             .map_err(|e| GpuError::Readback(e.to_string()))?
             .map_err(|e| GpuError::Readback(e.to_string()))?;
