@@ -10,7 +10,9 @@
 //!
 //! Each shader copies `N` floats from a storage buffer into the array in a
 //! loop and sums them back in another loop, with a run-time index: the same
-//! work in each row, only the array's address space (or shape) differs.
+//! work per invocation in each row, only the array's address space (or
+//! shape) differs (the workgroup row runs one invocation per workgroup, so
+//! that each has the array to itself; the others 64).
 //! `MAX` leaves out the lengths above it (default 256; 1024 takes about a
 //! minute a row on lavapipe). These shaders are probes of the driver, not
 //! light math: they have no Rust source.

@@ -561,7 +561,8 @@ fn array_arguments_are_read_whole_where_the_layout_is_the_words() {
 fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
     let Some(mut ctx) = gpu() else { return };
     assert_eq!(ctx.wait_timeout(), None);
-    // The pipeline is built first: building is not covered by the limit.
+    // The pipeline is built first, without a limit: this test is of the
+    // wait for the dispatch (the next one is of the build's).
     let golden = ctx.eval(h::kernels::spin, &[(1,)]).unwrap()[0];
     assert!((golden - h::spin(1)).abs() < 1e-5, "{golden}");
     // 16384 invocations of 2e7 dependent square roots (20000 rounds of
@@ -677,6 +678,12 @@ fn a_wait_limit_covers_building_a_pipeline_which_goes_on_and_caches_it() {
     assert_eq!(ctx.cached_pipelines(), 0);
     let r = ctx.eval(h::kernels::count, &[(3,)]);
     assert_eq!(r, Err(GpuError::Timeout { waited: limit }));
+    // The call returned while the build was still under way (a build on
+    // the calling thread would have cached its pipeline before the
+    // dispatch that timed out).
+    assert_eq!(ctx.cached_pipelines(), 0);
+    // (Calls retried meanwhile wait for that build and start none:
+    // `gpu::build`'s tests.)
     // The build goes on on its own thread and caches its pipeline.
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
     while ctx.cached_pipelines() == 0 && std::time::Instant::now() < deadline {
@@ -733,4 +740,52 @@ fn eval_splits_a_batch_into_dispatches_of_at_most_eval_chunk_bytes() {
     let mut parts = ctx.eval(k, &args[..per]).unwrap();
     parts.extend(ctx.eval(k, &args[per..]).unwrap());
     assert!(whole.len() == args.len() && whole == parts);
+}
+
+#[test]
+fn a_kept_output_buffer_reads_as_zero_where_a_shader_writes_nothing() {
+    let Some(ctx) = gpu() else { return };
+    // One shader, two entries: one writes every result word, the other only
+    // the even ones.
+    let shader = "@group(0) @binding(0) var<storage, read> kin: array<u32>;\n\
+        @group(0) @binding(1) var<storage, read_write> kout: array<u32>;\n\
+        @group(0) @binding(2) var<uniform> kcount: vec4<u32>;\n\
+        @compute @workgroup_size(64) fn every(@builtin(global_invocation_id) id: vec3<u32>) {\n\
+            if id.x < kcount.x { kout[id.x] = 7u; }\n}\n\
+        @compute @workgroup_size(64) fn even(@builtin(global_invocation_id) id: vec3<u32>) {\n\
+            if id.x < kcount.x && id.x % 2u == 0u { kout[id.x] = 1u + kin[id.x]; }\n}\n";
+    let input = vec![0u32; 100];
+    let all = ctx
+        .run_words("every", shader, "every", &input, 100, 1, 1)
+        .unwrap();
+    assert_eq!(all, vec![7; 100]);
+    let even = ctx
+        .run_words("even", shader, "even", &input, 100, 1, 1)
+        .unwrap();
+    // The second call took the first's buffers, and its unwritten words are
+    // zero, as in a new buffer, not the first call's sevens.
+    assert_eq!(ctx.kept_buffers().0, 1);
+    let want: Vec<u32> = (0..100).map(|i| if i % 2 == 0 { 1 } else { 0 }).collect();
+    assert_eq!(even, want);
+}
+
+#[test]
+fn run_words_checks_its_batch_before_its_input() {
+    let Some(ctx) = gpu() else { return };
+    let k = &lighting_core::light::kernels::attenuation;
+    let shader: &'static str = Box::leak(k.shader().into_boxed_str());
+    // An empty batch is no work, whatever its input.
+    assert_eq!(
+        ctx.run_words("a", shader, k.entry, &[1, 2], 0, 4, 1),
+        Ok(vec![])
+    );
+    // A batch whose size overflows is a typed error, not a panic.
+    match ctx.run_words("a", shader, k.entry, &[], usize::MAX, 4, 1) {
+        Err(GpuError::TooManyItems { items, .. }) => assert_eq!(items, usize::MAX),
+        other => panic!("expected TooManyItems, got {other:?}"),
+    }
+    match ctx.run_words("a", shader, k.entry, &[], 2, usize::MAX / 2, 1) {
+        Err(GpuError::BatchTooLarge { .. }) => {}
+        other => panic!("expected BatchTooLarge, got {other:?}"),
+    }
 }

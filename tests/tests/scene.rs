@@ -497,6 +497,14 @@ fn a_wait_limit_covers_building_a_scene_render_pipeline() {
         }
         other => panic!("expected a timeout, got {other:?}"),
     }
+    // The call returned while the build was still under way; the build
+    // goes on and caches its pipeline.
+    assert_eq!(ctx.cached_render_pipelines(), 0);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+    while ctx.cached_render_pipelines() == 0 && std::time::Instant::now() < deadline {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert_eq!(ctx.cached_render_pipelines(), 1);
     // Without the limit the frame renders as it does on any context.
     ctx.set_wait_timeout(None);
     let gpu = scene::render_gpu(&ctx, &shading, &g).unwrap();

@@ -7,6 +7,7 @@ use wgpu::util::DeviceExt;
 
 use crate::value::GpuValue;
 
+use super::build::{InFlight, Waited};
 use super::{GpuError, GpuTiming};
 
 /// Invocations per workgroup in every kernel shader (`@workgroup_size(64)`).
@@ -43,6 +44,11 @@ pub struct GpuContext {
     render_pipelines: RenderPipelines,
     /// Layouts of kernels with storage bindings, by the bindings they use.
     pub(super) slice_layouts: Mutex<Vec<(Vec<u32>, wgpu::BindGroupLayout, wgpu::PipelineLayout)>>,
+    /// Compute pipeline builds under way on threads of their own (under a
+    /// wait limit), by shader and entry point.
+    building: Arc<InFlight<(ShaderText, &'static str), ComputeBuild>>,
+    /// Scene render pipeline builds under way, by shader text.
+    render_building: Arc<InFlight<String, RenderBuild>>,
     /// Dispatch buffers kept between calls (see [`super::pool`]).
     pub(super) buffers: Mutex<super::pool::BufferPool>,
     /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
@@ -51,7 +57,28 @@ pub struct GpuContext {
 
 /// Render pipelines and their bind group layouts by shader text, least
 /// recently used first; shared with builds that outlast a wait limit.
+/// What a compute pipeline build gives.
+type ComputeBuild = Result<wgpu::ComputePipeline, GpuError>;
+
+/// What a scene render pipeline build gives: the pipeline and its bind
+/// group layout, or the shader's error message.
+type RenderBuild = Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), String>;
+
 type RenderPipelines = Arc<Mutex<Vec<(String, wgpu::RenderPipeline, wgpu::BindGroupLayout)>>>;
+
+/// Why a scene render pipeline was not built: the context's error (a
+/// timeout), or the shader's, as its message.
+#[derive(Debug)]
+pub(crate) enum BuildError {
+    Gpu(GpuError),
+    Shader(String),
+}
+
+impl From<GpuError> for BuildError {
+    fn from(e: GpuError) -> BuildError {
+        BuildError::Gpu(e)
+    }
+}
 
 /// How many scene render pipelines a context keeps.
 pub const RENDER_PIPELINE_CACHE_CAPACITY: usize = 16;
@@ -160,24 +187,24 @@ impl PartialEq for ShaderText {
 pub const MODULE_CACHE_CAPACITY: usize = 16;
 
 impl PipelineCache {
-    fn module(
-        &mut self,
-        shader: &ShaderText,
-        make: impl FnOnce() -> wgpu::ShaderModule,
-    ) -> wgpu::ShaderModule {
-        let found = self.modules.iter().position(|(s, _)| s == shader);
-        let entry = match found {
-            Some(i) => self.modules.remove(i),
-            None => {
-                if self.modules.len() >= MODULE_CACHE_CAPACITY {
-                    self.modules.remove(0);
-                }
-                (shader.clone(), make())
-            }
-        };
+    /// The module of `shader` when one is kept (now the most recently
+    /// used).
+    fn module(&mut self, shader: &ShaderText) -> Option<wgpu::ShaderModule> {
+        let i = self.modules.iter().position(|(s, _)| s == shader)?;
+        let entry = self.modules.remove(i);
         let m = entry.1.clone();
         self.modules.push(entry);
-        m
+        Some(m)
+    }
+
+    /// Keeps `m` as the module of `shader`, the least recently used one
+    /// dropped beyond [`MODULE_CACHE_CAPACITY`].
+    fn keep_module(&mut self, shader: &ShaderText, m: wgpu::ShaderModule) {
+        self.modules.retain(|(s, _)| s != shader);
+        if self.modules.len() >= MODULE_CACHE_CAPACITY {
+            self.modules.remove(0);
+        }
+        self.modules.push((shader.clone(), m));
     }
 
     fn get(&mut self, shader: &ShaderText, entry: &str) -> Option<wgpu::ComputePipeline> {
@@ -494,6 +521,8 @@ impl GpuContext {
             pipelines: Arc::new(Mutex::new(PipelineCache::default())),
             render_pipelines: Arc::new(Mutex::new(Vec::new())),
             slice_layouts: Mutex::new(Vec::new()),
+            building: Arc::default(),
+            render_building: Arc::default(),
             buffers: Mutex::new(super::pool::BufferPool::default()),
             wait_timeout: None,
         }
@@ -639,21 +668,18 @@ impl GpuContext {
             return build_pipeline(&self.device, &self.pipelines, name, shader, entry, layout);
         };
         let (device, cache) = (self.device.clone(), Arc::clone(&self.pipelines));
-        let (name, shader, layout) = (name.to_string(), shader.clone(), layout.clone());
-        let (tx, rx) = std::sync::mpsc::channel();
-        std::thread::Builder::new()
-            .name("lighting-core pipeline build".to_string())
-            .spawn(move || {
-                let built = build_pipeline(&device, &cache, &name, &shader, entry, &layout);
-                let _ = tx.send(built);
+        let (name, key, layout) = (name.to_string(), shader.clone(), layout.clone());
+        let shader = shader.clone();
+        let waited = self
+            .building
+            .run((key, entry), limit, move || {
+                build_pipeline(&device, &cache, &name, &shader, entry, &layout)
             })
             .map_err(|e| GpuError::Readback(format!("no thread for a pipeline build: {e}")))?;
-        match rx.recv_timeout(limit) {
-            Ok(built) => built,
-            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
-                Err(GpuError::Timeout { waited: limit })
-            }
-            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(GpuError::Readback(
+        match waited {
+            Waited::Done(built) => built,
+            Waited::TimedOut => Err(GpuError::Timeout { waited: limit }),
+            Waited::Lost => Err(GpuError::Readback(
                 "the pipeline build ended without a result".to_string(),
             )),
         }
@@ -661,17 +687,18 @@ impl GpuContext {
 
     /// The render pipeline (and its bind group layout) built for `wgsl`:
     /// from the cache when the same text was built before, else `make`'s,
-    /// cached. Under a wait limit (see [`GpuContext::set_wait_timeout`])
-    /// `make` runs on a thread of its own, as compute pipeline builds do,
-    /// and a build that outlasts the limit goes on and caches its pipeline.
-    pub(crate) fn render_pipeline<E>(
+    /// cached (`make` gives a shader error as its message, and a pipeline
+    /// whose build raised one is not cached). Under a wait limit (see
+    /// [`GpuContext::set_wait_timeout`]) `make` runs on a thread of its own,
+    /// as compute pipeline builds do, and a build that outlasts the limit
+    /// goes on and caches its pipeline.
+    pub(crate) fn render_pipeline(
         &self,
         wgsl: &str,
-        make: impl FnOnce() -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), E> + Send + 'static,
-    ) -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout, bool), E>
-    where
-        E: From<GpuError> + Send + 'static,
-    {
+        make: impl FnOnce() -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), String>
+            + Send
+            + 'static,
+    ) -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout, bool), BuildError> {
         {
             let mut cache = lock(&self.render_pipelines);
             if let Some(i) = cache.iter().position(|(k, _, _)| k == wgsl) {
@@ -683,7 +710,7 @@ impl GpuContext {
         }
         let cache = Arc::clone(&self.render_pipelines);
         let key = wgsl.to_string();
-        let build = move || -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), E> {
+        let build = move || -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), String> {
             let (p, l) = make()?;
             let mut cache = lock(&cache);
             // Another thread may have built the same one meanwhile: replace it.
@@ -694,24 +721,19 @@ impl GpuContext {
             cache.push((key, p.clone(), l.clone()));
             Ok((p, l))
         };
-        let (p, l) = match self.wait_timeout {
-            None => build()?,
+        let built = match self.wait_timeout {
+            None => build(),
             Some(limit) => {
-                let (tx, rx) = std::sync::mpsc::channel();
-                std::thread::Builder::new()
-                    .name("lighting-core render pipeline build".to_string())
-                    .spawn(move || {
-                        let _ = tx.send(build());
-                    })
+                let waited = self
+                    .render_building
+                    .run(wgsl.to_string(), limit, build)
                     .map_err(|e| {
                         GpuError::Readback(format!("no thread for a pipeline build: {e}"))
                     })?;
-                match rx.recv_timeout(limit) {
-                    Ok(built) => built?,
-                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
-                        return Err(GpuError::Timeout { waited: limit }.into())
-                    }
-                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                match waited {
+                    Waited::Done(built) => built,
+                    Waited::TimedOut => return Err(GpuError::Timeout { waited: limit }.into()),
+                    Waited::Lost => {
                         return Err(GpuError::Readback(
                             "the pipeline build ended without a result".to_string(),
                         )
@@ -720,7 +742,14 @@ impl GpuContext {
                 }
             }
         };
+        let (p, l) = built.map_err(BuildError::Shader)?;
         Ok((p, l, false))
+    }
+
+    /// How many scene render pipelines the cache holds now (at most
+    /// [`RENDER_PIPELINE_CACHE_CAPACITY`]).
+    pub fn cached_render_pipelines(&self) -> usize {
+        lock(&self.render_pipelines).len()
     }
 
     /// [`GpuError::TooManyBindings`] unless one shader stage of this device
@@ -889,12 +918,20 @@ fn build_pipeline(
 ) -> Result<wgpu::ComputePipeline, GpuError> {
     // Error scopes are the thread's own: this one catches this build's.
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let module = lock(cache).module(shader, || {
-        device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(name),
-            source: wgpu::ShaderSource::Wgsl((*shader.text).into()),
-        })
-    });
+    // The module is parsed and validated outside the cache's lock: other
+    // calls' lookups do not wait for it.
+    let kept = lock(cache).module(shader);
+    let module = match kept {
+        Some(m) => m,
+        None => {
+            let m = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(name),
+                source: wgpu::ShaderSource::Wgsl((*shader.text).into()),
+            });
+            lock(cache).keep_module(shader, m.clone());
+            m
+        }
+    };
     let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some(name),
         layout: Some(layout),

@@ -33,8 +33,8 @@ pub enum GpuError {
     DeviceLost(String),
     /// Submitting, waiting or reading back failed.
     Readback(String),
-    /// The GPU did not finish a call's work, or the device a compute
-    /// pipeline's build, within the context's wait limit
+    /// The GPU did not finish a call's work, or the device a pipeline's
+    /// build (a kernel's or a scene's), within the context's wait limit
     /// ([`GpuContext::set_wait_timeout`](super::GpuContext::set_wait_timeout));
     /// the work may still be running.
     Timeout { waited: std::time::Duration },

@@ -136,10 +136,22 @@ impl GpuContext {
         words_in: usize,
         words_out: usize,
     ) -> Result<Vec<u32>, GpuError> {
-        if input.len() != items * words_in {
+        // The batch's own checks first, as `eval` makes them (an empty
+        // batch is no work, whatever its input).
+        if self.chunk_of(name, items, words_in, words_out)?.is_none() {
+            return Ok(Vec::new());
+        }
+        let expected = items
+            .checked_mul(words_in)
+            .ok_or_else(|| GpuError::TooManyItems {
+                kernel: name.to_string(),
+                items,
+                max: usize::MAX / words_in.max(1),
+            })?;
+        if input.len() != expected {
             return Err(GpuError::InputMismatch {
                 kernel: name.to_string(),
-                expected: items * words_in,
+                expected,
                 got: input.len(),
             });
         }
@@ -244,20 +256,19 @@ impl GpuContext {
         Ok(Some(StorageGroup { layout, group }))
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn run_source(
+    /// How many items one dispatch of a batch of `items` takes, checked
+    /// against the device (lost, too many items, an item wider than a
+    /// binding); `None` for an empty batch.
+    fn chunk_of(
         &self,
         name: &str,
-        shader: &ShaderText,
-        entry: &'static str,
-        pack: &dyn Fn(std::ops::Range<usize>, &mut Vec<u32>),
         items: usize,
-        (words_in, words_out): (usize, usize),
-        storage: &[(u32, usize, &[u32])],
-    ) -> Result<Vec<u32>, GpuError> {
+        words_in: usize,
+        words_out: usize,
+    ) -> Result<Option<usize>, GpuError> {
         self.check_lost()?;
         if items == 0 {
-            return Ok(Vec::new());
+            return Ok(None);
         }
         if items > u32::MAX as usize {
             return Err(GpuError::TooManyItems {
@@ -276,8 +287,27 @@ impl GpuContext {
                 max_words,
             });
         }
-        // At most EVAL_CHUNK_BYTES of arguments or results per dispatch.
-        let chunk = chunk.min((EVAL_CHUNK_BYTES as usize / (4 * widest)).max(1));
+        // At most EVAL_CHUNK_BYTES of arguments or results per dispatch
+        // (`widest` is within a binding here, so the product fits).
+        Ok(Some(
+            chunk.min((EVAL_CHUNK_BYTES as usize / (4 * widest)).max(1)),
+        ))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn run_source(
+        &self,
+        name: &str,
+        shader: &ShaderText,
+        entry: &'static str,
+        pack: &dyn Fn(std::ops::Range<usize>, &mut Vec<u32>),
+        items: usize,
+        (words_in, words_out): (usize, usize),
+        storage: &[(u32, usize, &[u32])],
+    ) -> Result<Vec<u32>, GpuError> {
+        let Some(chunk) = self.chunk_of(name, items, words_in, words_out)? else {
+            return Ok(Vec::new());
+        };
         let slices = self.storage_group(name, storage)?;
         let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
         let pipeline = self.pipeline(name, shader, entry, layout)?;
@@ -450,6 +480,7 @@ impl GpuContext {
         let out_bytes = ((items * words_out).max(1) * 4) as u64;
         // Buffers from the pool where a kept set fits (see `pool`).
         let taken = lock(&self.buffers).take(in_bytes, out_bytes);
+        let reused = taken.is_some();
         let set = taken.unwrap_or_else(|| {
             let max = self
                 .limits
@@ -467,6 +498,13 @@ impl GpuContext {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("kernel"),
         });
+        // A kept output buffer holds the last call's words: zero the part
+        // this call reads back, as a new buffer is, so that a word the
+        // shader does not write (a struct's padding, a hand-written shader
+        // of `run_words`) reads as zero, not as another call's result.
+        if reused {
+            encoder.clear_buffer(&set.output, 0, Some(out_bytes));
+        }
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("kernel"),

@@ -11,6 +11,7 @@
 #[cfg(feature = "backends")]
 pub mod backends;
 pub mod buffers;
+mod build;
 mod context;
 mod error;
 mod eval;

@@ -9,11 +9,16 @@
 //! [`BUFFER_POOL_BYTES`] bytes are kept, the least recently used dropped
 //! first; a set larger than the byte bound alone is never kept. Sizes are
 //! rounded up to a power of two (at least 256 bytes), so calls of similar
-//! sizes share a set. [`GpuContext::release_buffers`](super::GpuContext::release_buffers)
+//! sizes share a set. A kept set's results are zeroed before its next
+//! dispatch (the part that call reads back), as a new buffer's are, so a
+//! word a shader leaves unwritten never carries another call's result.
+//! [`GpuContext::release_buffers`](super::GpuContext::release_buffers)
 //! drops them all.
 
-/// How many sets of dispatch buffers a context keeps: as many calls on
-/// different threads reuse buffers at once.
+/// How many sets of dispatch buffers a context keeps: a call over one
+/// dispatch uses one set, a call split into several dispatches two (one
+/// chunk in flight while the one before is read), so four serve four
+/// one-dispatch calls on different threads at once, or two split ones.
 pub const BUFFER_POOL_SETS: usize = 4;
 
 /// How many bytes of dispatch buffers a context keeps at most (the sum of
@@ -64,7 +69,11 @@ impl DispatchBuffers {
         use wgpu::BufferUsages as U;
         let (in_bytes, out_bytes) = (rounded(in_bytes, max), rounded(out_bytes, max));
         let input = buffer("kernel input", in_bytes, U::STORAGE | U::COPY_DST);
-        let output = buffer("kernel output", out_bytes, U::STORAGE | U::COPY_SRC);
+        let output = buffer(
+            "kernel output",
+            out_bytes,
+            U::STORAGE | U::COPY_SRC | U::COPY_DST,
+        );
         let readback = buffer("readback", out_bytes, U::MAP_READ | U::COPY_DST);
         let count = buffer("kernel count", 16, U::UNIFORM | U::COPY_DST);
         let bind = super::buffers_bind_group(

@@ -399,13 +399,17 @@ impl<'c> GpuFrame<'c> {
                 let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
                 let built = build_pipeline(&device, &wgsl, &slots);
                 match pollster::block_on(scope.pop()) {
-                    Some(e) => Err(RenderError::Shader(e.to_string())),
+                    Some(e) => Err(e.to_string()),
                     None => Ok(built),
                 }
             }
         };
-        let (pipeline, group_layout, cached_pipeline) =
-            ctx.render_pipeline(&shading.wgsl, build)?;
+        let (pipeline, group_layout, cached_pipeline) = ctx
+            .render_pipeline(&shading.wgsl, build)
+            .map_err(|e| match e {
+            crate::gpu::BuildError::Gpu(e) => RenderError::Gpu(e),
+            crate::gpu::BuildError::Shader(m) => RenderError::Shader(m),
+        })?;
         let buffer = |label, contents: &[u8], usage| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some(label),
