@@ -119,6 +119,25 @@ where
         })
     }
 
+    /// Waits, without a limit, for the build of `key` under way: its
+    /// result, or `None` when none is under way (or its thread ended
+    /// without a result).
+    pub(crate) fn wait_for(&self, key: &K) -> Option<T> {
+        let slot = {
+            let slots = lock(&self.slots);
+            Arc::clone(&slots.iter().find(|(k, _)| k == key)?.1)
+        };
+        let state = lock(&slot.state);
+        let state = slot
+            .changed
+            .wait_while(state, |s| matches!(s, State::Building))
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        match &*state {
+            State::Done(t) => Some(t.clone()),
+            _ => None,
+        }
+    }
+
     /// How many builds are under way.
     #[cfg(test)]
     pub(crate) fn len(&self) -> usize {
@@ -175,11 +194,31 @@ mod tests {
             _ => panic!("the build ended"),
         }
         assert!(started.load(Ordering::SeqCst) <= 2);
+        assert_eq!(builds.wait_for(&"nothing under way"), None);
         let deadline = std::time::Instant::now() + Duration::from_secs(60);
         while builds.len() > 0 && std::time::Instant::now() < deadline {
             std::thread::sleep(Duration::from_millis(1));
         }
         assert_eq!(builds.len(), 0);
+    }
+
+    #[test]
+    fn a_call_without_a_limit_waits_for_the_build_under_way() {
+        let builds: Arc<InFlight<&str, u32>> = Arc::default();
+        let (go, wait) = mpsc::channel::<()>();
+        let r = builds
+            .run("c", Duration::from_millis(1), move || {
+                wait.recv().unwrap();
+                5
+            })
+            .unwrap();
+        assert!(matches!(r, Waited::TimedOut));
+        let ender = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(20));
+            go.send(()).unwrap();
+        });
+        assert_eq!(builds.wait_for(&"c"), Some(5));
+        ender.join().unwrap();
     }
 
     #[test]

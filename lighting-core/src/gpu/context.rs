@@ -665,6 +665,11 @@ impl GpuContext {
             return Ok(p);
         }
         let Some(limit) = self.wait_timeout else {
+            // A build that an earlier call under a limit left running is
+            // waited for rather than made a second time.
+            if let Some(built) = self.building.wait_for(&(shader.clone(), entry)) {
+                return built;
+            }
             return build_pipeline(&self.device, &self.pipelines, name, shader, entry, layout);
         };
         let (device, cache) = (self.device.clone(), Arc::clone(&self.pipelines));
@@ -722,7 +727,12 @@ impl GpuContext {
             Ok((p, l))
         };
         let built = match self.wait_timeout {
-            None => build(),
+            // A build that an earlier call under a limit left running is
+            // waited for rather than made a second time.
+            None => match self.render_building.wait_for(&wgsl.to_string()) {
+                Some(built) => built,
+                None => build(),
+            },
             Some(limit) => {
                 let waited = self
                     .render_building
