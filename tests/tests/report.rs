@@ -54,7 +54,16 @@ fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
         assert_eq!(row.inputs, 128);
         assert_eq!(row.baseline, row.variant == "horner");
         assert!(row.cpu_ns.is_finite() && row.gpu_ns.is_finite(), "{row:?}");
-        assert!(row.bounded + row.ambiguous.min(row.inputs) <= row.inputs + row.ambiguous);
+        // Each input is bounded, or ambiguous, or out of domain, or both of
+        // the last two: never bounded and either.
+        assert!(
+            row.bounded + row.ambiguous.max(row.out_of_domain) <= row.inputs,
+            "{row:?}"
+        );
+        assert!(
+            row.bounded + row.ambiguous + row.out_of_domain >= row.inputs,
+            "{row:?}"
+        );
         assert!(
             row.cpu.ulp_p50 <= row.cpu.ulp_p99 && row.cpu.ulp_p99 <= row.cpu.ulp_max,
             "{row:?}"
@@ -135,8 +144,9 @@ fn the_context_times_with_timestamps_exactly_where_the_device_has_them() {
         }
         GpuTiming::WallClock => assert!(!has),
     }
-    // Either way a dispatch of 4x the work measures more time than of 1x,
-    // and the empty loop less than the loop with the call.
+    // Either way both measure a positive, finite time; how they compare
+    // (4x the work against 1x, the loop with and without the call) is
+    // printed, not asserted: a test asserts no speed.
     let inputs: Vec<(f32,)> = (0..4096).map(|i| (i as f32 / 4096.0,)).collect();
     let k = lighting_tests::user_falloffs::kernels::via_powi;
     let pairs: Vec<(f32, f32)> = inputs.iter().map(|&(x,)| (x + 1.0, 0.032)).collect();

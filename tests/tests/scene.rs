@@ -39,6 +39,7 @@ fn every_preset_renders_and_every_bounded_pixel_is_within_its_bound() {
             "{name}: the floor fills the view"
         );
         assert_eq!(c.outside_bound, 0, "{name}: {c:?}");
+        assert_eq!(c.missing, 0, "{name}");
         if name == "default" {
             assert!(
                 c.bounded_pixels * 10 >= c.pixels * 9,
@@ -93,7 +94,7 @@ fn a_user_model_renders_through_the_same_pipeline() {
     let Some(ctx) = gpu() else { return };
     let gpu = scene::render_gpu(&ctx, &shading, &g).unwrap();
     let c = scene::compare(&g, &gpu, &cpu);
-    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.complete(), "{c:?}");
     assert!(c.bounded_pixels > 0, "{c:?}");
     assert!(
         gpu.linear.iter().any(|p| p.max_element() > 0.01),
@@ -300,12 +301,22 @@ fn specialised_and_general_shaders_validate_and_render_the_same_images() {
         assert!(general.wgsl.len() > spec.wgsl.len(), "{name}");
         let a = scene::render_gpu(&ctx, &spec, &g).unwrap();
         let b = scene::render_gpu(&ctx, &general, &g).unwrap();
-        // The same calls in the same order: bit for bit on this adapter.
-        assert_eq!(scene::image_ulps(&a, &b), (0, 0), "{name}");
         let unrolled = Shading::of_scene_unrolled(&s).unwrap();
         scene::validate_wgsl(&unrolled.wgsl).unwrap();
         let c = scene::render_gpu(&ctx, &unrolled, &g).unwrap();
-        assert_eq!(scene::image_ulps(&a, &c), (0, 0), "{name}: unrolled");
+        // The same calls in the same order: bit for bit on lavapipe. A GPU
+        // driver may contract or reorder each shader differently, so
+        // elsewhere each is held to its derived bound of the CPU.
+        if ctx.adapter_info().name.contains("llvmpipe") {
+            assert_eq!(scene::image_ulps(&a, &b), (0, 0), "{name}");
+            assert_eq!(scene::image_ulps(&a, &c), (0, 0), "{name}: unrolled");
+        } else {
+            let cpu = scene::render_cpu(&spec, &g, &|_| {});
+            for img in [&a, &b, &c] {
+                let cmp = scene::compare(&g, img, &cpu);
+                assert!(cmp.complete(), "{name}: {cmp:?}");
+            }
+        }
     }
 }
 
@@ -450,7 +461,7 @@ fn a_frame_wider_than_the_downlevel_limit_renders() {
     if max >= 2100 {
         let image = image.expect("the adapter's texture limit holds 2100 texels");
         let cpu = scene::render_cpu(&shading, &g, &|_| {});
-        assert_eq!(scene::compare(&g, &image, &cpu).outside_bound, 0);
+        assert!(scene::compare(&g, &image, &cpu).complete());
     } else {
         assert!(matches!(image, Err(RenderError::Size { .. })));
     }
@@ -471,7 +482,7 @@ fn a_models_names_never_meet_the_scene_shaders_own() {
     let cpu = scene::render_cpu(&shading, &g, &|_| {});
     if let Some(ctx) = gpu() {
         let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
-        assert_eq!(scene::compare(&g, &image, &cpu).outside_bound, 0);
+        assert!(scene::compare(&g, &image, &cpu).complete());
     }
     let err = Shading::of_model(e::WGSL, e::kernels::entry_fs, s.camera.eye).err();
     let err = err.expect("a reserved name is an error").to_string();
@@ -516,4 +527,124 @@ fn a_wait_limit_covers_building_a_scene_render_pipeline() {
 fn gpu_ctx_render(shading: &Shading<'_>, g: &GBuffer) -> scene::Image {
     let ctx = gpu().expect("a GPU: the caller had one");
     scene::render_gpu(&ctx, shading, g).unwrap()
+}
+
+/// Four point lights with the same choices, then two spot lights with the
+/// same choices, then one point light: the specialised shader loops over
+/// each run of equal choices.
+fn runs_scene() -> Scene {
+    let spot = |x: f32| Light {
+        kind: LightKind::Spot {
+            position: Vec3::new(x, 4.0, 0.5),
+            direction: Vec3::new(-0.2 * x, -1.0, -0.1).normalize(),
+            falloff: Falloff::Linear { range: 9.0 },
+            edge: Edge::StableSoft(SpotCone::from_degrees(25.0).unwrap()),
+        },
+        colour: Vec3::new(1.0, 0.8, 0.6),
+        ambient_intensity: 0.05,
+        diffuse_intensity: 1.0,
+        terms: Terms::ALL,
+        geometry: Geometry::Stable,
+    };
+    let mut lights: Vec<Light> = (0..4)
+        .map(|i| {
+            point(
+                Vec3::new(-3.0 + 2.0 * i as f32, 2.0, 1.0),
+                Falloff::Linear { range: 6.0 },
+            )
+        })
+        .collect();
+    lights.push(spot(-1.5));
+    lights.push(spot(1.5));
+    lights.push(point(
+        Vec3::new(0.0, 3.0, -2.0),
+        Falloff::Linear { range: 8.0 },
+    ));
+    build(lights).unwrap()
+}
+
+#[test]
+fn runs_of_lights_with_equal_choices_render_in_loops_as_the_general_shader_does() {
+    let s = runs_scene();
+    let spec = Shading::of_scene(&s).unwrap();
+    let unrolled = Shading::of_scene_unrolled(&s).unwrap();
+    // The specialised shader has loops (over the four points and the two
+    // spots) where the unrolled one writes each light out.
+    let loops = spec.wgsl.matches("for (").count();
+    assert!(loops >= 2, "{}", spec.wgsl);
+    assert!(unrolled.wgsl.contains("// light 6:"), "{}", unrolled.wgsl);
+    let Some(ctx) = gpu() else { return };
+    let g = GBuffer::of(&s, W, H).expect("a G-buffer of this size");
+    let general = Shading::general(&s).unwrap();
+    let a = scene::render_gpu(&ctx, &spec, &g).unwrap();
+    let b = scene::render_gpu(&ctx, &general, &g).unwrap();
+    let c = scene::render_gpu(&ctx, &unrolled, &g).unwrap();
+    // Each within its derived bound of the CPU, which renders every light
+    // through the same functions, and every pixel compared.
+    let cpu = scene::render_cpu(&spec, &g, &|_| {});
+    for (what, img) in [("loops", &a), ("general", &b), ("unrolled", &c)] {
+        let cmp = scene::compare(&g, img, &cpu);
+        assert!(cmp.complete(), "{what}: {cmp:?}");
+        assert!(cmp.bounded_pixels * 2 >= cmp.pixels, "{what}: {cmp:?}");
+        assert!(cmp.bounded_pixels > 0, "{what}");
+    }
+    // The same calls in the same order: on lavapipe bit for bit (a GPU
+    // driver may contract or reorder each shader differently; the bounds
+    // above hold everywhere).
+    if ctx.adapter_info().name.contains("llvmpipe") {
+        assert_eq!(scene::image_ulps(&a, &b), (0, 0));
+        assert_eq!(scene::image_ulps(&a, &c), (0, 0));
+    }
+    // A light left out of a loop would darken the image: the loops' image
+    // is brighter than the scene without its spots.
+    let fewer = build(s.lights[..4].to_vec()).unwrap();
+    let d = scene::render_gpu(&ctx, &Shading::of_scene(&fewer).unwrap(), &g).unwrap();
+    let sum = |i: &scene::Image| i.linear.iter().map(|v| v.x + v.y + v.z).sum::<f32>();
+    assert!(sum(&a) > sum(&d));
+}
+
+#[test]
+fn a_comparison_counts_the_pixels_an_image_lacks_and_image_ulps_the_extra_ones() {
+    let Some(ctx) = gpu() else { return };
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, 16, 12).expect("a G-buffer of this size");
+    let shading = Shading::of_scene(&s).unwrap();
+    let full = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    assert!(scene::compare(&g, &full, &cpu).complete());
+    let mut short = full.clone();
+    short.linear.truncate(100);
+    short.srgb.truncate(100);
+    let c = scene::compare(&g, &short, &cpu);
+    let surface_beyond = g.texels[100..].iter().filter(|t| t.is_some()).count();
+    assert!(surface_beyond > 0);
+    assert_eq!(c.missing, surface_beyond);
+    assert!(!c.complete());
+    assert_eq!(scene::image_ulps(&full, &short), (0, 16 * 12 - 100));
+}
+
+#[test]
+fn cameras_without_a_basis_in_f32_are_refused_by_the_scene_and_the_g_buffer() {
+    let b = base();
+    let mut tiny_up = b.camera;
+    tiny_up.eye = Vec3::ZERO;
+    tiny_up.target = Vec3::new(0.0, 0.0, -1e6);
+    tiny_up.up = Vec3::new(1e-24, 0.0, 0.0);
+    let mut huge = b.camera;
+    huge.eye = Vec3::new(-2e38, 0.0, 0.0);
+    huge.target = Vec3::new(2e38, 0.0, 0.0);
+    huge.up = Vec3::Y;
+    for cam in [tiny_up, huge] {
+        match Scene::new("cam", b.lights.clone(), b.material, cam, b.objects.clone()) {
+            Err(SceneError::Other { part, field, .. }) => {
+                assert_eq!((part.as_str(), field), ("camera", "up"))
+            }
+            other => panic!("{cam:?}: {other:?}"),
+        }
+        // Built field by field, the G-buffer refuses it too.
+        let mut s = b.clone();
+        s.camera = cam;
+        assert!(GBuffer::of(&s, 4, 4).is_err(), "{cam:?}");
+    }
+    assert!(GBuffer::of(&b, lighting_core::scene::MAX_SIDE + 1, 1).is_err());
 }

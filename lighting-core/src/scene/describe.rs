@@ -103,6 +103,19 @@ pub struct Camera {
     pub fov_y_degrees: f32,
 }
 
+impl Camera {
+    /// The view's orthonormal basis `(forward, right, up)` as the ray
+    /// caster computes it in f32, or `None` where it does not exist there:
+    /// the target at the eye, `up` parallel to the view, or vectors so
+    /// small or large that the normalisation underflows or overflows
+    /// (eye at -2e38 and target at 2e38: the view direction is infinite).
+    pub(crate) fn basis(&self) -> Option<(Vec3, Vec3, Vec3)> {
+        let forward = (self.target - self.eye).try_normalize()?;
+        let right = forward.cross(self.up).try_normalize()?;
+        Some((forward, right, right.cross(forward)))
+    }
+}
+
 /// Objects the camera sees; each has a linear RGB albedo.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Object {
@@ -384,6 +397,14 @@ impl Scene {
                 "camera",
                 "up",
                 "`up` is parallel to the view direction",
+            ));
+        }
+        if c.basis().is_none() {
+            return Err(other(
+                "camera",
+                "up",
+                "the view direction and `up` give no basis in f32 (a vector too small or too \
+                 large to normalise, or `up` nearly parallel to the view)",
             ));
         }
         if !(c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {

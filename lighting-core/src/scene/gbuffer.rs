@@ -24,14 +24,20 @@ pub struct GBuffer {
 
 /// The most pixels a G-buffer holds: a 16384 × 16384 frame, the largest
 /// texture a GPU renders into.
-pub const MAX_PIXELS: u64 = 16384 * 16384;
+pub const MAX_PIXELS: u64 = MAX_SIDE as u64 * MAX_SIDE as u64;
+
+/// The longest side of a G-buffer: the largest 2D texture side a GPU
+/// renders into (a longer side, such as 268435456 × 1, would be cast only
+/// to fail at the render).
+pub const MAX_SIDE: u32 = 16384;
 
 impl GBuffer {
     /// Ray casts `scene`'s objects through the centre of every pixel.
     ///
-    /// A frame of more than [`MAX_PIXELS`] pixels is
-    /// [`SceneError::Other`] (part `G-buffer`), before anything is cast or
-    /// allocated.
+    /// A frame of more than [`MAX_PIXELS`] pixels or with a side longer
+    /// than [`MAX_SIDE`] is [`SceneError::Other`] (part `G-buffer`), before
+    /// anything is cast or allocated; so is a camera without a basis (a
+    /// scene built field by field rather than by [`Scene::new`](super::Scene::new)).
     ///
     /// ```
     /// use lighting_core::scene::{presets, GBuffer};
@@ -39,10 +45,18 @@ impl GBuffer {
     /// let g = GBuffer::of(&s, 32, 24)?;
     /// assert_eq!(g.texels.len(), 32 * 24);
     /// assert!(GBuffer::of(&s, 70_000, 70_000).is_err());
+    /// assert!(GBuffer::of(&s, 1 << 28, 1).is_err());
     /// # Ok::<(), lighting_core::scene::SceneError>(())
     /// ```
     pub fn of(scene: &Scene, width: u32, height: u32) -> Result<GBuffer, SceneError> {
         let pixels = width as u64 * height as u64;
+        if width > MAX_SIDE || height > MAX_SIDE {
+            return Err(SceneError::Other {
+                part: "G-buffer".to_string(),
+                field: "width × height",
+                problem: format!("{width} × {height}: each side at most {MAX_SIDE}"),
+            });
+        }
         if pixels > MAX_PIXELS {
             return Err(SceneError::Other {
                 part: "G-buffer".to_string(),
@@ -52,8 +66,16 @@ impl GBuffer {
                 ),
             });
         }
+        // A scene's fields are public: its camera is checked here too, as
+        // `Scene::new` checks it.
+        let Some(rays) = Rays::new(&scene.camera, width, height) else {
+            return Err(SceneError::Other {
+                part: "camera".to_string(),
+                field: "up",
+                problem: "the view direction and `up` give no basis in f32".to_string(),
+            });
+        };
         let mut texels = Vec::with_capacity(pixels as usize);
-        let rays = Rays::new(&scene.camera, width, height);
         for y in 0..height {
             for x in 0..width {
                 let d = rays.dir(x, y);
@@ -101,13 +123,11 @@ struct Rays {
 }
 
 impl Rays {
-    fn new(c: &Camera, width: u32, height: u32) -> Rays {
-        let forward = (c.target - c.eye).normalize();
-        let right = forward.cross(c.up).normalize();
-        let up = right.cross(forward);
+    fn new(c: &Camera, width: u32, height: u32) -> Option<Rays> {
+        let (forward, right, up) = c.basis()?;
         let half_h = (c.fov_y_degrees.to_radians() * 0.5).tan();
         let half_w = half_h * width as f32 / height as f32;
-        Rays {
+        Some(Rays {
             forward,
             right,
             up,
@@ -115,7 +135,7 @@ impl Rays {
             half_w,
             width,
             height,
-        }
+        })
     }
 
     fn dir(&self, x: u32, y: u32) -> Vec3 {

@@ -32,7 +32,7 @@ pub use describe::{
     Camera, Edge, Falloff, Geometry, Light, LightKind, Object, Scene, SceneError, SurfaceMaterial,
     Terms,
 };
-pub use gbuffer::{GBuffer, Texel, MAX_PIXELS};
+pub use gbuffer::{GBuffer, Texel, MAX_PIXELS, MAX_SIDE};
 pub use plan::{describe_light, light_codes, light_words, scene_light_words, WORDS_PER_LIGHT};
 pub use render::{
     compare, image_ulps, render_cpu, render_gpu, srgb8, validate_wgsl, ChannelStats, Comparison,

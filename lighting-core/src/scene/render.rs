@@ -370,7 +370,6 @@ impl<'c> GpuFrame<'c> {
         validate_wgsl(&shading.wgsl)?;
         // The G-buffer, the lights and their codes, then one per slice.
         ctx.check_storage_buffers("the scene's fragment shader", 3 + shading.storage.len())?;
-        let gwords = g.words();
         let storage_max = device.limits().max_storage_buffer_binding_size as usize;
         let light_bytes = shading.lights.len() * 16;
         if light_bytes > storage_max {
@@ -380,13 +379,15 @@ impl<'c> GpuFrame<'c> {
             }
             .into());
         }
-        if gwords.len() * 16 > storage_max {
+        // Three vec4s (48 bytes) a pixel, checked before they are made.
+        if g.texels.len().saturating_mul(48) > storage_max {
             return Err(RenderError::Size {
                 width: g.width,
                 height: g.height,
                 max: ((storage_max / 48) as f64).sqrt() as u32,
             });
         }
+        let gwords = g.words();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         use wgpu::util::DeviceExt;
         // The build catches its own errors (it may run on a thread of its
@@ -877,19 +878,35 @@ pub struct Comparison {
     pub gpu_cpu_max_8bit: u8,
     /// Surface pixels that are NaN or infinite on the GPU / the CPU / in f64.
     pub non_finite: [usize; 3],
-    /// Surface pixels the f64 image lights (a channel above 1e-6) that are
-    /// black, NaN or infinite on the GPU: light lost to the formula.
+    /// Surface pixels the f64 image lights that are black, NaN or infinite
+    /// on the GPU: light lost to the formula. Lit means a channel's f64
+    /// value exceeds the GPU's and the twin's error bounds together (so
+    /// black is outside the GPU's bound), or, for a pixel without a derived
+    /// bound, is at least `f32::MIN_POSITIVE`.
     pub black_but_lit: usize,
     /// Why pixels were not held to a bound: reason and pixel count, most
     /// frequent first.
     pub unbounded: Vec<(String, usize)>,
+    /// Surface pixels that one of the images lacks (an image of another
+    /// size than the G-buffer): compared nowhere, so a comparison is sound
+    /// only where this is 0 (see [`Comparison::complete`]).
+    pub missing: usize,
 }
 
-/// The largest ULP distance between two images of the same size (over
-/// pixels finite in both) and how many pixels differ at all.
+impl Comparison {
+    /// Whether every surface pixel was compared (no image was short) and
+    /// every bounded pixel's GPU-CPU difference is within its bound.
+    pub fn complete(&self) -> bool {
+        self.missing == 0 && self.outside_bound == 0
+    }
+}
+
+/// The largest ULP distance between two images (over pixels finite in
+/// both) and how many pixels differ at all; pixels that only one image has
+/// (images of different sizes) count as differing.
 pub fn image_ulps(a: &Image, b: &Image) -> (u64, usize) {
     let mut max = 0;
-    let mut differ = 0;
+    let mut differ = a.linear.len().abs_diff(b.linear.len());
     for (p, q) in a.linear.iter().zip(&b.linear) {
         let mut any = false;
         for (x, y) in p.to_array().into_iter().zip(q.to_array()) {
@@ -939,7 +956,8 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         if t.is_none() {
             continue;
         }
-        // Images of another size than the G-buffer compare only where both exist.
+        // A surface pixel an image lacks (an image of another size than
+        // the G-buffer, a short read-back) is counted, not skipped.
         let (Some(&gv), Some(&cv), Some(&fv), Some((b, why)), Some(g8)) = (
             gpu.linear.get(i),
             cpu.cpu.get(i),
@@ -947,6 +965,7 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
             cpu.bounds.get(i),
             gpu.srgb.get(i),
         ) else {
+            c.missing += 1;
             continue;
         };
         let ga = gv.to_array();
@@ -962,7 +981,17 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         if !fv.is_finite() {
             c.non_finite[2] += 1;
         }
-        let lit = fa.iter().any(|&x| x > 1e-6);
+        // Lit: a channel whose f64 value is farther from zero than the
+        // GPU's and the twin's error bounds together reach, so a black GPU
+        // pixel there is outside its bound; where no bound was derived, a
+        // channel f32 holds as a normal number.
+        let lit = (0..3).any(|k| {
+            if why.is_empty() {
+                fa[k] > ba[k].eg + ba[k].ef
+            } else {
+                fa[k] >= f32::MIN_POSITIVE as f64
+            }
+        });
         let black = ga.iter().all(|&x| x == 0.0) || !gv.is_finite();
         if lit && black {
             c.black_but_lit += 1;
