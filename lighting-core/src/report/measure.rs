@@ -332,16 +332,20 @@ impl<A: GpuArgs, O: GpuValue> Runnable for Family<A, O> {
                     r.gpu_ratio = if r.baseline { 1.0 } else { ratio(r.gpu_ns, bg) };
                 }
             }
+            // A cost of 0 is below what the method resolves: unknown, as
+            // in the ratios, so neither on the front nor pushing others
+            // off it.
+            let known = |ns: f64| if ns > 0.0 { ns } else { f64::NAN };
             let front_cpu = super::pareto(
                 &here
                     .iter()
-                    .map(|r| (r.cpu_ns, r.cpu.bits_mean))
+                    .map(|r| (known(r.cpu_ns), r.cpu.bits_mean))
                     .collect::<Vec<_>>(),
             );
             let front_gpu = super::pareto(
                 &here
                     .iter()
-                    .map(|r| (r.gpu_ns, r.gpu.bits_mean))
+                    .map(|r| (known(r.gpu_ns), r.gpu.bits_mean))
                     .collect::<Vec<_>>(),
             );
             for (r, (c, g)) in here.iter_mut().zip(front_cpu.into_iter().zip(front_gpu)) {
@@ -516,13 +520,25 @@ impl Report {
         ));
         s.push_str("| family | variant | domain | CPU ns/eval | CPU vs base | GPU ns/eval | GPU vs base | CPU ULP p50 / p99 / max | GPU ULP p50 / p99 / max | CPU bits mean / max | GPU bits mean / max | non-finite CPU / GPU | bounded / ambiguous / out of domain | Pareto CPU / GPU |\n");
         s.push_str("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+        // Names are the user's: a `|`, a backtick or a line break would
+        // break the table.
+        let cell = |t: &str| -> String {
+            t.chars()
+                .map(|c| match c {
+                    '\n' | '\r' => ' ',
+                    '`' => '\'',
+                    c => c,
+                })
+                .collect::<String>()
+                .replace('|', "\\|")
+        };
         for r in &self.rows {
             s.push_str(&format!(
                 "| {} | `{}`{} | {} | {:.2} | {:.2}x | {:.3} | {:.2}x | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} | {} / {} / {} of {} | {} / {} |\n",
-                r.family,
-                r.variant,
+                cell(&r.family),
+                cell(&r.variant),
                 if r.baseline { " (base)" } else { "" },
-                r.domain,
+                cell(&r.domain),
                 r.cpu_ns,
                 r.cpu_ratio,
                 r.gpu_ns,
@@ -548,5 +564,57 @@ impl Report {
             ));
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Calibration, ErrorStats, Report, Row};
+
+    #[test]
+    fn user_names_cannot_break_the_markdown_table() {
+        let row = Row {
+            family: "a | b\nc".to_string(),
+            variant: "x`y".to_string(),
+            baseline: false,
+            domain: "d|\r".to_string(),
+            inputs: 1,
+            cpu_ns: 1.0,
+            gpu_ns: 1.0,
+            cpu_ratio: 1.0,
+            gpu_ratio: 1.0,
+            cpu: ErrorStats::default(),
+            gpu: ErrorStats::default(),
+            bounded: 1,
+            ambiguous: 0,
+            out_of_domain: 0,
+            pareto_cpu: true,
+            pareto_gpu: true,
+        };
+        let r = Report {
+            adapter: "test".to_string(),
+            gpu_method: String::new(),
+            cpu_method: String::new(),
+            commit: None,
+            rows: vec![row],
+            calibration: Calibration {
+                cpu_ratio: 4.0,
+                gpu_ratio: 4.0,
+                ok: true,
+            },
+        };
+        let md = r.to_markdown();
+        let line = md
+            .lines()
+            .find(|l| l.contains("x'y"))
+            .expect("the row, on one line");
+        // The row has as many unescaped cell separators as the header.
+        let header = md.lines().find(|l| l.starts_with("| family")).unwrap();
+        let cells = |l: &str| l.replace("\\|", "").matches('|').count();
+        assert_eq!(cells(line), cells(header), "{line}");
+        assert!(
+            line.contains("a \\| b c") && line.contains("d\\|"),
+            "{line}"
+        );
     }
 }

@@ -9,7 +9,11 @@
 //! per invocation on distinct inputs; the same loop without the call is
 //! subtracted; each dispatch timed by timestamp queries where the device
 //! has them (lavapipe does), else by wall time, see `GpuContext::timing`);
-//! on the CPU the same subtraction of the harness loop. Every report carries
+//! on the CPU the same subtraction of the harness loop (the function is
+//! called through its descriptor there, so a CPU cost includes one
+//! indirect, not inlined, call). A cost below what the method resolves is
+//! reported as 0 and treated as unknown: no ratio, and not on the Pareto
+//! front. Every report carries
 //! a calibration row, a kernel doing 4x the work of another, and says
 //! plainly when its cost method failed to measure that ratio (2x to 8x).
 //!
@@ -39,6 +43,36 @@ mod plot;
 pub use measure::{json_str, num, run, Calibration, ErrorStats, Family, Report, Row, Runnable};
 #[cfg(feature = "plots")]
 pub use plot::write_plots;
+
+/// File names for `names`, one each: ASCII letters and digits kept,
+/// every other character `-`, and `-2`, `-3`, .. after a name that would
+/// repeat an earlier one ("spot light" and "spot-light" both read
+/// `spot-light`).
+///
+/// ```
+/// use lighting_core::report::file_stems;
+/// assert_eq!(
+///     file_stems(&["spot light", "spot-light", "a/b"]),
+///     ["spot-light", "spot-light-2", "a-b"]
+/// );
+/// ```
+pub fn file_stems(names: &[&str]) -> Vec<String> {
+    let mut stems: Vec<String> = Vec::new();
+    for name in names {
+        let plain: String = name
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+            .collect();
+        let mut stem = plain.clone();
+        let mut k = 2;
+        while stems.contains(&stem) {
+            stem = format!("{plain}-{k}");
+            k += 1;
+        }
+        stems.push(stem);
+    }
+    stems
+}
 
 /// Marks the rows on the Pareto front of (cost, error) among rows of the
 /// same family and domain: a row is on it when no other row is at least as

@@ -156,7 +156,8 @@ where
 }
 
 /// Writes `<dir>/<family>.png` and `.svg` for every family of the report
-/// (the Pareto front in red) and returns the files written.
+/// (the Pareto front in red) and returns the files written; file names are
+/// [`file_stems`](super::file_stems) of the family names.
 pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> {
     font()?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -167,7 +168,8 @@ pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> 
         }
     }
     let mut written = Vec::new();
-    for fam in families {
+    let stems = super::file_stems(&families);
+    for (i, fam) in families.into_iter().enumerate() {
         let rows: Vec<&Row> = report.rows.iter().filter(|r| r.family == fam).collect();
         let domains = rows
             .iter()
@@ -175,10 +177,7 @@ pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> 
             .collect::<std::collections::BTreeSet<_>>()
             .len();
         let size = (900, 62 + 260 * domains.max(1) as u32);
-        let stem: String = fam
-            .chars()
-            .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
-            .collect();
+        let stem = &stems[i];
         let png = dir.join(format!("{stem}.png"));
         let svg = dir.join(format!("{stem}.svg"));
         draw(

@@ -274,9 +274,16 @@ fn check_falloff(light: usize, f: &Falloff, allow_amplifying: bool) -> Result<()
 
 impl Scene {
     /// Validates and builds a scene. Every light must have finite
-    /// positions, colours and intensities, unit-able directions, a falloff
-    /// that does not amplify (see [`Scene::allow_amplifying`]); cones come
-    /// validated from [`SpotCone`] / [`SmoothCone`] (cut-off in (0°, 90°]).
+    /// positions, finite non-negative colours and intensities, unit-able
+    /// directions, and a falloff whose attenuation is not above 1 at any
+    /// distance where it is a polynomial (`Lecture`, `Horner`; see
+    /// [`Scene::allow_amplifying`]; `Clamped` clamps it). The range-based
+    /// falloffs are accepted as they are: `WindowedInverseSquare` and
+    /// `GltfRange` fall off as 1/d² inside their window and reach up to 10⁴
+    /// at the light (their guard, `max(d², 1e-4)`). Cones come validated
+    /// from [`SpotCone`] / [`SmoothCone`] (cut-off in (0°, 90°]); a cone
+    /// built field by field must keep `one_minus_cos` equal to
+    /// 1 - `cos_cutoff` within f32 rounding.
     ///
     /// ```
     /// use lighting_core::glam::Vec3;
@@ -323,6 +330,14 @@ impl Scene {
     ) -> Result<Scene, SceneError> {
         for (i, l) in lights.iter().enumerate() {
             check_vec(i, "colour", l.colour)?;
+            // A light emits no negative light, as its intensities are not
+            // negative.
+            if let Some(&c) = l.colour.to_array().iter().find(|c| **c < 0.0) {
+                return Err(light_err(i, "colour")(LightError::Negative {
+                    parameter: "colour",
+                    value: c,
+                }));
+            }
             check_scalar(i, "ambient_intensity", l.ambient_intensity)?;
             check_scalar(i, "diffuse_intensity", l.diffuse_intensity)?;
             match &l.kind {
@@ -355,11 +370,18 @@ impl Scene {
                         }
                     }
                     if let Edge::Hard(c) | Edge::LectureSoft(c) | Edge::StableSoft(c) = edge {
+                        // `one_minus_cos` is 1 - `cos_cutoff` computed
+                        // without cancellation: a cone built field by field
+                        // must keep them one cone, within the f32 rounding
+                        // of `cos_cutoff` (at most EPSILON on [0, 1]), or the
+                        // hard and soft edges would describe different cones.
                         let ok = c.one_minus_cos > 0.0
                             && c.one_minus_cos.is_finite()
                             && c.scale.is_finite()
                             && c.offset.is_finite()
-                            && (0.0..=1.0).contains(&c.cos_cutoff);
+                            && (0.0..=1.0).contains(&c.cos_cutoff)
+                            && ((1.0 - c.cos_cutoff as f64) - c.one_minus_cos as f64).abs()
+                                <= f32::EPSILON as f64;
                         if !ok {
                             return Err(light_err(i, "edge")(LightError::CutoffOutOfRange {
                                 parameter: "cutoff",
