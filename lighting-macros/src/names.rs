@@ -796,3 +796,14 @@ pub fn rust_ident(name: &str, span: proc_macro2::Span) -> proc_macro2::Ident {
         None => proc_macro2::Ident::new(&rust_ident_text(name), span),
     }
 }
+
+/// `e` without the parentheses and invisible groups around it.
+pub(crate) fn peel(mut e: &syn::Expr) -> &syn::Expr {
+    loop {
+        match e {
+            syn::Expr::Paren(p) => e = &p.expr,
+            syn::Expr::Group(g) => e = &g.expr,
+            _ => return e,
+        }
+    }
+}

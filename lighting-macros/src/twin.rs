@@ -68,6 +68,14 @@ fn rewrite_f64_path(path: &mut syn::Path) {
 }
 
 impl VisitMut for ToF64 {
+    /// A `const fn` model function's twins are plain functions: what is
+    /// `const` on `f32` need not be on `f64`, and operators on bounds are
+    /// not `const` at all.
+    fn visit_signature_mut(&mut self, sig: &mut syn::Signature) {
+        sig.constness = None;
+        visit_mut::visit_signature_mut(self, sig);
+    }
+
     fn visit_type_mut(&mut self, t: &mut syn::Type) {
         if let syn::Type::Path(p) = t {
             if p.qself.is_none()
@@ -88,13 +96,18 @@ impl VisitMut for ToF64 {
     fn visit_expr_mut(&mut self, e: &mut syn::Expr) {
         if let syn::Expr::Path(p) = e {
             let segs = names::segments(&p.path);
-            if p.qself.is_none()
-                && p.path.leading_colon.is_none()
-                && segs.len() == 2
-                && segs[0] == "f32"
-                && F32_VALUES.contains(&segs[1].as_str())
-            {
-                let c = &p.path.segments[1].ident;
+            // `f32::MAX`, or the same constant by `std::f32::MAX`,
+            // `core::f32::MAX` or `::core::primitive::f32::MAX`: f32's value.
+            let n = segs.len();
+            let f32_const = n >= 2
+                && segs[n - 2] == "f32"
+                && if n == 2 {
+                    p.path.leading_colon.is_none()
+                } else {
+                    std_prefix(&p.path.segments, n - 2)
+                };
+            if p.qself.is_none() && f32_const && F32_VALUES.contains(&segs[n - 1].as_str()) {
+                let c = &p.path.segments[n - 1].ident;
                 *e = syn::parse_quote!((::core::primitive::f32::#c as ::core::primitive::f64));
                 return;
             }
@@ -102,10 +115,13 @@ impl VisitMut for ToF64 {
             // extremes in every lane, not DVec3's, as `f32::MAX` above.
             let n = segs.len();
             let scalar = ["f32", "f64", "i32", "u32", "usize", "isize", "i64", "u64"];
+            // `self::MAX` is the model's own constant, not a vector's.
+            let module = ["self", "super", "crate"];
             if p.qself.is_none()
                 && n >= 2
                 && (segs[n - 1] == "MAX" || segs[n - 1] == "MIN")
                 && !scalar.contains(&segs[n - 2].as_str())
+                && !module.contains(&segs[n - 2].as_str())
             {
                 let c = p.path.segments[n - 1].ident.clone();
                 let mut ty = p.path.clone();
@@ -395,11 +411,28 @@ pub fn bound_twin(items: &[syn::Item], lb: &str) -> Vec<syn::Item> {
                         let b: proc_macro2::TokenStream = b.parse().unwrap_or_default();
                         quote::quote! { #(#attrs)* #vis const #name: #b = #b::from_pair(super::#name, super::f64::#name); }
                     }
-                    None => {
-                        let mut c = c.clone();
-                        to_bound.clone().visit_item_const_mut(&mut c);
-                        quote::quote!(#c)
-                    }
+                    // Arrays and structs of floats: each float from its
+                    // f32/f64 pair, by the constant's type (the expression
+                    // may hold operators, which are not `const` on bounds).
+                    None => match bound_const_value(
+                        ty,
+                        &quote::quote!(super::#name),
+                        &quote::quote!(super::f64::#name),
+                        items,
+                        &aliases,
+                        0,
+                    ) {
+                        Some(v) => {
+                            let mut bty = (*c.ty).clone();
+                            to_bound.clone().visit_type_mut(&mut bty);
+                            quote::quote! { #(#attrs)* #vis const #name: #bty = #v; }
+                        }
+                        None => {
+                            let mut c = c.clone();
+                            to_bound.clone().visit_item_const_mut(&mut c);
+                            quote::quote!(#c)
+                        }
+                    },
                 };
                 if let Ok(item) = syn::parse2::<syn::Item>(tokens) {
                     out.push(item);
@@ -468,6 +501,91 @@ fn use_leaves(
 }
 
 /// `Some(bound type)` for f32 and glam vector constants.
+/// The bound twin's value of a constant of type `ty` whose CPU value is
+/// at `p32` and f64 twin's at `p64`: floats and float vectors from their
+/// pair, integers and `bool`s as they are, arrays of literal length
+/// element by element, the model's structs field by field. `None` where
+/// the type is none of these (the caller converts the expression instead).
+fn bound_const_value(
+    ty: &syn::Type,
+    p32: &proc_macro2::TokenStream,
+    p64: &proc_macro2::TokenStream,
+    items: &[syn::Item],
+    aliases: &std::collections::HashMap<String, String>,
+    depth: usize,
+) -> Option<proc_macro2::TokenStream> {
+    // Nesting deeper than this is no light model's: give up, not recurse.
+    if depth > 8 {
+        return None;
+    }
+    if is_int_ty(ty) {
+        return Some(p32.clone());
+    }
+    if let Some(b) = const_kind(ty, aliases) {
+        let b: proc_macro2::TokenStream = b.parse().ok()?;
+        return Some(quote::quote! { #b::from_pair(#p32, #p64) });
+    }
+    match ty {
+        syn::Type::Paren(t) => bound_const_value(&t.elem, p32, p64, items, aliases, depth + 1),
+        syn::Type::Array(a) => {
+            let syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Int(n),
+                ..
+            }) = &a.len
+            else {
+                return None;
+            };
+            let n: usize = n.base10_parse().ok()?;
+            if n > 4096 {
+                return None;
+            }
+            let elems = (0..n)
+                .map(|i| {
+                    let i = proc_macro2::Literal::usize_unsuffixed(i);
+                    bound_const_value(
+                        &a.elem,
+                        &quote::quote!(#p32[#i]),
+                        &quote::quote!(#p64[#i]),
+                        items,
+                        aliases,
+                        depth + 1,
+                    )
+                })
+                .collect::<Option<Vec<_>>>()?;
+            Some(quote::quote! { [#(#elems),*] })
+        }
+        syn::Type::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+            let name = names::plain(&p.path.segments[0].ident);
+            let def = items.iter().find_map(|i| match i {
+                syn::Item::Struct(s) if names::plain(&s.ident) == name => Some(s),
+                _ => None,
+            })?;
+            let syn::Fields::Named(fields) = &def.fields else {
+                return None;
+            };
+            let inits = fields
+                .named
+                .iter()
+                .map(|f| {
+                    let fname = f.ident.as_ref()?;
+                    let v = bound_const_value(
+                        &f.ty,
+                        &quote::quote!(#p32.#fname),
+                        &quote::quote!(#p64.#fname),
+                        items,
+                        aliases,
+                        depth + 1,
+                    )?;
+                    Some(quote::quote!(#fname: #v))
+                })
+                .collect::<Option<Vec<_>>>()?;
+            let ident = &p.path.segments[0].ident;
+            Some(quote::quote! { #ident { #(#inits),* } })
+        }
+        _ => None,
+    }
+}
+
 fn const_kind(
     ty: &syn::Type,
     aliases: &std::collections::HashMap<String, String>,
@@ -528,6 +646,17 @@ fn float_digits(d: &str) -> String {
     }
 }
 
+/// Whether the first `k` segments are `std`, `core` or `primitive`: a path
+/// to a primitive type's module (`std::f32`, `core::primitive::f32`).
+fn std_prefix<P>(segments: &syn::punctuated::Punctuated<syn::PathSegment, P>, k: usize) -> bool {
+    segments.iter().take(k).all(|s| {
+        matches!(
+            names::plain(&s.ident).as_str(),
+            "std" | "core" | "primitive"
+        )
+    })
+}
+
 /// The path `a::b::c` of `s` (`::a::b::c` when `s` starts with `::`),
 /// built from its segments (every caller writes a path of identifiers).
 fn bound_path(s: &str) -> syn::Path {
@@ -557,8 +686,13 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
             return;
         }
     }
-    if segs[0] == "f32" && path.leading_colon.is_none() {
-        let rest: Vec<String> = segs[1..].to_vec();
+    // `f32::MAX`, and the same constant by `std::f32::MAX`,
+    // `core::f32::MAX` or `::core::primitive::f32::MAX`.
+    let f = segs.iter().position(|s| s == "f32");
+    let plain_f32 = f == Some(0) && path.leading_colon.is_none();
+    let std_f32 = f.is_some_and(|k| k > 0 && std_prefix(&path.segments, k));
+    if let (Some(k), true) = (f, plain_f32 || std_f32) {
+        let rest: Vec<String> = segs[k + 1..].to_vec();
         let mut s = format!("{lb}::B");
         for r in rest {
             s.push_str("::");
@@ -592,6 +726,12 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
 }
 
 impl VisitMut for ToBound<'_> {
+    /// See `ToF64::visit_signature_mut`.
+    fn visit_signature_mut(&mut self, sig: &mut syn::Signature) {
+        sig.constness = None;
+        visit_mut::visit_signature_mut(self, sig);
+    }
+
     fn visit_path_mut(&mut self, path: &mut syn::Path) {
         visit_mut::visit_path_mut(self, path);
         rewrite_path(path, self.lb);
@@ -630,7 +770,9 @@ impl VisitMut for ToBound<'_> {
                 };
                 // `4000000000 as u32`: rustc types the literal by the cast;
                 // a call would make it an `i32` that overflows.
-                let int_lit = matches!(&*c.expr, syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if i.suffix().is_empty());
+                // Parentheses vanish in rustc's typing: `(4000000000) as u32`
+                // is the same literal.
+                let int_lit = matches!(crate::names::peel(&c.expr), syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if i.suffix().is_empty());
                 if int_lit && matches!(target.as_deref(), Some("i32" | "u32" | "usize")) {
                     return;
                 }

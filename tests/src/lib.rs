@@ -1690,3 +1690,43 @@ pub mod bound_review {
         (a * b).powf(65536.0)
     }
 }
+
+/// Constants of structs and arrays whose values hold operators (`-1.0`,
+/// `0.5 * 2.0`): their bound twins are built from each float's f32/f64
+/// pair, since operators on bounds are not `const`.
+#[light_model]
+pub mod composite_consts {
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Falloff {
+        pub k: f32,
+        pub n: u32,
+    }
+    pub const D: Falloff = Falloff { k: -1.0, n: 3 };
+    pub const W: [f32; 2] = [-0.5, 0.5 * 2.0];
+    pub const NESTED: [Falloff; 2] = [D, Falloff { k: 0.1 + 0.2, n: 1 }];
+    pub fn mix(x: f32) -> f32 {
+        x * D.k + W[0] + W[1] + D.n as f32 + NESTED[1].k
+    }
+    /// `f32`'s constants by their older and longer paths.
+    #[allow(clippy::legacy_numeric_constants)]
+    pub fn old_paths(x: f32) -> f32 {
+        x.min(std::f32::MAX) + core::f32::EPSILON + ::core::primitive::f32::MIN_POSITIVE
+    }
+    /// A parenthesised literal cast is typed by the cast, as rustc types it.
+    #[allow(unused_parens, clippy::unnecessary_cast)]
+    pub fn big_cast(x: u32) -> u32 {
+        x + (4000000000) as u32
+    }
+    /// The model's own constant named like a vector's.
+    pub const MAX: f32 = 4.0;
+    pub fn capped(x: f32) -> f32 {
+        x.min(self::MAX)
+    }
+    /// A `const fn`: the CPU function stays `const`, its twins are not.
+    pub const fn half(x: f32) -> f32 {
+        x * 0.5
+    }
+}
+
+/// Outside a light model, the CPU `const fn` is usable in constants.
+pub const HALF_OF_THREE: f32 = composite_consts::half(3.0);

@@ -789,3 +789,39 @@ fn run_words_checks_its_batch_before_its_input() {
         other => panic!("expected BatchTooLarge, got {other:?}"),
     }
 }
+
+#[test]
+fn constants_of_structs_and_arrays_with_operators_have_their_twins() {
+    use lighting_tests::composite_consts as cc;
+    assert_eq!(cc::f64::D.k, -1.0);
+    assert_eq!(cc::f64::W, [-0.5, 1.0]);
+    // The f64 twin's constant is computed in f64: 0.1 + 0.2 there.
+    assert_eq!(cc::f64::NESTED[1].k, 0.1f64 + 0.2);
+    let x = 2.0f32;
+    assert_eq!(cc::mix(x), -x - 0.5 + 1.0 + 3.0 + (0.1f32 + 0.2));
+    let Some(ctx) = gpu() else { return };
+    let args: Vec<(f32,)> = [0.0f32, 1.0, 2.5, -3.0].iter().map(|&x| (x,)).collect();
+    let r = parity::check(&ctx, cc::kernels::mix, &args).unwrap();
+    assert!(r.violations.is_empty(), "{r}");
+    assert_eq!(r.bounded, args.len(), "{r}");
+    assert_eq!(lighting_tests::HALF_OF_THREE, 1.5);
+    assert_eq!(cc::f64::half(3.0), 1.5);
+    let r = parity::check(&ctx, cc::kernels::half, &args).unwrap();
+    assert!(r.violations.is_empty(), "{r}");
+    // The older paths of `f32`'s constants keep f32's values in the f64
+    // twin, as `f32::EPSILON` does.
+    assert_eq!(
+        cc::f64::old_paths(0.0),
+        f32::EPSILON as f64 + f32::MIN_POSITIVE as f64
+    );
+    assert_eq!(cc::f64::capped(9.0), 4.0);
+    assert_eq!(cc::big_cast(1), 4_000_000_001);
+    assert_eq!(
+        ctx.eval(cc::kernels::big_cast, &[(1,), (7,)]).unwrap(),
+        [4_000_000_001, 4_000_000_007]
+    );
+    let r = parity::check(&ctx, cc::kernels::capped, &args).unwrap();
+    assert!(r.violations.is_empty(), "{r}");
+    let r = parity::check(&ctx, cc::kernels::old_paths, &args).unwrap();
+    assert!(r.violations.is_empty(), "{r}");
+}

@@ -563,7 +563,8 @@ pub fn item_name(i: &syn::Item) -> Option<String> {
         syn::Item::Union(u) => &u.ident,
         _ => return None,
     };
-    Some(id.to_string())
+    // `r#foo` names `foo`.
+    Some(crate::names::plain(id))
 }
 
 #[cfg(test)]

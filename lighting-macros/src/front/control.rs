@@ -212,6 +212,9 @@ impl FnCx<'_> {
             );
         }
         let counts_u32 = self.is_u32_expr(start) || self.is_u32_expr(end);
+        // A variable over a range of `usize` ends (`0..lights.len()`) is a
+        // `usize` too: a product with it is checked as one.
+        let counts_usize = self.is_usize_expr(start) || self.is_usize_expr(end);
         let start = self.operand(start, None);
         let end = self.operand(end, None);
         let t = self.unify(&start.ty.clone(), &end.ty.clone(), Sp::of(range));
@@ -240,6 +243,9 @@ impl FnCx<'_> {
         }
         if counts_u32 {
             self.u32_locals.push(var);
+        }
+        if counts_usize {
+            self.usize_locals.push(var);
         }
         self.loops.push(false);
         let body = self.block(&f.body, Some(&Ty::Unit));

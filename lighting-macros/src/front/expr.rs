@@ -113,8 +113,10 @@ impl FnCx<'_> {
                 // Like rustc, an unsuffixed integer literal cast to an
                 // integer type is of that type (`4000000000 as u32` is a
                 // u32, not an out-of-range i32).
+                // Parentheses vanish in rustc's typing: `(4000000000) as
+                // u32` is the same literal.
                 let unsuffixed_int = matches!(
-                    &*c.expr,
+                    names::peel(&c.expr),
                     syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Int(i), .. }) if i.suffix().is_empty()
                 );
                 let hint = (unsuffixed_int && matches!(target, Ty::I32 | Ty::U32)).then(|| target.clone());

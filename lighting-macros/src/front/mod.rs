@@ -144,7 +144,9 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
                 wgsl_taken.insert(wgsl, rust);
             }
         }
-        let s = name.to_string();
+        // `r#WGSL` is `WGSL`, and `r#foo` is `foo`: raw identifiers name
+        // the same items.
+        let s = names::plain(name);
         if GENERATED.contains(&s.as_str()) {
             errors.at(
                 Sp::of(name),

@@ -14,6 +14,16 @@ mod m {
         m as u32
     }
 
+    /// A loop variable over a slice's indices is a `usize`: its product
+    /// wraps on the GPU from the third light on.
+    pub fn pick(lights: &[f32]) -> f32 {
+        let mut s = 0.0;
+        for i in 0..lights.len() {
+            s += lights[(i * 2654435761) % lights.len()];
+        }
+        s
+    }
+
     /// Sums, differences, remainders and comparisons of indices agree: accepted.
     pub fn ok(v: [f32; 4], a: u32) -> f32 {
         let i = a as usize % 4;
