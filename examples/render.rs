@@ -139,7 +139,7 @@ fn figures_json(
         .collect();
     format!(
         "{{\n  \"width\": {},\n  \"height\": {},\n  \"pixels\": {},\n  \"bounded_pixels\": {},\n  \
-         \"outside_bound\": {},\n  \"gpu_cpu_max_ulp\": {},\n  \"gpu_cpu_p99_ulp\": {},\n  \
+         \"outside_bound\": {},\n  \"cpu_f64_outside\": {},\n  \"gpu_f64_outside\": {},\n  \"missing\": {},\n  \"gpu_cpu_max_ulp\": {},\n  \"gpu_cpu_p99_ulp\": {},\n  \
          \"gpu_cpu_max_8bit\": {},\n  \"gpu_f64_max_ulp\": {},\n  \"gpu_f64_p99_ulp\": {},\n  \
          \"cpu_f64_max_ulp\": {},\n  \"cpu_f64_p99_ulp\": {},\n  \"gpu_cpu_max_ulp_rgb\": [{}],\n  \
          \"non_finite_gpu_cpu_f64\": [{}, {}, {}],\n  \"black_but_lit\": {},\n  \"wgsl_bytes\": {wgsl_bytes},\n  \
@@ -149,6 +149,9 @@ fn figures_json(
         c.pixels,
         c.bounded_pixels,
         c.outside_bound,
+        c.cpu_f64_outside,
+        c.gpu_f64_outside,
+        c.missing,
         num(c.gpu_cpu.max()),
         num(c.gpu_cpu.p99()),
         c.gpu_cpu_max_8bit,
@@ -249,6 +252,10 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
     println!(
         "  non-finite pixels GPU/CPU/f64: {}/{}/{}; lit in f64 but black or non-finite on the GPU: {}",
         c.non_finite[0], c.non_finite[1], c.non_finite[2], c.black_but_lit
+    );
+    println!(
+        "  bounded pixels outside their bound against f64: CPU {}, GPU {}",
+        c.cpu_f64_outside, c.gpu_f64_outside
     );
     for (r, n) in c.unbounded.iter().take(6) {
         println!("  not bounded, {n} pixel(s): {r}");

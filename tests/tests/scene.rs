@@ -40,6 +40,11 @@ fn every_preset_renders_and_every_bounded_pixel_is_within_its_bound() {
         );
         assert_eq!(c.outside_bound, 0, "{name}: {c:?}");
         assert_eq!(c.missing, 0, "{name}");
+        assert_eq!(
+            (c.cpu_f64_outside, c.gpu_f64_outside),
+            (0, 0),
+            "{name}: {c:?}"
+        );
         if name == "default" {
             assert!(
                 c.bounded_pixels * 10 >= c.pixels * 9,

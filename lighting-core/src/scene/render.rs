@@ -871,6 +871,11 @@ pub struct Comparison {
     pub bounded_pixels: usize,
     /// Bounded pixels whose GPU-CPU difference exceeds the bound (any channel).
     pub outside_bound: usize,
+    /// Bounded pixels whose CPU value is farther from the f64 twin's than
+    /// the CPU's and the twin's bounds together allow (any channel).
+    pub cpu_f64_outside: usize,
+    /// The same for the GPU's value, with the GPU's bound.
+    pub gpu_f64_outside: usize,
     pub gpu_cpu: ChannelStats,
     pub gpu_f64: ChannelStats,
     pub cpu_f64: ChannelStats,
@@ -895,9 +900,13 @@ pub struct Comparison {
 
 impl Comparison {
     /// Whether every surface pixel was compared (no image was short) and
-    /// every bounded pixel's GPU-CPU difference is within its bound.
+    /// every bounded pixel is within its bounds: GPU against CPU, and each
+    /// against the f64 twin.
     pub fn complete(&self) -> bool {
-        self.missing == 0 && self.outside_bound == 0
+        self.missing == 0
+            && self.outside_bound == 0
+            && self.cpu_f64_outside == 0
+            && self.gpu_f64_outside == 0
     }
 }
 
@@ -1006,6 +1015,19 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
             });
             if outside {
                 c.outside_bound += 1;
+            }
+            // Each against the f64 twin, within its bound and the twin's.
+            let off = |v: &[f32; 3], e: &dyn Fn(usize) -> f64| {
+                (0..3).any(|k| {
+                    let d = (v[k] as f64 - fa[k]).abs();
+                    !(d <= e(k) + ba[k].ef)
+                })
+            };
+            if off(&ca, &|k| ba[k].ec) {
+                c.cpu_f64_outside += 1;
+            }
+            if off(&ga, &|k| ba[k].eg) {
+                c.gpu_f64_outside += 1;
             }
         } else {
             let mut seen: Vec<String> = Vec::new();
