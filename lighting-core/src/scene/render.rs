@@ -1020,7 +1020,9 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
             let off = |v: &[f32; 3], e: &dyn Fn(usize) -> f64| {
                 (0..3).any(|k| {
                     let d = (v[k] as f64 - fa[k]).abs();
-                    !(d <= e(k) + ba[k].ef)
+                    // A NaN difference is outside too.
+                    let inside = d <= e(k) + ba[k].ef;
+                    !inside
                 })
             };
             if off(&ca, &|k| ba[k].ec) {
