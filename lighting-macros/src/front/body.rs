@@ -26,6 +26,8 @@ pub(super) struct FnCx<'a> {
     /// Blocks open around the current one (the function body is 1): WGSL
     /// allows 127 nested braces in a function.
     pub(super) blocks: usize,
+    /// Whether the nesting limit was reported (once per function).
+    pub(super) nesting_reported: bool,
     /// Locals declared `usize` or initialised from a `usize` expression.
     pub(super) usize_locals: Vec<usize>,
     /// Locals that are `u32` by their syntax (declared so, initialised from a
@@ -65,6 +67,7 @@ impl<'a> FnCx<'a> {
             ops: OpCounts::default(),
             nesting: 0,
             blocks: 0,
+            nesting_reported: false,
             usize_locals: Vec::new(),
             u32_locals: Vec::new(),
             param_locals: Vec::new(),
@@ -142,12 +145,16 @@ impl<'a> FnCx<'a> {
         self.scopes.push(Vec::new());
         let sp = Sp::of_block(b);
         self.blocks += 1;
-        if self.blocks == MAX_BLOCK_NESTING + 1 {
+        // Once per function: a `for` adds a level of its own (see
+        // `for_loop`), so the depth may pass the limit by two.
+        if self.blocks > MAX_BLOCK_NESTING && !self.nesting_reported {
+            self.nesting_reported = true;
             self.errors.at(
                 sp,
                 format!(
-                    "this block is nested {} deep; WGSL allows {MAX_BLOCK_NESTING} nested blocks in a \
-                     function (its body included): move the inner part into a function of the module",
+                    "this block is nested {} deep in the WGSL (a `for` loop's body counts two); WGSL \
+                     allows {MAX_BLOCK_NESTING} nested blocks in a function (its body included): move \
+                     the inner part into a function of the module",
                     self.blocks
                 ),
             );

@@ -248,7 +248,11 @@ impl FnCx<'_> {
             self.usize_locals.push(var);
         }
         self.loops.push(false);
+        // The WGSL loop sits in a block of its own, which holds the range's
+        // end (evaluated once, as Rust does): two braces for the body's one.
+        self.blocks += 1;
         let body = self.block(&f.body, Some(&Ty::Unit));
+        self.blocks -= 1;
         self.loops.pop();
         self.scopes.pop();
         Expr {
