@@ -673,9 +673,11 @@ fn a_wait_limit_covers_building_a_pipeline_which_goes_on_and_caches_it() {
     let Some(mut ctx) = gpu() else { return };
     let limit = std::time::Duration::from_micros(1);
     ctx.set_wait_timeout(Some(limit));
-    // No pipeline is built yet: the build (a shader module parsed and
-    // validated, a pipeline created) takes far longer than a microsecond.
+    // No pipeline is built yet, and each build on a thread of its own
+    // first waits a second: far longer than the limit, so the call returns
+    // while its build is under way, however loaded the machine.
     assert_eq!(ctx.cached_pipelines(), 0);
+    ctx.__delay_builds(std::time::Duration::from_secs(1));
     let r = ctx.eval(h::kernels::count, &[(3,)]);
     assert_eq!(r, Err(GpuError::Timeout { waited: limit }));
     // The call returned while the build was still under way (a build on

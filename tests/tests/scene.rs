@@ -507,6 +507,9 @@ fn a_wait_limit_covers_building_a_scene_render_pipeline() {
     // its build (a shader module parsed and validated, a pipeline created).
     let limit = std::time::Duration::from_micros(1);
     ctx.set_wait_timeout(Some(limit));
+    // Each build on a thread of its own first waits a second, so the call
+    // returns while its build is under way, however loaded the machine.
+    ctx.__delay_builds(std::time::Duration::from_secs(1));
     match scene::render_gpu(&ctx, &shading, &g) {
         Err(RenderError::Gpu(lighting_core::gpu::GpuError::Timeout { waited })) => {
             assert_eq!(waited, limit)

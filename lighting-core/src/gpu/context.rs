@@ -51,6 +51,10 @@ pub struct GpuContext {
     render_building: Arc<InFlight<String, RenderBuild>>,
     /// Dispatch buffers kept between calls (see [`super::pool`]).
     pub(super) buffers: Mutex<super::pool::BufferPool>,
+    /// A pause at the start of every pipeline build made on a thread of
+    /// its own, in nanoseconds (tests only: see
+    /// [`GpuContext::__delay_builds`]).
+    build_delay: std::sync::atomic::AtomicU64,
     /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
     pub(super) wait_timeout: Option<std::time::Duration>,
 }
@@ -522,6 +526,7 @@ impl GpuContext {
             render_pipelines: Arc::new(Mutex::new(Vec::new())),
             slice_layouts: Mutex::new(Vec::new()),
             building: Arc::default(),
+            build_delay: std::sync::atomic::AtomicU64::new(0),
             render_building: Arc::default(),
             buffers: Mutex::new(super::pool::BufferPool::default()),
             wait_timeout: None,
@@ -675,9 +680,11 @@ impl GpuContext {
         let (device, cache) = (self.device.clone(), Arc::clone(&self.pipelines));
         let (name, key, layout) = (name.to_string(), shader.clone(), layout.clone());
         let shader = shader.clone();
+        let delay = self.build_delay();
         let waited = self
             .building
             .run((key, entry), limit, move || {
+                std::thread::sleep(delay);
                 build_pipeline(&device, &cache, &name, &shader, entry, &layout)
             })
             .map_err(|e| GpuError::Readback(format!("no thread for a pipeline build: {e}")))?;
@@ -734,9 +741,13 @@ impl GpuContext {
                 None => build(),
             },
             Some(limit) => {
+                let delay = self.build_delay();
                 let waited = self
                     .render_building
-                    .run(wgsl.to_string(), limit, build)
+                    .run(wgsl.to_string(), limit, move || {
+                        std::thread::sleep(delay);
+                        build()
+                    })
                     .map_err(|e| {
                         GpuError::Readback(format!("no thread for a pipeline build: {e}"))
                     })?;
@@ -754,6 +765,20 @@ impl GpuContext {
         };
         let (p, l) = built.map_err(BuildError::Shader)?;
         Ok((p, l, false))
+    }
+
+    /// For tests: every pipeline build made on a thread of its own (under
+    /// a wait limit) first pauses for `d`, so that a test can see the call
+    /// return while its build is still under way. Not for applications.
+    #[doc(hidden)]
+    pub fn __delay_builds(&self, d: std::time::Duration) {
+        let ns = u64::try_from(d.as_nanos()).unwrap_or(u64::MAX);
+        self.build_delay
+            .store(ns, std::sync::atomic::Ordering::Relaxed);
+    }
+
+    fn build_delay(&self) -> std::time::Duration {
+        std::time::Duration::from_nanos(self.build_delay.load(std::sync::atomic::Ordering::Relaxed))
     }
 
     /// How many scene render pipelines the cache holds now (at most
