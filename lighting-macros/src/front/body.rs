@@ -30,6 +30,23 @@ pub(super) struct FnCx<'a> {
     pub(super) nesting_reported: bool,
     /// Locals declared `usize` or initialised from a `usize` expression.
     pub(super) usize_locals: Vec<usize>,
+    /// Pairs of locals that share one integer type by what the function
+    /// does with them (operands of one arithmetic operator or comparison,
+    /// a `let` and its value, an assignment), and the locals at the root of
+    /// an index (a `usize` in Rust): with them, `usize_products` finds the
+    /// locals Rust makes `usize` only from a later use.
+    pub(super) int_links: Vec<(usize, usize)>,
+    pub(super) index_locals: Vec<usize>,
+    /// Products not known to be of a `usize` where they were lowered: the
+    /// operator's span and the locals at the root of its operands.
+    pub(super) deferred_products: Vec<(Sp, Vec<usize>)>,
+    /// Products that are an index themselves, or a term of one (through
+    /// `+`, `-` and `*` only), by the address of their syntax node: past
+    /// 2^32 such an index is out of bounds on the CPU, which panics, so no
+    /// wrapped value goes unnoticed. A `/` or `%` between the product and
+    /// the index (`(i * 2654435761) % n`) brings a wrapped value back in
+    /// range, and is checked.
+    pub(super) index_products: Vec<usize>,
     /// Locals that are `u32` by their syntax (declared so, initialised from a
     /// `u32` cast or literal, or counting over such a range): never an index.
     pub(super) u32_locals: Vec<usize>,
@@ -69,6 +86,10 @@ impl<'a> FnCx<'a> {
             blocks: 0,
             nesting_reported: false,
             usize_locals: Vec::new(),
+            int_links: Vec::new(),
+            index_locals: Vec::new(),
+            deferred_products: Vec::new(),
+            index_products: Vec::new(),
             u32_locals: Vec::new(),
             param_locals: Vec::new(),
             slice_ok: false,
@@ -136,6 +157,136 @@ impl<'a> FnCx<'a> {
         if let Some(t) = expected {
             let t = t.clone();
             self.unify(&e.ty.clone(), &t, e.sp);
+        }
+    }
+
+    // ---- the `usize` product check, after the fact ----
+
+    /// The locals at the root of `e`'s integer arithmetic: `e` itself when
+    /// it names a local, else the roots of the operands of `+ - * / %`,
+    /// negation and parentheses (a cast, a call, a field or an index is of
+    /// its own type, and ends the search).
+    pub(super) fn root_locals(&self, e: &syn::Expr) -> Vec<usize> {
+        let mut out = Vec::new();
+        self.collect_roots(e, &mut out, 0);
+        out
+    }
+
+    fn collect_roots(&self, e: &syn::Expr, out: &mut Vec<usize>, depth: usize) {
+        if depth > 64 {
+            return;
+        }
+        match e {
+            syn::Expr::Paren(p) => self.collect_roots(&p.expr, out, depth + 1),
+            syn::Expr::Group(g) => self.collect_roots(&g.expr, out, depth + 1),
+            syn::Expr::Unary(u) if matches!(u.op, syn::UnOp::Neg(_)) => {
+                self.collect_roots(&u.expr, out, depth + 1)
+            }
+            syn::Expr::Binary(b)
+                if matches!(
+                    b.op,
+                    syn::BinOp::Add(_)
+                        | syn::BinOp::Sub(_)
+                        | syn::BinOp::Mul(_)
+                        | syn::BinOp::Div(_)
+                        | syn::BinOp::Rem(_)
+                ) =>
+            {
+                self.collect_roots(&b.left, out, depth + 1);
+                self.collect_roots(&b.right, out, depth + 1);
+            }
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+                if let Some(l) = self.lookup(&names::plain(&p.path.segments[0].ident)) {
+                    out.push(l);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// Records the products that `index` is a sum or product of (see
+    /// `index_products`).
+    pub(super) fn note_index_products(&mut self, index: &syn::Expr) {
+        let mut stack = vec![index];
+        while let Some(e) = stack.pop() {
+            match e {
+                syn::Expr::Paren(p) => stack.push(&p.expr),
+                syn::Expr::Group(g) => stack.push(&g.expr),
+                syn::Expr::Binary(b)
+                    if matches!(
+                        b.op,
+                        syn::BinOp::Add(_) | syn::BinOp::Sub(_) | syn::BinOp::Mul(_)
+                    ) =>
+                {
+                    if matches!(b.op, syn::BinOp::Mul(_)) {
+                        self.index_products
+                            .push(b as *const syn::ExprBinary as usize);
+                    }
+                    stack.push(&b.left);
+                    stack.push(&b.right);
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// Records that `local` shares its integer type with each of `others`.
+    pub(super) fn link(&mut self, local: usize, others: &[usize]) {
+        for &o in others {
+            self.int_links.push((local, o));
+        }
+    }
+
+    /// Records that the locals of `roots` share one integer type.
+    pub(super) fn link_all(&mut self, roots: &[usize]) {
+        if let Some((&first, rest)) = roots.split_first() {
+            self.link(first, rest);
+        }
+    }
+
+    /// After the body: a product one of whose root locals is a `usize` by
+    /// what the function does with it (declared one, or linked to an index
+    /// or to a `usize` local) is the error a `usize` product is where it is
+    /// known (`let k = 5; let m = k * 1_000_000_000; v[m % 4]`).
+    pub(super) fn usize_products(&mut self) {
+        if self.deferred_products.is_empty() {
+            return;
+        }
+        let n = self.locals.len();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(parent: &mut [usize], mut x: usize) -> usize {
+            while parent[x] != x {
+                parent[x] = parent[parent[x]];
+                x = parent[x];
+            }
+            x
+        }
+        for &(a, b) in &self.int_links {
+            if a < n && b < n {
+                let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+                parent[ra] = rb;
+            }
+        }
+        let mut usize_root = vec![false; n];
+        for &l in self.usize_locals.iter().chain(&self.index_locals) {
+            if l < n {
+                let r = find(&mut parent, l);
+                usize_root[r] = true;
+            }
+        }
+        let products = std::mem::take(&mut self.deferred_products);
+        for (sp, roots) in products {
+            if roots
+                .iter()
+                .any(|&l| l < n && usize_root[find(&mut parent, l)])
+            {
+                self.errors.at(
+                    sp,
+                    "`*` on `usize` can exceed 2^32, where the CPU's 64-bit usize and the GPU's \
+                     32-bit one disagree (this operand is a `usize` by a later use); multiply in \
+                     `u32` and convert the result with `as usize`",
+                );
+            }
         }
     }
 
@@ -271,6 +422,10 @@ impl<'a> FnCx<'a> {
         };
         let wgsl_name = self.fresh.name(&names::wgsl_ident(&name));
         let local = self.locals.len();
+        if let Some(i) = &l.init {
+            let roots = self.root_locals(&i.expr);
+            self.link(local, &roots);
+        }
         let is_usize_local =
             ty_annot_is_usize(l) || l.init.as_ref().is_some_and(|i| self.is_usize_expr(&i.expr));
         if is_usize_local {

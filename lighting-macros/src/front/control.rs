@@ -215,6 +215,8 @@ impl FnCx<'_> {
         // A variable over a range of `usize` ends (`0..lights.len()`) is a
         // `usize` too: a product with it is checked as one.
         let counts_usize = self.is_usize_expr(start) || self.is_usize_expr(end);
+        let mut range_roots = self.root_locals(start);
+        range_roots.extend(self.root_locals(end));
         let start = self.operand(start, None);
         let end = self.operand(end, None);
         let t = self.unify(&start.ty.clone(), &end.ty.clone(), Sp::of(range));
@@ -247,6 +249,7 @@ impl FnCx<'_> {
         if counts_usize {
             self.usize_locals.push(var);
         }
+        self.link(var, &range_roots);
         self.loops.push(false);
         // The WGSL loop sits in a block of its own, which holds the range's
         // end (evaluated once, as Rust does): two braces for the body's one.

@@ -66,6 +66,10 @@ impl FnCx<'_> {
             }
             syn::Expr::Binary(b) => self.binary(b, sp),
             syn::Expr::Assign(a) => {
+                let (to, from) = (self.root_locals(&a.left), self.root_locals(&a.right));
+                if let Some(&t) = to.first() {
+                    self.link(t, &from);
+                }
                 let place = self.place(&a.left);
                 let value = self.operand(&a.right, Some(&place.ty.clone()));
                 mk(
@@ -83,6 +87,9 @@ impl FnCx<'_> {
                 self.slice_ok = true;
                 let base = self.operand(&ix.expr, None);
                 self.slice_ok = false;
+                let roots = self.root_locals(&ix.index);
+                self.index_locals.extend(roots);
+                self.note_index_products(&ix.index);
                 let index = self.operand(&ix.index, None);
                 let it = self.resolve(&index.ty);
                 if !matches!(it, Ty::I32 | Ty::U32 | Ty::IntVar(_) | Ty::Error) {
@@ -532,7 +539,37 @@ impl FnCx<'_> {
         // takes values of `u32` range past 2^32 (`a as usize * 1000000`),
         // where the two disagree; `/`, `%` and bit operations cannot
         // enlarge them, and sums of indices stay far below.
-        if op == BinOp::Mul && (self.is_usize_expr(&b.left) || self.is_usize_expr(&b.right)) {
+        // Operands of arithmetic and comparisons share one type in Rust.
+        let arith_or_cmp = matches!(
+            op,
+            BinOp::Add
+                | BinOp::Sub
+                | BinOp::Mul
+                | BinOp::Div
+                | BinOp::Rem
+                | BinOp::Lt
+                | BinOp::Le
+                | BinOp::Gt
+                | BinOp::Ge
+                | BinOp::Eq
+                | BinOp::Ne
+        );
+        let roots = if arith_or_cmp {
+            let mut r = self.root_locals(&b.left);
+            r.extend(self.root_locals(&b.right));
+            self.link_all(&r);
+            r
+        } else {
+            Vec::new()
+        };
+        let known_usize = self.is_usize_expr(&b.left) || self.is_usize_expr(&b.right);
+        let in_index = self
+            .index_products
+            .contains(&(b as *const syn::ExprBinary as usize));
+        if op == BinOp::Mul && !known_usize && !in_index && !roots.is_empty() {
+            self.deferred_products.push((Sp::of(&b.op), roots));
+        }
+        if op == BinOp::Mul && known_usize && !in_index {
             return self.err(
                 Sp::of(&b.op),
                 "`*` on `usize` can exceed 2^32, where the CPU's 64-bit usize and the GPU's \

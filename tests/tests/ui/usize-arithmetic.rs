@@ -24,6 +24,28 @@ mod m {
         s
     }
 
+    /// `k` is a `usize` by a later use (`m` indexes, and `m` is `k`'s
+    /// product): the product wraps on the GPU only.
+    pub fn later(v: [f32; 4]) -> f32 {
+        let k = 5;
+        let m = k * 1000000000;
+        v[m % 4]
+    }
+
+    /// A product that is itself an index, or a term of one: past 2^32 the
+    /// CPU's index is out of bounds and panics, so nothing differs
+    /// silently: accepted.
+    pub fn stride(v: [f32; 8], lights: &[f32]) -> f32 {
+        let mut s = 0.0;
+        for i in 0..4 {
+            s += v[i * 2 + 1];
+        }
+        for j in 0..lights.len() / 2 {
+            s += lights[2 * j];
+        }
+        s
+    }
+
     /// Sums, differences, remainders and comparisons of indices agree: accepted.
     pub fn ok(v: [f32; 4], a: u32) -> f32 {
         let i = a as usize % 4;
