@@ -669,27 +669,44 @@ impl GpuContext {
         if let Some(p) = lock(&self.pipelines).get(shader, entry) {
             return Ok(p);
         }
-        let Some(limit) = self.wait_timeout else {
-            // A build that an earlier call under a limit left running is
-            // waited for rather than made a second time.
-            if let Some(built) = self.building.wait_for(&(shader.clone(), entry)) {
-                return built;
-            }
-            return build_pipeline(&self.device, &self.pipelines, name, shader, entry, layout);
-        };
         let (device, cache) = (self.device.clone(), Arc::clone(&self.pipelines));
         let (name, key, layout) = (name.to_string(), shader.clone(), layout.clone());
         let shader = shader.clone();
+        self.run_build(&self.building, (key, entry), move || {
+            build_pipeline(&device, &cache, &name, &shader, entry, &layout)
+        })?
+    }
+
+    /// Runs `build`, the build of `key`: on the calling thread without a
+    /// wait limit (after waiting for a build of `key` that an earlier call
+    /// under a limit left running, rather than making it a second time),
+    /// else on a thread of its own, waiting at most the limit (see
+    /// [`super::build`]).
+    fn run_build<K, T>(
+        &self,
+        builds: &Arc<InFlight<K, T>>,
+        key: K,
+        build: impl FnOnce() -> T + Send + 'static,
+    ) -> Result<T, GpuError>
+    where
+        K: PartialEq + Send + 'static,
+        T: Clone + Send + 'static,
+    {
+        let Some(limit) = self.wait_timeout else {
+            return Ok(match builds.wait_for(&key) {
+                Some(built) => built,
+                None => build(),
+            });
+        };
         let delay = self.build_delay();
-        let waited = self
-            .building
-            .run((key, entry), limit, move || {
+        let waited = builds
+            .run(key, limit, move || {
                 std::thread::sleep(delay);
-                build_pipeline(&device, &cache, &name, &shader, entry, &layout)
+                build()
             })
             .map_err(|e| GpuError::Readback(format!("no thread for a pipeline build: {e}")))?;
         match waited {
-            Waited::Done(built) => built,
+            Waited::Done(built) => Ok(built),
             Waited::TimedOut => Err(GpuError::Timeout { waited: limit }),
             Waited::Lost => Err(GpuError::Readback(
                 "the pipeline build ended without a result".to_string(),
@@ -733,36 +750,7 @@ impl GpuContext {
             cache.push((key, p.clone(), l.clone()));
             Ok((p, l))
         };
-        let built = match self.wait_timeout {
-            // A build that an earlier call under a limit left running is
-            // waited for rather than made a second time.
-            None => match self.render_building.wait_for(&wgsl.to_string()) {
-                Some(built) => built,
-                None => build(),
-            },
-            Some(limit) => {
-                let delay = self.build_delay();
-                let waited = self
-                    .render_building
-                    .run(wgsl.to_string(), limit, move || {
-                        std::thread::sleep(delay);
-                        build()
-                    })
-                    .map_err(|e| {
-                        GpuError::Readback(format!("no thread for a pipeline build: {e}"))
-                    })?;
-                match waited {
-                    Waited::Done(built) => built,
-                    Waited::TimedOut => return Err(GpuError::Timeout { waited: limit }.into()),
-                    Waited::Lost => {
-                        return Err(GpuError::Readback(
-                            "the pipeline build ended without a result".to_string(),
-                        )
-                        .into())
-                    }
-                }
-            }
-        };
+        let built = self.run_build(&self.render_building, wgsl.to_string(), build)?;
         let (p, l) = built.map_err(BuildError::Shader)?;
         Ok((p, l, false))
     }
@@ -901,6 +889,9 @@ impl GpuContext {
         }
     }
 
+    /// Copies `bytes` of `src` into `readback`, submits `encoder` and reads
+    /// the copy back (see [`GpuContext::submit_read`] and
+    /// [`GpuContext::read_mapped`]).
     fn read_back(
         &self,
         name: &str,
@@ -911,6 +902,21 @@ impl GpuContext {
         scope: wgpu::ErrorScopeGuard,
     ) -> Result<Vec<u32>, GpuError> {
         encoder.copy_buffer_to_buffer(src, 0, readback, 0, bytes);
+        let mapping = self.submit_read(name, encoder, readback, bytes, scope)?;
+        self.read_mapped(mapping, readback, bytes)
+    }
+
+    /// Submits `encoder` (which copies results into `readback`), turns an
+    /// error of `scope` into [`GpuError::Shader`], and asks for the first
+    /// `bytes` of `readback` to be mapped once the submission is done.
+    pub(super) fn submit_read(
+        &self,
+        name: &str,
+        encoder: wgpu::CommandEncoder,
+        readback: &wgpu::Buffer,
+        bytes: u64,
+        scope: wgpu::ErrorScopeGuard,
+    ) -> Result<Mapping, GpuError> {
         let index = self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(GpuError::Shader {
@@ -918,15 +924,29 @@ impl GpuContext {
                 message: e.to_string(),
             });
         }
-        let (tx, rx) = std::sync::mpsc::channel();
+        let (tx, mapped) = std::sync::mpsc::channel();
         readback
             .slice(..bytes)
             .map_async(wgpu::MapMode::Read, move |r| {
                 let _ = tx.send(r);
             });
-        super::timing::wait(&self.device, index, self.wait_timeout)?;
+        Ok(Mapping { index, mapped })
+    }
+
+    /// Waits for a [`GpuContext::submit_read`] (under the context's wait
+    /// limit) and returns the first `bytes` of `readback` as words,
+    /// unmapped again.
+    pub(super) fn read_mapped(
+        &self,
+        mapping: Mapping,
+        readback: &wgpu::Buffer,
+        bytes: u64,
+    ) -> Result<Vec<u32>, GpuError> {
+        super::timing::wait(&self.device, mapping.index, self.wait_timeout)?;
         self.check_lost()?;
-        rx.recv()
+        mapping
+            .mapped
+            .recv()
             .map_err(|e| GpuError::Readback(e.to_string()))?
             .map_err(|e| GpuError::Readback(e.to_string()))?;
         let words = {
@@ -938,6 +958,13 @@ impl GpuContext {
         readback.unmap();
         Ok(words)
     }
+}
+
+/// A submitted read-back copy: its submission, and the signal that its
+/// buffer was mapped.
+pub(super) struct Mapping {
+    index: wgpu::SubmissionIndex,
+    mapped: std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
 }
 
 /// Builds the compute pipeline of `(shader, entry)` on `device` (its shader

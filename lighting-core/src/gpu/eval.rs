@@ -7,7 +7,7 @@ use wgpu::util::DeviceExt;
 
 use crate::value::{GpuArgs, GpuValue};
 
-use super::context::{buffers_bind_group, lock, ShaderText, WORKGROUP_SIZE};
+use super::context::{buffers_bind_group, lock, Mapping, ShaderText, WORKGROUP_SIZE};
 use super::pool::DispatchBuffers;
 use super::{GpuContext, GpuError, KernelRef, Timestamps};
 
@@ -34,8 +34,7 @@ struct StorageGroup {
 /// has.
 struct Sent {
     set: DispatchBuffers,
-    index: wgpu::SubmissionIndex,
-    mapped: std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+    mapping: Mapping,
     out_bytes: u64,
     words: usize,
 }
@@ -521,23 +520,10 @@ impl GpuContext {
         if let Some(e) = pollster::block_on(oom.pop()) {
             return Err(GpuError::Readback(format!("{name}: out of memory: {e}")));
         }
-        let index = self.queue.submit([encoder.finish()]);
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Shader {
-                kernel: name.to_string(),
-                message: e.to_string(),
-            });
-        }
-        let (tx, mapped) = std::sync::mpsc::channel();
-        set.readback
-            .slice(..out_bytes)
-            .map_async(wgpu::MapMode::Read, move |r| {
-                let _ = tx.send(r);
-            });
+        let mapping = self.submit_read(name, encoder, &set.readback, out_bytes, scope)?;
         Ok(Sent {
             set,
-            index,
-            mapped,
+            mapping,
             out_bytes,
             words: items * words_out,
         })
@@ -548,31 +534,15 @@ impl GpuContext {
     /// that fails or times out drops its buffers: the GPU may still use
     /// them.
     fn finish_chunk(&self, name: &str, sent: Sent) -> Result<Vec<u32>, GpuError> {
-        super::timing::wait(&self.device, sent.index, self.wait_timeout)?;
-        self.check_lost()?;
-        sent.mapped
-            .recv()
-            .map_err(|e| GpuError::Readback(e.to_string()))?
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
-        let words = {
-            let view = sent
-                .set
-                .readback
-                .get_mapped_range(..sent.out_bytes)
-                .map_err(|e| GpuError::Readback(e.to_string()))?;
-            let all: &[u32] = bytemuck::cast_slice(&view);
-            match all.get(..sent.words) {
-                Some(w) => w.to_vec(),
-                None => {
-                    return Err(GpuError::ShapeMismatch {
-                        kernel: name.to_string(),
-                        expected: sent.words,
-                        got: all.len(),
-                    })
-                }
-            }
-        };
-        sent.set.readback.unmap();
+        let mut words = self.read_mapped(sent.mapping, &sent.set.readback, sent.out_bytes)?;
+        if words.len() < sent.words {
+            return Err(GpuError::ShapeMismatch {
+                kernel: name.to_string(),
+                expected: sent.words,
+                got: words.len(),
+            });
+        }
+        words.truncate(sent.words);
         lock(&self.buffers).give(sent.set);
         Ok(words)
     }

@@ -129,6 +129,16 @@ impl<'a> FnCx<'a> {
         }
     }
 
+    /// The local `e` names, when it is a plain one-segment path to one.
+    pub(super) fn local_of(&self, e: &syn::Expr) -> Option<usize> {
+        match e {
+            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
+                self.lookup(&names::plain(&p.path.segments[0].ident))
+            }
+            _ => None,
+        }
+    }
+
     pub(super) fn lookup(&self, name: &str) -> Option<usize> {
         for scope in self.scopes.iter().rev() {
             for (n, l) in scope.iter().rev() {
@@ -176,9 +186,7 @@ impl<'a> FnCx<'a> {
         if depth > 64 {
             return;
         }
-        match e {
-            syn::Expr::Paren(p) => self.collect_roots(&p.expr, out, depth + 1),
-            syn::Expr::Group(g) => self.collect_roots(&g.expr, out, depth + 1),
+        match names::peel(e) {
             syn::Expr::Unary(u) if matches!(u.op, syn::UnOp::Neg(_)) => {
                 self.collect_roots(&u.expr, out, depth + 1)
             }
@@ -195,23 +203,19 @@ impl<'a> FnCx<'a> {
                 self.collect_roots(&b.left, out, depth + 1);
                 self.collect_roots(&b.right, out, depth + 1);
             }
-            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
-                if let Some(l) = self.lookup(&names::plain(&p.path.segments[0].ident)) {
-                    out.push(l);
-                }
-            }
-            _ => {}
+            e => out.extend(self.local_of(e)),
         }
     }
 
-    /// Records the products that `index` is a sum or product of (see
-    /// `index_products`).
-    pub(super) fn note_index_products(&mut self, index: &syn::Expr) {
+    /// Records what an index tells of the `usize` check: the locals at its
+    /// root are `usize`s (see `index_locals`), and the products it is a sum
+    /// or product of are accepted (see `index_products`).
+    pub(super) fn note_index(&mut self, index: &syn::Expr) {
+        let roots = self.root_locals(index);
+        self.index_locals.extend(roots);
         let mut stack = vec![index];
         while let Some(e) = stack.pop() {
-            match e {
-                syn::Expr::Paren(p) => stack.push(&p.expr),
-                syn::Expr::Group(g) => stack.push(&g.expr),
+            match names::peel(e) {
                 syn::Expr::Binary(b)
                     if matches!(
                         b.op,

@@ -87,9 +87,7 @@ impl FnCx<'_> {
                 self.slice_ok = true;
                 let base = self.operand(&ix.expr, None);
                 self.slice_ok = false;
-                let roots = self.root_locals(&ix.index);
-                self.index_locals.extend(roots);
-                self.note_index_products(&ix.index);
+                self.note_index(&ix.index);
                 let index = self.operand(&ix.index, None);
                 let it = self.resolve(&index.ty);
                 if !matches!(it, Ty::I32 | Ty::U32 | Ty::IntVar(_) | Ty::Error) {
@@ -643,20 +641,15 @@ impl FnCx<'_> {
     /// Whether `e` is a `u32` by its syntax: a cast to `u32`, a `u32`
     /// literal, or a local known to be one.
     pub(super) fn is_u32_expr(&self, e: &syn::Expr) -> bool {
-        match e {
+        match names::peel(e) {
             syn::Expr::Cast(c) => matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")),
-            syn::Expr::Paren(p) => self.is_u32_expr(&p.expr),
-            syn::Expr::Group(g) => self.is_u32_expr(&g.expr),
             syn::Expr::Lit(syn::ExprLit {
                 lit: syn::Lit::Int(i),
                 ..
             }) => i.suffix() == "u32",
-            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
-                let name = names::plain(&p.path.segments[0].ident);
-                self.lookup(&name)
-                    .is_some_and(|l| self.u32_locals.contains(&l))
-            }
-            _ => false,
+            e => self
+                .local_of(e)
+                .is_some_and(|l| self.u32_locals.contains(&l)),
         }
     }
 
@@ -664,25 +657,20 @@ impl FnCx<'_> {
     /// `usize` literal, a local declared or initialised as one, or a sum or
     /// difference of such.
     pub(super) fn is_usize_expr(&self, e: &syn::Expr) -> bool {
-        match e {
+        match names::peel(e) {
             syn::Expr::Cast(c) => is_usize(&c.ty),
             // A slice's `len()`.
             syn::Expr::MethodCall(m) => m.method == "len" && m.args.is_empty(),
-            syn::Expr::Paren(p) => self.is_usize_expr(&p.expr),
-            syn::Expr::Group(g) => self.is_usize_expr(&g.expr),
             syn::Expr::Lit(syn::ExprLit {
                 lit: syn::Lit::Int(i),
                 ..
             }) => i.suffix() == "usize",
-            syn::Expr::Path(p) if p.qself.is_none() && p.path.segments.len() == 1 => {
-                let name = names::plain(&p.path.segments[0].ident);
-                self.lookup(&name)
-                    .is_some_and(|l| self.usize_locals.contains(&l))
-            }
             syn::Expr::Binary(b) if matches!(b.op, syn::BinOp::Add(_) | syn::BinOp::Sub(_)) => {
                 self.is_usize_expr(&b.left) || self.is_usize_expr(&b.right)
             }
-            _ => false,
+            e => self
+                .local_of(e)
+                .is_some_and(|l| self.usize_locals.contains(&l)),
         }
     }
 

@@ -25,9 +25,7 @@ impl FnCx<'_> {
             }
             syn::Expr::Index(ix) => {
                 let base = self.place(&ix.expr);
-                let roots = self.root_locals(&ix.index);
-                self.index_locals.extend(roots);
-                self.note_index_products(&ix.index);
+                self.note_index(&ix.index);
                 let index = self.operand(&ix.index, None);
                 self.check_usize_index(&index);
                 match self.resolve(&base.ty) {
