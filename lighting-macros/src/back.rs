@@ -837,7 +837,9 @@ impl<'m> Writer<'m> {
                 // Hoisted in front of the statement being written.
                 let tmp = self.fresh.name("tmp");
                 let ty = self.ty(&e.ty);
-                self.line(&format!("var {tmp}: {ty};"));
+                // Recorded against the expression: the block that follows
+                // has no range of its own (see `valid::preceding`).
+                self.stmt(&format!("var {tmp}: {ty};"), Frag::default(), "", e.sp);
                 self.compound(e, &Target::Assign(tmp.clone()));
                 f.push(&tmp);
             }

@@ -74,6 +74,24 @@ fn report(
     message: &str,
     ranges: &[(std::ops::Range<usize>, String)],
 ) -> syn::Error {
+    // naga's brace limit: the `{` it names is one the generated code opens
+    // (a hoisted condition's block, an `if`'s body) and has no Rust range
+    // of its own; the construct written just before it is the one nested
+    // too deep.
+    let brace_limit = message.contains("brace nesting limit");
+    if let (true, Some((r, _))) = (brace_limit, ranges.first()) {
+        let sp = innermost(spans, r.start, r.start + 1)
+            .or_else(|| preceding(spans, r.start))
+            .unwrap_or(fallback);
+        return sp.error(format!(
+            "this code is nested too deep for WGSL, which allows {} nested blocks in a \
+             function (its body included): each `if`, `else`, loop and block counts, and so does \
+             an `else if` condition or a `&&`/`||` operand that needs statements of its own \
+             (a block, an `if` or a `match` inside it); move the inner part into a function of \
+             the module",
+            crate::front::MAX_BLOCK_NESTING
+        ));
+    }
     let (sp, detail) = match ranges.first() {
         Some((r, label)) => {
             // The smallest recorded range holding naga's whole span, else
@@ -120,6 +138,16 @@ fn function_span(text: &str, spans: &[(usize, usize, Sp)], message: &str) -> Opt
         .map(|(i, _)| i)
         .find(|&i| i == 0 || text[..i].ends_with('\n'))?;
     innermost(spans, at, at + head.len())
+}
+
+/// The recorded range that starts last before `at` (the innermost of those
+/// starting there): the construct written just before a position.
+fn preceding(spans: &[(usize, usize, Sp)], at: usize) -> Option<Sp> {
+    spans
+        .iter()
+        .filter(|(a, _, _)| *a < at)
+        .max_by_key(|(a, b, _)| (*a, std::cmp::Reverse(b - a)))
+        .map(|(_, _, sp)| *sp)
 }
 
 /// The smallest recorded range that contains `start..end`.

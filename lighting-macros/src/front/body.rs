@@ -430,8 +430,10 @@ impl<'a> FnCx<'a> {
             let roots = self.root_locals(&i.expr);
             self.link(local, &roots);
         }
-        let is_usize_local =
-            ty_annot_is_usize(l) || l.init.as_ref().is_some_and(|i| self.is_usize_expr(&i.expr));
+        let is_usize_local = ty_annot_is_usize(l)
+            || l.init
+                .as_ref()
+                .is_some_and(|i| self.is_usize_operand(&i.expr));
         if is_usize_local {
             self.usize_locals.push(local);
         }

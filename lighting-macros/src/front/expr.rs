@@ -560,7 +560,12 @@ impl FnCx<'_> {
         } else {
             Vec::new()
         };
-        let known_usize = self.is_usize_expr(&b.left) || self.is_usize_expr(&b.right);
+        // A `usize` module constant makes the product a `usize` one too
+        // (`(i * N) % 4`), unless both operands are constants, which naga
+        // evaluates in `u32` and refuses where the value overflows.
+        let known_usize = self.is_usize_operand(&b.left) || self.is_usize_operand(&b.right);
+        let known_usize =
+            known_usize && !(self.is_constant_only(&b.left) && self.is_constant_only(&b.right));
         let in_index = self
             .index_products
             .contains(&(b as *const syn::ExprBinary as usize));
@@ -671,6 +676,54 @@ impl FnCx<'_> {
             e => self
                 .local_of(e)
                 .is_some_and(|l| self.usize_locals.contains(&l)),
+        }
+    }
+
+    /// Whether `e` is a `usize` by its syntax (see `is_usize_expr`) or
+    /// names a module constant declared `usize` (not shadowed by a local).
+    pub(super) fn is_usize_operand(&self, e: &syn::Expr) -> bool {
+        self.is_usize_expr(e)
+            || match names::peel(e) {
+                syn::Expr::Binary(b) if matches!(b.op, syn::BinOp::Add(_) | syn::BinOp::Sub(_)) => {
+                    self.is_usize_operand(&b.left) || self.is_usize_operand(&b.right)
+                }
+                e => self
+                    .module_const_name(e)
+                    .is_some_and(|n| self.cx.usize_consts.contains(&n)),
+            }
+    }
+
+    /// The module constant `e` names (`N` or `self::N`), where no local of
+    /// that name hides it.
+    fn module_const_name(&self, e: &syn::Expr) -> Option<String> {
+        let syn::Expr::Path(p) = e else { return None };
+        if p.qself.is_some() {
+            return None;
+        }
+        let segs: Vec<String> = p
+            .path
+            .segments
+            .iter()
+            .map(|s| names::plain(&s.ident))
+            .collect();
+        let name = match segs.as_slice() {
+            [n] if self.lookup(n).is_none() => n.clone(),
+            [s, n] if s == "self" => n.clone(),
+            _ => return None,
+        };
+        self.cx.consts.contains_key(&name).then_some(name)
+    }
+
+    /// Whether `e` is made of literals and module constants only (its value
+    /// is a WGSL constant expression, which naga evaluates and checks).
+    fn is_constant_only(&self, e: &syn::Expr) -> bool {
+        match names::peel(e) {
+            syn::Expr::Lit(_) => true,
+            syn::Expr::Unary(u) => self.is_constant_only(&u.expr),
+            syn::Expr::Binary(b) => {
+                self.is_constant_only(&b.left) && self.is_constant_only(&b.right)
+            }
+            e => self.module_const_name(e).is_some(),
         }
     }
 

@@ -33,7 +33,7 @@ use types::*;
 const MAX_PARAMS: usize = 12;
 
 /// WGSL's limit on brace-enclosed statements nested in a function.
-const MAX_BLOCK_NESTING: usize = 127;
+pub(crate) const MAX_BLOCK_NESTING: usize = 127;
 
 /// Names the attribute adds to the module; user items may not take them.
 pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
@@ -105,6 +105,9 @@ struct ModuleCx {
     module_set: std::rc::Rc<std::collections::HashSet<String>>,
     /// Module `const`s with an integer literal value: usable as array lengths.
     int_consts: HashMap<String, u128>,
+    /// Module `const`s declared `usize`: a product with one is a `usize`
+    /// product (see `FnCx::is_usize_operand`).
+    usize_consts: std::collections::HashSet<String>,
 }
 
 /// Lowers an inline module. Returns the model; errors go to `errors`.
@@ -122,6 +125,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         module_names: Vec::new(),
         module_set: Default::default(),
         int_consts: HashMap::new(),
+        usize_consts: Default::default(),
     };
     let mut model = Model::default();
     let mut taken: HashMap<String, Sp> = HashMap::new();
@@ -193,6 +197,9 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     }
     // Rust takes array lengths of type `usize` only.
     for c in &const_items {
+        if is_usize(&c.ty) {
+            cx.usize_consts.insert(names::plain(&c.ident));
+        }
         if let syn::Expr::Lit(syn::ExprLit {
             lit: syn::Lit::Int(i),
             ..

@@ -46,6 +46,27 @@ mod m {
         s
     }
 
+    const N: usize = 1000000000;
+    const L: usize = 4;
+
+    /// A product with a `usize` module constant is a `usize` product, here
+    /// and through a local initialised from one.
+    pub fn by_const(v: [f32; 4], a: u32) -> f32 {
+        let mut s = 0.0;
+        for i in 0..4 {
+            s += v[(i * N) % 4];
+        }
+        let k = self::N;
+        let m = k * 3;
+        s + v[(a as usize + m) % 4]
+    }
+
+    /// Constants alone are a WGSL constant expression, which naga checks:
+    /// accepted.
+    pub fn by_consts(v: [f32; 8]) -> f32 {
+        v[L * 2 - 1] + v[(L * 2) % 8]
+    }
+
     /// Sums, differences, remainders and comparisons of indices agree: accepted.
     pub fn ok(v: [f32; 4], a: u32) -> f32 {
         let i = a as usize % 4;
