@@ -56,13 +56,25 @@ pub fn check(text: &str) -> Result<naga::Module, Failure> {
             message.push_str(&next.to_string());
             src = next;
         }
-        return Err(Failure {
-            message,
-            ranges: e
-                .spans()
-                .filter_map(|(s, l)| s.to_range().map(|r| (r, l.clone())))
-                .collect(),
-        });
+        let mut ranges: Vec<(std::ops::Range<usize>, String)> = e
+            .spans()
+            .filter_map(|(s, l)| s.to_range().map(|r| (r, l.clone())))
+            .collect();
+        // naga labels an invalid expression of a function with the
+        // function's span only; the expression's own span, first, puts the
+        // error under the Rust tokens of that expression (`7 / z`).
+        if let naga::valid::ValidationError::Function {
+            handle,
+            source: naga::valid::FunctionError::Expression { handle: expr, .. },
+            ..
+        } = e.as_inner()
+        {
+            let span = module.functions[*handle].expressions.get_span(*expr);
+            if let Some(r) = span.to_range() {
+                ranges.insert(0, (r, String::new()));
+            }
+        }
+        return Err(Failure { message, ranges });
     }
     Ok(module)
 }
