@@ -827,3 +827,39 @@ fn constants_of_structs_and_arrays_with_operators_have_their_twins() {
     let r = parity::check(&ctx, cc::kernels::old_paths, &args).unwrap();
     assert!(r.violations.is_empty(), "{r}");
 }
+
+/// A `GpuStruct` written by hand, whose WGSL name is text that would end
+/// the declaration and add an item of its own.
+struct Forged;
+
+#[derive(Clone, Copy, lighting_core::bytemuck::Pod, lighting_core::bytemuck::Zeroable)]
+#[repr(C)]
+struct ForgedGpu {
+    x: f32,
+}
+
+impl GpuStruct for Forged {
+    type Gpu = ForgedGpu;
+    const WGSL_NAME: &'static str = "f32, 1>; fn injected() {} alias T = array<f32";
+    const ROUND_TRIP_SHADER: &'static str = "";
+    fn to_gpu(&self) -> ForgedGpu {
+        ForgedGpu { x: 1.0 }
+    }
+}
+
+#[test]
+fn a_struct_name_that_is_not_an_identifier_never_reaches_a_declaration() {
+    use lighting_core::buffers::{self, ArrayError, Binding, BindingKind};
+    let stage = lighting_core::wgpu::ShaderStages::COMPUTE;
+    let invalid = |r: Result<String, ArrayError>| matches!(r, Err(ArrayError::InvalidName { ref name }) if name == Forged::WGSL_NAME);
+    assert!(invalid(buffers::uniform_array_wgsl::<Forged>(0, 0, "a", 2)));
+    assert!(invalid(buffers::storage_array_wgsl::<Forged>(0, 0, "a")));
+    assert!(invalid(
+        Binding::of_struct(&Forged, "a", 0, 0, BindingKind::Uniform, stage).map(|b| b.wgsl)
+    ));
+    for kind in [BindingKind::Uniform, BindingKind::Storage] {
+        assert!(invalid(
+            Binding::of_array(&[Forged, Forged], "a", 0, 0, kind, stage).map(|b| b.wgsl)
+        ));
+    }
+}

@@ -141,6 +141,14 @@ pub fn check_name(name: &str) -> Result<&str, ArrayError> {
     Ok(name)
 }
 
+/// `T`'s WGSL name, checked as [`check_name`] checks a binding's: the
+/// derive writes a plain identifier, and a hand-written `GpuStruct` impl's
+/// name goes into declarations only if it is one.
+fn struct_name<T: GpuStruct>() -> Result<&'static str, ArrayError> {
+    check_name(T::WGSL_NAME)?;
+    Ok(T::WGSL_NAME)
+}
+
 /// `@group(g) @binding(b) var<uniform> name: array<T, capacity>;`
 /// (after [`crate::compose_with_names`] renamed `T`, take
 /// [`Binding::of_array`] and [`Binding::with_type_name`]).
@@ -151,10 +159,10 @@ pub fn uniform_array_wgsl<T: GpuStruct>(
     capacity: usize,
 ) -> Result<String, ArrayError> {
     let name = check_name(name)?;
+    let ty = struct_name::<T>()?;
     uniform_array_size::<T>(capacity)?;
     Ok(format!(
-        "@group({group}) @binding({binding}) var<uniform> {name}: array<{}, {capacity}>;",
-        T::WGSL_NAME
+        "@group({group}) @binding({binding}) var<uniform> {name}: array<{ty}, {capacity}>;"
     ))
 }
 
@@ -174,9 +182,9 @@ pub fn storage_array_wgsl<T: GpuStruct>(
     name: &str,
 ) -> Result<String, ArrayError> {
     let name = check_name(name)?;
+    let ty = struct_name::<T>()?;
     Ok(format!(
-        "@group({group}) @binding({binding}) var<storage, read> {name}: array<{}>;",
-        T::WGSL_NAME
+        "@group({group}) @binding({binding}) var<storage, read> {name}: array<{ty}>;"
     ))
 }
 
@@ -290,16 +298,14 @@ impl Binding {
         visibility: wgpu::ShaderStages,
     ) -> Result<Binding, ArrayError> {
         let name = check_name(name)?;
+        let ty = struct_name::<T>()?;
         let space = match kind {
             BindingKind::Uniform => "uniform",
             BindingKind::Storage => "storage, read",
         };
         let bytes = bytemuck::bytes_of(&value.to_gpu()).to_vec();
         Ok(Binding {
-            wgsl: format!(
-                "@group({group}) @binding({binding}) var<{space}> {name}: {};",
-                T::WGSL_NAME
-            ),
+            wgsl: format!("@group({group}) @binding({binding}) var<{space}> {name}: {ty};"),
             layout: layout_entry(binding, kind, visibility, bytes.len()),
             bytes,
         })
