@@ -290,8 +290,8 @@ fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
         w: std::array::from_fn(|i| i as f32 * 0.5),
         tail: 9,
     };
-    // The kernels read and write long arrays in loops, so their size does
-    // not grow with the length; lavapipe still compiles a dynamically
+    // The kernels read and write long arrays whole or in loops, so their
+    // size does not grow with the length; lavapipe still compiles a dynamically
     // indexed 1024-element array slowly (about 2 minutes for `total` with a
     // cold shader cache: `examples/array_pipelines.rs` reports the times).
     if let Some(ctx) = gpu() {
@@ -305,9 +305,16 @@ fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
         // through the function) takes about 12 minutes without Mesa's shader
         // cache, so the GPU check of an array result uses 16 elements.
         assert_eq!(la::reversed(a)[0], 1023.0);
-        let s: [f32; 16] = std::array::from_fn(|i| i as f32);
-        let r = ctx.eval(la::kernels::reversed_16, &[(s,)]).unwrap();
-        assert_eq!(r[0], la::reversed_16(s));
+        // Several tuples: each result goes to its own element of the
+        // kernel's typed view of the results.
+        let batch: Vec<([f32; 16],)> = (0..3)
+            .map(|k| (std::array::from_fn(|i| (i + 100 * k) as f32),))
+            .collect();
+        let r = ctx.eval(la::kernels::reversed_16, &batch).unwrap();
+        assert_eq!(r.len(), 3);
+        for ((s,), got) in batch.iter().zip(&r) {
+            assert_eq!(*got, la::reversed_16(*s));
+        }
         let v: [Vec4; 1024] = std::array::from_fn(|i| Vec4::splat(i as f32));
         assert_eq!(
             ctx.eval(la::kernels::last_lane, &[(v,)]).unwrap(),
@@ -555,6 +562,12 @@ fn array_arguments_are_read_whole_where_the_layout_is_the_words() {
     // Sixteen elements are past the four read unrolled: a struct too.
     let short = lighting_tests::long_arrays::kernels::reversed_16.kernel_text();
     assert!(short.contains("struct kernel_args"), "{short}");
+    // Its result is written whole to a typed view, not word by word.
+    assert!(
+        short.contains("kernel_out_reversed_16: array<array<f32, 16>>;")
+            && short.contains("kernel_out_reversed_16[i] = result;"),
+        "{short}"
+    );
 }
 
 #[test]

@@ -336,17 +336,30 @@ impl Place<'_> {
 /// lavapipe's compiler time growing with the length (a 256-element
 /// parameter: 8.2 s to 4.7 s for the pipeline's first dispatch).
 pub(super) fn typed_args(params: &[&crate::ir::Param]) -> bool {
-    fn packed(t: &Ty) -> bool {
-        match t {
-            Ty::F32 | Ty::I32 | Ty::U32 => true,
-            Ty::Array(e, _) => packed(e),
-            _ => false,
-        }
-    }
     params.iter().all(|p| packed(&p.ty))
         && params
             .iter()
             .any(|p| matches!(&p.ty, Ty::Array(_, n) if *n > UNROLL_MAX))
+}
+
+/// Whether `t`'s WGSL layout is its packed words: an `f32`, `i32` or
+/// `u32`, or an array of them (4-byte alignment, no padding).
+fn packed(t: &Ty) -> bool {
+    match t {
+        Ty::F32 | Ty::I32 | Ty::U32 => true,
+        Ty::Array(e, _) => packed(e),
+        _ => false,
+    }
+}
+
+/// Whether a kernel writes its result whole to a typed view of binding 1
+/// instead of word by word: where the result is an array laid out as its
+/// packed words and long enough to be written in a loop. The word-by-word
+/// loop indexes the result value at run time, which needs a copy of it in
+/// function memory (on lavapipe a 256-element result's build took 32.0 s
+/// with the copy, 27.8 s without).
+pub(super) fn typed_result(ret: &Ty) -> bool {
+    matches!(ret, Ty::Array(_, n) if *n > UNROLL_MAX) && packed(ret)
 }
 
 /// Operation counts of a function and everything it calls.
@@ -407,6 +420,9 @@ pub(super) fn kernel(
             module_names.name(&format!("kernel_in_{}", f.wgsl_name)),
         )
     });
+    // Typed writes (see `typed_result`): the view of binding 1.
+    let out_view = typed_result(&f.ret)
+        .then(|| module_names.name(&format!("kernel_out_{}", f.wgsl_name)));
     // Locals: never the name of a module-scope item they could shadow.
     let mut fresh = module_names.scope();
     let (input, output, count) = (&io.input, &io.output, &io.count);
@@ -430,6 +446,14 @@ pub(super) fn kernel(
              struct {st} {{\n{}}}\n\
              @group(0) @binding(0) var<storage, read> {view}: array<{st}>;\n",
             fields.concat(),
+            name = f.name
+        ));
+    }
+    if let Some(view) = &out_view {
+        shader.push_str(&format!(
+            "\n// The results of `{name}` as an array of its result type: its words are the result's \
+             ({words_out}, no padding), written whole to binding 1.\n\
+             @group(0) @binding(1) var<storage, read_write> {view}: array<{ret_ty}>;\n",
             name = f.name
         ));
     }
@@ -502,10 +526,12 @@ pub(super) fn kernel(
          @compute @workgroup_size(64)\n\
          fn {main}(@builtin(global_invocation_id) {id}: vec3<u32>) {{\n    \
          let {i} = {id}.x;\n    if {i} >= {count}.x {{\n        return;\n    }}\n    \
-         let {result}: {ret_ty} = {call}({i} * {words_in}u);\n    \
-         let {base_out} = {i} * {words_out}u;\n",
+         let {result}: {ret_ty} = {call}({i} * {words_in}u);\n",
         name = f.name
     ));
+    if out_view.is_none() {
+        shader.push_str(&format!("    let {base_out} = {i} * {words_out}u;\n"));
+    }
     let mut off = 0;
     let dst = Place {
         model,
@@ -516,7 +542,10 @@ pub(super) fn kernel(
         helpers,
         xor: None,
     };
-    dst.store(&f.ret, &result, &mut off, false, shader);
+    match &out_view {
+        Some(view) => shader.push_str(&format!("    {view}[{i}] = {result};\n")),
+        None => dst.store(&f.ret, &result, &mut off, false, shader),
+    }
     shader.push_str("}\n");
     // The benchmark entries: `count.y` evaluations per invocation, each on
     // another input (index `(i + r * 7919) % n`, unknown to the compiler),
@@ -564,6 +593,7 @@ pub(super) fn kernel(
     ];
     own_names.extend(args);
     own_names.extend(typed_view.into_iter().flat_map(|(st, view)| [st, view]));
+    own_names.extend(out_view);
     Some(KernelInfo {
         func: fi,
         template: 0,
