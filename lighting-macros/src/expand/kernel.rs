@@ -421,8 +421,8 @@ pub(super) fn kernel(
         )
     });
     // Typed writes (see `typed_result`): the view of binding 1.
-    let out_view = typed_result(&f.ret)
-        .then(|| module_names.name(&format!("kernel_out_{}", f.wgsl_name)));
+    let out_view =
+        typed_result(&f.ret).then(|| module_names.name(&format!("kernel_out_{}", f.wgsl_name)));
     // Locals: never the name of a module-scope item they could shadow.
     let mut fresh = module_names.scope();
     let (input, output, count) = (&io.input, &io.output, &io.count);
