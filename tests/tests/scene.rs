@@ -390,6 +390,19 @@ fn a_point_only_scene_has_no_spot_directional_or_cone_item_and_pipelines_are_cac
     let again = scene::GpuFrame::new(&ctx, &Shading::of_scene(&s).unwrap(), &g).unwrap();
     assert!(!first.cached_pipeline || again.cached_pipeline);
     assert!(again.cached_pipeline, "the same text reuses its pipeline");
+    // The frame keeps its timestamp queries from one draw to the next
+    // (where the device has them): each draw maps, reads and unmaps the
+    // same read-back buffer.
+    let timed = matches!(
+        ctx.timing(),
+        lighting_core::gpu::GpuTiming::Timestamps { .. }
+    );
+    assert_eq!(again.__keeps_timestamps(), timed);
+    for _ in 0..3 {
+        let ms = again.draw().unwrap();
+        assert!(ms.is_finite() && ms >= 0.0, "{ms}");
+        assert_eq!(again.__keeps_timestamps(), timed);
+    }
 }
 
 #[test]

@@ -346,6 +346,12 @@ pub struct GpuFrame<'c> {
     linear_view: wgpu::TextureView,
     view_view: wgpu::TextureView,
     size: wgpu::Extent3d,
+    /// The render pass's timestamp queries and their buffers, kept from one
+    /// [`GpuFrame::draw`] to the next (where the device has timestamps). A
+    /// draw takes them out while it runs and puts them back only if it
+    /// completed: after a failed or timed-out frame the read-back buffer
+    /// may still be in use, so the next draw makes new ones.
+    stamps: std::sync::Mutex<Option<Timestamps>>,
     /// Whether the pipeline came from the context's cache.
     pub cached_pipeline: bool,
 }
@@ -504,8 +510,16 @@ impl<'c> GpuFrame<'c> {
             linear_view,
             view_view,
             size,
+            stamps: std::sync::Mutex::new(Timestamps::of(ctx)),
             cached_pipeline,
         })
+    }
+
+    /// Whether timestamp queries are kept for the next [`GpuFrame::draw`]
+    /// (a test hook: false on a device without timestamps).
+    #[doc(hidden)]
+    pub fn __keeps_timestamps(&self) -> bool {
+        self.stamps.lock().map(|s| s.is_some()).unwrap_or(false)
     }
 
     /// Draws one frame and waits for it: the milliseconds of the render
@@ -515,7 +529,14 @@ impl<'c> GpuFrame<'c> {
     pub fn draw(&self) -> Result<f64, RenderError> {
         let device = self.ctx.device();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let stamps = Timestamps::of(self.ctx);
+        // The kept queries, or new ones where another draw holds them or
+        // the last one failed.
+        let stamps = self
+            .stamps
+            .lock()
+            .ok()
+            .and_then(|mut s| s.take())
+            .or_else(|| Timestamps::of(self.ctx));
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let attach = |view| {
@@ -553,6 +574,9 @@ impl<'c> GpuFrame<'c> {
         )?;
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Shader(e.to_string()));
+        }
+        if let (Some(t), Ok(mut kept)) = (stamps, self.stamps.lock()) {
+            *kept = Some(t);
         }
         Ok(ms)
     }
