@@ -299,6 +299,12 @@ pub trait KernelRef {
     fn storage(&self) -> Vec<(u32, usize, &[u32])> {
         Vec::new()
     }
+    /// Where the GPU copy of [`KernelRef::storage`] is kept between
+    /// evaluations ([`crate::slices::StorageCache`]); `None`: uploaded at
+    /// every evaluation.
+    fn storage_cache(&self) -> Option<&crate::slices::StorageCache> {
+        None
+    }
 }
 
 impl<A: GpuArgs, O: GpuValue> KernelRef for Kernel<A, O> {
@@ -354,6 +360,9 @@ impl<K: KernelRef + ?Sized> KernelRef for &K {
     }
     fn storage(&self) -> Vec<(u32, usize, &[u32])> {
         (**self).storage()
+    }
+    fn storage_cache(&self) -> Option<&crate::slices::StorageCache> {
+        (**self).storage_cache()
     }
 }
 

@@ -5,7 +5,7 @@
 
 use lighting_core::glam::Vec3;
 use lighting_core::gpu::{test_context, GpuContext, GpuError};
-use lighting_core::{parity, select, ItemKind};
+use lighting_core::{parity, select, ItemKind, KernelRef};
 use lighting_tests::many_lights as m;
 
 fn gpu() -> Option<GpuContext> {
@@ -148,6 +148,38 @@ fn an_empty_slice_is_a_typed_error() {
     let e = ctx.eval(&k, &fragments()).unwrap_err();
     assert!(matches!(e, GpuError::EmptySlice { binding: 0, .. }), "{e}");
     assert!(e.to_string().contains("empty slice"), "{e}");
+    // Nothing was uploaded, so nothing is kept.
+    assert!(!k.storage_cache().unwrap().is_kept());
+}
+
+#[test]
+fn slices_are_uploaded_once_per_context_and_shared_by_clones() {
+    let Some(ctx) = gpu() else { return };
+    let frags = fragments();
+    let ls = lights(17);
+    let k = m::kernels::shade.with((ls.clone(),));
+    assert_eq!(k.slices().0, ls);
+    assert!(!k.storage_cache().unwrap().is_kept());
+    let first = ctx.eval(&k, &frags).unwrap();
+    assert!(k.storage_cache().unwrap().is_kept());
+    // The kept buffers give the same results, through the kernel and a
+    // clone of it, and to a batch of another size.
+    let twin = k.clone();
+    assert!(twin.storage_cache().unwrap().is_kept());
+    assert_eq!(ctx.eval(&twin, &frags).unwrap(), first);
+    assert_eq!(ctx.eval(&k, &frags[..5]).unwrap(), first[..5].to_vec());
+    // Other slices are another `WithSlices`, with buffers of their own.
+    let other = m::kernels::shade.with((lights(3),));
+    let g = ctx.eval(&other, &frags).unwrap();
+    for ((p, n), g) in frags.iter().zip(&g) {
+        let c = m::shade(&lights(3), *p, *n);
+        assert!((c - *g).abs().max_element() <= 1e-3 * c.abs().max_element().max(1.0));
+    }
+    assert_eq!(ctx.eval(&k, &frags).unwrap(), first);
+    // Another context uploads its own copy and evaluates the same.
+    let Some(ctx2) = gpu() else { return };
+    assert_eq!(ctx2.eval(&k, &frags).unwrap(), first);
+    assert_eq!(ctx.eval(&k, &frags).unwrap(), first);
 }
 
 #[test]

@@ -57,7 +57,13 @@ pub struct GpuContext {
     build_delay: std::sync::atomic::AtomicU64,
     /// How long a call waits for the GPU (see [`GpuContext::set_wait_timeout`]).
     pub(super) wait_timeout: Option<std::time::Duration>,
+    /// This context among all of the process's: what a
+    /// [`crate::slices::StorageCache`] keeps its bind group for.
+    pub(super) id: u64,
 }
+
+/// The next context's [`GpuContext::id`].
+static NEXT_CONTEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 /// Render pipelines and their bind group layouts by shader text, least
 /// recently used first; shared with builds that outlast a wait limit.
@@ -530,6 +536,7 @@ impl GpuContext {
             render_building: Arc::default(),
             buffers: Mutex::new(super::pool::BufferPool::default()),
             wait_timeout: None,
+            id: NEXT_CONTEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         }
     }
 

@@ -112,6 +112,7 @@ impl GpuContext {
             args.len(),
             (k.words_in, k.words_out),
             &storage,
+            kernel.storage_cache(),
         )?;
         Ok(out
             .chunks_exact(k.words_out.max(1))
@@ -165,6 +166,7 @@ impl GpuContext {
             items,
             (words_in, words_out),
             &[],
+            None,
         )
     }
 
@@ -175,6 +177,7 @@ impl GpuContext {
         &self,
         name: &str,
         storage: &[(u32, usize, &[u32])],
+        cache: Option<&crate::slices::StorageCache>,
     ) -> Result<Option<StorageGroup>, GpuError> {
         if storage.is_empty() {
             return Ok(None);
@@ -237,16 +240,25 @@ impl GpuContext {
                 }
             }
         };
-        let group = super::slices::bind_group(
-            &self.device,
-            &group_layout,
-            storage.iter().map(|(b, _, w)| (*b, *w)),
-        );
+        // The slices' buffers: kept from this context's last evaluation of
+        // the same slices, or uploaded now (and kept if that succeeds).
+        let kept = cache.and_then(|c| c.get(self.id));
+        let fresh = kept.is_none();
+        let group = kept.unwrap_or_else(|| {
+            super::slices::bind_group(
+                &self.device,
+                &group_layout,
+                storage.iter().map(|(b, _, w)| (*b, *w)),
+            )
+        });
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(GpuError::Shader {
                 kernel: name.to_string(),
                 message: e.to_string(),
             });
+        }
+        if let (true, Some(c)) = (fresh, cache) {
+            c.keep(self.id, group.clone());
         }
         let mut cache = lock(&self.slice_layouts);
         if !cache.iter().any(|(k, _, _)| *k == key) {
@@ -303,11 +315,12 @@ impl GpuContext {
         items: usize,
         (words_in, words_out): (usize, usize),
         storage: &[(u32, usize, &[u32])],
+        cache: Option<&crate::slices::StorageCache>,
     ) -> Result<Vec<u32>, GpuError> {
         let Some(chunk) = self.chunk_of(name, items, words_in, words_out)? else {
             return Ok(Vec::new());
         };
-        let slices = self.storage_group(name, storage)?;
+        let slices = self.storage_group(name, storage, cache)?;
         let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
         let pipeline = self.pipeline(name, shader, entry, layout)?;
         let slices = slices.as_ref().map(|s| &s.group);
@@ -387,7 +400,7 @@ impl GpuContext {
             k.bench_empty_entry
         };
         let storage = kernel.storage();
-        let slices = self.storage_group(&name, &storage)?;
+        let slices = self.storage_group(&name, &storage, kernel.storage_cache())?;
         let layout = slices.as_ref().map_or(&self.layouts.kernel, |s| &s.layout);
         let pipeline = self.pipeline(&name, &ShaderText::new(&k.shader()), entry, layout)?;
         let mut words = Vec::with_capacity(n * k.words_in);

@@ -178,6 +178,7 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> SliceKernel<S, A, O> {
             bound: slices.to_bound(),
             words: slices.storage(),
             slices,
+            uploaded: Default::default(),
         }
     }
 }
@@ -194,13 +195,69 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> std::fmt::Debug for SliceKernel<S, A
 }
 
 /// A [`SliceKernel`] with its slices (from [`SliceKernel::with`]).
+///
+/// The slices' f64 and bound twins and their storage words are made once,
+/// from the slices given, and the storage buffers are uploaded once per
+/// context, at the first evaluation ([`StorageCache`]); the fields are
+/// private so that none of these can fall out of step with the slices the
+/// CPU function reads. Make another with [`SliceKernel::with`] for other
+/// slices.
 #[derive(Clone)]
 pub struct WithSlices<S: GpuSlices, A: GpuArgs, O: GpuValue> {
-    pub kernel: SliceKernel<S, A, O>,
-    pub slices: S,
+    kernel: SliceKernel<S, A, O>,
+    slices: S,
     pub(crate) wide: S::Wide,
     pub(crate) bound: S::Bound,
     words: Vec<Vec<u32>>,
+    /// Shared by clones: they hold the same slices.
+    uploaded: std::sync::Arc<StorageCache>,
+}
+
+impl<S: GpuSlices, A: GpuArgs, O: GpuValue> WithSlices<S, A, O> {
+    /// The kernel.
+    pub fn kernel(&self) -> &SliceKernel<S, A, O> {
+        &self.kernel
+    }
+
+    /// The slices, as the CPU function reads them.
+    pub fn slices(&self) -> &S {
+        &self.slices
+    }
+}
+
+/// The GPU copy of a kernel's slices: the bind group of their storage
+/// buffers, made by a context's first evaluation of a [`WithSlices`] and
+/// reused by its later ones (an evaluation on another context makes its
+/// own and keeps that one instead). It lives as long as the `WithSlices`
+/// and its clones.
+#[derive(Debug, Default)]
+pub struct StorageCache {
+    /// The context that made the bind group (see `GpuContext::id`) and
+    /// the group.
+    kept: std::sync::Mutex<Option<(u64, wgpu::BindGroup)>>,
+}
+
+impl StorageCache {
+    /// The bind group kept for context `context`, if any.
+    pub(crate) fn get(&self, context: u64) -> Option<wgpu::BindGroup> {
+        let kept = self.kept.lock().unwrap_or_else(|e| e.into_inner());
+        kept.as_ref()
+            .filter(|(c, _)| *c == context)
+            .map(|(_, g)| g.clone())
+    }
+
+    /// Keeps `group`, made on context `context`, in place of any other.
+    pub(crate) fn keep(&self, context: u64, group: wgpu::BindGroup) {
+        *self.kept.lock().unwrap_or_else(|e| e.into_inner()) = Some((context, group));
+    }
+
+    /// Whether a bind group is kept (for any context).
+    pub fn is_kept(&self) -> bool {
+        self.kept
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .is_some()
+    }
 }
 
 impl<S: GpuSlices, A: GpuArgs, O: GpuValue> std::fmt::Debug for WithSlices<S, A, O> {
@@ -229,6 +286,9 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> KernelRef for WithSlices<S, A, O> {
     }
     fn has_twins(&self) -> bool {
         self.kernel.reference.is_some() && self.kernel.bound.is_some()
+    }
+    fn storage_cache(&self) -> Option<&StorageCache> {
+        Some(&self.uploaded)
     }
     fn storage(&self) -> Vec<(u32, usize, &[u32])> {
         self.kernel
