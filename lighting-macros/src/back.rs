@@ -660,7 +660,8 @@ impl<'m> Writer<'m> {
                 } else {
                     format!("if !{tmp} {{")
                 };
-                self.line(&test);
+                // Recorded against `b`, whose statements the block holds.
+                self.stmt(&test, Frag::default(), "", b.sp);
                 self.indent += 1;
                 let bf = self.expr(b, true);
                 self.stmt(&format!("{tmp} = "), bf, ";", b.sp);

@@ -93,7 +93,7 @@ fn report(
     let brace_limit = message.contains("brace nesting limit");
     if let (true, Some((r, _))) = (brace_limit, ranges.first()) {
         let sp = innermost(spans, r.start, r.start + 1)
-            .or_else(|| preceding(spans, r.start))
+            .or_else(|| preceding(text, spans, r.start))
             .unwrap_or(fallback);
         return sp.error(format!(
             "this code is nested too deep for WGSL, which allows {} nested blocks in a \
@@ -152,13 +152,18 @@ fn function_span(text: &str, spans: &[(usize, usize, Sp)], message: &str) -> Opt
     innermost(spans, at, at + head.len())
 }
 
-/// The recorded range that starts last before `at` (the innermost of those
-/// starting there): the construct written just before a position.
-fn preceding(spans: &[(usize, usize, Sp)], at: usize) -> Option<Sp> {
+/// The statement written just before position `at` of `text`: of the
+/// recorded ranges that start on the last line before `at` that has any,
+/// the outermost (a line's statement, not the last operand in it).
+fn preceding(text: &str, spans: &[(usize, usize, Sp)], at: usize) -> Option<Sp> {
+    let last = spans.iter().map(|s| s.0).filter(|&a| a < at).max()?;
+    let line_start = text[..last.min(text.len())]
+        .rfind('\n')
+        .map_or(0, |i| i + 1);
     spans
         .iter()
-        .filter(|(a, _, _)| *a < at)
-        .max_by_key(|(a, b, _)| (*a, std::cmp::Reverse(b - a)))
+        .filter(|(a, _, _)| (line_start..at).contains(a))
+        .max_by_key(|(a, b, _)| (b - a, std::cmp::Reverse(*a)))
         .map(|(_, _, sp)| *sp)
 }
 

@@ -161,7 +161,9 @@ fn slices_are_uploaded_once_per_context_and_shared_by_clones() {
     assert_eq!(k.slices().0, ls);
     assert!(!k.storage_cache().unwrap().is_kept());
     let first = ctx.eval(&k, &frags).unwrap();
-    assert!(k.storage_cache().unwrap().is_kept());
+    let cache = k.storage_cache().unwrap();
+    assert!(cache.is_kept());
+    assert_eq!(cache.uploads(), 1);
     // The kept buffers give the same results, through the kernel and a
     // clone of it, and to a batch of another size.
     let twin = k.clone();
@@ -176,10 +178,20 @@ fn slices_are_uploaded_once_per_context_and_shared_by_clones() {
         assert!((c - *g).abs().max_element() <= 1e-3 * c.abs().max_element().max(1.0));
     }
     assert_eq!(ctx.eval(&k, &frags).unwrap(), first);
-    // Another context uploads its own copy and evaluates the same.
+    // Four evaluations on this context (one through the clone), and a
+    // benchmark of the kernel: one upload.
+    ctx.time_kernel(&k, &frags, 1, true, 1).unwrap();
+    assert_eq!(cache.uploads(), 1);
+    assert_eq!(other.storage_cache().unwrap().uploads(), 1);
+    // Another context uploads its own copy and evaluates the same; one
+    // context is kept at a time, so going back uploads again.
     let Some(ctx2) = gpu() else { return };
     assert_eq!(ctx2.eval(&k, &frags).unwrap(), first);
+    assert_eq!(cache.uploads(), 2);
+    assert_eq!(ctx2.eval(&k, &frags).unwrap(), first);
+    assert_eq!(cache.uploads(), 2);
     assert_eq!(ctx.eval(&k, &frags).unwrap(), first);
+    assert_eq!(cache.uploads(), 3);
 }
 
 #[test]

@@ -242,7 +242,8 @@ impl GpuContext {
         };
         // The slices' buffers: kept from this context's last evaluation of
         // the same slices, or uploaded now (and kept if that succeeds).
-        let kept = cache.and_then(|c| c.get(self.id));
+        let shape: Vec<(u32, usize)> = storage.iter().map(|&(b, n, _)| (b, n)).collect();
+        let kept = cache.and_then(|c| c.get(self.id, &shape));
         let fresh = kept.is_none();
         let group = kept.unwrap_or_else(|| {
             super::slices::bind_group(
@@ -258,7 +259,7 @@ impl GpuContext {
             });
         }
         if let (true, Some(c)) = (fresh, cache) {
-            c.keep(self.id, group.clone());
+            c.keep(self.id, shape, group.clone());
         }
         let mut cache = lock(&self.slice_layouts);
         if !cache.iter().any(|(k, _, _)| *k == key) {

@@ -178,7 +178,7 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> SliceKernel<S, A, O> {
             bound: slices.to_bound(),
             words: slices.storage(),
             slices,
-            uploaded: Default::default(),
+            uploaded: std::sync::Arc::new(StorageCache::new()),
         }
     }
 }
@@ -197,8 +197,9 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> std::fmt::Debug for SliceKernel<S, A
 /// A [`SliceKernel`] with its slices (from [`SliceKernel::with`]).
 ///
 /// The slices' f64 and bound twins and their storage words are made once,
-/// from the slices given, and the storage buffers are uploaded once per
-/// context, at the first evaluation ([`StorageCache`]); the fields are
+/// from the slices given, and the storage buffers are uploaded at the first
+/// evaluation on a context and kept for the next evaluation on the same
+/// context ([`StorageCache`]: one context at a time). The fields are
 /// private so that none of these can fall out of step with the slices the
 /// CPU function reads. Make another with [`SliceKernel::with`] for other
 /// slices.
@@ -227,36 +228,70 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> WithSlices<S, A, O> {
 
 /// The GPU copy of a kernel's slices: the bind group of their storage
 /// buffers, made by a context's first evaluation of a [`WithSlices`] and
-/// reused by its later ones (an evaluation on another context makes its
-/// own and keeps that one instead). It lives as long as the `WithSlices`
-/// and its clones.
-#[derive(Debug, Default)]
+/// reused by its later ones on that context; an evaluation on another
+/// context uploads its own and keeps that one instead. It lives as long as
+/// the `WithSlices` and its clones, and only a `WithSlices` makes one, so
+/// the buffers kept are always of the storage words its
+/// [`KernelRef::storage`] gives (the bindings and lengths are checked too).
+#[derive(Debug)]
 pub struct StorageCache {
-    /// The context that made the bind group (see `GpuContext::id`) and
-    /// the group.
-    kept: std::sync::Mutex<Option<(u64, wgpu::BindGroup)>>,
+    /// The context that made the bind group (see `GpuContext::id`), the
+    /// bindings and element counts it holds, and the group.
+    kept: std::sync::Mutex<Option<Kept>>,
+    /// How many times the slices were uploaded into this cache.
+    uploads: std::sync::atomic::AtomicUsize,
+}
+
+/// A kept bind group and what it was made for.
+#[derive(Debug)]
+struct Kept {
+    context: u64,
+    shape: Vec<(u32, usize)>,
+    group: wgpu::BindGroup,
 }
 
 impl StorageCache {
-    /// The bind group kept for context `context`, if any.
-    pub(crate) fn get(&self, context: u64) -> Option<wgpu::BindGroup> {
-        let kept = self.kept.lock().unwrap_or_else(|e| e.into_inner());
-        kept.as_ref()
-            .filter(|(c, _)| *c == context)
-            .map(|(_, g)| g.clone())
+    fn new() -> StorageCache {
+        StorageCache {
+            kept: std::sync::Mutex::new(None),
+            uploads: std::sync::atomic::AtomicUsize::new(0),
+        }
     }
 
-    /// Keeps `group`, made on context `context`, in place of any other.
-    pub(crate) fn keep(&self, context: u64, group: wgpu::BindGroup) {
-        *self.kept.lock().unwrap_or_else(|e| e.into_inner()) = Some((context, group));
+    fn lock(&self) -> std::sync::MutexGuard<'_, Option<Kept>> {
+        self.kept.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The bind group kept for context `context` and storage of this
+    /// `shape` (bindings and element counts), if any.
+    pub(crate) fn get(&self, context: u64, shape: &[(u32, usize)]) -> Option<wgpu::BindGroup> {
+        self.lock()
+            .as_ref()
+            .filter(|k| k.context == context && k.shape == shape)
+            .map(|k| k.group.clone())
+    }
+
+    /// Keeps `group`, just uploaded on context `context`, in place of any
+    /// other.
+    pub(crate) fn keep(&self, context: u64, shape: Vec<(u32, usize)>, group: wgpu::BindGroup) {
+        self.uploads
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        *self.lock() = Some(Kept {
+            context,
+            shape,
+            group,
+        });
     }
 
     /// Whether a bind group is kept (for any context).
     pub fn is_kept(&self) -> bool {
-        self.kept
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .is_some()
+        self.lock().is_some()
+    }
+
+    /// How many times the slices were uploaded and kept here: once per
+    /// context switch, not once per evaluation.
+    pub fn uploads(&self) -> usize {
+        self.uploads.load(std::sync::atomic::Ordering::Relaxed)
     }
 }
 

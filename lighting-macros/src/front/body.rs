@@ -52,6 +52,11 @@ pub(super) struct FnCx<'a> {
     pub(super) u32_locals: Vec<usize>,
     /// Locals that are function parameters (never `usize` in a light model).
     pub(super) param_locals: Vec<usize>,
+    /// The largest value of locals Rust never changes whose largest value is
+    /// known at compile time: `for` variables over a range whose end is
+    /// (`0..N`), `let`s of such values. A product of such values whose
+    /// largest value is below 2^32 is the same on the CPU and the GPU.
+    pub(super) local_max: std::collections::HashMap<usize, u128>,
     /// Set while lowering the one place a slice parameter may appear: an
     /// index's base, `.len()`'s receiver, a slice argument of a call.
     pub(super) slice_ok: bool,
@@ -92,6 +97,7 @@ impl<'a> FnCx<'a> {
             index_products: Vec::new(),
             u32_locals: Vec::new(),
             param_locals: Vec::new(),
+            local_max: Default::default(),
             slice_ok: false,
         }
     }
@@ -434,6 +440,21 @@ impl<'a> FnCx<'a> {
             || l.init
                 .as_ref()
                 .is_some_and(|i| self.is_usize_operand(&i.expr));
+        let immutable = match &l.pat {
+            syn::Pat::Ident(pi) => pi.mutability.is_none(),
+            syn::Pat::Type(pt) => {
+                matches!(&*pt.pat, syn::Pat::Ident(pi) if pi.mutability.is_none())
+            }
+            _ => false,
+        };
+        if let Some(m) = l
+            .init
+            .as_ref()
+            .filter(|_| immutable)
+            .and_then(|i| self.max_value(&i.expr))
+        {
+            self.local_max.insert(local, m);
+        }
         if is_usize_local {
             self.usize_locals.push(local);
         }

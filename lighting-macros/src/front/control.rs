@@ -214,7 +214,10 @@ impl FnCx<'_> {
         let counts_u32 = self.is_u32_expr(start) || self.is_u32_expr(end);
         // A variable over a range of `usize` ends (`0..lights.len()`) is a
         // `usize` too: a product with it is checked as one.
-        let counts_usize = self.is_usize_expr(start) || self.is_usize_expr(end);
+        let counts_usize = self.is_usize_operand(start) || self.is_usize_operand(end);
+        // The variable's largest value, where the end's is known: a product
+        // with it may then be proven below 2^32 (see `FnCx::max_value`).
+        let max = self.max_value(end).map(|m| m.saturating_sub(1));
         let mut range_roots = self.root_locals(start);
         range_roots.extend(self.root_locals(end));
         let start = self.operand(start, None);
@@ -248,6 +251,9 @@ impl FnCx<'_> {
         }
         if counts_usize {
             self.usize_locals.push(var);
+        }
+        if let Some(m) = max {
+            self.local_max.insert(var, m);
         }
         self.link(var, &range_roots);
         self.loops.push(false);

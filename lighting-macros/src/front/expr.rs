@@ -561,15 +561,21 @@ impl FnCx<'_> {
             Vec::new()
         };
         // A `usize` module constant makes the product a `usize` one too
-        // (`(i * N) % 4`), unless both operands are constants, which naga
-        // evaluates in `u32` and refuses where the value overflows.
-        let known_usize = self.is_usize_operand(&b.left) || self.is_usize_operand(&b.right);
+        // (`(i * N) % 4`). A product whose largest value is known and below
+        // 2^32 (`i * 3` with `i` over `0..N`, `L * 2`) is the same on both
+        // sides: accepted. naga evaluates constant `u32` products wrapping,
+        // so constants alone are no exception.
+        let bounded = self
+            .max_value(&b.left)
+            .zip(self.max_value(&b.right))
+            .and_then(|(x, y)| x.checked_mul(y))
+            .is_some_and(|m| m < 1 << 32);
         let known_usize =
-            known_usize && !(self.is_constant_only(&b.left) && self.is_constant_only(&b.right));
+            !bounded && (self.is_usize_operand(&b.left) || self.is_usize_operand(&b.right));
         let in_index = self
             .index_products
             .contains(&(b as *const syn::ExprBinary as usize));
-        if op == BinOp::Mul && !known_usize && !in_index && !roots.is_empty() {
+        if op == BinOp::Mul && !known_usize && !in_index && !bounded && !roots.is_empty() {
             self.deferred_products.push((Sp::of(&b.op), roots));
         }
         if op == BinOp::Mul && known_usize && !in_index {
@@ -680,11 +686,21 @@ impl FnCx<'_> {
     }
 
     /// Whether `e` is a `usize` by its syntax (see `is_usize_expr`) or
-    /// names a module constant declared `usize` (not shadowed by a local).
+    /// names a module constant declared `usize` (not shadowed by a local),
+    /// or is arithmetic on one (`N / 2`, `k * N`).
     pub(super) fn is_usize_operand(&self, e: &syn::Expr) -> bool {
         self.is_usize_expr(e)
             || match names::peel(e) {
-                syn::Expr::Binary(b) if matches!(b.op, syn::BinOp::Add(_) | syn::BinOp::Sub(_)) => {
+                syn::Expr::Binary(b)
+                    if matches!(
+                        b.op,
+                        syn::BinOp::Add(_)
+                            | syn::BinOp::Sub(_)
+                            | syn::BinOp::Mul(_)
+                            | syn::BinOp::Div(_)
+                            | syn::BinOp::Rem(_)
+                    ) =>
+                {
                     self.is_usize_operand(&b.left) || self.is_usize_operand(&b.right)
                 }
                 e => self
@@ -714,16 +730,47 @@ impl FnCx<'_> {
         self.cx.consts.contains_key(&name).then_some(name)
     }
 
-    /// Whether `e` is made of literals and module constants only (its value
-    /// is a WGSL constant expression, which naga evaluates and checks).
-    fn is_constant_only(&self, e: &syn::Expr) -> bool {
+    /// The largest value `e` can have, where it is known at compile time:
+    /// a non-negative integer literal, a `usize` or `u32` module constant
+    /// with a literal value, a local recorded in `local_max`, a cast of
+    /// such a value to `usize` or `u32`, and `+`, `*`, `-`, `/`, `%` of
+    /// such values (a difference or quotient is at most its left operand;
+    /// a remainder below its right one). `None` where it is not known.
+    pub(super) fn max_value(&self, e: &syn::Expr) -> Option<u128> {
         match names::peel(e) {
-            syn::Expr::Lit(_) => true,
-            syn::Expr::Unary(u) => self.is_constant_only(&u.expr),
-            syn::Expr::Binary(b) => {
-                self.is_constant_only(&b.left) && self.is_constant_only(&b.right)
+            syn::Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Int(i),
+                ..
+            }) => i.base10_parse::<u128>().ok(),
+            syn::Expr::Cast(c) => {
+                let to_uint = is_usize(&c.ty)
+                    || matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32"));
+                if to_uint {
+                    self.max_value(&c.expr)
+                } else {
+                    None
+                }
             }
-            e => self.module_const_name(e).is_some(),
+            syn::Expr::Binary(b) => {
+                let (l, r) = (self.max_value(&b.left), self.max_value(&b.right));
+                match b.op {
+                    syn::BinOp::Add(_) => l?.checked_add(r?),
+                    syn::BinOp::Mul(_) => l?.checked_mul(r?),
+                    syn::BinOp::Sub(_) | syn::BinOp::Div(_) => l,
+                    syn::BinOp::Rem(_) => match (l, r) {
+                        (Some(l), Some(r)) => Some(l.min(r.saturating_sub(1))),
+                        (None, Some(r)) => Some(r.saturating_sub(1)),
+                        (l, None) => l,
+                    },
+                    _ => None,
+                }
+            }
+            e => match self.local_of(e) {
+                Some(l) => self.local_max.get(&l).copied(),
+                None => self
+                    .module_const_name(e)
+                    .and_then(|n| self.cx.uint_consts.get(&n).copied()),
+            },
         }
     }
 

@@ -108,6 +108,9 @@ struct ModuleCx {
     /// Module `const`s declared `usize`: a product with one is a `usize`
     /// product (see `FnCx::is_usize_operand`).
     usize_consts: std::collections::HashSet<String>,
+    /// Module `const`s of type `usize` or `u32` with an integer literal
+    /// value: what bounds a product (see `FnCx::max_value`).
+    uint_consts: HashMap<String, u128>,
 }
 
 /// Lowers an inline module. Returns the model; errors go to `errors`.
@@ -126,6 +129,7 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
         module_set: Default::default(),
         int_consts: HashMap::new(),
         usize_consts: Default::default(),
+        uint_consts: HashMap::new(),
     };
     let mut model = Model::default();
     let mut taken: HashMap<String, Sp> = HashMap::new();
@@ -208,6 +212,12 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             if is_usize(&c.ty) && matches!(i.suffix(), "" | "usize") {
                 if let Ok(v) = i.base10_parse::<u128>() {
                     cx.int_consts.insert(names::plain(&c.ident), v);
+                }
+            }
+            let is_u32 = matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32"));
+            if (is_usize(&c.ty) || is_u32) && matches!(i.suffix(), "" | "usize" | "u32") {
+                if let Ok(v) = i.base10_parse::<u128>() {
+                    cx.uint_consts.insert(names::plain(&c.ident), v);
                 }
             }
         }

@@ -46,11 +46,14 @@ mod m {
         s
     }
 
-    const N: usize = 1000000000;
+    const N: usize = 2000000000;
     const L: usize = 4;
+    const H: usize = 2147483648;
+    const K: u32 = 3;
 
     /// A product with a `usize` module constant is a `usize` product, here
-    /// and through a local initialised from one.
+    /// and through a local initialised from one, whose largest value
+    /// (3 * 2e9, 2e9 * 3) passes 2^32.
     pub fn by_const(v: [f32; 4], a: u32) -> f32 {
         let mut s = 0.0;
         for i in 0..4 {
@@ -61,10 +64,33 @@ mod m {
         s + v[(a as usize + m) % 4]
     }
 
-    /// Constants alone are a WGSL constant expression, which naga checks:
-    /// accepted.
-    pub fn by_consts(v: [f32; 8]) -> f32 {
-        v[L * 2 - 1] + v[(L * 2) % 8]
+    /// A loop variable over `0..L` is a `usize`; its product passes 2^32
+    /// from `i = 2` on (2^32 % 7 is 4 on the CPU, 0 on the GPU).
+    pub fn by_loop(x: f32) -> f32 {
+        let mut s = 0.0;
+        for i in 0..L {
+            if (i * 2147483648) % 7 == 4 {
+                s += x;
+            }
+        }
+        s
+    }
+
+    /// Constants alone too: naga evaluates `u32` constants wrapping.
+    pub fn by_consts_wrapping(v: [f32; 3]) -> f32 {
+        v[(H * 2) % 3] + v[(H * 3usize) % 3]
+    }
+
+    /// Products whose largest value is known and below 2^32 agree:
+    /// accepted (constants, a loop variable over `0..L`, a cast constant,
+    /// a local of them).
+    pub fn bounded(v: [f32; 8]) -> f32 {
+        let mut s = v[L * 2 - 1] + v[(L * 2) % 8] + v[(L * (K as usize)) % 8];
+        for i in 0..L {
+            let j = i * 1000;
+            s += (i * 3) as f32 + v[(j * 1000) % 8];
+        }
+        s
     }
 
     /// Sums, differences, remainders and comparisons of indices agree: accepted.
