@@ -301,7 +301,8 @@ pub trait KernelRef {
     }
     /// Where the GPU copy of [`KernelRef::storage`] is kept between
     /// evaluations ([`crate::slices::StorageCache`]); `None`: uploaded at
-    /// every evaluation.
+    /// every evaluation. An implementation that forwards a
+    /// [`crate::WithSlices`]'s cache forwards its storage with it.
     fn storage_cache(&self) -> Option<&crate::slices::StorageCache> {
         None
     }

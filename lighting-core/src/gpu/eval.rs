@@ -242,7 +242,7 @@ impl GpuContext {
         };
         // The slices' buffers: kept from this context's last evaluation of
         // the same slices, or uploaded now (and kept if that succeeds).
-        let shape: Vec<(u32, usize)> = storage.iter().map(|&(b, n, _)| (b, n)).collect();
+        let shape = super::slices::storage_shape(storage);
         let kept = cache.and_then(|c| c.get(self.id, &shape));
         let fresh = kept.is_none();
         let group = kept.unwrap_or_else(|| {

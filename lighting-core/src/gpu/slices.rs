@@ -176,7 +176,7 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> SliceKernel<S, A, O> {
             kernel: *self,
             wide: slices.widen(),
             bound: slices.to_bound(),
-            words: slices.storage(),
+            words: std::sync::Arc::new(slices.storage()),
             slices,
             uploaded: std::sync::Arc::new(StorageCache::new()),
         }
@@ -209,7 +209,9 @@ pub struct WithSlices<S: GpuSlices, A: GpuArgs, O: GpuValue> {
     slices: S,
     pub(crate) wide: S::Wide,
     pub(crate) bound: S::Bound,
-    words: Vec<Vec<u32>>,
+    /// Shared by clones, so that the words a kept bind group was made
+    /// from are the same memory for all of them (see [`StorageCache`]).
+    words: std::sync::Arc<Vec<Vec<u32>>>,
     /// Shared by clones: they hold the same slices.
     uploaded: std::sync::Arc<StorageCache>,
 }
@@ -230,9 +232,12 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> WithSlices<S, A, O> {
 /// buffers, made by a context's first evaluation of a [`WithSlices`] and
 /// reused by its later ones on that context; an evaluation on another
 /// context uploads its own and keeps that one instead. It lives as long as
-/// the `WithSlices` and its clones, and only a `WithSlices` makes one, so
-/// the buffers kept are always of the storage words its
-/// [`KernelRef::storage`] gives (the bindings and lengths are checked too).
+/// the `WithSlices` and its clones, and only a `WithSlices` makes one. A
+/// kept group is reused only for the same storage: the same bindings,
+/// element counts and word slices, by address and length (a `WithSlices`'s
+/// words never change, and its clones share them). A hand-written
+/// [`KernelRef`] that returns a `WithSlices`'s cache must return its
+/// storage too.
 #[derive(Debug)]
 pub struct StorageCache {
     /// The context that made the bind group (see `GpuContext::id`), the
@@ -246,8 +251,20 @@ pub struct StorageCache {
 #[derive(Debug)]
 struct Kept {
     context: u64,
-    shape: Vec<(u32, usize)>,
+    shape: Vec<StorageShape>,
     group: wgpu::BindGroup,
+}
+
+/// What identifies one storage binding's contents: its binding, element
+/// count, and the address and length of its words.
+pub(crate) type StorageShape = (u32, usize, usize, usize);
+
+/// The shapes of `storage` (see [`StorageShape`]).
+pub(crate) fn storage_shape(storage: &[(u32, usize, &[u32])]) -> Vec<StorageShape> {
+    storage
+        .iter()
+        .map(|&(b, n, w)| (b, n, w.as_ptr() as usize, w.len()))
+        .collect()
 }
 
 impl StorageCache {
@@ -263,8 +280,8 @@ impl StorageCache {
     }
 
     /// The bind group kept for context `context` and storage of this
-    /// `shape` (bindings and element counts), if any.
-    pub(crate) fn get(&self, context: u64, shape: &[(u32, usize)]) -> Option<wgpu::BindGroup> {
+    /// `shape`, if any.
+    pub(crate) fn get(&self, context: u64, shape: &[StorageShape]) -> Option<wgpu::BindGroup> {
         self.lock()
             .as_ref()
             .filter(|k| k.context == context && k.shape == shape)
@@ -273,7 +290,7 @@ impl StorageCache {
 
     /// Keeps `group`, just uploaded on context `context`, in place of any
     /// other.
-    pub(crate) fn keep(&self, context: u64, shape: Vec<(u32, usize)>, group: wgpu::BindGroup) {
+    pub(crate) fn keep(&self, context: u64, shape: Vec<StorageShape>, group: wgpu::BindGroup) {
         self.uploads
             .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         *self.lock() = Some(Kept {
@@ -330,7 +347,7 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> KernelRef for WithSlices<S, A, O> {
             .bindings
             .iter()
             .zip(self.slices.lens())
-            .zip(&self.words)
+            .zip(self.words.iter())
             .map(|((&b, n), w)| (b, n, &w[..]))
             .collect()
     }

@@ -217,7 +217,11 @@ impl FnCx<'_> {
         let counts_usize = self.is_usize_operand(start) || self.is_usize_operand(end);
         // The variable's largest value, where the end's is known: a product
         // with it may then be proven below 2^32 (see `FnCx::max_value`).
-        let max = self.max_value(end).map(|m| m.saturating_sub(1));
+        // (from a start known to be at least zero).
+        let max = self
+            .max_value(start)
+            .and(self.max_value(end))
+            .map(|m| m.saturating_sub(1));
         let mut range_roots = self.root_locals(start);
         range_roots.extend(self.root_locals(end));
         let start = self.operand(start, None);

@@ -730,12 +730,14 @@ impl FnCx<'_> {
         self.cx.consts.contains_key(&name).then_some(name)
     }
 
-    /// The largest value `e` can have, where it is known at compile time:
-    /// a non-negative integer literal, a `usize` or `u32` module constant
-    /// with a literal value, a local recorded in `local_max`, a cast of
-    /// such a value to `usize` or `u32`, and `+`, `*`, `-`, `/`, `%` of
-    /// such values (a difference or quotient is at most its left operand;
-    /// a remainder below its right one). `None` where it is not known.
+    /// The largest value `e` can have, where `e` is known at compile time to
+    /// lie between 0 and that value: a non-negative integer literal, a
+    /// `usize` or `u32` module constant with a known value, a local
+    /// recorded in `local_max`, a cast of such a value to `usize` or `u32`,
+    /// sums and products of such values, quotients and remainders of a
+    /// non-negative value, and differences of constants that stay at or
+    /// above zero. `None` where that is not known (an `i32` value may be
+    /// negative, and `x as u32 as usize` of a negative `x` is large).
     pub(super) fn max_value(&self, e: &syn::Expr) -> Option<u128> {
         match names::peel(e) {
             syn::Expr::Lit(syn::ExprLit {
@@ -751,27 +753,43 @@ impl FnCx<'_> {
                     None
                 }
             }
-            syn::Expr::Binary(b) => {
-                let (l, r) = (self.max_value(&b.left), self.max_value(&b.right));
-                match b.op {
-                    syn::BinOp::Add(_) => l?.checked_add(r?),
-                    syn::BinOp::Mul(_) => l?.checked_mul(r?),
-                    syn::BinOp::Sub(_) | syn::BinOp::Div(_) => l,
-                    syn::BinOp::Rem(_) => match (l, r) {
-                        (Some(l), Some(r)) => Some(l.min(r.saturating_sub(1))),
-                        (None, Some(r)) => Some(r.saturating_sub(1)),
-                        (l, None) => l,
-                    },
-                    _ => None,
+            syn::Expr::Binary(b) => match b.op {
+                syn::BinOp::Add(_) => self
+                    .max_value(&b.left)?
+                    .checked_add(self.max_value(&b.right)?),
+                syn::BinOp::Mul(_) => self
+                    .max_value(&b.left)?
+                    .checked_mul(self.max_value(&b.right)?),
+                // Constants only: a difference of values not known exactly
+                // may go below zero.
+                syn::BinOp::Sub(_) => self.const_value(e),
+                syn::BinOp::Div(_) => {
+                    self.max_value(&b.right)?;
+                    self.max_value(&b.left)
                 }
-            }
+                syn::BinOp::Rem(_) => {
+                    let l = self.max_value(&b.left)?;
+                    Some(match self.max_value(&b.right) {
+                        Some(r) => l.min(r.saturating_sub(1)),
+                        None => l,
+                    })
+                }
+                _ => None,
+            },
             e => match self.local_of(e) {
                 Some(l) => self.local_max.get(&l).copied(),
-                None => self
-                    .module_const_name(e)
-                    .and_then(|n| self.cx.uint_consts.get(&n).copied()),
+                None => self.const_value(e),
             },
         }
+    }
+
+    /// The exact value of an unsigned expression of literals and module
+    /// constants (see `uint_value`), where no local is involved.
+    fn const_value(&self, e: &syn::Expr) -> Option<u128> {
+        if !self.root_locals(e).is_empty() {
+            return None;
+        }
+        uint_value(e, &self.cx.uint_consts)
     }
 
     pub(super) fn binary_ty(&mut self, op: BinOp, l: &Ty, r: &Ty, sp: Sp) -> Ty {

@@ -108,8 +108,9 @@ struct ModuleCx {
     /// Module `const`s declared `usize`: a product with one is a `usize`
     /// product (see `FnCx::is_usize_operand`).
     usize_consts: std::collections::HashSet<String>,
-    /// Module `const`s of type `usize` or `u32` with an integer literal
-    /// value: what bounds a product (see `FnCx::max_value`).
+    /// The values of module `const`s of type `usize` or `u32` that are
+    /// literals or computed from such constants: what bounds a product
+    /// (see `FnCx::max_value`).
     uint_consts: HashMap<String, u128>,
 }
 
@@ -214,12 +215,26 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
                     cx.int_consts.insert(names::plain(&c.ident), v);
                 }
             }
+        }
+    }
+    // The values of `usize` and `u32` constants, literal or computed from
+    // other constants (`const PIXELS: usize = W * H;`), in as many passes
+    // as their dependencies need.
+    for _ in 0..=const_items.len() {
+        let mut grew = false;
+        for c in &const_items {
+            let name = names::plain(&c.ident);
             let is_u32 = matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32"));
-            if (is_usize(&c.ty) || is_u32) && matches!(i.suffix(), "" | "usize" | "u32") {
-                if let Ok(v) = i.base10_parse::<u128>() {
-                    cx.uint_consts.insert(names::plain(&c.ident), v);
-                }
+            if !(is_usize(&c.ty) || is_u32) || cx.uint_consts.contains_key(&name) {
+                continue;
             }
+            if let Some(v) = uint_value(&c.expr, &cx.uint_consts) {
+                cx.uint_consts.insert(name, v);
+                grew = true;
+            }
+        }
+        if !grew {
+            break;
         }
     }
     // Struct fields (may refer to other structs of the module).
@@ -441,6 +456,51 @@ fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
 }
 
 /// Whether a `let` declares its type `usize`.
+/// The exact value of an unsigned integer expression of literals and the
+/// constants of `consts` (`+`, `-`, `*`, `/`, `%`, parentheses and casts to
+/// `usize` or `u32`), as Rust computes it; `None` where it is not such an
+/// expression, or where Rust would not give a value (a difference below
+/// zero, a division by zero, an overflow of u128).
+pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Option<u128> {
+    match names::peel(e) {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) => i.base10_parse::<u128>().ok(),
+        syn::Expr::Cast(c)
+            if is_usize(&c.ty)
+                || matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) =>
+        {
+            uint_value(&c.expr, consts)
+        }
+        syn::Expr::Binary(b) => {
+            let (l, r) = (uint_value(&b.left, consts)?, uint_value(&b.right, consts)?);
+            match b.op {
+                syn::BinOp::Add(_) => l.checked_add(r),
+                syn::BinOp::Sub(_) => l.checked_sub(r),
+                syn::BinOp::Mul(_) => l.checked_mul(r),
+                syn::BinOp::Div(_) => l.checked_div(r),
+                syn::BinOp::Rem(_) => l.checked_rem(r),
+                _ => None,
+            }
+        }
+        syn::Expr::Path(p) if p.qself.is_none() => {
+            let segs: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| names::plain(&s.ident))
+                .collect();
+            match segs.as_slice() {
+                [n] => consts.get(n).copied(),
+                [s, n] if s == "self" => consts.get(n).copied(),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
+}
+
 fn ty_annot_is_usize(l: &syn::Local) -> bool {
     matches!(&l.pat, syn::Pat::Type(pt) if is_usize(&pt.ty))
 }

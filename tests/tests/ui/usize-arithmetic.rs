@@ -81,6 +81,18 @@ mod m {
         v[(H * 2) % 3] + v[(H * 3usize) % 3]
     }
 
+    /// An `i32` value may be negative, and `as u32 as usize` makes it large:
+    /// no bound comes through the cast (`1 - 3`, a range from -3).
+    pub fn negative(v: [f32; 3]) -> f32 {
+        let d = 1 - 3;
+        let k = d as u32 as usize * 2;
+        let mut s = v[k % 3];
+        for j in -3..2 {
+            s += v[(j as u32 as usize * 2) % 3];
+        }
+        s
+    }
+
     /// Products whose largest value is known and below 2^32 agree:
     /// accepted (constants, a loop variable over `0..L`, a cast constant,
     /// a local of them).
@@ -89,6 +101,20 @@ mod m {
         for i in 0..L {
             let j = i * 1000;
             s += (i * 3) as f32 + v[(j * 1000) % 8];
+        }
+        s
+    }
+
+    const W: usize = 8;
+    const PIXELS: usize = W * W;
+    const WORDS: usize = PIXELS * 4;
+    const P: usize = (64);
+
+    /// Constants computed from constants have known values too: accepted.
+    pub fn computed(v: [f32; 8]) -> f32 {
+        let mut s = v[WORDS % 8] + v[(P * 2) % 8];
+        for i in 0..PIXELS {
+            s += (i * 3) as f32;
         }
         s
     }
