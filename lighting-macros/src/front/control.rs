@@ -218,9 +218,10 @@ impl FnCx<'_> {
         // The variable's largest value, where the end's is known: a product
         // with it may then be proven below 2^32 (see `FnCx::max_value`).
         // (from a start known to be at least zero).
+        let from_zero_up = self.max_value(start).is_some() || self.is_unsigned(start);
         let max = self
-            .max_value(start)
-            .and(self.max_value(end))
+            .max_value(end)
+            .filter(|_| from_zero_up)
             .map(|m| m.saturating_sub(1));
         let mut range_roots = self.root_locals(start);
         range_roots.extend(self.root_locals(end));

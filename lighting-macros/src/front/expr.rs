@@ -731,13 +731,17 @@ impl FnCx<'_> {
     }
 
     /// The largest value `e` can have, where `e` is known at compile time to
-    /// lie between 0 and that value: a non-negative integer literal, a
-    /// `usize` or `u32` module constant with a known value, a local
-    /// recorded in `local_max`, a cast of such a value to `usize` or `u32`,
-    /// sums and products of such values, quotients and remainders of a
-    /// non-negative value, and differences of constants that stay at or
-    /// above zero. `None` where that is not known (an `i32` value may be
-    /// negative, and `x as u32 as usize` of a negative `x` is large).
+    /// lie between 0 and that value, with no step on the way wrapping: a
+    /// non-negative integer literal; a `usize` or `u32` module constant
+    /// with a known value; a local recorded in `local_max`; a cast to
+    /// `usize` of such a value, or to `u32` where it fits; sums and
+    /// products of such values that fit their type (`i32::MAX` where the
+    /// type may be `i32`, `u32::MAX` for a `u32`); a quotient or remainder
+    /// of such a value, or a remainder of an unsigned value by one; and a
+    /// constant minus such a value no larger than it (`N - 1 - i`). `None`
+    /// where that is not known (an `i32` value may be negative, and
+    /// `x as u32 as usize` of a negative `x` is near 2^32 on the GPU and
+    /// near 2^64 on the CPU).
     pub(super) fn max_value(&self, e: &syn::Expr) -> Option<u128> {
         match names::peel(e) {
             syn::Expr::Lit(syn::ExprLit {
@@ -745,40 +749,97 @@ impl FnCx<'_> {
                 ..
             }) => i.base10_parse::<u128>().ok(),
             syn::Expr::Cast(c) => {
-                let to_uint = is_usize(&c.ty)
-                    || matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32"));
-                if to_uint {
+                if is_usize(&c.ty) {
                     self.max_value(&c.expr)
+                } else if matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) {
+                    self.max_value(&c.expr).filter(|&m| m <= u32::MAX as u128)
                 } else {
                     None
                 }
             }
             syn::Expr::Binary(b) => match b.op {
-                syn::BinOp::Add(_) => self
-                    .max_value(&b.left)?
-                    .checked_add(self.max_value(&b.right)?),
-                syn::BinOp::Mul(_) => self
-                    .max_value(&b.left)?
-                    .checked_mul(self.max_value(&b.right)?),
-                // Constants only: a difference of values not known exactly
-                // may go below zero.
-                syn::BinOp::Sub(_) => self.const_value(e),
+                syn::BinOp::Add(_) => self.fits(
+                    e,
+                    self.max_value(&b.left)?
+                        .checked_add(self.max_value(&b.right)?)?,
+                ),
+                syn::BinOp::Mul(_) => self.fits(
+                    e,
+                    self.max_value(&b.left)?
+                        .checked_mul(self.max_value(&b.right)?)?,
+                ),
+                // A constant minus a value no larger than it stays in
+                // range; other differences may go below zero.
+                syn::BinOp::Sub(_) => match self.const_value(&b.left) {
+                    Some(c) if self.max_value(&b.right).is_some_and(|r| r <= c) => Some(c),
+                    _ => None,
+                },
+                // The divisor is not negative (known, or unsigned): the
+                // quotient is at most the dividend.
                 syn::BinOp::Div(_) => {
-                    self.max_value(&b.right)?;
+                    if self.max_value(&b.right).is_none() && !self.is_unsigned(&b.right) {
+                        return None;
+                    }
                     self.max_value(&b.left)
                 }
                 syn::BinOp::Rem(_) => {
-                    let l = self.max_value(&b.left)?;
-                    Some(match self.max_value(&b.right) {
-                        Some(r) => l.min(r.saturating_sub(1)),
-                        None => l,
-                    })
+                    let r = self.max_value(&b.right).map(|r| r.saturating_sub(1));
+                    match (self.max_value(&b.left), r) {
+                        (Some(l), Some(r)) => Some(l.min(r)),
+                        (Some(l), None) => Some(l),
+                        (None, Some(r)) if self.is_unsigned(&b.left) => Some(r),
+                        _ => None,
+                    }
                 }
                 _ => None,
             },
             e => match self.local_of(e) {
                 Some(l) => self.local_max.get(&l).copied(),
                 None => self.const_value(e),
+            },
+        }
+    }
+
+    /// `m`, where the type of `e` holds it without wrapping: a `usize` by
+    /// its syntax up to 2^64 - 1, another unsigned value up to
+    /// `u32::MAX`, anything else (maybe an `i32`) up to `i32::MAX`.
+    fn fits(&self, e: &syn::Expr, m: u128) -> Option<u128> {
+        let max = if self.is_usize_operand(e) {
+            u64::MAX as u128
+        } else if self.is_unsigned(e) {
+            u32::MAX as u128
+        } else {
+            i32::MAX as u128
+        };
+        (m <= max).then_some(m)
+    }
+
+    /// Whether `e` is unsigned by what the function says of it: a `usize`
+    /// or `u32` by its syntax, a local whose type is `u32` by now (a `u32`
+    /// parameter), a `usize` or `u32` module constant, or arithmetic on one
+    /// (both operands of Rust's arithmetic have one type).
+    pub(super) fn is_unsigned(&self, e: &syn::Expr) -> bool {
+        if self.is_usize_operand(e) || self.is_u32_expr(e) {
+            return true;
+        }
+        match names::peel(e) {
+            syn::Expr::Binary(b)
+                if matches!(
+                    b.op,
+                    syn::BinOp::Add(_)
+                        | syn::BinOp::Sub(_)
+                        | syn::BinOp::Mul(_)
+                        | syn::BinOp::Div(_)
+                        | syn::BinOp::Rem(_)
+                ) =>
+            {
+                self.is_unsigned(&b.left) || self.is_unsigned(&b.right)
+            }
+            e => match self.local_of(e) {
+                Some(l) => matches!(self.resolve(&self.locals[l].ty), Ty::U32),
+                None => self
+                    .module_const_name(e)
+                    .is_some_and(|n| self.cx.uint_consts.contains_key(&n)),
             },
         }
     }

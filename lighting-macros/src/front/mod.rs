@@ -467,11 +467,10 @@ pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Optio
             lit: syn::Lit::Int(i),
             ..
         }) => i.base10_parse::<u128>().ok(),
-        syn::Expr::Cast(c)
-            if is_usize(&c.ty)
-                || matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) =>
-        {
-            uint_value(&c.expr, consts)
+        syn::Expr::Cast(c) if is_usize(&c.ty) => uint_value(&c.expr, consts),
+        // `as u32` keeps the low 32 bits.
+        syn::Expr::Cast(c) if matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) => {
+            uint_value(&c.expr, consts).map(|v| v & u32::MAX as u128)
         }
         syn::Expr::Binary(b) => {
             let (l, r) = (uint_value(&b.left, consts)?, uint_value(&b.right, consts)?);

@@ -93,6 +93,25 @@ mod m {
         s
     }
 
+    /// An `i32` sum past `i32::MAX` wraps (in a release build) to a
+    /// negative value: no bound through it, nor through its remainder.
+    pub fn wrapping(v: [f32; 3]) -> f32 {
+        let mut s = 0.0;
+        for a in 1..2 {
+            let b = a + 2147483647;
+            s += v[((b % 3) as u32 as usize * 2) % 3];
+        }
+        s
+    }
+
+    /// `as u32` keeps the low 32 bits of a constant: 6e9 becomes
+    /// 1705032704, so `F` is 2, not 0, and the product passes 2^32.
+    const B: u32 = (3_000_000_000usize + 3_000_000_000) as u32;
+    const F: u32 = 4_000_000_000 / B;
+    pub fn truncated(v: [f32; 3]) -> f32 {
+        v[(F as usize * 4_000_000_000) % 3]
+    }
+
     /// Products whose largest value is known and below 2^32 agree:
     /// accepted (constants, a loop variable over `0..L`, a cast constant,
     /// a local of them).
@@ -110,13 +129,19 @@ mod m {
     const WORDS: usize = PIXELS * 4;
     const P: usize = (64);
 
-    /// Constants computed from constants have known values too: accepted.
-    pub fn computed(v: [f32; 8]) -> f32 {
+    /// Constants computed from constants have known values too, and so do
+    /// remainders and quotients of unsigned values, a loop from an
+    /// unsigned start, and a constant minus a loop variable below it:
+    /// accepted.
+    pub fn computed(v: [f32; 8], a: u32, n: u32) -> f32 {
         let mut s = v[WORDS % 8] + v[(P * 2) % 8];
         for i in 0..PIXELS {
-            s += (i * 3) as f32;
+            s += (i * 3) as f32 + ((PIXELS - 1 - i) * 3) as f32;
         }
-        s
+        for j in (a % 4) as usize..L {
+            s += (j * 3) as f32;
+        }
+        s + ((a as usize % 4) * 3) as f32 + ((100 / (n as usize + 1)) * 3) as f32
     }
 
     /// Sums, differences, remainders and comparisons of indices agree: accepted.
