@@ -57,6 +57,10 @@ pub(super) struct FnCx<'a> {
     /// (`0..N`), `let`s of such values. A product of such values whose
     /// largest value is below 2^32 is the same on the CPU and the GPU.
     pub(super) local_max: std::collections::HashMap<usize, u128>,
+    /// Casts to `usize` of integers whose type was not known where they
+    /// were lowered: the cast's span and the operand's type (see
+    /// `usize_casts`).
+    pub(super) deferred_usize_casts: Vec<(Sp, Ty)>,
     /// Set while lowering the one place a slice parameter may appear: an
     /// index's base, `.len()`'s receiver, a slice argument of a call.
     pub(super) slice_ok: bool,
@@ -98,6 +102,7 @@ impl<'a> FnCx<'a> {
             u32_locals: Vec::new(),
             param_locals: Vec::new(),
             local_max: Default::default(),
+            deferred_usize_casts: Vec::new(),
             slice_ok: false,
         }
     }
@@ -295,6 +300,24 @@ impl<'a> FnCx<'a> {
                     "`*` on `usize` can exceed 2^32, where the CPU's 64-bit usize and the GPU's \
                      32-bit one disagree (this operand is a `usize` by a later use); multiply in \
                      `u32` and convert the result with `as usize`",
+                );
+            }
+        }
+    }
+
+    /// After the body: a cast to `usize` of an integer that is an `i32` by
+    /// now, or still untyped and so an `i32` by Rust's default, is the
+    /// error an `i32 as usize` is where it is known (`let d = 1 - 3;
+    /// d as usize`: 2^64 - 2 on the CPU, 2^32 - 2 on the GPU).
+    pub(super) fn usize_casts(&mut self) {
+        for (sp, ty) in std::mem::take(&mut self.deferred_usize_casts) {
+            if matches!(self.resolve(&ty), Ty::I32 | Ty::IntVar(_)) {
+                self.errors.at(
+                    sp,
+                    "`i32 as usize` has different values on the CPU (64-bit usize) and the GPU \
+                     (32-bit) where the value is negative (this integer is an `i32` by Rust's \
+                     default); cast a `u32` instead (`x as u32 as usize` keeps the GPU's value on \
+                     both), or give it a type",
                 );
             }
         }

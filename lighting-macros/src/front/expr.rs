@@ -138,6 +138,16 @@ impl FnCx<'_> {
                 // on values below 2^32, which a `u32` (or a literal) always
                 // is, while a negative i32 or a large f32 gives 2^64-sized
                 // values on the CPU only.
+                // An integer not typed yet may default to `i32` when the
+                // function is finished: checked then (`usize_casts`),
+                // unless it is known to be at least zero (`i as usize`
+                // with `i` over `0..4`), which both sides cast alike.
+                if is_usize(&c.ty)
+                    && matches!(from, Ty::IntVar(_))
+                    && self.max_value(&c.expr).is_none()
+                {
+                    self.deferred_usize_casts.push((sp, value.ty.clone()));
+                }
                 if is_usize(&c.ty) && matches!(from, Ty::I32 | Ty::F32) {
                     let a = self.tyname(&from);
                     return self.err(sp, format!("`{a} as usize` has different values on the CPU (64-bit usize) and the GPU (32-bit); cast a `u32` instead (`x as u32 as usize` keeps the GPU's value on both)"));
@@ -787,7 +797,14 @@ impl FnCx<'_> {
                     match (self.max_value(&b.left), r) {
                         (Some(l), Some(r)) => Some(l.min(r)),
                         (Some(l), None) => Some(l),
-                        (None, Some(r)) if self.is_unsigned(&b.left) => Some(r),
+                        // Not of a difference, which may have gone below
+                        // zero, wrapping differently on the two sides.
+                        (None, Some(r))
+                            if self.is_unsigned(&b.left)
+                                && !matches!(names::peel(&b.left), syn::Expr::Binary(d) if matches!(d.op, syn::BinOp::Sub(_))) =>
+                        {
+                            Some(r)
+                        }
                         _ => None,
                     }
                 }
@@ -800,13 +817,11 @@ impl FnCx<'_> {
         }
     }
 
-    /// `m`, where the type of `e` holds it without wrapping: a `usize` by
-    /// its syntax up to 2^64 - 1, another unsigned value up to
-    /// `u32::MAX`, anything else (maybe an `i32`) up to `i32::MAX`.
+    /// `m`, where the type of `e` holds it without wrapping on either side:
+    /// an unsigned value up to `u32::MAX` (a `usize` is 32 bits on the
+    /// GPU), anything else (maybe an `i32`) up to `i32::MAX`.
     fn fits(&self, e: &syn::Expr, m: u128) -> Option<u128> {
-        let max = if self.is_usize_operand(e) {
-            u64::MAX as u128
-        } else if self.is_unsigned(e) {
+        let max = if self.is_unsigned(e) {
             u32::MAX as u128
         } else {
             i32::MAX as u128
@@ -850,7 +865,14 @@ impl FnCx<'_> {
         if !self.root_locals(e).is_empty() {
             return None;
         }
-        uint_value(e, &self.cx.uint_consts)
+        // Every step within the type: `u32::MAX` for an unsigned value (the
+        // GPU's usize too), `i32::MAX` where it may be an `i32`.
+        let cap = if self.is_unsigned(e) {
+            u32::MAX as u128
+        } else {
+            i32::MAX as u128
+        };
+        uint_value(e, &self.cx.uint_consts, cap)
     }
 
     pub(super) fn binary_ty(&mut self, op: BinOp, l: &Ty, r: &Ty, sp: Sp) -> Ty {

@@ -359,6 +359,7 @@ pub(super) fn lower_fn(
     }
     let mut body = fx.block(&f.block, Some(&s.ret.clone()));
     fx.usize_products();
+    fx.usize_casts();
     if s.ret != Ty::Unit {
         let body_ty = block_ty(&body);
         let sp = body.tail.as_ref().map(|t| t.sp).unwrap_or(body.sp);

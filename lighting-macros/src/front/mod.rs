@@ -220,17 +220,36 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     // The values of `usize` and `u32` constants, literal or computed from
     // other constants (`const PIXELS: usize = W * H;`), in as many passes
     // as their dependencies need.
+    // Values are kept where every step stays at most `u32::MAX`, as the
+    // GPU's 32-bit `usize` holds them; a `usize` constant whose exact value
+    // passes that, on the way or in the end, differs between the two sides
+    // (naga folds a `u32` constant wrapping) and is an error.
+    let mut exact: HashMap<String, u128> = HashMap::new();
     for _ in 0..=const_items.len() {
         let mut grew = false;
         for c in &const_items {
             let name = names::plain(&c.ident);
             let is_u32 = matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32"));
-            if !(is_usize(&c.ty) || is_u32) || cx.uint_consts.contains_key(&name) {
+            if !(is_usize(&c.ty) || is_u32) || exact.contains_key(&name) {
                 continue;
             }
-            if let Some(v) = uint_value(&c.expr, &cx.uint_consts) {
-                cx.uint_consts.insert(name, v);
+            if let Some(v) = uint_value(&c.expr, &exact, u128::MAX) {
+                exact.insert(name.clone(), v);
                 grew = true;
+                match uint_value(&c.expr, &cx.uint_consts, u32::MAX as u128) {
+                    Some(v) => {
+                        cx.uint_consts.insert(name, v);
+                    }
+                    None if is_usize(&c.ty) => errors.at(
+                        Sp::of(&*c.expr),
+                        format!(
+                            "this `usize` constant is {v}, or passes 2^32 - 1 on the way: the GPU's \
+                             usize is 32 bits, so its value there differs; keep `usize` \
+                             constants below 2^32"
+                        ),
+                    ),
+                    None => {}
+                }
             }
         }
         if !grew {
@@ -455,25 +474,26 @@ fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
     }
 }
 
-/// Whether a `let` declares its type `usize`.
 /// The exact value of an unsigned integer expression of literals and the
 /// constants of `consts` (`+`, `-`, `*`, `/`, `%`, parentheses and casts to
-/// `usize` or `u32`), as Rust computes it; `None` where it is not such an
-/// expression, or where Rust would not give a value (a difference below
-/// zero, a division by zero, an overflow of u128).
-pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Option<u128> {
-    match names::peel(e) {
+/// `usize` or `u32`), as Rust computes it, where every value on the way is
+/// at most `cap`; `None` where it is not such an expression, where a value
+/// passes `cap`, or where Rust would not give a value (a difference below
+/// zero, a division by zero).
+pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>, cap: u128) -> Option<u128> {
+    let v = match names::peel(e) {
         syn::Expr::Lit(syn::ExprLit {
             lit: syn::Lit::Int(i),
             ..
         }) => i.base10_parse::<u128>().ok(),
-        syn::Expr::Cast(c) if is_usize(&c.ty) => uint_value(&c.expr, consts),
+        syn::Expr::Cast(c) if is_usize(&c.ty) => uint_value(&c.expr, consts, cap),
         // `as u32` keeps the low 32 bits.
         syn::Expr::Cast(c) if matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) => {
-            uint_value(&c.expr, consts).map(|v| v & u32::MAX as u128)
+            uint_value(&c.expr, consts, cap).map(|v| v & u32::MAX as u128)
         }
         syn::Expr::Binary(b) => {
-            let (l, r) = (uint_value(&b.left, consts)?, uint_value(&b.right, consts)?);
+            let l = uint_value(&b.left, consts, cap)?;
+            let r = uint_value(&b.right, consts, cap)?;
             match b.op {
                 syn::BinOp::Add(_) => l.checked_add(r),
                 syn::BinOp::Sub(_) => l.checked_sub(r),
@@ -497,9 +517,11 @@ pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Optio
             }
         }
         _ => None,
-    }
+    };
+    v.filter(|&v| v <= cap)
 }
 
+/// Whether a `let` declares its type `usize`.
 fn ty_annot_is_usize(l: &syn::Local) -> bool {
     matches!(&l.pat, syn::Pat::Type(pt) if is_usize(&pt.ty))
 }

@@ -112,6 +112,20 @@ mod m {
         v[(F as usize * 4_000_000_000) % 3]
     }
 
+    /// An `i32` constant expression that wraps (in a release build) is no
+    /// bound either; nor is a `usize` difference, which may go below zero.
+    #[allow(arithmetic_overflow)]
+    pub fn wrapping_constants(lights: &[f32]) -> f32 {
+        let n = lights.len();
+        (((2_000_000_000 + 2_000_000_000 - 0) % 7) as u32 as usize * 2) as f32
+            + (((n - 5) % 7) * 3) as f32
+    }
+
+    /// A `usize` constant past 2^32 - 1, in the end or on the way, is
+    /// another value on the GPU (naga folds it wrapping).
+    const BIG: usize = 3_000_000_000 + 3_000_000_000;
+    const HALF: usize = (3_000_000_000 + 3_000_000_000) / 2;
+
     /// Products whose largest value is known and below 2^32 agree:
     /// accepted (constants, a loop variable over `0..L`, a cast constant,
     /// a local of them).

@@ -9,6 +9,23 @@ mod m {
     pub fn from_float(x: f32) -> u32 {
         (x as usize) as u32
     }
+
+    /// `d` is an `i32` by Rust's default, known only when the function is
+    /// finished: -2 as usize is 2^64 - 2 on the CPU, 2^32 - 2 on the GPU.
+    pub fn defaulted() -> f32 {
+        let d = 1 - 3;
+        (d as usize) as f32
+    }
+
+    /// A value known to be at least zero casts alike on both sides:
+    /// accepted.
+    pub fn counted(v: [f32; 4]) -> f32 {
+        let mut s = 0.0;
+        for i in 0..4 {
+            s += v[i as usize];
+        }
+        s
+    }
 }
 
 fn main() {}
