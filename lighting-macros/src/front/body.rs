@@ -57,6 +57,9 @@ pub(super) struct FnCx<'a> {
     /// (`0..N`), `let`s of such values. A product of such values whose
     /// largest value is below 2^32 is the same on the CPU and the GPU.
     pub(super) local_max: std::collections::HashMap<usize, u128>,
+    /// The smallest value of `for` variables whose range starts at a
+    /// known value (`1..4`: 1), for differences (`i - 1`).
+    pub(super) local_min: std::collections::HashMap<usize, u128>,
     /// Casts to `usize` of integers whose type was not known where they
     /// were lowered: the cast's span and the operand's type (see
     /// `usize_casts`).
@@ -102,6 +105,7 @@ impl<'a> FnCx<'a> {
             u32_locals: Vec::new(),
             param_locals: Vec::new(),
             local_max: Default::default(),
+            local_min: Default::default(),
             deferred_usize_casts: Vec::new(),
             slice_ok: false,
         }
@@ -315,9 +319,9 @@ impl<'a> FnCx<'a> {
                 self.errors.at(
                     sp,
                     "`i32 as usize` has different values on the CPU (64-bit usize) and the GPU \
-                     (32-bit) where the value is negative (this integer is an `i32` by Rust's \
-                     default); cast a `u32` instead (`x as u32 as usize` keeps the GPU's value on \
-                     both), or give it a type",
+                     (32-bit) where the value is negative (this integer is an `i32`, by a later \
+                     use or by Rust's default); cast a `u32` instead (`x as u32 as usize` keeps \
+                     the GPU's value on both)",
                 );
             }
         }

@@ -219,6 +219,7 @@ impl FnCx<'_> {
         // with it may then be proven below 2^32 (see `FnCx::max_value`).
         // (from a start known to be at least zero).
         let from_zero_up = self.max_value(start).is_some() || self.is_unsigned(start);
+        let min = self.min_value(start);
         let max = self
             .max_value(end)
             .filter(|_| from_zero_up)
@@ -259,6 +260,9 @@ impl FnCx<'_> {
         }
         if let Some(m) = max {
             self.local_max.insert(var, m);
+        }
+        if let Some(m) = min {
+            self.local_min.insert(var, m);
         }
         self.link(var, &range_roots);
         self.loops.push(false);

@@ -142,13 +142,11 @@ impl FnCx<'_> {
                 // function is finished: checked then (`usize_casts`),
                 // unless it is known to be at least zero (`i as usize`
                 // with `i` over `0..4`), which both sides cast alike.
-                if is_usize(&c.ty)
-                    && matches!(from, Ty::IntVar(_))
-                    && self.max_value(&c.expr).is_none()
-                {
+                let at_least_zero = self.max_value(&c.expr).is_some();
+                if is_usize(&c.ty) && matches!(from, Ty::IntVar(_)) && !at_least_zero {
                     self.deferred_usize_casts.push((sp, value.ty.clone()));
                 }
-                if is_usize(&c.ty) && matches!(from, Ty::I32 | Ty::F32) {
+                if is_usize(&c.ty) && (from == Ty::F32 || (from == Ty::I32 && !at_least_zero)) {
                     let a = self.tyname(&from);
                     return self.err(sp, format!("`{a} as usize` has different values on the CPU (64-bit usize) and the GPU (32-bit); cast a `u32` instead (`x as u32 as usize` keeps the GPU's value on both)"));
                 }
@@ -778,12 +776,14 @@ impl FnCx<'_> {
                     self.max_value(&b.left)?
                         .checked_mul(self.max_value(&b.right)?)?,
                 ),
-                // A constant minus a value no larger than it stays in
-                // range; other differences may go below zero.
-                syn::BinOp::Sub(_) => match self.const_value(&b.left) {
-                    Some(c) if self.max_value(&b.right).is_some_and(|r| r <= c) => Some(c),
-                    _ => None,
-                },
+                // A value minus one no larger than its smallest value stays
+                // in range (`N - 1 - i`, `i - 1` with `i` over `1..4`);
+                // other differences may go below zero.
+                syn::BinOp::Sub(_) => {
+                    let l = self.max_value(&b.left)?;
+                    let r = self.max_value(&b.right)?;
+                    (self.min_value(&b.left)? >= r).then_some(l)
+                }
                 // The divisor is not negative (known, or unsigned): the
                 // quotient is at most the dividend.
                 syn::BinOp::Div(_) => {
@@ -797,14 +797,11 @@ impl FnCx<'_> {
                     match (self.max_value(&b.left), r) {
                         (Some(l), Some(r)) => Some(l.min(r)),
                         (Some(l), None) => Some(l),
-                        // Not of a difference, which may have gone below
-                        // zero, wrapping differently on the two sides.
-                        (None, Some(r))
-                            if self.is_unsigned(&b.left)
-                                && !matches!(names::peel(&b.left), syn::Expr::Binary(d) if matches!(d.op, syn::BinOp::Sub(_))) =>
-                        {
-                            Some(r)
-                        }
+                        // Of a value the two sides agree on only (a `u32`,
+                        // a `u32` cast to `usize`, a slice's length): a
+                        // `usize` below zero (a difference) wraps
+                        // differently on the two sides, a `u32` alike.
+                        (None, Some(r)) if self.agrees_unsigned(&b.left) => Some(r),
                         _ => None,
                     }
                 }
@@ -814,6 +811,69 @@ impl FnCx<'_> {
                 Some(l) => self.local_max.get(&l).copied(),
                 None => self.const_value(e),
             },
+        }
+    }
+
+    /// A smallest value of `e`, where `e` is known to be at least zero:
+    /// its exact value for constants, the start of a `for` variable's range,
+    /// sums and products of these; 0 for other values `max_value` bounds.
+    pub(super) fn min_value(&self, e: &syn::Expr) -> Option<u128> {
+        self.max_value(e)?;
+        if let Some(c) = self.const_value(e) {
+            return Some(c);
+        }
+        Some(match names::peel(e) {
+            syn::Expr::Binary(b) if matches!(b.op, syn::BinOp::Add(_)) => {
+                self.min_value(&b.left)? + self.min_value(&b.right)?
+            }
+            syn::Expr::Binary(b) if matches!(b.op, syn::BinOp::Mul(_)) => {
+                self.min_value(&b.left)? * self.min_value(&b.right)?
+            }
+            syn::Expr::Cast(c) => self.min_value(&c.expr)?,
+            e => self
+                .local_of(e)
+                .and_then(|l| self.local_min.get(&l).copied())
+                .unwrap_or(0),
+        })
+    }
+
+    /// Whether `e` is an unsigned value with one value on both sides: a
+    /// `u32` (see `is_u32_typed`), a `u32` cast to `usize`, or a slice's
+    /// `len()`.
+    fn agrees_unsigned(&self, e: &syn::Expr) -> bool {
+        match names::peel(e) {
+            syn::Expr::Cast(c) if is_usize(&c.ty) => self.is_u32_typed(&c.expr),
+            syn::Expr::MethodCall(m) => m.method == "len" && m.args.is_empty(),
+            e => self.is_u32_typed(e),
+        }
+    }
+
+    /// Whether `e` is a `u32` (not a `usize`) by what the function says of
+    /// it: a `u32` by its syntax, a `u32` parameter, or arithmetic on one.
+    fn is_u32_typed(&self, e: &syn::Expr) -> bool {
+        if self.is_usize_operand(e) {
+            return false;
+        }
+        match names::peel(e) {
+            syn::Expr::Binary(b)
+                if matches!(
+                    b.op,
+                    syn::BinOp::Add(_)
+                        | syn::BinOp::Sub(_)
+                        | syn::BinOp::Mul(_)
+                        | syn::BinOp::Div(_)
+                        | syn::BinOp::Rem(_)
+                ) =>
+            {
+                self.is_u32_typed(&b.left) || self.is_u32_typed(&b.right)
+            }
+            e => {
+                self.is_u32_expr(e)
+                    || self.local_of(e).is_some_and(|l| {
+                        self.param_locals.contains(&l)
+                            && matches!(self.resolve(&self.locals[l].ty), Ty::U32)
+                    })
+            }
         }
     }
 

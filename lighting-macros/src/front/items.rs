@@ -248,6 +248,9 @@ pub(super) fn lower_const(c: &syn::ItemConst, ty: Ty, cx: &ModuleCx, errors: &mu
     } else {
         f.expr(&c.expr, Some(&ty))
     };
+    // Casts to `usize` of integers left to Rust's `i32` default
+    // (`(1 - 3) as usize`), as in a function.
+    f.usize_casts();
     let consts = f.deps_consts.iter().copied().collect();
     collect_struct_refs(&ty, &mut f.deps_structs);
     let structs = f.deps_structs.iter().copied().collect();

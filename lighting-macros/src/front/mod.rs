@@ -220,36 +220,49 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
     // The values of `usize` and `u32` constants, literal or computed from
     // other constants (`const PIXELS: usize = W * H;`), in as many passes
     // as their dependencies need.
-    // Values are kept where every step stays at most `u32::MAX`, as the
-    // GPU's 32-bit `usize` holds them; a `usize` constant whose exact value
-    // passes that, on the way or in the end, differs between the two sides
-    // (naga folds a `u32` constant wrapping) and is an error.
-    let mut exact: HashMap<String, u128> = HashMap::new();
+    // A `usize` or `u32` constant's value on the CPU (Rust's, exact; `as
+    // u32` keeps the low 32 bits) and on the GPU (naga folds it in `u32`,
+    // wrapping at every step): where they differ (`(3_000_000_000 +
+    // 3_000_000_000) / 2`), an error, reported once, at the constant whose
+    // own expression makes them differ; where they agree, the value bounds
+    // products (`FnCx::max_value`).
+    let mut cpu: HashMap<String, u128> = HashMap::new();
+    let mut gpu: HashMap<String, u128> = HashMap::new();
+    let mut differs: std::collections::HashSet<String> = Default::default();
     for _ in 0..=const_items.len() {
         let mut grew = false;
         for c in &const_items {
             let name = names::plain(&c.ident);
             let is_u32 = matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32"));
-            if !(is_usize(&c.ty) || is_u32) || exact.contains_key(&name) {
+            if !(is_usize(&c.ty) || is_u32) || cpu.contains_key(&name) {
                 continue;
             }
-            if let Some(v) = uint_value(&c.expr, &exact, u128::MAX) {
-                exact.insert(name.clone(), v);
-                grew = true;
-                match uint_value(&c.expr, &cx.uint_consts, u32::MAX as u128) {
-                    Some(v) => {
-                        cx.uint_consts.insert(name, v);
-                    }
-                    None if is_usize(&c.ty) => errors.at(
-                        Sp::of(&*c.expr),
-                        format!(
-                            "this `usize` constant is {v}, or passes 2^32 - 1 on the way: the GPU's \
-                             usize is 32 bits, so its value there differs; keep `usize` \
-                             constants below 2^32"
-                        ),
+            let (Some(v), Some(w)) = (
+                uint_value(&c.expr, &cpu, u128::MAX),
+                gpu_uint_value(&c.expr, &gpu),
+            ) else {
+                continue;
+            };
+            cpu.insert(name.clone(), v);
+            gpu.insert(name.clone(), w);
+            grew = true;
+            if v == w {
+                cx.uint_consts.insert(name, v);
+                continue;
+            }
+            let mut deps = Vec::new();
+            path_names(&c.expr, &mut deps);
+            let inherited = deps.iter().any(|d| differs.contains(d));
+            differs.insert(name);
+            if !inherited {
+                errors.at(
+                    Sp::of(&*c.expr),
+                    format!(
+                        "this constant is {v} on the CPU and {w} on the GPU, where a `usize` is \
+                         32 bits and naga folds the constant wrapping at 2^32: keep every step \
+                         of a `usize` or `u32` constant below 2^32"
                     ),
-                    None => {}
-                }
+                );
             }
         }
         if !grew {
@@ -519,6 +532,70 @@ pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>, cap: u12
         _ => None,
     };
     v.filter(|&v| v <= cap)
+}
+
+/// The value naga gives an unsigned integer constant expression (see
+/// `uint_value`): every step in `u32`, wrapping (a `usize` is a `u32` in
+/// the WGSL); `None` where it is not such an expression or divides by zero.
+fn gpu_uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Option<u128> {
+    const M: u128 = 1 << 32;
+    match names::peel(e) {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) => i.base10_parse::<u128>().ok().map(|v| v % M),
+        syn::Expr::Cast(c)
+            if is_usize(&c.ty)
+                || matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) =>
+        {
+            gpu_uint_value(&c.expr, consts)
+        }
+        syn::Expr::Binary(b) => {
+            let l = gpu_uint_value(&b.left, consts)?;
+            let r = gpu_uint_value(&b.right, consts)?;
+            match b.op {
+                syn::BinOp::Add(_) => Some((l + r) % M),
+                syn::BinOp::Sub(_) => Some((l + M - r) % M),
+                syn::BinOp::Mul(_) => Some(l * r % M),
+                syn::BinOp::Div(_) => l.checked_div(r),
+                syn::BinOp::Rem(_) => l.checked_rem(r),
+                _ => None,
+            }
+        }
+        e @ syn::Expr::Path(_) => {
+            let mut n = Vec::new();
+            path_names(e, &mut n);
+            n.first().and_then(|n| consts.get(n).copied())
+        }
+        _ => None,
+    }
+}
+
+/// The names of the paths in `e` (`N`, `self::N`), for constants'
+/// dependencies.
+fn path_names(e: &syn::Expr, out: &mut Vec<String>) {
+    match names::peel(e) {
+        syn::Expr::Binary(b) => {
+            path_names(&b.left, out);
+            path_names(&b.right, out);
+        }
+        syn::Expr::Unary(u) => path_names(&u.expr, out),
+        syn::Expr::Cast(c) => path_names(&c.expr, out),
+        syn::Expr::Path(p) if p.qself.is_none() => {
+            let segs: Vec<String> = p
+                .path
+                .segments
+                .iter()
+                .map(|s| names::plain(&s.ident))
+                .collect();
+            match segs.as_slice() {
+                [n] => out.push(n.clone()),
+                [s, n] if s == "self" => out.push(n.clone()),
+                _ => {}
+            }
+        }
+        _ => {}
+    }
 }
 
 /// Whether a `let` declares its type `usize`.

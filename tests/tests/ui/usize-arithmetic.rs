@@ -121,10 +121,21 @@ mod m {
             + (((n - 5) % 7) * 3) as f32
     }
 
+    /// A `usize` difference below zero in a local is no bound either.
+    pub fn wrapping_local(lights: &[f32]) -> f32 {
+        let d = lights.len() - 5;
+        ((d % 7) * 3) as f32
+    }
+
     /// A `usize` constant past 2^32 - 1, in the end or on the way, is
-    /// another value on the GPU (naga folds it wrapping).
+    /// another value on the GPU (naga folds it wrapping); so is a `u32`
+    /// constant with such a `usize` step. Reported once, where it starts
+    /// (not again for `QUARTER`, which only divides `HALF`).
     const BIG: usize = 3_000_000_000 + 3_000_000_000;
     const HALF: usize = (3_000_000_000 + 3_000_000_000) / 2;
+    const QUARTER: usize = HALF / 2;
+    const A3: u32 = 3_000_000_000;
+    const MEAN: u32 = ((A3 as usize + A3 as usize) / 2) as u32;
 
     /// Products whose largest value is known and below 2^32 agree:
     /// accepted (constants, a loop variable over `0..L`, a cast constant,
