@@ -237,16 +237,18 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             if !(is_usize(&c.ty) || is_u32) || cpu.contains_key(&name) {
                 continue;
             }
-            let (Some(v), Some(w)) = (
-                uint_value(&c.expr, &cpu, u128::MAX),
-                gpu_uint_value(&c.expr, &gpu),
-            ) else {
+            // Where Rust gives no value (a constant of a kind not computed
+            // here: a call, an `if`), nothing is known: no bound.
+            let Some(v) = uint_value(&c.expr, &cpu, u128::MAX) else {
                 continue;
             };
+            let w = gpu_uint_value(&c.expr, &gpu);
             cpu.insert(name.clone(), v);
-            gpu.insert(name.clone(), w);
+            if let Some(w) = w {
+                gpu.insert(name.clone(), w);
+            }
             grew = true;
-            if v == w {
+            if w == Some(v) {
                 cx.uint_consts.insert(name, v);
                 continue;
             }
@@ -254,13 +256,18 @@ pub fn lower(items: &[syn::Item], errors: &mut Errors) -> Model {
             path_names(&c.expr, &mut deps);
             let inherited = deps.iter().any(|d| differs.contains(d));
             differs.insert(name);
-            if !inherited {
+            // A literal past `u32::MAX` is reported where it is lowered.
+            if !inherited && !has_wide_literal(&c.expr) {
+                let on_gpu = match w {
+                    Some(w) => format!("{w} on the GPU"),
+                    None => "no value on the GPU (a step wraps to a division by zero)".into(),
+                };
                 errors.at(
                     Sp::of(&*c.expr),
                     format!(
-                        "this constant is {v} on the CPU and {w} on the GPU, where a `usize` is \
-                         32 bits and naga folds the constant wrapping at 2^32: keep every step \
-                         of a `usize` or `u32` constant below 2^32"
+                        "this constant is {v} on the CPU and {on_gpu}, where a `usize` is 32 \
+                         bits and naga folds the constant wrapping at 2^32: keep every step of a \
+                         `usize` or `u32` constant below 2^32"
                     ),
                 );
             }
@@ -513,25 +520,38 @@ pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>, cap: u12
                 syn::BinOp::Mul(_) => l.checked_mul(r),
                 syn::BinOp::Div(_) => l.checked_div(r),
                 syn::BinOp::Rem(_) => l.checked_rem(r),
+                syn::BinOp::BitAnd(_) => Some(l & r),
+                syn::BinOp::BitOr(_) => Some(l | r),
+                syn::BinOp::BitXor(_) => Some(l ^ r),
                 _ => None,
             }
         }
-        syn::Expr::Path(p) if p.qself.is_none() => {
-            let segs: Vec<String> = p
-                .path
-                .segments
-                .iter()
-                .map(|s| names::plain(&s.ident))
-                .collect();
-            match segs.as_slice() {
-                [n] => consts.get(n).copied(),
-                [s, n] if s == "self" => consts.get(n).copied(),
-                _ => None,
-            }
-        }
+        syn::Expr::Path(p) if p.qself.is_none() => path_value(p, consts),
         _ => None,
     };
     v.filter(|&v| v <= cap)
+}
+
+/// The value a path names among `consts` (`N`, `self::N`), or `u32::MAX`
+/// and `u32::MIN` (also under `std::` and `core::`).
+fn path_value(p: &syn::ExprPath, consts: &HashMap<String, u128>) -> Option<u128> {
+    let segs: Vec<String> = p
+        .path
+        .segments
+        .iter()
+        .map(|s| names::plain(&s.ident))
+        .collect();
+    let segs = match segs.as_slice() {
+        [root, rest @ ..] if root == "std" || root == "core" => rest.to_vec(),
+        _ => segs,
+    };
+    match segs.as_slice() {
+        [n] => consts.get(n).copied(),
+        [s, n] if s == "self" => consts.get(n).copied(),
+        [t, m] if t == "u32" && m == "MAX" => Some(u32::MAX as u128),
+        [t, m] if t == "u32" && m == "MIN" => Some(0),
+        _ => None,
+    }
 }
 
 /// The value naga gives an unsigned integer constant expression (see
@@ -559,15 +579,31 @@ fn gpu_uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Option<u128>
                 syn::BinOp::Mul(_) => Some(l * r % M),
                 syn::BinOp::Div(_) => l.checked_div(r),
                 syn::BinOp::Rem(_) => l.checked_rem(r),
+                syn::BinOp::BitAnd(_) => Some(l & r),
+                syn::BinOp::BitOr(_) => Some(l | r),
+                syn::BinOp::BitXor(_) => Some(l ^ r),
                 _ => None,
             }
         }
-        e @ syn::Expr::Path(_) => {
-            let mut n = Vec::new();
-            path_names(e, &mut n);
-            n.first().and_then(|n| consts.get(n).copied())
-        }
+        syn::Expr::Path(p) if p.qself.is_none() => path_value(p, consts),
         _ => None,
+    }
+}
+
+/// Whether `e` holds an integer literal past `u32::MAX`, which the front
+/// end reports where it lowers it.
+fn has_wide_literal(e: &syn::Expr) -> bool {
+    match names::peel(e) {
+        syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(i),
+            ..
+        }) => i
+            .base10_parse::<u128>()
+            .map_or(true, |v| v > u32::MAX as u128),
+        syn::Expr::Binary(b) => has_wide_literal(&b.left) || has_wide_literal(&b.right),
+        syn::Expr::Unary(u) => has_wide_literal(&u.expr),
+        syn::Expr::Cast(c) => has_wide_literal(&c.expr),
+        _ => false,
     }
 }
 

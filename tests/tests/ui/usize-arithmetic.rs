@@ -136,6 +136,11 @@ mod m {
     const QUARTER: usize = HALF / 2;
     const A3: u32 = 3_000_000_000;
     const MEAN: u32 = ((A3 as usize + A3 as usize) / 2) as u32;
+    /// `u32::MAX`, bit operations and a division by a wrapped zero are
+    /// computed too.
+    const PAST_MAX: usize = u32::MAX as usize + 1;
+    const OR_SUM: usize = (3_000_000_000 | 0) + 3_000_000_000;
+    const BY_ZERO: usize = 10 / (65536 * 65536);
 
     /// Products whose largest value is known and below 2^32 agree:
     /// accepted (constants, a loop variable over `0..L`, a cast constant,
