@@ -157,6 +157,7 @@ mod m {
     const W: usize = 8;
     const PIXELS: usize = W * W;
     const WORDS: usize = PIXELS * 4;
+    #[allow(unused_parens)]
     const P: usize = (64);
 
     /// Constants computed from constants have known values too, and so do
