@@ -205,16 +205,7 @@ impl<'a> FnCx<'a> {
             syn::Expr::Unary(u) if matches!(u.op, syn::UnOp::Neg(_)) => {
                 self.collect_roots(&u.expr, out, depth + 1)
             }
-            syn::Expr::Binary(b)
-                if matches!(
-                    b.op,
-                    syn::BinOp::Add(_)
-                        | syn::BinOp::Sub(_)
-                        | syn::BinOp::Mul(_)
-                        | syn::BinOp::Div(_)
-                        | syn::BinOp::Rem(_)
-                ) =>
-            {
+            syn::Expr::Binary(b) if is_arith(&b.op) => {
                 self.collect_roots(&b.left, out, depth + 1);
                 self.collect_roots(&b.right, out, depth + 1);
             }

@@ -699,16 +699,7 @@ impl FnCx<'_> {
     pub(super) fn is_usize_operand(&self, e: &syn::Expr) -> bool {
         self.is_usize_expr(e)
             || match names::peel(e) {
-                syn::Expr::Binary(b)
-                    if matches!(
-                        b.op,
-                        syn::BinOp::Add(_)
-                            | syn::BinOp::Sub(_)
-                            | syn::BinOp::Mul(_)
-                            | syn::BinOp::Div(_)
-                            | syn::BinOp::Rem(_)
-                    ) =>
-                {
+                syn::Expr::Binary(b) if is_arith(&b.op) => {
                     self.is_usize_operand(&b.left) || self.is_usize_operand(&b.right)
                 }
                 e => self
@@ -721,21 +712,9 @@ impl FnCx<'_> {
     /// that name hides it.
     fn module_const_name(&self, e: &syn::Expr) -> Option<String> {
         let syn::Expr::Path(p) = e else { return None };
-        if p.qself.is_some() {
-            return None;
-        }
-        let segs: Vec<String> = p
-            .path
-            .segments
-            .iter()
-            .map(|s| names::plain(&s.ident))
-            .collect();
-        let name = match segs.as_slice() {
-            [n] if self.lookup(n).is_none() => n.clone(),
-            [s, n] if s == "self" => n.clone(),
-            _ => return None,
-        };
-        self.cx.consts.contains_key(&name).then_some(name)
+        let name = item_path_name(p)?;
+        let hidden = p.path.segments.len() == 1 && self.lookup(&name).is_some();
+        (!hidden && self.cx.consts.contains_key(&name)).then_some(name)
     }
 
     /// The largest value `e` can have, where `e` is known at compile time to
@@ -855,16 +834,7 @@ impl FnCx<'_> {
             return false;
         }
         match names::peel(e) {
-            syn::Expr::Binary(b)
-                if matches!(
-                    b.op,
-                    syn::BinOp::Add(_)
-                        | syn::BinOp::Sub(_)
-                        | syn::BinOp::Mul(_)
-                        | syn::BinOp::Div(_)
-                        | syn::BinOp::Rem(_)
-                ) =>
-            {
+            syn::Expr::Binary(b) if is_arith(&b.op) => {
                 self.is_u32_typed(&b.left) || self.is_u32_typed(&b.right)
             }
             e => {
@@ -898,16 +868,7 @@ impl FnCx<'_> {
             return true;
         }
         match names::peel(e) {
-            syn::Expr::Binary(b)
-                if matches!(
-                    b.op,
-                    syn::BinOp::Add(_)
-                        | syn::BinOp::Sub(_)
-                        | syn::BinOp::Mul(_)
-                        | syn::BinOp::Div(_)
-                        | syn::BinOp::Rem(_)
-                ) =>
-            {
+            syn::Expr::Binary(b) if is_arith(&b.op) => {
                 self.is_unsigned(&b.left) || self.is_unsigned(&b.right)
             }
             e => match self.local_of(e) {

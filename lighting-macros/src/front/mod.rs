@@ -495,97 +495,78 @@ fn check_attrs(attrs: &[syn::Attribute], errors: &mut Errors) {
 }
 
 /// The exact value of an unsigned integer expression of literals and the
-/// constants of `consts` (`+`, `-`, `*`, `/`, `%`, parentheses and casts to
-/// `usize` or `u32`), as Rust computes it, where every value on the way is
-/// at most `cap`; `None` where it is not such an expression, where a value
-/// passes `cap`, or where Rust would not give a value (a difference below
-/// zero, a division by zero).
+/// constants of `consts` (`+`, `-`, `*`, `/`, `%`, bit operations,
+/// parentheses and casts to `usize` or `u32`), as Rust computes it, where
+/// every value on the way is at most `cap`; `None` where it is not such an
+/// expression, where a value passes `cap`, or where Rust would not give a
+/// value (a difference below zero, a division by zero).
 pub(super) fn uint_value(e: &syn::Expr, consts: &HashMap<String, u128>, cap: u128) -> Option<u128> {
+    fold_uint(e, consts, Some(cap))
+}
+
+/// The value naga gives the same expression (see `uint_value`): every step
+/// in `u32`, wrapping (a `usize` is a `u32` in the WGSL); `None` where it is
+/// not such an expression or divides by zero.
+fn gpu_uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Option<u128> {
+    fold_uint(e, consts, None)
+}
+
+/// `uint_value` (`cap`: Rust's exact arithmetic, every value at most
+/// `cap`) or `gpu_uint_value` (`None`: arithmetic modulo 2^32).
+fn fold_uint(e: &syn::Expr, consts: &HashMap<String, u128>, cap: Option<u128>) -> Option<u128> {
+    const M: u128 = 1 << 32;
     let v = match names::peel(e) {
         syn::Expr::Lit(syn::ExprLit {
             lit: syn::Lit::Int(i),
             ..
         }) => i.base10_parse::<u128>().ok(),
-        syn::Expr::Cast(c) if is_usize(&c.ty) => uint_value(&c.expr, consts, cap),
+        syn::Expr::Cast(c) if is_usize(&c.ty) => fold_uint(&c.expr, consts, cap),
         // `as u32` keeps the low 32 bits.
         syn::Expr::Cast(c) if matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) => {
-            uint_value(&c.expr, consts, cap).map(|v| v & u32::MAX as u128)
+            fold_uint(&c.expr, consts, cap).map(|v| v & u32::MAX as u128)
         }
         syn::Expr::Binary(b) => {
-            let l = uint_value(&b.left, consts, cap)?;
-            let r = uint_value(&b.right, consts, cap)?;
-            match b.op {
-                syn::BinOp::Add(_) => l.checked_add(r),
-                syn::BinOp::Sub(_) => l.checked_sub(r),
-                syn::BinOp::Mul(_) => l.checked_mul(r),
-                syn::BinOp::Div(_) => l.checked_div(r),
-                syn::BinOp::Rem(_) => l.checked_rem(r),
-                syn::BinOp::BitAnd(_) => Some(l & r),
-                syn::BinOp::BitOr(_) => Some(l | r),
-                syn::BinOp::BitXor(_) => Some(l ^ r),
+            let l = fold_uint(&b.left, consts, cap)?;
+            let r = fold_uint(&b.right, consts, cap)?;
+            match (&b.op, cap) {
+                (syn::BinOp::Add(_), Some(_)) => l.checked_add(r),
+                (syn::BinOp::Sub(_), Some(_)) => l.checked_sub(r),
+                (syn::BinOp::Mul(_), Some(_)) => l.checked_mul(r),
+                (syn::BinOp::Add(_), None) => Some(l + r),
+                (syn::BinOp::Sub(_), None) => Some(l + M - r),
+                (syn::BinOp::Mul(_), None) => Some(l * r),
+                (syn::BinOp::Div(_), _) => l.checked_div(r),
+                (syn::BinOp::Rem(_), _) => l.checked_rem(r),
+                (syn::BinOp::BitAnd(_), _) => Some(l & r),
+                (syn::BinOp::BitOr(_), _) => Some(l | r),
+                (syn::BinOp::BitXor(_), _) => Some(l ^ r),
                 _ => None,
             }
         }
-        syn::Expr::Path(p) if p.qself.is_none() => path_value(p, consts),
+        syn::Expr::Path(p) => path_value(p, consts),
         _ => None,
-    };
-    v.filter(|&v| v <= cap)
+    }?;
+    match cap {
+        Some(cap) => (v <= cap).then_some(v),
+        None => Some(v % M),
+    }
 }
 
 /// The value a path names among `consts` (`N`, `self::N`), or `u32::MAX`
 /// and `u32::MIN` (also under `std::` and `core::`).
 fn path_value(p: &syn::ExprPath, consts: &HashMap<String, u128>) -> Option<u128> {
+    if let Some(n) = item_path_name(p) {
+        return consts.get(&n).copied();
+    }
     let segs: Vec<String> = p
         .path
         .segments
         .iter()
         .map(|s| names::plain(&s.ident))
         .collect();
-    let segs = match segs.as_slice() {
-        [root, rest @ ..] if root == "std" || root == "core" => rest.to_vec(),
-        _ => segs,
-    };
     match segs.as_slice() {
-        [n] => consts.get(n).copied(),
-        [s, n] if s == "self" => consts.get(n).copied(),
-        [t, m] if t == "u32" && m == "MAX" => Some(u32::MAX as u128),
-        [t, m] if t == "u32" && m == "MIN" => Some(0),
-        _ => None,
-    }
-}
-
-/// The value naga gives an unsigned integer constant expression (see
-/// `uint_value`): every step in `u32`, wrapping (a `usize` is a `u32` in
-/// the WGSL); `None` where it is not such an expression or divides by zero.
-fn gpu_uint_value(e: &syn::Expr, consts: &HashMap<String, u128>) -> Option<u128> {
-    const M: u128 = 1 << 32;
-    match names::peel(e) {
-        syn::Expr::Lit(syn::ExprLit {
-            lit: syn::Lit::Int(i),
-            ..
-        }) => i.base10_parse::<u128>().ok().map(|v| v % M),
-        syn::Expr::Cast(c)
-            if is_usize(&c.ty)
-                || matches!(&*c.ty, syn::Type::Path(p) if p.path.is_ident("u32")) =>
-        {
-            gpu_uint_value(&c.expr, consts)
-        }
-        syn::Expr::Binary(b) => {
-            let l = gpu_uint_value(&b.left, consts)?;
-            let r = gpu_uint_value(&b.right, consts)?;
-            match b.op {
-                syn::BinOp::Add(_) => Some((l + r) % M),
-                syn::BinOp::Sub(_) => Some((l + M - r) % M),
-                syn::BinOp::Mul(_) => Some(l * r % M),
-                syn::BinOp::Div(_) => l.checked_div(r),
-                syn::BinOp::Rem(_) => l.checked_rem(r),
-                syn::BinOp::BitAnd(_) => Some(l & r),
-                syn::BinOp::BitOr(_) => Some(l | r),
-                syn::BinOp::BitXor(_) => Some(l ^ r),
-                _ => None,
-            }
-        }
-        syn::Expr::Path(p) if p.qself.is_none() => path_value(p, consts),
+        [.., t, m] if t == "u32" && m == "MAX" => Some(u32::MAX as u128),
+        [.., t, m] if t == "u32" && m == "MIN" => Some(0),
         _ => None,
     }
 }
@@ -617,20 +598,39 @@ fn path_names(e: &syn::Expr, out: &mut Vec<String>) {
         }
         syn::Expr::Unary(u) => path_names(&u.expr, out),
         syn::Expr::Cast(c) => path_names(&c.expr, out),
-        syn::Expr::Path(p) if p.qself.is_none() => {
-            let segs: Vec<String> = p
-                .path
-                .segments
-                .iter()
-                .map(|s| names::plain(&s.ident))
-                .collect();
-            match segs.as_slice() {
-                [n] => out.push(n.clone()),
-                [s, n] if s == "self" => out.push(n.clone()),
-                _ => {}
-            }
-        }
+        syn::Expr::Path(p) => out.extend(item_path_name(p)),
         _ => {}
+    }
+}
+
+/// Whether `op` is one of Rust's arithmetic operators (`+ - * / %`), whose
+/// operands and result share one type.
+pub(super) fn is_arith(op: &syn::BinOp) -> bool {
+    matches!(
+        op,
+        syn::BinOp::Add(_)
+            | syn::BinOp::Sub(_)
+            | syn::BinOp::Mul(_)
+            | syn::BinOp::Div(_)
+            | syn::BinOp::Rem(_)
+    )
+}
+
+/// The module item a path names by its own name: `N` or `self::N`.
+pub(super) fn item_path_name(p: &syn::ExprPath) -> Option<String> {
+    if p.qself.is_some() {
+        return None;
+    }
+    let segs: Vec<String> = p
+        .path
+        .segments
+        .iter()
+        .map(|s| names::plain(&s.ident))
+        .collect();
+    match segs.as_slice() {
+        [n] => Some(n.clone()),
+        [s, n] if s == "self" => Some(n.clone()),
+        _ => None,
     }
 }
 
