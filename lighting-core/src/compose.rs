@@ -160,9 +160,12 @@ pub fn compose_with_names(
     // Binding numbers taken so far, with the declaration that holds each
     // (identical declarations are one binding, as they are one item).
     let mut bindings: Vec<(u32, String)> = Vec::new();
-    // The number each binding item got, by its module and name: a model
-    // selected twice keeps the number its first selection was given.
-    let mut numbered: Vec<(&'static str, &'static str, u32, String)> = Vec::new();
+    // The number each binding item got, by its module, name and own text:
+    // a model selected twice keeps the number its first selection was
+    // given. Another model of the same module name is another item unless
+    // its declaration is the same text: its binding is numbered (and, where
+    // it clashes, renamed or refused) on its own.
+    let mut numbered: Vec<(&'static str, &'static str, &'static str, u32, String)> = Vec::new();
     for (t, item) in &chosen {
         let composed =
             lookup(&renamed, *t, item.wgsl_name).unwrap_or_else(|| item.wgsl_name.to_string());
@@ -170,8 +173,10 @@ pub fn compose_with_names(
         let mut binding = None;
         let again = numbered
             .iter()
-            .find(|(m, n, _, _)| *m == item.module && *n == item.wgsl_name);
-        if let Some((_, _, number, first_text)) = again.filter(|_| item.kind == ItemKind::Binding) {
+            .find(|(m, n, w, _, _)| *m == item.module && *n == item.wgsl_name && *w == item.wgsl);
+        if let Some((_, _, _, number, first_text)) =
+            again.filter(|_| item.kind == ItemKind::Binding)
+        {
             text = first_text.clone();
             binding = Some(*number);
         } else if item.kind == ItemKind::Binding {
@@ -191,7 +196,7 @@ pub fn compose_with_names(
                 if !bindings.iter().any(|x| x.0 == number) {
                     bindings.push((number, text.clone()));
                 }
-                numbered.push((item.module, item.wgsl_name, number, text.clone()));
+                numbered.push((item.module, item.wgsl_name, item.wgsl, number, text.clone()));
                 binding = Some(number);
             }
         }

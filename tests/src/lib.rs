@@ -1132,6 +1132,22 @@ pub mod user_shading {
     }
 }
 
+/// A user shading model whose CPU function panics on part of the screen: a
+/// table indexed by the position's distance from the axis, out of bounds
+/// beyond 2 (WGSL clamps such an index; Rust panics).
+#[light_model]
+pub mod panicking_shading {
+    use lighting_core::glam::Vec3;
+
+    #[allow(clippy::cast_sign_loss)]
+    pub fn shade(position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3 {
+        let bands = [0.25, 0.5, 0.75, 1.0];
+        let band = bands[(position.x.abs() * 2.0) as u32 as usize];
+        let l = (eye - position).normalize_or_zero();
+        albedo * (normal.dot(l).max(0.0) * band)
+    }
+}
+
 /// A user model whose struct shares its name with lighting-core's.
 #[light_model]
 pub mod user_lights {
@@ -1170,6 +1186,28 @@ pub mod conflict_b {
     pub mod m {
         pub fn k(x: f32) -> f32 {
             x * 3.0
+        }
+    }
+}
+
+/// Two models of one module name whose slices of one name sit at other
+/// binding numbers: different declarations that would share `m_w`.
+pub mod binding_conflict_a {
+    use lighting_core::light_model;
+    #[light_model]
+    pub mod m {
+        pub fn f(w: &[f32], x: f32) -> f32 {
+            w[0] * x
+        }
+    }
+}
+
+pub mod binding_conflict_b {
+    use lighting_core::light_model;
+    #[light_model]
+    pub mod m {
+        pub fn g(u: &[f32], w: &[f32], x: f32) -> f32 {
+            u[0] + w[0] * x
         }
     }
 }

@@ -63,6 +63,21 @@ fn two_different_items_that_would_share_a_name_are_a_typed_error() {
         }
         other => panic!("expected a conflict, got {other:?}"),
     }
+    // The same for storage bindings: two models of one module name whose
+    // `w`s are different declarations (bindings 0 and 1) may not become one
+    // binding, which would let `g` read `f`'s buffer.
+    use lighting_tests::{binding_conflict_a as ba, binding_conflict_b as bb};
+    match compose(&[(ba::m::ITEMS, &["f"][..]), (bb::m::ITEMS, &["g"][..])]) {
+        Err(ComposeError::Conflict { name, .. }) => assert_eq!(name, "m_w"),
+        other => panic!("expected a conflict, got {other:?}"),
+    }
+    // A model selected twice still keeps one binding per slice.
+    let (wgsl, names) =
+        compose_with_names(&[(bb::m::ITEMS, &["g"][..]), (bb::m::ITEMS, &["g"][..])]).unwrap();
+    assert_eq!(wgsl.matches("var<storage").count(), 2, "{wgsl}");
+    assert!(names
+        .iter()
+        .all(|n| n.binding.is_none() || n.binding <= Some(1)));
     assert!(matches!(
         compose(&[(light::ITEMS, &["nope"][..])]),
         Err(ComposeError::NotFound { .. })

@@ -785,6 +785,28 @@ fn a_kept_output_buffer_reads_as_zero_where_a_shader_writes_nothing() {
 }
 
 #[test]
+fn a_kept_input_buffer_holds_zeros_past_a_calls_words() {
+    let Some(ctx) = gpu() else { return };
+    // One invocation sums every word of the input binding, however long
+    // `arrayLength` says it is: what a reused buffer holds past this
+    // call's words shows in the sum.
+    let shader = "@group(0) @binding(0) var<storage, read> kin: array<u32>;\n\
+        @group(0) @binding(1) var<storage, read_write> kout: array<u32>;\n\
+        @group(0) @binding(2) var<uniform> kcount: vec4<u32>;\n\
+        @compute @workgroup_size(64) fn sum_all(@builtin(global_invocation_id) id: vec3<u32>) {\n\
+            if id.x == 0u { var s = 0u; for (var i = 0u; i < arrayLength(&kin); i++) { s += kin[i]; } kout[0] = s; }\n}\n";
+    let first = ctx
+        .run_words("sum_all", shader, "sum_all", &[1; 60], 1, 60, 1)
+        .unwrap();
+    assert_eq!(first, [60]);
+    let second = ctx
+        .run_words("sum_all", shader, "sum_all", &[1; 10], 1, 10, 1)
+        .unwrap();
+    assert_eq!(ctx.kept_buffers().0, 1, "the second call reused the set");
+    assert_eq!(second, [10], "the first call's words are gone");
+}
+
+#[test]
 fn run_words_checks_its_batch_before_its_input() {
     let Some(ctx) = gpu() else { return };
     let k = &lighting_core::light::kernels::attenuation;
@@ -875,4 +897,63 @@ fn a_struct_name_that_is_not_an_identifier_never_reaches_a_declaration() {
             Binding::of_array(&[Forged, Forged], "a", 0, 0, kind, stage).map(|b| b.wgsl)
         ));
     }
+}
+
+/// A hand-written `GpuStruct` whose name is the start of WGSL's `array`.
+struct Arr;
+
+impl GpuStruct for Arr {
+    type Gpu = ForgedGpu;
+    const WGSL_NAME: &'static str = "arr";
+    const ROUND_TRIP_SHADER: &'static str = "";
+    fn to_gpu(&self) -> ForgedGpu {
+        ForgedGpu { x: 2.0 }
+    }
+}
+
+#[test]
+fn renaming_a_bindings_struct_renames_that_whole_name_and_nothing_else() {
+    use lighting_core::buffers::{ArrayError, Binding, BindingKind};
+    let stage = lighting_core::wgpu::ShaderStages::FRAGMENT;
+    // `arr` is the start of `array`, which is not its name.
+    for (kind, expected) in [
+        (
+            BindingKind::Storage,
+            "@group(0) @binding(1) var<storage, read> xs: array<m_arr>;",
+        ),
+        (
+            BindingKind::Uniform,
+            "@group(0) @binding(1) var<uniform> xs: array<m_arr, 2>;",
+        ),
+    ] {
+        let b = Binding::of_array(&[Arr, Arr], "xs", 0, 1, kind, stage)
+            .unwrap()
+            .with_type_name::<Arr>("m_arr")
+            .unwrap();
+        assert_eq!(b.wgsl, expected);
+    }
+    let one = Binding::of_struct(&Arr, "x", 0, 0, BindingKind::Uniform, stage).unwrap();
+    assert_eq!(
+        one.clone().with_type_name::<Arr>("m_arr").unwrap().wgsl,
+        "@group(0) @binding(0) var<uniform> x: m_arr;"
+    );
+    // A struct the binding does not hold is an error, not a silent no-op,
+    // and a name that only starts like the binding's type is another type.
+    let lights = lighting_core::light::PointLight::new(
+        lighting_core::glam::Vec3::ONE,
+        0.1,
+        lighting_core::glam::Vec3::ZERO,
+        1.0,
+        lighting_core::ogre::RANGE_20.attenuation,
+    )
+    .unwrap();
+    let b = Binding::of_array(&[lights], "ls", 0, 2, BindingKind::Storage, stage).unwrap();
+    assert!(matches!(
+        b.with_type_name::<Arr>("m_arr"),
+        Err(ArrayError::OtherType { ref wanted, .. }) if wanted == "arr"
+    ));
+    assert!(matches!(
+        one.with_type_name::<Forged>("m_f"),
+        Err(ArrayError::InvalidName { .. }) | Err(ArrayError::OtherType { .. })
+    ));
 }

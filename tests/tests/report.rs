@@ -202,3 +202,44 @@ fn an_empty_domain_is_a_typed_error_naming_it() {
     assert!(matches!(e, GpuError::NoItems { .. }), "{e:?}");
     assert!(e.to_string().contains("domain `nothing`"), "{e}");
 }
+
+#[test]
+fn a_model_that_panics_is_a_typed_error_and_a_twin_that_panics_leaves_its_input_out() {
+    use lighting_core::gpu::GpuError;
+    use lighting_tests::bound_review as r;
+    let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
+        return;
+    };
+    // Index 3 in f32, 4 (one past the end) in the f64 twin.
+    let twin_only = (1.361_856_8f32, 1.799_788_5f32, 0.407_987_7f32);
+    let quiet = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let ok = report::run(
+        &ctx,
+        &[&Family::new("pick", vec![r::kernels::pick])
+            .domain("edge", vec![twin_only, (0.5, 0.5, 0.5)])],
+        &|_| {},
+    );
+    // Index 8 in f32 as well: the model's CPU function panics.
+    let failed = report::run(
+        &ctx,
+        &[&Family::new("pick", vec![r::kernels::pick]).domain("past", vec![(2.0, 1.0, 1.0)])],
+        &|_| {},
+    );
+    std::panic::set_hook(quiet);
+    let ok = ok.expect("a twin's panic is not the CPU's");
+    assert_eq!(ok.rows.len(), 1);
+    assert_eq!(
+        (ok.rows[0].bounded, ok.rows[0].ambiguous),
+        (1, 1),
+        "{:?}",
+        ok.rows[0]
+    );
+    match failed {
+        Err(GpuError::CpuPanicked { input, message, .. }) => {
+            assert!(input.contains("2.0"), "{input}");
+            assert!(message.contains("index out of bounds"), "{message}");
+        }
+        other => panic!("expected CpuPanicked, got {other:?}"),
+    }
+}

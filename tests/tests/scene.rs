@@ -83,6 +83,38 @@ fn the_lecture_spot_at_a_twentieth_of_a_degree_is_ill_conditioned_and_the_stable
 }
 
 #[test]
+fn a_user_model_that_panics_on_a_pixel_is_reported_not_raised() {
+    use lighting_tests::panicking_shading as p;
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, W, H).expect("a G-buffer of this size");
+    let shading = Shading::of_model(p::WGSL, p::kernels::shade, s.camera.eye).unwrap();
+    let cpu = scene::render_cpu(&shading, &g, &|_| {});
+    let first = cpu
+        .panicked
+        .clone()
+        .expect("the table is indexed past its end somewhere");
+    assert_eq!(first.pass, "f32");
+    assert!(first.message.contains("index out of bounds"), "{first}");
+    // The pixel named is one where the function really panics.
+    let t = g.texels[(first.y * W + first.x) as usize].expect("a surface pixel");
+    assert!((t.position.x.abs() * 2.0) as u32 >= 4, "{t:?}");
+    let call = std::panic::catch_unwind(|| p::shade(t.position, t.normal, t.albedo, s.camera.eye));
+    assert!(call.is_err());
+    assert!(first
+        .to_string()
+        .contains(&format!("pixel ({}, {})", first.x, first.y)));
+    // The images keep their size; nothing is compared.
+    assert_eq!(cpu.cpu.len(), g.texels.len());
+    assert_eq!(cpu.reference.len(), g.texels.len());
+    let Some(ctx) = gpu() else { return };
+    let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
+    let c = scene::compare(&g, &image, &cpu);
+    assert_eq!(c.cpu_panicked, Some(first.to_string()));
+    assert!(!c.complete());
+    assert_eq!(c.bounded_pixels, 0);
+}
+
+#[test]
 fn a_user_model_renders_through_the_same_pipeline() {
     use lighting_tests::user_shading as u;
     let s = presets::default_scene();

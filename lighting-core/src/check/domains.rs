@@ -71,8 +71,24 @@ impl Rng {
     pub fn decades(&mut self, lo: f64, hi: f64) -> f32 {
         10f64.powf(lo + (hi - lo) * self.unit()) as f32
     }
-    pub fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[(self.next_u64() % xs.len() as u64) as usize]
+    /// One element of a non-empty array, uniformly. An empty array is a
+    /// compile-time error; [`Rng::choose`] takes a slice.
+    ///
+    /// ```
+    /// let mut rng = lighting_core::domains::Rng::new(7);
+    /// assert!([1.0f32, 2.0, 3.0].contains(&rng.pick(&[1.0, 2.0, 3.0])));
+    /// assert_eq!(rng.choose::<f32>(&[]), None);
+    /// ```
+    pub fn pick<T: Copy, const N: usize>(&mut self, xs: &[T; N]) -> T {
+        const { assert!(N > 0, "Rng::pick needs a non-empty array") };
+        xs[(self.next_u64() % N as u64) as usize]
+    }
+    /// One element of a slice, uniformly; `None` for an empty slice.
+    pub fn choose<T: Copy>(&mut self, xs: &[T]) -> Option<T> {
+        if xs.is_empty() {
+            return None;
+        }
+        Some(xs[(self.next_u64() % xs.len() as u64) as usize])
     }
     pub fn unit_vec(&mut self) -> Vec3 {
         loop {

@@ -36,6 +36,8 @@ pub enum ArrayError {
     ZeroCapacity,
     /// The uniform array is larger than WebGPU guarantees for one binding.
     TooLarge { bytes: usize, max: usize },
+    /// [`Binding::with_type_name`] for a struct the binding does not hold.
+    OtherType { wanted: String, declaration: String },
 }
 
 impl std::fmt::Display for ArrayError {
@@ -53,6 +55,10 @@ impl std::fmt::Display for ArrayError {
             ArrayError::TooLarge { bytes, max } => write!(
                 f,
                 "a uniform array of {bytes} bytes exceeds the {max} bytes WebGPU guarantees per binding; use a storage buffer"
+            ),
+            ArrayError::OtherType { wanted, declaration } => write!(
+                f,
+                "cannot rename the struct `{wanted}` in `{declaration}`: the binding holds another type"
             ),
         }
     }
@@ -271,20 +277,28 @@ impl Binding {
     pub fn with_type_name<T: GpuStruct>(mut self, type_name: &str) -> Result<Binding, ArrayError> {
         let type_name = check_name(type_name)?;
         // The declaration is `... name: T;`, `: array<T>;` or
-        // `: array<T, N>;`: the type follows the last `: `.
-        if let Some(at) = self.wgsl.rfind(": ") {
-            let ty = &self.wgsl[at + 2..];
-            let renamed = ty
-                .strip_prefix(T::WGSL_NAME)
-                .map(|rest| format!("{type_name}{rest}"))
-                .or_else(|| {
-                    ty.strip_prefix(&format!("array<{}", T::WGSL_NAME))
-                        .map(|rest| format!("array<{type_name}{rest}"))
-                });
-            if let Some(r) = renamed {
-                self.wgsl.replace_range(at + 2.., &r);
+        // `: array<T, N>;`: the type follows the last `: `, and `T` is
+        // matched as a whole name (a struct named `arr` is not the start
+        // of `array`, nor `Light` of `LightSet`).
+        let other = || ArrayError::OtherType {
+            wanted: T::WGSL_NAME.to_string(),
+            declaration: self.wgsl.clone(),
+        };
+        let at = self.wgsl.rfind(": ").ok_or_else(other)? + 2;
+        let ty = &self.wgsl[at..];
+        let (start, rest) = match ty.strip_prefix("array<") {
+            Some(inner) => {
+                let end = inner.find([',', '>']).ok_or_else(other)?;
+                ("array<".len(), &inner[end..])
             }
+            None => (0, ty.strip_suffix(';').map_or("", |_| ";")),
+        };
+        let named = &ty[start..ty.len() - rest.len()];
+        if named != T::WGSL_NAME {
+            return Err(other());
         }
+        let renamed = format!("{}{type_name}{rest}", &ty[..start]);
+        self.wgsl.replace_range(at.., &renamed);
         Ok(self)
     }
 

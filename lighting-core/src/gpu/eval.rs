@@ -371,7 +371,8 @@ impl GpuContext {
     /// tuple, at most one dispatch): `reps` evaluations per invocation on
     /// distinct inputs, with the call (`call`) or the same loop without it.
     /// Returns the milliseconds from submission to completion, the least
-    /// of `samples` dispatches after one warm-up (noise only adds time).
+    /// of `samples` dispatches (at least one) after one warm-up (noise only
+    /// adds time).
     pub fn time_kernel<K: KernelRef>(
         &self,
         kernel: K,
@@ -436,8 +437,10 @@ impl GpuContext {
             &[&src, &dst, &count],
         );
         let stamps = Timestamps::of(self);
-        let mut times = Vec::with_capacity(samples);
-        for s in 0..=samples.max(1) {
+        // One warm-up, then `samples` timed dispatches (at least one).
+        let samples = samples.max(1);
+        let mut least = f64::INFINITY;
+        for s in 0..=samples {
             let mut encoder = device.create_command_encoder(&Default::default());
             {
                 let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
@@ -459,7 +462,7 @@ impl GpuContext {
                 self.wait_timeout,
             )?;
             if s > 0 {
-                times.push(ms);
+                least = least.min(ms);
             }
         }
         if let Some(e) = pollster::block_on(scope.pop()) {
@@ -469,7 +472,7 @@ impl GpuContext {
             });
         }
         self.check_lost()?;
-        Ok(times.into_iter().fold(f64::INFINITY, f64::min))
+        Ok(least)
     }
 
     /// Uploads one chunk's arguments into a set of dispatch buffers (kept
@@ -515,8 +518,15 @@ impl GpuContext {
         // this call reads back, as a new buffer is, so that a word the
         // shader does not write (a struct's padding, a hand-written shader
         // of `run_words`) reads as zero, not as another call's result.
+        // The same for the input past this call's words (the buffer is
+        // bound whole, its size rounded up): a shader that reads
+        // `arrayLength(&input)` words sees zeros there, as in a new buffer,
+        // not the arguments of a call before.
         if reused {
             encoder.clear_buffer(&set.output, 0, Some(out_bytes));
+            if in_bytes < set.input.size() {
+                encoder.clear_buffer(&set.input, in_bytes, None);
+            }
         }
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {

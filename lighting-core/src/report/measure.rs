@@ -241,6 +241,12 @@ fn errors<A: GpuArgs, O: GpuValue>(
         });
     };
     let gpu = ctx.eval(k, inputs)?;
+    // The parity counts first, from the same GPU results: they run the CPU
+    // function under `catch_unwind`, so a model that panics on an input
+    // (integer overflow in a debug build, an index out of bounds) is this
+    // call's typed error, `GpuError::CpuPanicked`, before the loop below
+    // calls it again.
+    let p = parity::check_against(ctx.adapter_name(), k, inputs, &gpu)?;
     let (mut cu, mut gu) = (Vec::new(), Vec::new());
     let (mut cn, mut gn) = (0, 0);
     let (mut cl, mut gl, mut fl) = (Vec::new(), Vec::new(), Vec::new());
@@ -248,9 +254,24 @@ fn errors<A: GpuArgs, O: GpuValue>(
         cl.clear();
         gl.clear();
         fl.clear();
-        A::call(k.cpu, *a).lanes(&mut cl);
+        // The f64 twin evaluates other values and may panic where the f32
+        // function does not (an index computed in f64 one past the end):
+        // that input has no reference and is left out, as in `parity`.
+        let wide = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            A::call_wide(reference, a.widen())
+        }));
+        let Ok(wide) = wide else {
+            continue;
+        };
+        let c = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| A::call(k.cpu, *a)))
+            .map_err(|payload| GpuError::CpuPanicked {
+                kernel: format!("{}::{}", k.module, k.name),
+                input: format!("{a:?}"),
+                message: parity::panic_message(payload),
+            })?;
+        c.lanes(&mut cl);
         g.lanes(&mut gl);
-        O::wide_lanes(&A::call_wide(reference, a.widen()), &mut fl);
+        O::wide_lanes(&wide, &mut fl);
         for ((c, g), f) in cl.iter().zip(&gl).zip(&fl) {
             if !f.is_finite() {
                 continue;
@@ -275,8 +296,6 @@ fn errors<A: GpuArgs, O: GpuValue>(
             }
         }
     }
-    // The same GPU results for the parity counts: one evaluation.
-    let p = parity::check_against(ctx.adapter_name(), k, inputs, &gpu)?;
     Ok((stats(cu, cn), stats(gu, gn), p))
 }
 

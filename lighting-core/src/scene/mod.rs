@@ -36,5 +36,5 @@ pub use gbuffer::{GBuffer, Texel, MAX_PIXELS, MAX_SIDE};
 pub use plan::{describe_light, light_codes, light_words, scene_light_words, WORDS_PER_LIGHT};
 pub use render::{
     compare, image_ulps, render_cpu, render_gpu, srgb8, validate_wgsl, ChannelStats, Comparison,
-    CpuImages, GpuFrame, Image, RenderError, Shading,
+    CpuImages, GpuFrame, Image, PixelPanic, RenderError, Shading,
 };

@@ -3,6 +3,8 @@
 //! WGSL), the CPU through the same model's functions, and the comparison of
 //! both against the f64 twin, pixel by pixel, with derived bounds.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
 use std::time::Instant;
 
 use super::describe::{Scene, SceneError, SurfaceMaterial};
@@ -783,13 +785,50 @@ pub struct CpuImages {
     pub reference: Vec<DVec3>,
     /// Per pixel: the bound twin's result and why it is not held to a bound.
     pub bounds: Vec<(bound::BVec3, Vec<bound::Reason>)>,
+    /// The first pixel whose shading panicked on the CPU (a user model's
+    /// function, or one of its twins, that overflows or indexes out of
+    /// bounds there), if one did. The pass it panicked in stopped there
+    /// and the later passes did not run: their pixels are NaN, and
+    /// [`compare`] compares nothing ([`Comparison::cpu_panicked`]).
+    pub panicked: Option<PixelPanic>,
 }
 
+/// A pixel whose CPU shading panicked, the pass it panicked in, and the
+/// panic's message.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PixelPanic {
+    pub x: u32,
+    pub y: u32,
+    /// `"f32"` (the model's CPU function), `"f64"` (its f64 twin) or
+    /// `"bound"` (its error-bound twin).
+    pub pass: &'static str,
+    pub message: String,
+}
+
+impl std::fmt::Display for PixelPanic {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let pass = match self.pass {
+            "f32" => "the model's CPU function",
+            "f64" => "the model's f64 twin",
+            _ => "the model's error-bound twin",
+        };
+        write!(
+            f,
+            "{pass} panicked at pixel ({}, {}): {}",
+            self.x, self.y, self.message
+        )
+    }
+}
+
+/// One pass over the G-buffer, rows split over the threads. A panic of
+/// `f` (user code) is caught: the first one is recorded in `panicked` and
+/// every thread stops shading, leaving `failed` in the pixels not shaded.
 fn rows_in_parallel<T: Send + Clone>(
     g: &GBuffer,
-    background: T,
+    (background, failed): (T, T),
     f: &(dyn Fn(&Texel) -> T + Sync),
     progress: &(dyn Fn(usize) + Sync),
+    (pass, panicked): (&'static str, &Mutex<Option<PixelPanic>>),
 ) -> Vec<T> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
@@ -799,22 +838,43 @@ fn rows_in_parallel<T: Send + Clone>(
         return Vec::new();
     }
     let rows_per = (g.height as usize).div_ceil(threads).max(1);
+    let stop = AtomicBool::new(panicked.lock().unwrap_or_else(|e| e.into_inner()).is_some());
     let mut out = vec![background.clone(); g.texels.len()];
     std::thread::scope(|s| {
-        for (chunk, texels) in out
+        for (ci, (chunk, texels)) in out
             .chunks_mut(rows_per * w)
             .zip(g.texels.chunks(rows_per * w))
+            .enumerate()
         {
-            let bg = background.clone();
+            let (bg, failed, stop) = (background.clone(), failed.clone(), &stop);
             s.spawn(move || {
                 for (row, (o, t)) in chunk.chunks_mut(w).zip(texels.chunks(w)).enumerate() {
-                    for (o, t) in o.iter_mut().zip(t) {
-                        *o = match t {
-                            Some(t) => f(t),
-                            None => bg.clone(),
+                    for (x, (o, t)) in o.iter_mut().zip(t).enumerate() {
+                        let Some(t) = t else {
+                            *o = bg.clone();
+                            continue;
                         };
+                        if stop.load(Ordering::Relaxed) {
+                            *o = failed.clone();
+                            continue;
+                        }
+                        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(t))) {
+                            Ok(v) => *o = v,
+                            Err(payload) => {
+                                *o = failed.clone();
+                                stop.store(true, Ordering::Relaxed);
+                                let mut first = panicked.lock().unwrap_or_else(|e| e.into_inner());
+                                if first.is_none() {
+                                    *first = Some(PixelPanic {
+                                        x: x as u32,
+                                        y: (ci * rows_per + row) as u32,
+                                        pass,
+                                        message: crate::parity::panic_message(payload),
+                                    });
+                                }
+                            }
+                        }
                     }
-                    let _ = row;
                     progress(1);
                 }
             });
@@ -825,16 +885,30 @@ fn rows_in_parallel<T: Send + Clone>(
 
 /// Shades every pixel on the CPU with all cores: the f32 image (timed),
 /// then the f64 reference and the bound twin. `progress` is called once per
-/// row and pass (3 passes).
+/// row and pass (3 passes). Never panics: a model function that panics on
+/// a pixel is reported in [`CpuImages::panicked`].
 pub fn render_cpu(
     shading: &Shading<'_>,
     g: &GBuffer,
     progress: &(dyn Fn(usize) + Sync),
 ) -> CpuImages {
+    let panicked = Mutex::new(None);
     let t = Instant::now();
-    let cpu = rows_in_parallel(g, Vec3::ZERO, &*shading.cpu, progress);
+    let cpu = rows_in_parallel(
+        g,
+        (Vec3::ZERO, Vec3::NAN),
+        &*shading.cpu,
+        progress,
+        ("f32", &panicked),
+    );
     let frame_ms = t.elapsed().as_secs_f64() * 1e3;
-    let reference = rows_in_parallel(g, DVec3::ZERO, &*shading.reference, progress);
+    let reference = rows_in_parallel(
+        g,
+        (DVec3::ZERO, DVec3::NAN),
+        &*shading.reference,
+        progress,
+        ("f64", &panicked),
+    );
     let bounded = |t: &Texel| {
         bound::reset_flags();
         let b = (shading.bound)(t);
@@ -842,15 +916,20 @@ pub fn render_cpu(
     };
     let bounds = rows_in_parallel(
         g,
-        (bound::BVec3::input(Vec3::ZERO), Vec::new()),
+        (
+            (bound::BVec3::input(Vec3::ZERO), Vec::new()),
+            (bound::BVec3::input(Vec3::NAN), Vec::new()),
+        ),
         &bounded,
         progress,
+        ("bound", &panicked),
     );
     CpuImages {
         cpu,
         frame_ms,
         reference,
         bounds,
+        panicked: panicked.into_inner().unwrap_or_else(|e| e.into_inner()),
     }
 }
 
@@ -920,14 +999,19 @@ pub struct Comparison {
     /// size than the G-buffer): compared nowhere, so a comparison is sound
     /// only where this is 0 (see [`Comparison::complete`]).
     pub missing: usize,
+    /// The CPU shading panicked ([`CpuImages::panicked`], written out):
+    /// nothing was compared.
+    pub cpu_panicked: Option<String>,
 }
 
 impl Comparison {
-    /// Whether every surface pixel was compared (no image was short) and
+    /// Whether every surface pixel was compared (no image was short, the
+    /// CPU shading did not panic) and
     /// every bounded pixel is within its bounds: GPU against CPU, and each
     /// against the f64 twin.
     pub fn complete(&self) -> bool {
         self.missing == 0
+            && self.cpu_panicked.is_none()
             && self.outside_bound == 0
             && self.cpu_f64_outside == 0
             && self.gpu_f64_outside == 0
@@ -979,6 +1063,10 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         pixels: g.surface_pixels(),
         ..Default::default()
     };
+    if let Some(p) = &cpu.panicked {
+        c.cpu_panicked = Some(p.to_string());
+        return c;
+    }
     let (mut gc, mut gf, mut cf) = (
         [Vec::new(), Vec::new(), Vec::new()],
         [Vec::new(), Vec::new(), Vec::new()],
