@@ -61,11 +61,12 @@ pub struct OpCounts {
 
 impl OpCounts {
     pub fn add(&mut self, o: &OpCounts) {
-        self.arith += o.arith;
-        self.div += o.div;
-        self.sqrt += o.sqrt;
-        self.exp_log += o.exp_log;
-        self.trig += o.trig;
+        // Saturating: a count is a figure, never a reason to fail.
+        self.arith = self.arith.saturating_add(o.arith);
+        self.div = self.div.saturating_add(o.div);
+        self.sqrt = self.sqrt.saturating_add(o.sqrt);
+        self.exp_log = self.exp_log.saturating_add(o.exp_log);
+        self.trig = self.trig.saturating_add(o.trig);
     }
 }
 

@@ -362,18 +362,45 @@ pub(super) fn typed_result(ret: &Ty) -> bool {
     matches!(ret, Ty::Array(_, n) if *n > UNROLL_MAX) && packed(ret)
 }
 
-/// Operation counts of a function and everything it calls.
+/// Operation counts of a function and everything it calls: its own counts
+/// plus each callee's total (a callee counted once per caller that calls
+/// it), each function's total computed once, so a call graph with many
+/// paths to one function (layers of functions that each call every
+/// function of the next) costs time linear in its calls, not in its paths.
 pub(super) fn total_ops(model: &Model, fi: usize) -> OpCounts {
-    let mut total = OpCounts::default();
-    let mut stack = vec![(fi, 0usize)];
-    while let Some((f, depth)) = stack.pop() {
-        if depth > 64 {
-            break;
-        }
-        total.add(&model.fns[f].ops);
-        stack.extend(model.fns[f].calls.iter().map(|&c| (c, depth + 1)));
+    #[derive(Clone, Copy, PartialEq)]
+    enum State {
+        New,
+        Open,
+        Done(OpCounts),
     }
-    total
+    let mut state = vec![State::New; model.fns.len()];
+    let mut stack = vec![(fi, false)];
+    while let Some((f, callees_done)) = stack.pop() {
+        match (state[f], callees_done) {
+            (State::New, false) => {
+                state[f] = State::Open;
+                stack.push((f, true));
+                stack.extend(model.fns[f].calls.iter().map(|&c| (c, false)));
+            }
+            (State::Open, true) => {
+                let mut total = model.fns[f].ops;
+                for &c in &model.fns[f].calls {
+                    // A callee still open is a cycle (recursion, reported
+                    // by the front end): it adds nothing.
+                    if let State::Done(o) = state[c] {
+                        total.add(&o);
+                    }
+                }
+                state[f] = State::Done(total);
+            }
+            _ => {}
+        }
+    }
+    match state[fi] {
+        State::Done(o) => o,
+        _ => OpCounts::default(),
+    }
 }
 
 /// The bindings every kernel of a model shares.

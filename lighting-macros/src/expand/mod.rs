@@ -627,6 +627,58 @@ mod tests {
     }
 
     #[test]
+    fn operation_counts_of_a_call_graph_with_many_paths_are_computed_once_per_function() {
+        // 20 layers of 4 functions, each calling all 4 of the next layer
+        // and doing one addition: 4^19 paths from a first-layer function,
+        // which a walk of every path would take hours over. A function of
+        // layer k counts 1 + 4 * (the next layer's count), so the first
+        // layer's is (4^20 - 1) / 3, more than a u32 holds: the count
+        // saturates.
+        let (layers, width) = (20usize, 4usize);
+        let mut src = String::from("mod m {");
+        for k in 0..layers {
+            for j in 0..width {
+                let body = if k + 1 == layers {
+                    "x + 1.0".to_string()
+                } else {
+                    let calls: Vec<String> =
+                        (0..width).map(|i| format!("f{}_{i}(x)", k + 1)).collect();
+                    format!("x + ({})", calls.join(" * "))
+                };
+                src.push_str(&format!("pub fn f{k}_{j}(x: f32) -> f32 {{ {body} }}"));
+            }
+        }
+        src.push('}');
+        let started = std::time::Instant::now();
+        let g = gen(src.parse().expect("tokens")).expect("translates");
+        assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
+        let ops = |name: &str| {
+            let k = g
+                .kernels
+                .iter()
+                .find(|k| g.model.fns[k.func].name == name)
+                .expect("a kernel");
+            k.ops.arith
+        };
+        // The last layer: one addition. The one before: 1 + 3 products +
+        // 4 callees of 1 each.
+        assert_eq!(ops("f19_0"), 1);
+        assert_eq!(ops("f18_0"), 1 + 3 + 4);
+        // Layer k: a(k) = 4 + 4 a(k+1), checked where it still fits.
+        let mut a = 1u64;
+        for k in (0..layers - 1).rev() {
+            a = 4 + 4 * a;
+            let want = u32::try_from(a).unwrap_or(u32::MAX);
+            assert_eq!(
+                u64::from(ops(&format!("f{k}_3"))),
+                u64::from(want),
+                "layer {k}"
+            );
+        }
+        assert_eq!(ops("f0_0"), u32::MAX);
+    }
+
+    #[test]
     fn errors_are_collected() {
         let err = gen(quote! {
             mod m {
