@@ -606,7 +606,7 @@ impl<'m> Writer<'m> {
         let mut f = Frag::default();
         let start = 0;
         match &e.kind {
-            ExprKind::Lit(Lit::Float(v)) => f.push(&f32_lit(*v)),
+            ExprKind::Lit(Lit::Float(v, _)) => f.push(&f32_lit(*v)),
             ExprKind::Lit(Lit::Int(v)) => {
                 let v = *v;
                 match e.ty {

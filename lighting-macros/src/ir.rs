@@ -123,10 +123,21 @@ pub enum UnOp {
 }
 
 /// A literal.
+/// How a float literal was written: with its type (`0.5_f32`, `1f32`, or
+/// made by the translator), or without a suffix (`0.5`), whose type Rust
+/// infers from its uses, `f64` where nothing makes it `f32`; `exact` when
+/// its `f64` value is an `f32` (then the two agree on it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FloatLit {
+    Typed,
+    Untyped { exact: bool },
+}
+
 #[derive(Clone, Debug)]
 pub enum Lit {
     /// The f32 value, as Rust rounds the literal.
-    Float(f32),
+    /// A float and how it was written (see [`FloatLit`]).
+    Float(f32, FloatLit),
     Int(i128),
     Bool(bool),
 }

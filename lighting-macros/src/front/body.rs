@@ -64,6 +64,8 @@ pub(super) struct FnCx<'a> {
     /// were lowered: the cast's span and the operand's type (see
     /// `usize_casts`).
     pub(super) deferred_usize_casts: Vec<(Sp, Ty)>,
+    /// Locals declared with a type (`let t: f32 = 0.0`).
+    pub(super) typed_locals: Vec<usize>,
     /// Set while lowering the one place a slice parameter may appear: an
     /// index's base, `.len()`'s receiver, a slice argument of a call.
     pub(super) slice_ok: bool,
@@ -107,6 +109,7 @@ impl<'a> FnCx<'a> {
             local_max: Default::default(),
             local_min: Default::default(),
             deferred_usize_casts: Vec::new(),
+            typed_locals: Vec::new(),
             slice_ok: false,
         }
     }
@@ -450,6 +453,9 @@ impl<'a> FnCx<'a> {
         };
         let wgsl_name = self.fresh.name(&names::wgsl_ident(&name));
         let local = self.locals.len();
+        if declared.is_some() {
+            self.typed_locals.push(local);
+        }
         if let Some(i) = &l.init {
             let roots = self.root_locals(&i.expr);
             self.link(local, &roots);

@@ -363,7 +363,15 @@ impl FnCx<'_> {
         match lit {
             syn::Lit::Float(f) => match f.suffix() {
                 "" | "f32" => match f.base10_parse::<f32>() {
-                    Ok(v) if v.is_finite() => mk(ExprKind::Lit(Lit::Float(v)), Ty::F32),
+                    Ok(v) if v.is_finite() => {
+                        let how = if f.suffix().is_empty() {
+                            let wide = f.base10_parse::<f64>().unwrap_or(f64::NAN);
+                            FloatLit::Untyped { exact: wide == v as f64 }
+                        } else {
+                            FloatLit::Typed
+                        };
+                        mk(ExprKind::Lit(Lit::Float(v, how)), Ty::F32)
+                    }
                     _ => self.err(sp, "this float literal does not fit in f32"),
                 },
                 "f64" => self.err(
@@ -390,7 +398,7 @@ impl FnCx<'_> {
                     },
                     "i32" => Ty::I32,
                     "u32" | "usize" => Ty::U32,
-                    "f32" => return mk(ExprKind::Lit(Lit::Float(value as f32)), Ty::F32),
+                    "f32" => return mk(ExprKind::Lit(Lit::Float(value as f32, FloatLit::Typed)), Ty::F32),
                     s => return self.err(sp, format!("`{s}` has no WGSL counterpart; use `i32` or `u32`")),
                 };
                 if value > u32::MAX as i128 {
@@ -411,7 +419,7 @@ impl FnCx<'_> {
 
     pub(super) fn float(&self, v: f32, sp: Sp) -> Expr {
         Expr {
-            kind: ExprKind::Lit(Lit::Float(v)),
+            kind: ExprKind::Lit(Lit::Float(v, FloatLit::Typed)),
             ty: Ty::F32,
             sp,
         }

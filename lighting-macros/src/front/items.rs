@@ -251,6 +251,15 @@ pub(super) fn lower_const(c: &syn::ItemConst, ty: Ty, cx: &ModuleCx, errors: &mu
     // Casts to `usize` of integers left to Rust's `i32` default
     // (`(1 - 3) as usize`), as in a function.
     f.usize_casts();
+    // Float literals Rust leaves at `f64` (`(0.5 + 0.25) as u32`).
+    f.float_fallback(
+        &Block {
+            stmts: Vec::new(),
+            tail: Some(value.clone()),
+            sp: value.sp,
+        },
+        "constant",
+    );
     let consts = f.deps_consts.iter().copied().collect();
     collect_struct_refs(&ty, &mut f.deps_structs);
     let structs = f.deps_structs.iter().copied().collect();
@@ -363,6 +372,7 @@ pub(super) fn lower_fn(
     let mut body = fx.block(&f.block, Some(&s.ret.clone()));
     fx.usize_products();
     fx.usize_casts();
+    fx.float_fallback(&body, "function");
     if s.ret != Ty::Unit {
         let body_ty = block_ty(&body);
         let sp = body.tail.as_ref().map(|t| t.sp).unwrap_or(body.sp);

@@ -19,6 +19,7 @@ mod builtins;
 mod call;
 mod control;
 mod expr;
+mod floats;
 mod infer;
 mod items;
 mod place;

@@ -1,0 +1,301 @@
+//! Rust's float-literal fallback: a float literal written without a suffix
+//! has the type its uses give it, and `f64` where nothing does
+//! (`let mut t = 0.0; while t < 1.0 { t += 0.1 }` counts in `f64`). A
+//! light model has no `f64` (the WGSL computes every float in `f32`), so a
+//! literal that Rust leaves at `f64` would make the CPU and the GPU compute
+//! different things without a word. This pass finds them.
+//!
+//! It follows Rust's unification over the typed IR: the operands of an
+//! arithmetic operator or a comparison, a `let` and its value, an
+//! assignment's two sides, an `if`'s branches and an array's elements share
+//! one type; a parameter, a typed `let`, a constant, a call's argument, a
+//! method's receiver or argument, a constructor's argument, a field, a
+//! returned value and the function's result are `f32`. A class of literals
+//! that reaches none of those is `f64` in Rust. It is reported where it is
+//! observed, the only places an `f64` changes what the function computes:
+//! the operand of a comparison or of a cast (`as`), whose results are typed
+//! apart from their operands; and only where the two types can give other
+//! values: a class that computes (an arithmetic operator), or holds a
+//! literal that `f32` rounds (`16777217.0`). `2.5 as i32` is the same in
+//! both.
+
+use super::*;
+
+/// Union-find over the float values of one function: node 0 is `f32` (a
+/// known type), then one node per local, then one per untyped literal.
+struct Classes {
+    parent: Vec<usize>,
+    /// Per root: whether a comparison or a cast reads a value of the class.
+    observed: Vec<bool>,
+    /// Per root: whether the class computes (an arithmetic operator joins
+    /// it) or holds a literal `f32` rounds.
+    differs: Vec<bool>,
+    /// The untyped literals: node and span, in source order.
+    literals: Vec<(usize, Sp)>,
+}
+
+const F32: usize = 0;
+
+impl Classes {
+    fn node(&mut self) -> usize {
+        self.parent.push(self.parent.len());
+        self.observed.push(false);
+        self.differs.push(false);
+        self.parent.len() - 1
+    }
+    fn root(&mut self, mut n: usize) -> usize {
+        while self.parent[n] != n {
+            self.parent[n] = self.parent[self.parent[n]];
+            n = self.parent[n];
+        }
+        n
+    }
+    fn union(&mut self, a: Option<usize>, b: Option<usize>) -> Option<usize> {
+        let (a, b) = match (a, b) {
+            (Some(a), Some(b)) => (self.root(a), self.root(b)),
+            (x, None) | (None, x) => return x,
+        };
+        if a == b {
+            return Some(a);
+        }
+        // `f32` stays the root of its class.
+        let (keep, gone) = if b == F32 { (b, a) } else { (a, b) };
+        self.parent[gone] = keep;
+        self.observed[keep] |= self.observed[gone];
+        self.differs[keep] |= self.differs[gone];
+        Some(keep)
+    }
+    fn typed(&mut self, n: Option<usize>) {
+        self.union(n, Some(F32));
+    }
+    fn observe(&mut self, n: Option<usize>) {
+        if let Some(n) = n {
+            let r = self.root(n);
+            self.observed[r] = true;
+        }
+    }
+    fn computes(&mut self, n: Option<usize>) -> Option<usize> {
+        if let Some(n) = n {
+            let r = self.root(n);
+            self.differs[r] = true;
+        }
+        n
+    }
+}
+
+/// Whether values of `t` are floats or arrays of them (a glam vector or a
+/// struct is `f32` by its type).
+fn carries_float(t: &Ty) -> bool {
+    match t {
+        Ty::F32 => true,
+        Ty::Array(e, _) => carries_float(e),
+        _ => false,
+    }
+}
+
+impl FnCx<'_> {
+    /// Reports each class of untyped float literals that Rust types `f64`
+    /// and a comparison or cast observes, at its first literal.
+    /// `what` names the code: "function" or "constant".
+    pub(super) fn float_fallback(&mut self, body: &Block, what: &str) {
+        let mut c = Classes {
+            parent: Vec::new(),
+            observed: Vec::new(),
+            differs: Vec::new(),
+            literals: Vec::new(),
+        };
+        c.node(); // F32
+        for _ in 0..self.locals.len() {
+            c.node();
+        }
+        for &l in self.param_locals.iter().chain(&self.typed_locals) {
+            c.typed(Some(1 + l));
+        }
+        let tail = walk_block(&mut c, body);
+        c.typed(tail);
+        let mut reported = Vec::new();
+        for (n, sp) in c.literals.clone() {
+            let r = c.root(n);
+            if r != F32 && c.observed[r] && c.differs[r] && !reported.contains(&r) {
+                reported.push(r);
+                self.errors.at(
+                    sp,
+                    format!(
+                        "this float literal is `f64` in Rust: nothing in the {what} gives it a \
+                         type (a parameter, a typed `let`, a call, the return value), so Rust \
+                         falls back to `f64`, which a comparison or cast then reads, while the \
+                         WGSL computes in `f32`; write it with its type (`0.1_f32`) or give its \
+                         `let` one (`let t: f32 = ...`)"
+                    ),
+                );
+            }
+        }
+    }
+}
+
+fn walk_block(c: &mut Classes, b: &Block) -> Option<usize> {
+    for s in &b.stmts {
+        match s {
+            Stmt::Let { local, init, .. } => {
+                if let Some(init) = init {
+                    let v = walk(c, init);
+                    if carries_float(&init.ty) {
+                        c.union(Some(1 + local), v);
+                    }
+                }
+            }
+            Stmt::Expr(e) => {
+                walk(c, e);
+            }
+        }
+    }
+    b.tail.as_ref().and_then(|t| walk(c, t))
+}
+
+/// The class of `e`'s value where it is a float (or an array of them),
+/// after joining the classes its parts share.
+fn walk(c: &mut Classes, e: &Expr) -> Option<usize> {
+    let float = carries_float(&e.ty);
+    let typed = |float: bool| float.then_some(F32);
+    match &e.kind {
+        ExprKind::Lit(Lit::Float(_, FloatLit::Untyped { exact })) => {
+            let n = c.node();
+            c.literals.push((n, e.sp));
+            if *exact {
+                Some(n)
+            } else {
+                c.computes(Some(n))
+            }
+        }
+        ExprKind::Lit(_) | ExprKind::Const(_) => typed(float),
+        ExprKind::Local(l) => float.then_some(1 + l),
+        ExprKind::Unary(_, a) => {
+            let v = walk(c, a);
+            if float {
+                v
+            } else {
+                None
+            }
+        }
+        ExprKind::Binary(op, a, b) => {
+            let (va, vb) = (walk(c, a), walk(c, b));
+            let (fa, fb) = (carries_float(&a.ty), carries_float(&b.ty));
+            match op {
+                BinOp::And | BinOp::Or => None,
+                BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
+                    let v = c.union(va, vb);
+                    c.observe(v);
+                    None
+                }
+                _ if fa && fb => {
+                    let v = c.union(va, vb);
+                    c.computes(v)
+                }
+                _ => {
+                    // A float beside a vector or matrix is `f32`.
+                    c.typed(va);
+                    c.typed(vb);
+                    typed(float)
+                }
+            }
+        }
+        // `%` of two floats is a helper, but Rust's operator.
+        ExprKind::Helper(Helper::Rem, args) if args.len() == 2 && float => {
+            let (a, b) = (walk(c, &args[0]), walk(c, &args[1]));
+            let v = c.union(a, b);
+            c.computes(v)
+        }
+        ExprKind::Construct(Ty::Array(..), elems) => {
+            let mut v = None;
+            for x in elems {
+                let n = walk(c, x);
+                v = c.union(v, n);
+            }
+            v
+        }
+        ExprKind::Call(_, args)
+        | ExprKind::Builtin(_, args)
+        | ExprKind::Helper(_, args)
+        | ExprKind::Construct(_, args) => {
+            for a in args {
+                let v = walk(c, a);
+                c.typed(v);
+            }
+            typed(float)
+        }
+        ExprKind::Field(a, _) => {
+            let v = walk(c, a);
+            c.typed(v);
+            typed(float)
+        }
+        ExprKind::Index(a, i) => {
+            let v = walk(c, a);
+            walk(c, i);
+            if float {
+                v
+            } else {
+                None
+            }
+        }
+        ExprKind::Cast(a, t) => {
+            let v = walk(c, a);
+            c.observe(v);
+            typed(carries_float(t))
+        }
+        ExprKind::If(cond, then, other) => {
+            walk(c, cond);
+            let a = walk_block(c, then);
+            let b = other.as_ref().and_then(|o| walk(c, o));
+            if float {
+                c.union(a, b)
+            } else {
+                None
+            }
+        }
+        ExprKind::Block(b) => {
+            let v = walk_block(c, b);
+            if float {
+                v
+            } else {
+                None
+            }
+        }
+        ExprKind::Loop(l) => {
+            match &**l {
+                Loop::For {
+                    start, end, body, ..
+                } => {
+                    walk(c, start);
+                    walk(c, end);
+                    walk_block(c, body);
+                }
+                Loop::While { cond, body } => {
+                    walk(c, cond);
+                    walk_block(c, body);
+                }
+                Loop::Forever { body } => {
+                    walk_block(c, body);
+                }
+            }
+            None
+        }
+        ExprKind::Return(v) => {
+            let v = v.as_ref().and_then(|v| walk(c, v));
+            c.typed(v);
+            None
+        }
+        ExprKind::Break | ExprKind::Continue => None,
+        ExprKind::Assign(place, op, value) => {
+            let (p, v) = (walk(c, place), walk(c, value));
+            if carries_float(&place.ty) && carries_float(&value.ty) {
+                let v = c.union(p, v);
+                if op.is_some() {
+                    c.computes(v);
+                }
+            } else {
+                c.typed(v);
+            }
+            None
+        }
+    }
+}
