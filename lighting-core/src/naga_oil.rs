@@ -74,13 +74,14 @@ use naga_oil::compose::{ComposableModuleDescriptor, ShaderLanguage};
 
 use crate::Item;
 
-/// Texts made for `'static` descriptors, one per table and name (a table's
-/// text is made once, however often it is asked for).
-static SOURCES: Mutex<Vec<Source>> = Mutex::new(Vec::new());
-
-/// One made text: (table address, table length, first binding), the
-/// module's name, its source and its file path.
-type Source = ((usize, usize, u32), String, &'static str, &'static str);
+/// Texts made for `'static` descriptors: a table's source once per first
+/// binding, however often and under however many names it is asked for,
+/// and a file path once per module name. What they hold grows only with
+/// the distinct tables, first bindings and names a program uses.
+static SOURCES: Mutex<Vec<(SourceKey, &'static str)>> = Mutex::new(Vec::new());
+/// A table (its address and length) and the first binding of its slices.
+type SourceKey = (usize, usize, u32);
+static PATHS: Mutex<Vec<(String, &'static str)>> = Mutex::new(Vec::new());
 
 /// The model's items (all of them, in table order) as a naga_oil module
 /// named `name`, whose items a shader imports with `#import name::{..}`.
@@ -151,24 +152,36 @@ pub fn descriptor_with_first_binding(
     first: u32,
 ) -> ComposableModuleDescriptor<'static> {
     let key = (items.as_ptr() as usize, items.len(), first);
-    let mut cache = SOURCES.lock().unwrap_or_else(|p| p.into_inner());
-    let (source, path) = match cache.iter().find(|(k, n, _, _)| *k == key && n == name) {
-        Some((_, _, s, p)) => (*s, *p),
-        None => {
-            let text: String = items
-                .iter()
-                .map(|i| match crate::compose::binding_number(i.wgsl) {
-                    Some(k) if i.kind == crate::ItemKind::Binding && first > 0 => {
-                        crate::compose::with_binding_number(i.wgsl, k, k.saturating_add(first))
-                    }
-                    _ => i.wgsl.to_string(),
-                })
-                .collect::<Vec<_>>()
-                .join("\n");
-            let source: &'static str = Box::leak(text.into_boxed_str());
-            let path: &'static str = Box::leak(format!("{name}.wgsl").into_boxed_str());
-            cache.push((key, name.to_string(), source, path));
-            (source, path)
+    let source = {
+        let mut sources = SOURCES.lock().unwrap_or_else(|p| p.into_inner());
+        match sources.iter().find(|(k, _)| *k == key) {
+            Some((_, s)) => *s,
+            None => {
+                let text: String = items
+                    .iter()
+                    .map(|i| match crate::compose::binding_number(i.wgsl) {
+                        Some(k) if i.kind == crate::ItemKind::Binding && first > 0 => {
+                            crate::compose::with_binding_number(i.wgsl, k, k.saturating_add(first))
+                        }
+                        _ => i.wgsl.to_string(),
+                    })
+                    .collect::<Vec<_>>()
+                    .join("\n");
+                let source: &'static str = Box::leak(text.into_boxed_str());
+                sources.push((key, source));
+                source
+            }
+        }
+    };
+    let path = {
+        let mut paths = PATHS.lock().unwrap_or_else(|p| p.into_inner());
+        match paths.iter().find(|(n, _)| n == name) {
+            Some((_, p)) => *p,
+            None => {
+                let path: &'static str = Box::leak(format!("{name}.wgsl").into_boxed_str());
+                paths.push((name.to_string(), path));
+                path
+            }
         }
     };
     ComposableModuleDescriptor {
