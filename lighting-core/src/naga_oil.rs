@@ -119,6 +119,10 @@ pub fn descriptor(items: &'static [Item], name: &str) -> ComposableModuleDescrip
 ///         s
 ///     }
 /// }
+/// // A table's text is made once, whatever name it is imported under.
+/// let (a, b) = (descriptor(lamps::ITEMS, "one"), descriptor(lamps::ITEMS, "two"));
+/// assert!(std::ptr::eq(a.source, b.source));
+/// assert_eq!((a.file_path, b.file_path), ("one.wgsl", "two.wgsl"));
 /// let mut composer = Composer::default();
 /// composer.add_composable_module(descriptor(lamps::ITEMS, "lighting::lamps")).unwrap();
 /// // Both models' slice is binding 0 of group 1: the second moves to 1.
