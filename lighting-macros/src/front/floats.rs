@@ -88,7 +88,7 @@ impl Classes {
 fn carries_float(t: &Ty) -> bool {
     match t {
         Ty::F32 => true,
-        Ty::Array(e, _) => carries_float(e),
+        Ty::Array(e, _) | Ty::Slice(e) => carries_float(e),
         _ => false,
     }
 }
@@ -152,9 +152,18 @@ fn walk_block(c: &mut Classes, b: &Block) -> Option<usize> {
     b.tail.as_ref().and_then(|t| walk(c, t))
 }
 
-/// The class of `e`'s value where it is a float (or an array of them),
-/// after joining the classes its parts share.
+/// The class of `e`'s value where it is a float (or an array or slice of
+/// them), after joining the classes its parts share. A float value the
+/// walk gives no class comes from something typed (a field, a call): `f32`.
 fn walk(c: &mut Classes, e: &Expr) -> Option<usize> {
+    let v = walk_parts(c, e);
+    if v.is_none() && carries_float(&e.ty) {
+        return Some(F32);
+    }
+    v
+}
+
+fn walk_parts(c: &mut Classes, e: &Expr) -> Option<usize> {
     let float = carries_float(&e.ty);
     let typed = |float: bool| float.then_some(F32);
     match &e.kind {
@@ -239,7 +248,21 @@ fn walk(c: &mut Classes, e: &Expr) -> Option<usize> {
         }
         ExprKind::Cast(a, t) => {
             let v = walk(c, a);
-            c.observe(v);
+            // Rust types a literal cast straight to `f32` (`0.1 as f32`,
+            // `-0.1 as f32`) as `f32`: the cast is its expected type.
+            let inner = match &a.kind {
+                ExprKind::Unary(UnOp::Neg, x) => &x.kind,
+                k => k,
+            };
+            let literal = matches!(
+                inner,
+                ExprKind::Lit(Lit::Float(_, FloatLit::Untyped { .. }))
+            );
+            if literal && *t == Ty::F32 {
+                c.typed(v);
+            } else {
+                c.observe(v);
+            }
             typed(carries_float(t))
         }
         ExprKind::If(cond, then, other) => {

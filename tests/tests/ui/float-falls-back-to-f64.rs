@@ -58,6 +58,29 @@ mod m {
         }
     }
 
+    /// A sum cast to `f32` is computed in `f64` first.
+    pub fn cast_sum(x: f32) -> bool {
+        (0.1 + 0.2) as f32 == x
+    }
+
+    /// Accepted: a slice's elements are `f32`, and so is a literal cast
+    /// straight to `f32`.
+    pub fn over_slices(weights: &[f32], xs: &[f32], x: f32) -> u32 {
+        let mut n = 0;
+        for &w in weights {
+            if w > 0.1 {
+                n += 1;
+            }
+        }
+        let mut s = 0.0;
+        for &w in weights {
+            s += w;
+        }
+        let k = -0.3 as f32;
+        let big = xs[0] * 2.0 > 1.0;
+        n + s as u32 + (x * (0.1 as f32) + k) as u32 + big as u32
+    }
+
     /// Accepted: a constant's value is its declared type.
     pub const HALF: f32 = 0.25 + 0.25;
 
