@@ -76,9 +76,11 @@ pub struct ComposedName {
 /// One WGSL source holding each selection with its dependencies, once,
 /// naga-validated. Items of different models that share a WGSL name:
 /// identical declarations are emitted once; different ones are all renamed
-/// `{module}_{name}`, in their own text and in every selected item of their
-/// model that refers to them; a name two different declarations would still
-/// share after that is [`ComposeError::Conflict`]. [`compose_with_names`]
+/// `{module}_{name}` (`{module}_{name}_1`, `_2`, .. where that is already
+/// an identifier of the selected texts, a parameter say), in their own text
+/// and in every selected item of their model that refers to them; a name
+/// two different declarations would still share after that is
+/// [`ComposeError::Conflict`]. [`compose_with_names`]
 /// also returns the mapping.
 ///
 /// ```
@@ -126,6 +128,20 @@ pub fn compose_with_names(
     // may make two formerly identical declarations differ: repeat until no
     // new clash appears.
     let mut renamed: Vec<(usize, &'static str, String)> = Vec::new();
+    // Every identifier of the selected texts: a new name must be none of
+    // them, or a parameter or local of that name (the macro keeps a
+    // model's locals clear of its own items' names, not of another
+    // model's) would capture the references renamed to it.
+    let words = {
+        let seen = std::cell::RefCell::new(std::collections::HashSet::new());
+        for (_, it) in &chosen {
+            rename_idents(it.wgsl, &|id| {
+                seen.borrow_mut().insert(id.to_string());
+                None
+            });
+        }
+        seen.into_inner()
+    };
     let lookup = |renamed: &[(usize, &'static str, String)], t: usize, n: &str| -> Option<String> {
         renamed
             .iter()
@@ -146,7 +162,22 @@ pub fn compose_with_names(
                 j != k && u != t && b.wgsl_name == a.wgsl_name && texts[j] != texts[k]
             });
             if clash {
-                added.push((*t, a.wgsl_name, format!("{}_{}", a.module, a.wgsl_name)));
+                let base = format!("{}_{}", a.module, a.wgsl_name);
+                // Another table's item of the same module and name takes
+                // the same new name (and is a conflict if it differs).
+                let taken = |n: &str| {
+                    words.contains(n)
+                        || renamed.iter().chain(&added).any(|(u, m, q)| {
+                            q == n && !(*m == a.wgsl_name && chosen_module(&chosen, *u) == a.module)
+                        })
+                };
+                let mut name = base.clone();
+                let mut k = 1;
+                while taken(&name) {
+                    name = format!("{base}_{k}");
+                    k += 1;
+                }
+                added.push((*t, a.wgsl_name, name));
             }
         }
         if added.is_empty() {
@@ -231,6 +262,14 @@ pub fn compose_with_names(
     .validate(&module)
     .map_err(|e| ComposeError::Invalid(e.emit_to_string(&out)))?;
     Ok((out, names))
+}
+
+/// The module of selection `t`'s items.
+fn chosen_module(chosen: &[(usize, &'static Item)], t: usize) -> &'static str {
+    chosen
+        .iter()
+        .find(|(u, _)| *u == t)
+        .map_or("", |(_, it)| it.module)
 }
 
 /// A binding item's text with its `@binding(from)` as `@binding(to)`.

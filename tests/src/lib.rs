@@ -1190,6 +1190,27 @@ pub mod conflict_b {
     }
 }
 
+/// Two models with a constant of one name, the second with a parameter
+/// named as the first rename would name its constant (`cb_K`).
+pub mod capture {
+    use lighting_core::light_model;
+    #[light_model]
+    pub mod ca {
+        pub const K: f32 = 1.0;
+        pub fn f(x: f32) -> f32 {
+            x * K
+        }
+    }
+    #[light_model]
+    pub mod cb {
+        pub const K: f32 = 2.0;
+        #[allow(non_snake_case)]
+        pub fn g(cb_K: f32) -> f32 {
+            cb_K * K
+        }
+    }
+}
+
 /// Two models of one module name whose slices of one name sit at other
 /// binding numbers: different declarations that would share `m_w`.
 pub mod binding_conflict_a {

@@ -48,6 +48,33 @@ fn an_identical_helper_of_two_models_is_emitted_once() {
 }
 
 #[test]
+fn a_renamed_item_never_takes_the_name_of_a_parameter() {
+    use lighting_tests::capture::{ca, cb};
+    let (wgsl, names) =
+        compose_with_names(&[(ca::ITEMS, &["f"][..]), (cb::ITEMS, &["g"][..])]).unwrap();
+    let k = |m: &str| {
+        names
+            .iter()
+            .find(|n| n.module == m && n.name == "K")
+            .map(|n| n.composed.clone())
+            .unwrap()
+    };
+    assert_eq!(k("ca"), "ca_K");
+    // `cb_K` is `g`'s parameter: the constant takes the next free name.
+    assert_eq!(k("cb"), "cb_K_1");
+    assert!(wgsl.contains("cb_K * cb_K_1"), "{wgsl}");
+    // The parameter times the constant, as in the model, and valid.
+    let module = naga::front::wgsl::parse_str(&wgsl).unwrap();
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap();
+    assert_eq!(cb::g(3.0), 6.0);
+}
+
+#[test]
 fn two_different_items_that_would_share_a_name_are_a_typed_error() {
     match compose(&[
         (conflict_a::m::ITEMS, &["k"][..]),
