@@ -83,6 +83,38 @@ fn the_lecture_spot_at_a_twentieth_of_a_degree_is_ill_conditioned_and_the_stable
 }
 
 #[test]
+fn a_shading_changed_after_it_was_made_is_refused_and_wgsl_of_another_model_too() {
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, W, H).expect("a G-buffer of this size");
+    // Another model's WGSL for a kernel of the same signature: refused
+    // before anything is drawn.
+    use lighting_tests::{panicking_shading as p, user_shading as u};
+    match Shading::of_model(u::WGSL, p::kernels::shade, s.camera.eye) {
+        Err(RenderError::Shader(m)) => assert!(m.contains("panicking_shading::shade"), "{m}"),
+        Err(e) => panic!("expected a shader error, got {e}"),
+        Ok(_) => panic!("expected a shader error, got a shading"),
+    }
+    let Some(ctx) = gpu() else { return };
+    let mut shading = Shading::of_scene(&s).unwrap();
+    assert!(scene::render_gpu(&ctx, &shading, &g).is_ok());
+    shading.eye += Vec3::X;
+    assert_eq!(
+        scene::render_gpu(&ctx, &shading, &g).err(),
+        Some(RenderError::Changed { field: "eye" })
+    );
+    shading.eye -= Vec3::X;
+    shading.lights[0][0] += 1.0;
+    assert_eq!(
+        scene::render_gpu(&ctx, &shading, &g).err(),
+        Some(RenderError::Changed { field: "lights" })
+    );
+    // The general shader changes its own shader and codes, which the CPU
+    // side does not read: it draws.
+    let general = Shading::general(&s).unwrap();
+    assert!(scene::render_gpu(&ctx, &general, &g).is_ok());
+}
+
+#[test]
 fn a_user_model_that_panics_on_a_pixel_is_reported_not_raised() {
     use lighting_tests::panicking_shading as p;
     let s = presets::default_scene();

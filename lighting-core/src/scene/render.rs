@@ -22,6 +22,12 @@ pub enum RenderError {
     Gpu(GpuError),
     /// The shader did not validate (naga, at run time, before wgpu sees it).
     Shader(String),
+    /// A public field of a [`Shading`] changed after it was made: its CPU
+    /// side still shades with the value it was made with, so the GPU does
+    /// not draw with another. Make a new `Shading` instead.
+    Changed {
+        field: &'static str,
+    },
     /// A width or height of zero, or larger than the device's textures.
     Size {
         width: u32,
@@ -36,6 +42,11 @@ impl std::fmt::Display for RenderError {
             RenderError::Scene(e) => write!(f, "{e}"),
             RenderError::Gpu(e) => write!(f, "{e}"),
             RenderError::Shader(m) => write!(f, "the scene shader does not validate: {m}"),
+            RenderError::Changed { field } => write!(
+                f,
+                "the shading's `{field}` changed after it was made, and its CPU side shades with \
+                 the value it was made with; make a new Shading for other values"
+            ),
             RenderError::Size { width, height, max } => write!(
                 f,
                 "cannot render {width}x{height}: each side must be 1 to {max} pixels on this device"
@@ -92,6 +103,52 @@ pub struct Shading<'a> {
     /// [`crate::slices::BINDING_GROUP`]): binding and words; empty unless
     /// made by [`Shading::of_model_slices`].
     pub storage: Vec<(u32, Vec<u32>)>,
+    /// What the CPU side was made with: the GPU side refuses to draw with
+    /// other values ([`RenderError::Changed`]), so the two never shade
+    /// different scenes and call the difference error.
+    pub(crate) made: Option<Made>,
+}
+
+/// The values of a [`Shading`] its CPU functions captured.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Made {
+    lights: Vec<[f32; 4]>,
+    eye: Vec3,
+    material: SurfaceMaterial,
+    storage: Vec<(u32, Vec<u32>)>,
+}
+
+impl Shading<'_> {
+    fn made(&self) -> Made {
+        Made {
+            lights: self.lights.clone(),
+            eye: self.eye,
+            material: self.material,
+            storage: self.storage.clone(),
+        }
+    }
+
+    /// The first public field that differs from what the CPU side was made
+    /// with.
+    fn changed(&self) -> Option<&'static str> {
+        let m = self.made.as_ref()?;
+        if self.lights != m.lights {
+            Some("lights")
+        } else if self.eye != m.eye {
+            Some("eye")
+        } else if self.material != m.material {
+            Some("material")
+        } else if self.storage != m.storage {
+            Some("storage")
+        } else {
+            None
+        }
+    }
+
+    fn with_made(mut self) -> Self {
+        self.made = Some(self.made());
+        self
+    }
 }
 
 impl<'a> Shading<'a> {
@@ -129,7 +186,9 @@ impl<'a> Shading<'a> {
             eye,
             material,
             storage: Vec::new(),
-        })
+            made: None,
+        }
+        .with_made())
     }
 
     /// The general (über) shading of the same scene: one shader for every
@@ -184,6 +243,23 @@ impl<'a> Shading<'a> {
             }));
         };
         reserved(model_wgsl)?;
+        // The WGSL must hold the kernel's function and everything it needs,
+        // as its own model has them: another model's `shade` of the same
+        // signature would draw on the GPU what the CPU does not compute.
+        let items = (kernel.items)();
+        let keep = crate::items::closure(items, &[kernel.name])
+            .map_err(|e| RenderError::Shader(e.to_string()))?;
+        if let Some(missing) = items
+            .iter()
+            .zip(keep)
+            .find(|(it, k)| *k && !model_wgsl.contains(it.wgsl))
+        {
+            return Err(RenderError::Shader(format!(
+                "the WGSL given is not `{}::{}`'s: it lacks `{}` as that model declares it; \
+                 pass that model's WGSL (or a composition holding it unchanged)",
+                kernel.module, kernel.name, missing.0.wgsl_name
+            )));
+        }
         Ok(Shading {
             wgsl: plan::model_wgsl(model_wgsl, kernel.wgsl_name),
             cpu: Box::new(move |t| (kernel.cpu)(t.position, t.normal, t.albedo, eye)),
@@ -212,7 +288,9 @@ impl<'a> Shading<'a> {
                 shininess: 1.0,
             },
             storage: Vec::new(),
-        })
+            made: None,
+        }
+        .with_made())
     }
 
     /// A user model's shading function that takes slices, `fn shade(lights:
@@ -313,7 +391,9 @@ impl<'a> Shading<'a> {
                 shininess: 1.0,
             },
             storage,
-        })
+            made: None,
+        }
+        .with_made())
     }
 }
 
@@ -366,6 +446,9 @@ impl<'c> GpuFrame<'c> {
         shading: &Shading<'_>,
         g: &GBuffer,
     ) -> Result<GpuFrame<'c>, RenderError> {
+        if let Some(field) = shading.changed() {
+            return Err(RenderError::Changed { field });
+        }
         let device = ctx.device();
         let max = device.limits().max_texture_dimension_2d;
         if g.width == 0 || g.height == 0 || g.width > max || g.height > max {
