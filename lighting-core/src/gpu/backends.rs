@@ -128,10 +128,27 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
     Ok(out)
 }
 
-/// HLSL (shader model 5.1), every entry point.
+/// HLSL (shader model 5.1), every entry point. A binding's register
+/// space is its group: a group past 255 (no space of its own) is an error,
+/// never a space another group shares.
 pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
     use naga::back::hlsl;
     let (m, info) = module(wgsl)?;
+    if let Some(rb) = m
+        .global_variables
+        .iter()
+        .filter_map(|(_, g)| g.binding)
+        .find(|rb| rb.group > u32::from(u8::MAX))
+    {
+        return Err(BackendError::Write {
+            backend: "HLSL",
+            message: format!(
+                "@group({}) @binding({}) has no HLSL register space of its own: spaces are \
+                 groups 0 to 255",
+                rb.group, rb.binding
+            ),
+        });
+    }
     let options = hlsl::Options {
         shader_model: hlsl::ShaderModel::V5_1,
         ..Default::default()
@@ -147,12 +164,85 @@ pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
     Ok(out)
 }
 
-/// MSL (Metal 2.0), every entry point.
+/// Metal's argument table sizes: buffers, textures and samplers.
+const MSL_SLOTS: (u32, u32, u32) = (31, 128, 16);
+
+/// MSL (Metal 2.0), every entry point, with explicit argument slots:
+/// buffers, textures and samplers each numbered from 0 in `(group,
+/// binding)` order, the same in every entry point, and the buffer of
+/// runtime-sized arrays' lengths after the buffers (naga's default gives
+/// every resource the placeholder `[[user(fake0)]]`, which states no
+/// binding). More resources than Metal's tables hold are an error.
+///
+/// ```
+/// let wgsl = "@group(0) @binding(0) var<storage, read> a: array<f32>;\n\
+///     @group(1) @binding(3) var<storage, read_write> b: array<f32>;\n\
+///     @compute @workgroup_size(1) fn main() { b[0] = a[arrayLength(&a) - 1u]; }";
+/// let out = lighting_core::backends::msl(wgsl).unwrap();
+/// assert!(out.contains("[[buffer(0)]]") && out.contains("[[buffer(1)]]"), "{out}");
+/// assert!(!out.contains("fake"), "{out}");
+/// ```
 pub fn msl(wgsl: &str) -> Result<String, BackendError> {
     use naga::back::msl;
     let (m, info) = module(wgsl)?;
+    let mut bound: Vec<(naga::ResourceBinding, naga::Handle<naga::Type>)> = m
+        .global_variables
+        .iter()
+        .filter_map(|(_, g)| g.binding.map(|b| (b, g.ty)))
+        .collect();
+    bound.sort_by_key(|(b, _)| (b.group, b.binding));
+    let (mut buffers, mut textures, mut samplers) = (0u32, 0u32, 0u32);
+    let mut resources = msl::BindingMap::new();
+    let full = |what: &str, max: u32| BackendError::Write {
+        backend: "MSL",
+        message: format!("more {what} than Metal's {max} argument slots"),
+    };
+    for (rb, ty) in bound {
+        let mut target = msl::BindTarget::default();
+        match m.types[ty].inner {
+            naga::TypeInner::Image { .. } => {
+                if textures >= MSL_SLOTS.1 {
+                    return Err(full("textures", MSL_SLOTS.1));
+                }
+                target.texture = Some(textures as u8);
+                textures += 1;
+            }
+            naga::TypeInner::Sampler { .. } => {
+                if samplers >= MSL_SLOTS.2 {
+                    return Err(full("samplers", MSL_SLOTS.2));
+                }
+                target.sampler = Some(msl::BindSamplerTarget::Resource(samplers as u8));
+                samplers += 1;
+            }
+            _ => {
+                if buffers >= MSL_SLOTS.0 {
+                    return Err(full("buffers", MSL_SLOTS.0));
+                }
+                target.buffer = Some(buffers as u8);
+                buffers += 1;
+            }
+        }
+        resources.insert(rb, target);
+    }
+    let sizes_buffer = (buffers < MSL_SLOTS.0).then_some(buffers as u8);
+    let per_entry_point_map = m
+        .entry_points
+        .iter()
+        .map(|ep| {
+            (
+                ep.name.clone(),
+                msl::EntryPointResources {
+                    resources: resources.clone(),
+                    immediates_buffer: None,
+                    sizes_buffer,
+                },
+            )
+        })
+        .collect();
     let options = msl::Options {
         lang_version: (2, 0),
+        per_entry_point_map,
+        fake_missing_bindings: false,
         ..Default::default()
     };
     msl::write_string(&m, &info, &options, &msl::PipelineOptions::default())
@@ -246,8 +336,49 @@ mod tests {
         // A shader storage block with a runtime-sized array, read back.
         assert!(g.contains("buffer") && g.contains(".length()"), "{g}");
         assert!(hlsl(&shader).unwrap().contains("ByteAddressBuffer"));
-        assert!(msl(&shader).unwrap().contains("kernel void"));
+        // Every buffer in a slot of its own, the slice's length in the
+        // sizes buffer after them; no placeholder binding.
+        let m = msl(&shader).unwrap();
+        assert!(m.contains("kernel void"), "{m}");
+        assert!(!m.contains("fake"), "{m}");
+        let slots: Vec<&str> = m.matches("[[buffer(").collect();
+        assert!(slots.len() >= 4, "{m}");
+        for n in 0..4 {
+            assert!(m.contains(&format!("[[buffer({n})]]")), "{m}");
+        }
         assert_eq!(spirv(&shader).unwrap()[0], 0x0723_0203);
+    }
+
+    #[test]
+    fn a_group_without_an_hlsl_space_or_past_metals_slots_is_an_error() {
+        let shader = |group: u32| {
+            format!(
+                "@group(0) @binding(0) var<storage, read_write> a: array<u32>;\n\
+                 @group({group}) @binding(0) var<storage, read_write> b: array<u32>;\n\
+                 @compute @workgroup_size(1) fn main() {{ a[0] = b[0]; }}"
+            )
+        };
+        // Group 256 would be space 0, group 0's.
+        match hlsl(&shader(256)) {
+            Err(BackendError::Write { message, .. }) => {
+                assert!(message.contains("@group(256)"), "{message}")
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(hlsl(&shader(255)).unwrap().contains("space255"));
+        // 32 buffers: one more than Metal's table.
+        let mut many = String::new();
+        let mut body = String::new();
+        for i in 0..32 {
+            many.push_str(&format!(
+                "@group(0) @binding({i}) var<storage, read_write> b{i}: array<u32, 1>;\n"
+            ));
+            body.push_str(&format!("b{i}[0] = 1u; "));
+        }
+        many.push_str(&format!(
+            "@compute @workgroup_size(1) fn main() {{ {body} }}"
+        ));
+        assert!(matches!(msl(&many), Err(BackendError::Write { .. })));
     }
 
     #[test]
