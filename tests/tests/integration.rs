@@ -77,6 +77,32 @@ fn an_apps_own_device_runs_eval_and_parity() {
 }
 
 #[test]
+fn destroying_a_context_on_an_apps_device_leaves_the_device_alive() {
+    let Some((adapter, device, queue)) = app_device() else {
+        assert!(
+            std::env::var("LIGHTING_REQUIRE_GPU").as_deref() != Ok("1"),
+            "LIGHTING_REQUIRE_GPU=1 but no adapter for the app's device"
+        );
+        return;
+    };
+    let (app_device, app_queue) = (device.clone(), queue.clone());
+    let ctx = GpuContext::from_wgpu(&adapter, device, queue).unwrap();
+    let args = [(1.0f32, 1.0f32, 0.0f32, 0.0f32)];
+    assert_eq!(ctx.eval(light::kernels::attenuation, &args).unwrap(), [1.0]);
+    ctx.destroy();
+    assert!(matches!(
+        ctx.eval(light::kernels::attenuation, &args),
+        Err(lighting_core::gpu::GpuError::DeviceLost(_))
+    ));
+    // The app's device still works: another context on it evaluates.
+    let again = GpuContext::from_wgpu(&adapter, app_device, app_queue).unwrap();
+    assert_eq!(
+        again.eval(light::kernels::attenuation, &args).unwrap(),
+        [1.0]
+    );
+}
+
+#[test]
 fn a_device_without_room_for_the_kernels_is_a_typed_error() {
     let Some((adapter, _, _)) = app_device() else {
         return;

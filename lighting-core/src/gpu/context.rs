@@ -60,6 +60,9 @@ pub struct GpuContext {
     /// This context among all of the process's: what a
     /// [`crate::slices::StorageCache`] keeps its bind group for.
     pub(super) id: u64,
+    /// Whether the device was opened here (not the app's, through
+    /// [`GpuContext::from_wgpu`]): only then does `destroy` destroy it.
+    own: bool,
 }
 
 /// The next context's [`GpuContext::id`].
@@ -537,6 +540,7 @@ impl GpuContext {
             buffers: Mutex::new(super::pool::BufferPool::default()),
             wait_timeout: None,
             id: NEXT_CONTEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            own,
         }
     }
 
@@ -631,7 +635,9 @@ impl GpuContext {
 
     /// Releases the device now (its memory and pipelines). Every later call
     /// on this context returns [`GpuError::DeviceLost`], as it would after a
-    /// driver reset.
+    /// driver reset. A context made with [`GpuContext::from_wgpu`] leaves
+    /// the app's device alive (the app keeps using it): it drops what it
+    /// keeps (buffers, pipelines) and ends only itself.
     ///
     /// ```no_run
     /// use lighting_core::{gpu::{GpuContext, GpuError}, light};
@@ -645,12 +651,23 @@ impl GpuContext {
     /// ```
     pub fn destroy(&self) {
         lock(&self.buffers).clear();
-        self.device.destroy();
+        if self.own {
+            self.device.destroy();
+        } else {
+            *lock(&self.pipelines) = PipelineCache::default();
+            lock(&self.render_pipelines).clear();
+            lock(&self.slice_layouts).clear();
+        }
         // The loss callback may run later (or not at all on some back ends):
         // record the loss here so that no call reaches a destroyed device.
         let mut lost = lock(&self.lost);
         if lost.is_none() {
-            *lost = Some("the device was destroyed by GpuContext::destroy".to_string());
+            *lost = Some(if self.own {
+                "the device was destroyed by GpuContext::destroy".to_string()
+            } else {
+                "this context was ended by GpuContext::destroy (the app's device lives on)"
+                    .to_string()
+            });
         }
     }
 
