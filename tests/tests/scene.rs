@@ -226,6 +226,40 @@ fn build(lights: Vec<Light>) -> Result<Scene, SceneError> {
 }
 
 #[test]
+fn a_specialised_shader_too_large_to_write_is_refused_before_it_is_written() {
+    // Neighbours alternate their choices: every light its own group.
+    let n = scene::MAX_SHADER_BLOCKS + 1;
+    let lights: Vec<Light> = (0..n)
+        .map(|i| {
+            let mut l = point(
+                Vec3::new(i as f32 * 1e-3, 2.0, 0.0),
+                Falloff::Linear { range: 5.0 },
+            );
+            l.terms.specular = i % 2 == 0;
+            l
+        })
+        .collect();
+    let s = build(lights).unwrap();
+    match Shading::of_scene(&s) {
+        Err(RenderError::Scene(SceneError::Other {
+            field: "lights",
+            problem,
+            ..
+        })) => {
+            assert!(problem.contains(&n.to_string()), "{problem}")
+        }
+        Err(e) => panic!("expected a scene error, got {e}"),
+        Ok(_) => panic!("expected a scene error, got a shading"),
+    }
+    // The same lights sorted by their choices: two loops.
+    let mut sorted = s.clone();
+    sorted.lights.sort_by_key(|l| l.terms.specular);
+    assert!(Shading::of_scene(&sorted).is_ok());
+    // And the general shader holds any number.
+    assert!(Shading::general(&s).is_ok());
+}
+
+#[test]
 fn a_nan_position_names_the_light_and_the_field() {
     let ok = point(Vec3::ONE, Falloff::Linear { range: 5.0 });
     let bad = point(

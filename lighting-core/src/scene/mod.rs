@@ -33,7 +33,9 @@ pub use describe::{
     Terms,
 };
 pub use gbuffer::{GBuffer, Texel, MAX_PIXELS, MAX_SIDE};
-pub use plan::{describe_light, light_codes, light_words, scene_light_words, WORDS_PER_LIGHT};
+pub use plan::{
+    describe_light, light_codes, light_words, scene_light_words, MAX_SHADER_BLOCKS, WORDS_PER_LIGHT,
+};
 pub use render::{
     compare, image_ulps, render_cpu, render_gpu, srgb8, validate_wgsl, ChannelStats, Comparison,
     CpuImages, GpuFrame, Image, PixelPanic, RenderError, Shading,

@@ -289,6 +289,26 @@ fn light_code(
     }
 }
 
+/// At most how many groups of calls a specialised shader writes out (a
+/// loop over a run of equal lights is one, a light on its own one): about
+/// 300 bytes of WGSL each, so 4096 is a shader of about a megabyte, past
+/// which drivers compile for a long time.
+pub const MAX_SHADER_BLOCKS: usize = 4096;
+
+/// How many groups of calls [`scene_body`] writes out for `scene`.
+pub(crate) fn shader_blocks(scene: &Scene, loop_min: usize) -> usize {
+    let (mut k, mut blocks) = (0, 0usize);
+    while k < scene.lights.len() {
+        let mut end = k + 1;
+        while end < scene.lights.len() && same_choices(&scene.lights[k], &scene.lights[end]) {
+            end += 1;
+        }
+        blocks += if end - k >= loop_min { 1 } else { end - k };
+        k = end;
+    }
+    blocks
+}
+
 /// The body of a scene's fragment shader and the model items it calls: one
 /// group of calls per light, in the scene's order, each with the formulas
 /// the light chose; switched-off terms are constant zeros.

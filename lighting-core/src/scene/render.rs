@@ -165,8 +165,30 @@ impl<'a> Shading<'a> {
     }
 
     fn specialised(scene: &'a Scene, loop_min: usize) -> Result<Shading<'a>, RenderError> {
+        // Checked before the text is made: its size grows with the blocks.
+        let blocks = plan::shader_blocks(scene, loop_min);
+        if blocks > plan::MAX_SHADER_BLOCKS {
+            return Err(SceneError::Other {
+                part: format!("scene `{}`", scene.name),
+                field: "lights",
+                problem: format!(
+                    "its specialised shader would write out {blocks} groups of calls (each run \
+                     of neighbouring lights with the same choices is one, looped; every other \
+                     light one), more than the {} allowed: put equal lights next to each \
+                     other, or use Shading::general",
+                    plan::MAX_SHADER_BLOCKS
+                ),
+            }
+            .into());
+        }
         let wgsl =
             plan::scene_wgsl(scene, loop_min).map_err(|e| RenderError::Shader(e.to_string()))?;
+        Ok(Self::scene_side(scene, wgsl))
+    }
+
+    /// `wgsl` with the scene's CPU side (its lights' calls in f32, f64 and
+    /// the bound twin) and the data the shader reads.
+    fn scene_side(scene: &'a Scene, wgsl: String) -> Shading<'a> {
         let mut lights = plan::scene_light_words(scene);
         // A storage binding may not be empty: a scene without lights binds
         // one unused word.
@@ -176,7 +198,7 @@ impl<'a> Shading<'a> {
         }
         let (eye, material) = (scene.camera.eye, scene.material);
         let (w1, w2, w3) = (words.clone(), words.clone(), words);
-        Ok(Shading {
+        Shading {
             wgsl,
             cpu: Box::new(move |t| plan::shade_f32(scene, &w1, t, eye, &material)),
             reference: Box::new(move |t| plan::shade_f64(scene, &w2, t, eye, &material)),
@@ -188,7 +210,7 @@ impl<'a> Shading<'a> {
             storage: Vec::new(),
             made: None,
         }
-        .with_made())
+        .with_made()
     }
 
     /// The general (über) shading of the same scene: one shader for every
@@ -196,8 +218,8 @@ impl<'a> Shading<'a> {
     /// time; the CPU side is the scene's own (the same calls in the same
     /// order).
     pub fn general(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
-        let mut s = Self::of_scene(scene)?;
-        s.wgsl = plan::general_wgsl().map_err(|e| RenderError::Shader(e.to_string()))?;
+        let wgsl = plan::general_wgsl().map_err(|e| RenderError::Shader(e.to_string()))?;
+        let mut s = Self::scene_side(scene, wgsl);
         s.codes = scene.lights.iter().map(plan::light_codes).collect();
         if s.codes.is_empty() {
             return Err(RenderError::Shader(
