@@ -11,6 +11,9 @@ use plotters::prelude::*;
 
 use super::measure::{Report, Row};
 
+/// A variant whose cost the timer did not resolve.
+const GREY: RGBColor = RGBColor(150, 150, 150);
+
 /// Fonts the labels are drawn with: `LIGHTING_FONT`, else DejaVu Sans
 /// where Debian and most distributions put it.
 fn font() -> Result<(), String> {
@@ -83,16 +86,9 @@ where
         .map_err(e)?;
     x += 100;
     for (colour, label, width) in [
-        (
-            RED,
-            "on the front: no variant is cheaper and more accurate",
-            330,
-        ),
-        (
-            BLUE,
-            "off it: another variant is cheaper and more accurate",
-            0,
-        ),
+        (RED, "on it: none cheaper and more accurate", 240),
+        (BLUE, "off it: another cheaper and more accurate", 250),
+        (GREY, "cost below the timer's resolution (at 0)", 0),
     ] {
         title
             .draw(&Circle::new((x + 5, y), 4, colour.filled()))
@@ -106,7 +102,7 @@ where
     for (k, panel) in panels.iter().enumerate() {
         let (d, gpu) = (domains[k / 2], k % 2 == 1);
         let here: Vec<&&Row> = rows.iter().filter(|r| r.domain == d).collect();
-        let pts: Vec<(f64, f64, &str, bool)> = here
+        let all: Vec<(f64, f64, &str, bool)> = here
             .iter()
             .map(|r| {
                 if gpu {
@@ -115,15 +111,26 @@ where
                     (r.cpu_ns, r.cpu.bits_mean, r.variant.as_str(), r.pareto_cpu)
                 }
             })
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
             .collect();
+        // A row without a finite cost or error has no place on the axes:
+        // named under the panel's title, never dropped without a word.
+        let (pts, missing): (Vec<_>, Vec<_>) = all
+            .into_iter()
+            .partition(|p| p.0.is_finite() && p.1.is_finite());
+        let missing: Vec<&str> = missing.iter().map(|p| p.2).collect();
+        let caption = if missing.is_empty() {
+            format!("{d}, {}", if gpu { "GPU" } else { "CPU" })
+        } else {
+            format!(
+                "{d}, {} (not drawn, no figure: {})",
+                if gpu { "GPU" } else { "CPU" },
+                missing.join(", ")
+            )
+        };
         let xmax = pts.iter().map(|p| p.0).fold(0.0f64, f64::max).max(1e-3) * 1.25;
         let ymax = pts.iter().map(|p| p.1).fold(0.0f64, f64::max).max(0.5) * 1.25;
         let mut chart = ChartBuilder::on(panel)
-            .caption(
-                format!("{d}, {}", if gpu { "GPU" } else { "CPU" }),
-                ("sans-serif", 16),
-            )
+            .caption(caption, ("sans-serif", 16))
             .margin(8)
             .x_label_area_size(30)
             .y_label_area_size(40)
@@ -137,14 +144,26 @@ where
             .label_style(("sans-serif", 11))
             .draw()
             .map_err(e)?;
-        let mut front: Vec<(f64, f64)> = pts.iter().filter(|p| p.3).map(|p| (p.0, p.1)).collect();
+        let mut front: Vec<(f64, f64)> = pts
+            .iter()
+            .filter(|p| p.3 && p.0 > 0.0)
+            .map(|p| (p.0, p.1))
+            .collect();
         front.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
             .draw_series(LineSeries::new(front, RED.stroke_width(2)))
             .map_err(e)?;
         chart
             .draw_series(pts.iter().map(|p| {
-                let colour = if p.3 { RED } else { BLUE };
+                // A cost of 0 is below the timer's resolution: unknown,
+                // never on the front, and not beaten either.
+                let colour = if p.0 <= 0.0 {
+                    GREY
+                } else if p.3 {
+                    RED
+                } else {
+                    BLUE
+                };
                 EmptyElement::at((p.0, p.1))
                     + Circle::new((0, 0), 4, colour.filled())
                     + Text::new(p.2.to_string(), (6, -6), ("sans-serif", 11))
@@ -190,4 +209,73 @@ pub fn write_plots(report: &Report, dir: &Path) -> Result<Vec<PathBuf>, String> 
         written.push(svg);
     }
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::measure::{Calibration, ErrorStats, Report, Row};
+
+    fn row(variant: &str, gpu_ns: f64, bits: f64, front: bool) -> Row {
+        Row {
+            family: "f".to_string(),
+            variant: variant.to_string(),
+            baseline: false,
+            domain: "d".to_string(),
+            inputs: 1,
+            cpu_ns: 1.0,
+            gpu_ns,
+            cpu_ratio: 1.0,
+            gpu_ratio: 1.0,
+            cpu: ErrorStats::default(),
+            gpu: ErrorStats {
+                bits_mean: bits,
+                ..ErrorStats::default()
+            },
+            bounded: 1,
+            ambiguous: 0,
+            out_of_domain: 0,
+            pareto_cpu: true,
+            pareto_gpu: front,
+        }
+    }
+
+    #[test]
+    fn unresolved_costs_are_grey_and_rows_without_figures_are_named() {
+        let r = Report {
+            adapter: "test".to_string(),
+            gpu_method: String::new(),
+            cpu_method: String::new(),
+            commit: None,
+            rows: vec![
+                row("measured", 2.0, 1.0, true),
+                row("unresolved", 0.0, 3.0, false),
+                row("failed", 1.0, f64::NAN, false),
+            ],
+            calibration: Calibration {
+                cpu_ratio: 4.0,
+                gpu_ratio: 4.0,
+                ok: true,
+            },
+        };
+        let dir = std::env::temp_dir().join(format!("lighting-plot-test-{}", std::process::id()));
+        let written = match super::write_plots(&r, &dir) {
+            Ok(w) => w,
+            // A machine without the font: the typed error says what to set.
+            Err(e) => {
+                assert!(e.contains("LIGHTING_FONT"), "{e}");
+                return;
+            }
+        };
+        let svg = written
+            .iter()
+            .find(|p| p.extension().is_some_and(|x| x == "svg"))
+            .expect("an SVG");
+        let text = std::fs::read_to_string(svg).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(text.contains("not drawn, no figure: failed"), "{text}");
+        // The unresolved variant is grey (#969696), in the legend and at
+        // its point; the measured one on the front is red.
+        assert!(text.matches("#969696").count() >= 2, "{text}");
+        assert!(text.contains("#FF0000"), "{text}");
+    }
 }
