@@ -57,6 +57,24 @@ fn validator() -> naga::valid::Validator {
     )
 }
 
+/// Out-of-range indices clamped into range in the HLSL, MSL and SPIR-V
+/// output, as wgpu does for the WGSL: WGSL defines such an access (an
+/// in-range element or zero), where naga's translators leave it unchecked
+/// by default, which is undefined behaviour there (the HLSL clamps arrays
+/// in function memory; D3D bounds buffer accesses itself). naga 30's GLSL writer
+/// applies these policies to image loads only: in the GLSL an index out of
+/// range is unchecked (a GL context with robust buffer access bounds
+/// buffer accesses; arrays in function memory stay unchecked).
+fn bounds() -> naga::proc::BoundsCheckPolicies {
+    use naga::proc::BoundsCheckPolicy::Restrict;
+    naga::proc::BoundsCheckPolicies {
+        index: Restrict,
+        buffer: Restrict,
+        image_load: Restrict,
+        ..Default::default()
+    }
+}
+
 fn module(wgsl: &str) -> Result<(naga::Module, naga::valid::ModuleInfo), BackendError> {
     let m = naga::front::wgsl::parse_str(wgsl)
         .map_err(|e| BackendError::Wgsl(e.emit_to_string(wgsl)))?;
@@ -109,7 +127,7 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
         message: e.to_string(),
     };
     let mut out = String::new();
-    glsl::Writer::new(&mut out, &m, &info, &options, &pipeline, Default::default())
+    glsl::Writer::new(&mut out, &m, &info, &options, &pipeline, bounds())
         .map_err(write)?
         .write()
         .map_err(write)?;
@@ -151,6 +169,7 @@ pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
     }
     let options = hlsl::Options {
         shader_model: hlsl::ShaderModel::V5_1,
+        restrict_indexing: true,
         ..Default::default()
     };
     let pipeline = hlsl::PipelineOptions::default();
@@ -243,6 +262,7 @@ pub fn msl(wgsl: &str) -> Result<String, BackendError> {
         lang_version: (2, 0),
         per_entry_point_map,
         fake_missing_bindings: false,
+        bounds_check_policies: bounds(),
         ..Default::default()
     };
     msl::write_string(&m, &info, &options, &msl::PipelineOptions::default())
@@ -260,11 +280,13 @@ pub fn msl(wgsl: &str) -> Result<String, BackendError> {
 pub fn spirv(wgsl: &str) -> Result<Vec<u32>, BackendError> {
     use naga::back::spv;
     let (m, info) = module(wgsl)?;
-    let words = spv::write_vec(&m, &info, &spv::Options::default(), None).map_err(|e| {
-        BackendError::Write {
-            backend: "SPIR-V",
-            message: e.to_string(),
-        }
+    let options = spv::Options {
+        bounds_check_policies: bounds(),
+        ..Default::default()
+    };
+    let words = spv::write_vec(&m, &info, &options, None).map_err(|e| BackendError::Write {
+        backend: "SPIR-V",
+        message: e.to_string(),
     })?;
     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
     let back = naga::front::spv::parse_u8_slice(&bytes, &Default::default()).map_err(|e| {
@@ -347,6 +369,31 @@ mod tests {
             assert!(m.contains(&format!("[[buffer({n})]]")), "{m}");
         }
         assert_eq!(spirv(&shader).unwrap()[0], 0x0723_0203);
+    }
+
+    #[test]
+    fn indices_are_clamped_into_range_in_every_back_end() {
+        let wgsl = "@group(0) @binding(0) var<storage, read_write> out: array<f32, 4>;\n\
+            @group(0) @binding(1) var<uniform> at: vec4<u32>;\n\
+            @compute @workgroup_size(1) fn main() {\n\
+                var a = array<f32, 4>(1.0, 2.0, 3.0, 4.0);\n\
+                out[at.y] = a[at.x];\n}";
+        // Each index of the WGSL, clamped to 3 (`min(.., 3u)`), but in
+        // GLSL, whose writer clamps image loads only (see `bounds`).
+        let g = glsl(wgsl, "main", Stage::Compute).unwrap();
+        assert!(g.contains("a[_e13]"), "{g}");
+        // HLSL: the array in function memory (D3D bounds buffer accesses).
+        let h = hlsl(wgsl).unwrap();
+        assert!(h.contains("a[min(uint(_e13), 3u)]"), "{h}");
+        let m = msl(wgsl).unwrap();
+        assert!(m.matches("min(").count() >= 2, "{m}");
+        let words = spirv(wgsl).unwrap();
+        // GLSL.std.450 UMin is instruction 38 of the extended set.
+        let umin = words
+            .windows(5)
+            .filter(|w| w[0] >> 16 >= 6 && w[0] & 0xffff == 12 && w[4] == 38)
+            .count();
+        assert!(umin >= 2, "{umin} UMin in the SPIR-V");
     }
 
     #[test]
