@@ -70,7 +70,7 @@ pub use model::lights::{
 
 pub use items::{select, Item, ItemKind, Kernel, KernelInfo, KernelRef, OpCounts, SelectError};
 pub use slices::{GpuSlices, SliceElem, SliceKernel, StorageCache, WithSlices};
-pub use value::{mat3_from_struct_words, GpuArgs, GpuValue, Lane};
+pub use value::{mat3_from_struct_words, CallShape, GpuArgs, GpuValue, Lane};
 
 /// A struct declared in a light model: it has a GPU twin with WGSL's layout.
 ///

@@ -349,8 +349,23 @@ pub trait GpuArgs: Copy + std::fmt::Debug + 'static {
     fn call_bound<O>(f: Self::BoundFn<O>, a: Self::Bound) -> O;
 }
 
+/// A function of a parameter tuple's shape that does no work: what the
+/// report's CPU timing subtracts (the loop, the arguments' reads, an
+/// indirect call and its return), so that a cost is the function's own, as
+/// it is once inlined into a caller (model functions are `#[inline]`).
+/// Implemented for every tuple that is [`GpuArgs`].
+pub trait CallShape: GpuArgs {
+    /// `|_, _, ..| 0.0`, one parameter per element.
+    fn noop() -> Self::Fn<f32>;
+}
+
 macro_rules! args_tuple {
     ($($t:ident $i:tt),*) => {
+        impl<$($t: GpuValue),*> CallShape for ($($t,)*) {
+            fn noop() -> Self::Fn<f32> {
+                |$(_: $t),*| 0.0
+            }
+        }
         impl<$($t: GpuValue),*> GpuArgs for ($($t,)*) {
             type Wide = ($($t::Wide,)*);
             type Bound = ($($t::Bound,)*);

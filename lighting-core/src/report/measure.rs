@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use crate::gpu::{GpuContext, GpuError};
 use crate::parity::{self, ulps_from_reference};
-use crate::value::{GpuArgs, GpuValue, Lane};
+use crate::value::{CallShape, GpuArgs, GpuValue, Lane};
 use crate::Kernel;
 
 /// Variants of one formula (kernels of the same signature) and the input
@@ -172,10 +172,14 @@ mod calibration {
     }
 }
 
-/// CPU nanoseconds per evaluation: rounds of at least 2 ms, the loop that
-/// only reads the inputs subtracted, median of 5.
-fn cpu_ns<A: GpuArgs, O: GpuValue>(k: &Kernel<A, O>, inputs: &[A]) -> f64 {
-    let f = k.cpu;
+/// CPU nanoseconds per evaluation: rounds of at least 2 ms, the same loop
+/// calling a function of the same parameters that does no work
+/// ([`CallShape::noop`]: the loop, the reads, the indirect call) subtracted,
+/// median of 5.
+fn cpu_ns<A: CallShape, O: GpuValue>(k: &Kernel<A, O>, inputs: &[A]) -> f64 {
+    // Both through a pointer the compiler cannot see through: the same
+    // call either way.
+    let (f, noop) = (black_box(k.cpu), black_box(A::noop()));
     let time = |call: bool, reps: usize| {
         let t = Instant::now();
         for _ in 0..reps {
@@ -183,7 +187,7 @@ fn cpu_ns<A: GpuArgs, O: GpuValue>(k: &Kernel<A, O>, inputs: &[A]) -> f64 {
                 if call {
                     black_box(A::call(f, black_box(*a)));
                 } else {
-                    black_box(black_box(*a));
+                    black_box(A::call(noop, black_box(*a)));
                 }
             }
         }
@@ -299,7 +303,7 @@ fn errors<A: GpuArgs, O: GpuValue>(
     Ok((stats(cu, cn), stats(gu, gn), p))
 }
 
-impl<A: GpuArgs, O: GpuValue> Runnable for Family<A, O> {
+impl<A: CallShape, O: GpuValue> Runnable for Family<A, O> {
     fn steps(&self) -> usize {
         self.variants.len() * self.domains.len()
     }
@@ -424,7 +428,8 @@ pub fn run(
             ctx.timing().describe()
         ),
         cpu_method: "the CPU function over the domain's inputs through black_box, rounds of at \
-                     least 2 ms, minus the same loop without the call, median of 5"
+                     least 2 ms, minus the same loop calling a function of the same parameters \
+                     that does no work (the loop, the reads and the call), median of 5"
             .to_string(),
         commit: commit(),
         rows,
