@@ -53,6 +53,9 @@ fn scene_rows(ctx: &GpuContext, width: u32, height: u32) -> Result<Vec<SceneRow>
         let shading = Shading::of_scene(&s).map_err(|e| e.to_string())?;
         let gpu = scene::render_gpu(ctx, &shading, &g).map_err(|e| e.to_string())?;
         let cpu = scene::render_cpu(&shading, &g, &|_| {});
+        if let Some(p) = &cpu.panicked {
+            return Err(format!("{name}: {p}"));
+        }
         let mut ulps = Vec::new();
         let mut wrong = 0;
         for (i, t) in g.texels.iter().enumerate() {

@@ -189,6 +189,9 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
     );
     let cpu = scene::render_cpu(&shading, &g, &|n| bar.inc(n as u64));
     bar.finish_and_clear();
+    if let Some(p) = &cpu.panicked {
+        return Err(format!("{name}: {p}"));
+    }
     let c = scene::compare(&g, &gpu, &cpu);
     let dir = out.join(name);
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;

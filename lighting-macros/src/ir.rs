@@ -125,12 +125,12 @@ pub enum UnOp {
 /// A literal.
 /// How a float literal was written: with its type (`0.5_f32`, `1f32`, or
 /// made by the translator), or without a suffix (`0.5`), whose type Rust
-/// infers from its uses, `f64` where nothing makes it `f32`; `exact` when
-/// its `f64` value is an `f32` (then the two agree on it).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// infers from its uses, `f64` where nothing makes it `f32`: `wide` is its
+/// value as an `f64`.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum FloatLit {
     Typed,
-    Untyped { exact: bool },
+    Untyped { wide: f64 },
 }
 
 #[derive(Clone, Debug)]

@@ -89,11 +89,14 @@ fn destroying_a_context_on_an_apps_device_leaves_the_device_alive() {
     let ctx = GpuContext::from_wgpu(&adapter, device, queue).unwrap();
     let args = [(1.0f32, 1.0f32, 0.0f32, 0.0f32)];
     assert_eq!(ctx.eval(light::kernels::attenuation, &args).unwrap(), [1.0]);
+    assert_eq!(ctx.kept_buffers().0, 1);
     ctx.destroy();
     assert!(matches!(
         ctx.eval(light::kernels::attenuation, &args),
         Err(lighting_core::gpu::GpuError::DeviceLost(_))
     ));
+    // It keeps nothing on the app's device.
+    assert_eq!(ctx.kept_buffers(), (0, 0));
     // The app's device still works: another context on it evaluates.
     let again = GpuContext::from_wgpu(&adapter, app_device, app_queue).unwrap();
     assert_eq!(

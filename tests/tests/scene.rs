@@ -108,10 +108,28 @@ fn a_shading_changed_after_it_was_made_is_refused_and_wgsl_of_another_model_too(
         scene::render_gpu(&ctx, &shading, &g).err(),
         Some(RenderError::Changed { field: "lights" })
     );
-    // The general shader changes its own shader and codes, which the CPU
-    // side does not read: it draws.
-    let general = Shading::general(&s).unwrap();
+    // The general shader, as made, draws; with another light's codes or
+    // another shader it would shade what the CPU does not.
+    let mut general = Shading::general(&s).unwrap();
     assert!(scene::render_gpu(&ctx, &general, &g).is_ok());
+    general.codes[0][0] ^= 1;
+    assert_eq!(
+        scene::render_gpu(&ctx, &general, &g).err(),
+        Some(RenderError::Changed { field: "codes" })
+    );
+    general.codes[0][0] ^= 1;
+    general.wgsl.push_str("\n// edited\n");
+    assert_eq!(
+        scene::render_gpu(&ctx, &general, &g).err(),
+        Some(RenderError::Changed { field: "wgsl" })
+    );
+    // A NaN is the same NaN: not a change.
+    use lighting_tests::user_shading as us;
+    let nan = Shading::of_model(us::WGSL, us::kernels::shade, Vec3::NAN).unwrap();
+    assert!(!matches!(
+        scene::render_gpu(&ctx, &nan, &g),
+        Err(RenderError::Changed { .. })
+    ));
 }
 
 #[test]

@@ -147,8 +147,9 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
 }
 
 /// HLSL (shader model 5.1), every entry point. A binding's register
-/// space is its group: a group past 255 (no space of its own) is an error,
-/// never a space another group shares.
+/// space is its group: a group past 254 (no space of its own: naga writes
+/// sampler index buffers in space 255) is an error, never a space another
+/// group shares.
 pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
     use naga::back::hlsl;
     let (m, info) = module(wgsl)?;
@@ -156,20 +157,19 @@ pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
         .global_variables
         .iter()
         .filter_map(|(_, g)| g.binding)
-        .find(|rb| rb.group > u32::from(u8::MAX))
+        .find(|rb| rb.group >= u32::from(u8::MAX))
     {
         return Err(BackendError::Write {
             backend: "HLSL",
             message: format!(
                 "@group({}) @binding({}) has no HLSL register space of its own: spaces are \
-                 groups 0 to 255",
+                 groups 0 to 254 (naga keeps space 255 for its sampler index buffers)",
                 rb.group, rb.binding
             ),
         });
     }
     let options = hlsl::Options {
         shader_model: hlsl::ShaderModel::V5_1,
-        restrict_indexing: true,
         ..Default::default()
     };
     let pipeline = hlsl::PipelineOptions::default();
@@ -265,12 +265,25 @@ pub fn msl(wgsl: &str) -> Result<String, BackendError> {
         bounds_check_policies: bounds(),
         ..Default::default()
     };
-    msl::write_string(&m, &info, &options, &msl::PipelineOptions::default())
-        .map(|(s, _)| s)
-        .map_err(|e| BackendError::Write {
-            backend: "MSL",
-            message: e.to_string(),
-        })
+    let (out, translated) =
+        msl::write_string(&m, &info, &options, &msl::PipelineOptions::default()).map_err(|e| {
+            BackendError::Write {
+                backend: "MSL",
+                message: e.to_string(),
+            }
+        })?;
+    // naga leaves out an entry point it cannot write (one that reads a
+    // runtime-sized array with no slot left for the lengths' buffer), and
+    // says so only here: an error, never a shader without it.
+    for (ep, name) in m.entry_points.iter().zip(&translated.entry_point_names) {
+        if let Err(e) = name {
+            return Err(BackendError::Write {
+                backend: "MSL",
+                message: format!("entry point `{}`: {e}", ep.name),
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// SPIR-V words, read back by naga's SPIR-V front end and validated. A
@@ -412,7 +425,11 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
-        assert!(hlsl(&shader(255)).unwrap().contains("space255"));
+        assert!(matches!(
+            hlsl(&shader(255)),
+            Err(BackendError::Write { .. })
+        ));
+        assert!(hlsl(&shader(254)).unwrap().contains("space254"));
         // 32 buffers: one more than Metal's table.
         let mut many = String::new();
         let mut body = String::new();
@@ -426,6 +443,27 @@ mod tests {
             "@compute @workgroup_size(1) fn main() {{ {body} }}"
         ));
         assert!(matches!(msl(&many), Err(BackendError::Write { .. })));
+        // 31 buffers, one of them runtime-sized: no slot for the lengths'
+        // buffer, so the entry point cannot be written: an error, not a
+        // shader without it.
+        let mut full = String::new();
+        let mut body = String::new();
+        for i in 0..30 {
+            full.push_str(&format!(
+                "@group(0) @binding({i}) var<storage, read_write> b{i}: array<u32, 1>;\n"
+            ));
+            body.push_str(&format!("b{i}[0] = 1u; "));
+        }
+        full.push_str("@group(0) @binding(30) var<storage, read_write> r: array<u32>;\n");
+        full.push_str(&format!(
+            "@compute @workgroup_size(1) fn main() {{ {body} r[0] = arrayLength(&r); }}"
+        ));
+        match msl(&full) {
+            Err(BackendError::Write { message, .. }) => {
+                assert!(message.contains("main"), "{message}")
+            }
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

@@ -165,6 +165,9 @@ struct PipelineCache {
     /// [`MODULE_CACHE_CAPACITY`]: the entry points of one shader (a
     /// kernel's evaluation and benchmark entries) share one module.
     modules: Vec<(ShaderText, wgpu::ShaderModule)>,
+    /// Set by [`GpuContext::destroy`] on an app's device: a build still
+    /// under way keeps nothing.
+    closed: bool,
 }
 
 /// A compute shader's whole text, as the caches key it, with its hash to
@@ -213,6 +216,9 @@ impl PipelineCache {
     /// Keeps `m` as the module of `shader`, the least recently used one
     /// dropped beyond [`MODULE_CACHE_CAPACITY`].
     fn keep_module(&mut self, shader: &ShaderText, m: wgpu::ShaderModule) {
+        if self.closed {
+            return;
+        }
         self.modules.retain(|(s, _)| s != shader);
         if self.modules.len() >= MODULE_CACHE_CAPACITY {
             self.modules.remove(0);
@@ -235,6 +241,9 @@ impl PipelineCache {
     /// missed the cache together both build it: the second replaces the
     /// first, so a key is never held twice.
     fn insert(&mut self, shader: &ShaderText, entry: &'static str, p: wgpu::ComputePipeline) {
+        if self.closed {
+            return;
+        }
         self.entries
             .retain(|(s, e, _)| !(*e == entry && s == shader));
         if self.entries.len() >= PIPELINE_CACHE_CAPACITY {
@@ -650,25 +659,37 @@ impl GpuContext {
     /// # Ok::<(), GpuError>(())
     /// ```
     pub fn destroy(&self) {
+        // The loss first, so that no call (nor a chunk or build still under
+        // way on another thread) keeps anything after the caches empty. The
+        // loss callback may run later (or not at all on some back ends):
+        // recorded here, no call reaches a destroyed device.
+        {
+            let mut lost = lock(&self.lost);
+            if lost.is_none() {
+                *lost = Some(if self.own {
+                    "the device was destroyed by GpuContext::destroy".to_string()
+                } else {
+                    "this context was ended by GpuContext::destroy (the app's device lives on)"
+                        .to_string()
+                });
+            }
+        }
         lock(&self.buffers).clear();
         if self.own {
             self.device.destroy();
         } else {
-            *lock(&self.pipelines) = PipelineCache::default();
+            *lock(&self.pipelines) = PipelineCache {
+                closed: true,
+                ..PipelineCache::default()
+            };
             lock(&self.render_pipelines).clear();
             lock(&self.slice_layouts).clear();
         }
-        // The loss callback may run later (or not at all on some back ends):
-        // record the loss here so that no call reaches a destroyed device.
-        let mut lost = lock(&self.lost);
-        if lost.is_none() {
-            *lost = Some(if self.own {
-                "the device was destroyed by GpuContext::destroy".to_string()
-            } else {
-                "this context was ended by GpuContext::destroy (the app's device lives on)"
-                    .to_string()
-            });
-        }
+    }
+
+    /// Whether the device was lost or this context destroyed.
+    pub(super) fn is_lost(&self) -> bool {
+        lock(&self.lost).is_some()
     }
 
     pub(super) fn check_lost(&self) -> Result<(), GpuError> {
@@ -762,10 +783,16 @@ impl GpuContext {
             }
         }
         let cache = Arc::clone(&self.render_pipelines);
+        let lost = Arc::clone(&self.lost);
         let key = wgsl.to_string();
         let build = move || -> Result<(wgpu::RenderPipeline, wgpu::BindGroupLayout), String> {
             let (p, l) = make()?;
             let mut cache = lock(&cache);
+            // A context destroyed meanwhile keeps nothing (checked under
+            // the cache's lock, which `destroy` takes after marking it).
+            if lock(&lost).is_some() {
+                return Ok((p, l));
+            }
             // Another thread may have built the same one meanwhile: replace it.
             cache.retain(|(k, _, _)| *k != key);
             if cache.len() >= RENDER_PIPELINE_CACHE_CAPACITY {

@@ -567,7 +567,12 @@ impl GpuContext {
             });
         }
         words.truncate(sent.words);
-        lock(&self.buffers).give(sent.set);
+        // A context destroyed meanwhile keeps no buffers (checked under
+        // the pool's lock, which `destroy` takes after marking the loss).
+        let mut pool = lock(&self.buffers);
+        if !self.is_lost() {
+            pool.give(sent.set);
+        }
         Ok(words)
     }
 }

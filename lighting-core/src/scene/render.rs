@@ -22,9 +22,10 @@ pub enum RenderError {
     Gpu(GpuError),
     /// The shader did not validate (naga, at run time, before wgpu sees it).
     Shader(String),
-    /// A public field of a [`Shading`] changed after it was made: its CPU
-    /// side still shades with the value it was made with, so the GPU does
-    /// not draw with another. Make a new `Shading` instead.
+    /// A public field of a [`Shading`] changed after it was made (its
+    /// shader, lights, codes, eye, material or storage): its CPU side still
+    /// shades what it was made with, so the GPU does not draw another.
+    /// Make a new `Shading` instead.
     Changed {
         field: &'static str,
     },
@@ -44,8 +45,8 @@ impl std::fmt::Display for RenderError {
             RenderError::Shader(m) => write!(f, "the scene shader does not validate: {m}"),
             RenderError::Changed { field } => write!(
                 f,
-                "the shading's `{field}` changed after it was made, and its CPU side shades with \
-                 the value it was made with; make a new Shading for other values"
+                "the shading's `{field}` changed after it was made, and its CPU side shades what \
+                 it was made with; make a new Shading for other values"
             ),
             RenderError::Size { width, height, max } => write!(
                 f,
@@ -103,46 +104,53 @@ pub struct Shading<'a> {
     /// [`crate::slices::BINDING_GROUP`]): binding and words; empty unless
     /// made by [`Shading::of_model_slices`].
     pub storage: Vec<(u32, Vec<u32>)>,
-    /// What the CPU side was made with: the GPU side refuses to draw with
-    /// other values ([`RenderError::Changed`]), so the two never shade
-    /// different scenes and call the difference error.
+    /// What the shading was made with: the GPU side refuses to draw with
+    /// other values of the public fields ([`RenderError::Changed`]), so the
+    /// GPU and the CPU never shade different things and call the difference
+    /// error.
     pub(crate) made: Option<Made>,
 }
 
-/// The values of a [`Shading`] its CPU functions captured.
+/// A [`Shading`]'s public fields as it was made, each as a hash of its
+/// bits (NaN equal to itself; no second copy of large storage).
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct Made {
-    lights: Vec<[f32; 4]>,
-    eye: Vec3,
-    material: SurfaceMaterial,
-    storage: Vec<(u32, Vec<u32>)>,
-}
+pub(crate) struct Made([(&'static str, u64); 6]);
 
 impl Shading<'_> {
     fn made(&self) -> Made {
-        Made {
-            lights: self.lights.clone(),
-            eye: self.eye,
-            material: self.material,
-            storage: self.storage.clone(),
-        }
+        use std::hash::{Hash, Hasher};
+        let h = |f: &dyn Fn(&mut std::collections::hash_map::DefaultHasher)| {
+            let mut s = std::collections::hash_map::DefaultHasher::new();
+            f(&mut s);
+            s.finish()
+        };
+        let bits = |v: &[f32], s: &mut std::collections::hash_map::DefaultHasher| {
+            v.iter().for_each(|x| x.to_bits().hash(s))
+        };
+        let m = &self.material;
+        Made([
+            ("wgsl", h(&|s| self.wgsl.hash(s))),
+            ("lights", h(&|s| bits(self.lights.as_flattened(), s))),
+            ("codes", h(&|s| self.codes.hash(s))),
+            ("eye", h(&|s| bits(&self.eye.to_array(), s))),
+            (
+                "material",
+                h(&|s| bits(&[m.specular_intensity, m.shininess], s)),
+            ),
+            ("storage", h(&|s| self.storage.hash(s))),
+        ])
     }
 
-    /// The first public field that differs from what the CPU side was made
+    /// The first public field that differs from what the shading was made
     /// with.
     fn changed(&self) -> Option<&'static str> {
-        let m = self.made.as_ref()?;
-        if self.lights != m.lights {
-            Some("lights")
-        } else if self.eye != m.eye {
-            Some("eye")
-        } else if self.material != m.material {
-            Some("material")
-        } else if self.storage != m.storage {
-            Some("storage")
-        } else {
-            None
-        }
+        let was = self.made.as_ref()?;
+        let now = self.made();
+        was.0
+            .iter()
+            .zip(now.0)
+            .find(|(a, b)| a.1 != b.1)
+            .map(|(a, _)| a.0)
     }
 
     fn with_made(mut self) -> Self {
@@ -227,7 +235,7 @@ impl<'a> Shading<'a> {
                     .into(),
             ));
         }
-        Ok(s)
+        Ok(s.with_made())
     }
 
     /// A user model's shading function: any `#[light_model]` function
@@ -890,10 +898,11 @@ pub struct CpuImages {
     pub reference: Vec<DVec3>,
     /// Per pixel: the bound twin's result and why it is not held to a bound.
     pub bounds: Vec<(bound::BVec3, Vec<bound::Reason>)>,
-    /// The first pixel whose shading panicked on the CPU (a user model's
-    /// function, or one of its twins, that overflows or indexes out of
-    /// bounds there), if one did. The pass it panicked in stopped there
-    /// and the later passes did not run: their pixels are NaN, and
+    /// A pixel whose shading panicked on the CPU (a user model's function,
+    /// or one of its twins, that overflows or indexes out of bounds there),
+    /// if one did: the first one a thread met (threads shade rows apart, so
+    /// which one can differ between runs). Every thread stopped shading
+    /// then and the later passes did not run: the pixels left are NaN, and
     /// [`compare`] compares nothing ([`Comparison::cpu_panicked`]).
     pub panicked: Option<PixelPanic>,
 }
@@ -990,8 +999,9 @@ fn rows_in_parallel<T: Send + Clone>(
 
 /// Shades every pixel on the CPU with all cores: the f32 image (timed),
 /// then the f64 reference and the bound twin. `progress` is called once per
-/// row and pass (3 passes). Never panics: a model function that panics on
-/// a pixel is reported in [`CpuImages::panicked`].
+/// row and pass (3 passes). A model function that panics on a pixel is
+/// reported in [`CpuImages::panicked`], not raised (a panic of `progress`
+/// itself, the caller's code, is).
 pub fn render_cpu(
     shading: &Shading<'_>,
     g: &GBuffer,

@@ -365,8 +365,9 @@ impl FnCx<'_> {
                 "" | "f32" => match f.base10_parse::<f32>() {
                     Ok(v) if v.is_finite() => {
                         let how = if f.suffix().is_empty() {
-                            let wide = f.base10_parse::<f64>().unwrap_or(f64::NAN);
-                            FloatLit::Untyped { exact: wide == v as f64 }
+                            // f32 holds it, so f64 does too.
+                            let wide = f.base10_parse::<f64>().unwrap_or(v as f64);
+                            FloatLit::Untyped { wide }
                         } else {
                             FloatLit::Typed
                         };

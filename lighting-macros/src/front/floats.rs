@@ -15,9 +15,10 @@
 //! observed, the only places an `f64` changes what the function computes:
 //! the operand of a comparison or of a cast (`as`), whose results are typed
 //! apart from their operands; and only where the two types can give other
-//! values: a class that computes (an arithmetic operator), or holds a
-//! literal that `f32` rounds (`16777217.0`). `2.5 as i32` is the same in
-//! both.
+//! values: a class that computes (an arithmetic operator), a comparison of
+//! a literal `f32` rounds (`16777217.0`), or a cast whose result differs
+//! for one of its literals (`16777217.0 as i32`; not `2.5 as i32`, nor
+//! `0.1 as f32` through a `let`, whose `f64` rounds to the `f32` literal).
 
 use super::*;
 
@@ -25,13 +26,14 @@ use super::*;
 /// known type), then one node per local, then one per untyped literal.
 struct Classes {
     parent: Vec<usize>,
-    /// Per root: whether a comparison or a cast reads a value of the class.
-    observed: Vec<bool>,
     /// Per root: whether the class computes (an arithmetic operator joins
-    /// it) or holds a literal `f32` rounds.
-    differs: Vec<bool>,
-    /// The untyped literals: node and span, in source order.
-    literals: Vec<(usize, Sp)>,
+    /// it).
+    computes: Vec<bool>,
+    /// The untyped literals: node, span, and value as an `f64` and as the
+    /// `f32` literal, in source order.
+    literals: Vec<(usize, Sp, f64, f32)>,
+    /// Where a comparison (`None`) or a cast to a type reads a node.
+    observations: Vec<(usize, Option<Ty>)>,
 }
 
 const F32: usize = 0;
@@ -39,8 +41,7 @@ const F32: usize = 0;
 impl Classes {
     fn node(&mut self) -> usize {
         self.parent.push(self.parent.len());
-        self.observed.push(false);
-        self.differs.push(false);
+        self.computes.push(false);
         self.parent.len() - 1
     }
     fn root(&mut self, mut n: usize) -> usize {
@@ -61,25 +62,39 @@ impl Classes {
         // `f32` stays the root of its class.
         let (keep, gone) = if b == F32 { (b, a) } else { (a, b) };
         self.parent[gone] = keep;
-        self.observed[keep] |= self.observed[gone];
-        self.differs[keep] |= self.differs[gone];
+        self.computes[keep] |= self.computes[gone];
         Some(keep)
     }
     fn typed(&mut self, n: Option<usize>) {
         self.union(n, Some(F32));
     }
-    fn observe(&mut self, n: Option<usize>) {
+    /// A comparison (`to: None`) or a cast to `to` reads `n`'s class.
+    fn observe(&mut self, n: Option<usize>, to: Option<&Ty>) {
         if let Some(n) = n {
-            let r = self.root(n);
-            self.observed[r] = true;
+            self.observations.push((n, to.cloned()));
         }
     }
     fn computes(&mut self, n: Option<usize>) -> Option<usize> {
         if let Some(n) = n {
             let r = self.root(n);
-            self.differs[r] = true;
+            self.computes[r] = true;
         }
         n
+    }
+}
+
+/// Whether a literal, moved but not computed with, gives another result
+/// as its `f64` value `wide` than as its `f32` value `narrow`: under a
+/// comparison (`to: None`) if `f32` rounds it (its order against another
+/// such literal may differ), under a cast if the cast's results differ
+/// (`wide as f32` rounds twice, from the decimal to `f64` and on).
+fn observed_differs(wide: f64, narrow: f32, to: Option<&Ty>) -> bool {
+    match to {
+        None => narrow as f64 != wide,
+        Some(Ty::F32) => (wide as f32).to_bits() != narrow.to_bits(),
+        Some(Ty::I32) => wide as i32 != narrow as i32,
+        Some(Ty::U32) => wide as u32 != narrow as u32,
+        Some(_) => narrow as f64 != wide,
     }
 }
 
@@ -100,9 +115,9 @@ impl FnCx<'_> {
     pub(super) fn float_fallback(&mut self, body: &Block, what: &str) {
         let mut c = Classes {
             parent: Vec::new(),
-            observed: Vec::new(),
-            differs: Vec::new(),
+            computes: Vec::new(),
             literals: Vec::new(),
+            observations: Vec::new(),
         };
         c.node(); // F32
         for _ in 0..self.locals.len() {
@@ -113,10 +128,32 @@ impl FnCx<'_> {
         }
         let tail = walk_block(&mut c, body);
         c.typed(tail);
-        let mut reported = Vec::new();
-        for (n, sp) in c.literals.clone() {
+        // Per class: whether what observes it gives another result in
+        // `f64` than in `f32`.
+        let mut differs: Vec<usize> = Vec::new();
+        for (n, to) in c.observations.clone() {
             let r = c.root(n);
-            if r != F32 && c.observed[r] && c.differs[r] && !reported.contains(&r) {
+            if r == F32 || differs.contains(&r) {
+                continue;
+            }
+            let mut lits = Vec::new();
+            for k in 0..c.literals.len() {
+                if c.root(c.literals[k].0) == r {
+                    lits.push((c.literals[k].2, c.literals[k].3));
+                }
+            }
+            if c.computes[r]
+                || lits
+                    .iter()
+                    .any(|&(w, v)| observed_differs(w, v, to.as_ref()))
+            {
+                differs.push(r);
+            }
+        }
+        let mut reported = Vec::new();
+        for (n, sp, _, _) in c.literals.clone() {
+            let r = c.root(n);
+            if differs.contains(&r) && !reported.contains(&r) {
                 reported.push(r);
                 self.errors.at(
                     sp,
@@ -167,14 +204,10 @@ fn walk_parts(c: &mut Classes, e: &Expr) -> Option<usize> {
     let float = carries_float(&e.ty);
     let typed = |float: bool| float.then_some(F32);
     match &e.kind {
-        ExprKind::Lit(Lit::Float(_, FloatLit::Untyped { exact })) => {
+        ExprKind::Lit(Lit::Float(narrow, FloatLit::Untyped { wide })) => {
             let n = c.node();
-            c.literals.push((n, e.sp));
-            if *exact {
-                Some(n)
-            } else {
-                c.computes(Some(n))
-            }
+            c.literals.push((n, e.sp, *wide, *narrow));
+            Some(n)
         }
         ExprKind::Lit(_) | ExprKind::Const(_) => typed(float),
         ExprKind::Local(l) => float.then_some(1 + l),
@@ -193,7 +226,7 @@ fn walk_parts(c: &mut Classes, e: &Expr) -> Option<usize> {
                 BinOp::And | BinOp::Or => None,
                 BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
                     let v = c.union(va, vb);
-                    c.observe(v);
+                    c.observe(v, None);
                     None
                 }
                 _ if fa && fb => {
@@ -261,7 +294,7 @@ fn walk_parts(c: &mut Classes, e: &Expr) -> Option<usize> {
             if literal && *t == Ty::F32 {
                 c.typed(v);
             } else {
-                c.observe(v);
+                c.observe(v, Some(t));
             }
             typed(carries_float(t))
         }

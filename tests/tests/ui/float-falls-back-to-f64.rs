@@ -81,6 +81,21 @@ mod m {
         n + s as u32 + (x * (0.1 as f32) + k) as u32 + big as u32
     }
 
+    /// Rounded twice: to the `f64` 1 + 3 * 2^-24, then to even, 1 + 2^-22;
+    /// the `f32` literal is 1 + 2^-23.
+    pub fn rounded_twice() -> f32 {
+        let a = 1.00000017881393432617187499;
+        a as f32
+    }
+
+    /// Accepted: moved, not computed with, and cast alike from either type
+    /// (`0.1`'s `f64` rounds to the `f32` literal; 0.7 truncates to 0).
+    pub fn cast_alike() -> f32 {
+        let a = 0.1;
+        let b = 0.7;
+        a as f32 + (b as i32) as f32
+    }
+
     /// Accepted: a constant's value is its declared type.
     pub const HALF: f32 = 0.25 + 0.25;
 
