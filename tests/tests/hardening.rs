@@ -3,7 +3,7 @@
 //! run, a doc comment that changed the WGSL).
 
 use lighting_core::gpu::{test_context, GpuContext, GpuError, GpuOptions};
-use lighting_core::{parity, GpuStruct};
+use lighting_core::{parity, GpuStruct, GpuValue};
 use lighting_tests::{hardening as h, own_vec3};
 
 fn gpu() -> Option<GpuContext> {
@@ -76,7 +76,12 @@ fn raw_identifiers_work_for_functions_parameters_locals_structs_and_fields() {
             vec![h::r#match(s)]
         );
         let (u, st) = ctx.round_trip(&[s; 4]).unwrap();
-        assert_eq!(u, st);
+        // Each copy is the words the CPU wrote, not merely equal to the other.
+        let mut expected = Vec::new();
+        for _ in 0..4 {
+            s.write_words(&mut expected);
+        }
+        assert_eq!((&u, &st), (&expected, &expected));
         assert_eq!(bytemuck::bytes_of(&s.to_gpu()).len(), 32);
     }
 }
@@ -186,11 +191,10 @@ fn float_to_int_casts_keep_rust_meaning_for_nan_infinity_and_range() {
     }
 }
 
+/// Integer overflow panics in a debug build only: the test exists there.
+#[cfg(debug_assertions)]
 #[test]
 fn a_panicking_cpu_function_is_a_typed_error_of_the_parity_check() {
-    if !cfg!(debug_assertions) {
-        return;
-    }
     if let Some(ctx) = gpu() {
         match parity::check(&ctx, h::kernels::doubled, &[(1,), (i32::MAX,)]) {
             Err(GpuError::CpuPanicked { kernel, input, .. }) => {
@@ -325,7 +329,11 @@ fn arrays_at_the_cap_work_as_parameters_results_and_fields() {
             vec![la::weigh(w)]
         );
         let (u, s) = ctx.round_trip(&[w; 4]).unwrap();
-        assert_eq!(u, s);
+        let mut expected = Vec::new();
+        for _ in 0..4 {
+            w.write_words(&mut expected);
+        }
+        assert_eq!((&u, &s), (&expected, &expected));
         eprintln!(
             "long-array kernels: {:.2} s including pipeline builds",
             t.elapsed().as_secs_f64()

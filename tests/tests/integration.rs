@@ -12,8 +12,19 @@ fn glam_keeps_its_simd_layout_for_dependants() {
     assert_eq!(std::mem::align_of::<lighting_core::glam::Mat4>(), 16);
 }
 
-/// The app's own device, on the adapter the environment selects.
+/// The app's own device, on the adapter the environment selects; `None`
+/// only where there is no adapter, which `LIGHTING_REQUIRE_GPU=1` makes a
+/// failure. A device request that fails is one too.
 fn app_device() -> Option<(wgpu::Adapter, wgpu::Device, wgpu::Queue)> {
+    let found = any_app_device();
+    assert!(
+        found.is_some() || std::env::var("LIGHTING_REQUIRE_GPU").as_deref() != Ok("1"),
+        "LIGHTING_REQUIRE_GPU=1 but no adapter for the app's device"
+    );
+    found
+}
+
+fn any_app_device() -> Option<(wgpu::Adapter, wgpu::Device, wgpu::Queue)> {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends: wgpu::Backends::PRIMARY,
         ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
@@ -22,7 +33,8 @@ fn app_device() -> Option<(wgpu::Adapter, wgpu::Device, wgpu::Queue)> {
         pollster_block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
             .ok()?;
     let (device, queue) =
-        pollster_block_on(adapter.request_device(&wgpu::DeviceDescriptor::default())).ok()?;
+        pollster_block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
+            .expect("the adapter grants a device with the default limits");
     Some((adapter, device, queue))
 }
 
@@ -43,10 +55,6 @@ fn pollster_block_on<F: std::future::Future>(f: F) -> F::Output {
 #[test]
 fn an_apps_own_device_runs_eval_and_parity() {
     let Some((adapter, device, queue)) = app_device() else {
-        assert!(
-            std::env::var("LIGHTING_REQUIRE_GPU").as_deref() != Ok("1"),
-            "LIGHTING_REQUIRE_GPU=1 but no adapter for the app's device"
-        );
         return;
     };
     let ctx = GpuContext::from_wgpu(&adapter, device, queue).unwrap();
@@ -73,16 +81,13 @@ fn an_apps_own_device_runs_eval_and_parity() {
     let shading = Shading::of_scene(&s).unwrap();
     let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
     let cpu = scene::render_cpu(&shading, &g, &|_| {});
-    assert_eq!(scene::compare(&g, &image, &cpu).outside_bound, 0);
+    let c = scene::compare(&g, &image, &cpu);
+    assert!(c.complete(), "{c:?}");
 }
 
 #[test]
 fn destroying_a_context_on_an_apps_device_leaves_the_device_alive() {
     let Some((adapter, device, queue)) = app_device() else {
-        assert!(
-            std::env::var("LIGHTING_REQUIRE_GPU").as_deref() != Ok("1"),
-            "LIGHTING_REQUIRE_GPU=1 but no adapter for the app's device"
-        );
         return;
     };
     let (app_device, app_queue) = (device.clone(), queue.clone());

@@ -126,10 +126,7 @@ fn a_shading_changed_after_it_was_made_is_refused_and_wgsl_of_another_model_too(
     // A NaN is the same NaN: not a change.
     use lighting_tests::user_shading as us;
     let nan = Shading::of_model(us::WGSL, us::kernels::shade, Vec3::NAN).unwrap();
-    assert!(!matches!(
-        scene::render_gpu(&ctx, &nan, &g),
-        Err(RenderError::Changed { .. })
-    ));
+    scene::render_gpu(&ctx, &nan, &g).expect("drawn: a NaN eye is not a change");
 }
 
 #[test]
@@ -504,7 +501,8 @@ fn a_point_only_scene_has_no_spot_directional_or_cone_item_and_pipelines_are_cac
     let g = GBuffer::of(&s, 16, 12).expect("a G-buffer of this size");
     let first = scene::GpuFrame::new(&ctx, &spec, &g).unwrap();
     let again = scene::GpuFrame::new(&ctx, &Shading::of_scene(&s).unwrap(), &g).unwrap();
-    assert!(!first.cached_pipeline || again.cached_pipeline);
+    // A new context builds it; the same text again reuses it.
+    assert!(!first.cached_pipeline);
     assert!(again.cached_pipeline, "the same text reuses its pipeline");
     // The frame keeps its timestamp queries from one draw to the next
     // (where the device has them): each draw maps, reads and unmaps the

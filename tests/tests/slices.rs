@@ -185,7 +185,7 @@ fn slices_are_uploaded_once_per_context_and_shared_by_clones() {
     assert_eq!(other.storage_cache().unwrap().uploads(), 1);
     // Another context uploads its own copy and evaluates the same; one
     // context is kept at a time, so going back uploads again.
-    let Some(ctx2) = gpu() else { return };
+    let ctx2 = gpu().expect("the first context had an adapter");
     assert_eq!(ctx2.eval(&k, &frags).unwrap(), first);
     assert_eq!(cache.uploads(), 2);
     assert_eq!(ctx2.eval(&k, &frags).unwrap(), first);
@@ -225,7 +225,7 @@ fn a_render_shades_every_light_of_a_runtime_sized_buffer() {
     let Some(ctx) = gpu() else { return };
     let image = scene::render_gpu(&ctx, &shading, &g).unwrap();
     let c = scene::compare(&g, &image, &cpu);
-    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.complete(), "{c:?}");
     assert!(c.bounded_pixels > c.pixels / 2, "{c:?}");
     println!(
         "40 lights: {} pixels, {} bounded, gpu-cpu max {:.2} ULP",
@@ -244,7 +244,7 @@ fn a_render_shades_every_light_of_a_runtime_sized_buffer() {
     let image3 = scene::render_gpu(&ctx, &fewer, &g).unwrap();
     assert_ne!(image3.linear, image.linear);
     let c = scene::compare(&g, &image3, &scene::render_cpu(&fewer, &g, &|_| {}));
-    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.complete(), "{c:?}");
     // No lights: a typed error, before any GPU work.
     let e = Shading::of_model_slices(m::kernels::surface, (Vec::new(),), s.camera.eye).err();
     assert!(e.is_some_and(|e| e.to_string().contains("empty slice")));
@@ -289,7 +289,7 @@ fn a_render_reads_two_slices() {
     let Some(ctx) = gpu() else { return };
     let image = scene::render_gpu(&ctx, &shading, &g).expect("two slices fit the device");
     let c = scene::compare(&g, &image, &cpu);
-    assert_eq!(c.outside_bound, 0, "{c:?}");
+    assert!(c.complete(), "{c:?}");
     assert!(c.bounded_pixels > c.pixels / 2, "{c:?}");
     assert!(image.linear.iter().any(|p| p.max_element() > 0.05));
 }

@@ -8,7 +8,8 @@
 //! derived from the WGSL accuracy rules of the operations the function uses,
 //! per input, not a fixed epsilon.
 //!
-//! ```no_run
+//! ```
+//! # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
 //! use lighting_core::{gpu::GpuContext, light_model, parity};
 //!
 //! #[light_model]
@@ -686,7 +687,10 @@ mod tests {
     #[test]
     fn reference_ulps_are_fractional() {
         let third = 1.0f64 / 3.0;
+        // f32's 1/3 is 11184811 * 2^-25, the f64 one 11184810.67 * 2^-25
+        // (to f64's rounding, 1e-16 of it): a third of an ULP, not rounded
+        // to a whole one.
         let u = ulps_from_reference((third as f32) as f64, third);
-        assert!(u <= 0.5, "{u}");
+        assert!((u - 1.0 / 3.0).abs() < 1e-6, "{u}");
     }
 }

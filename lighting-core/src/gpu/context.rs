@@ -15,7 +15,8 @@ pub const WORKGROUP_SIZE: u32 = 64;
 
 /// A headless wgpu device and the pipelines built on it.
 ///
-/// ```no_run
+/// ```
+/// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
 /// use lighting_core::{gpu::GpuContext, light_model};
 ///
 /// #[light_model]
@@ -271,7 +272,8 @@ pub(super) fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 /// with other work, or to exercise batch splitting. `None` takes the
 /// adapter's own limit.
 ///
-/// ```no_run
+/// ```
+/// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
 /// use lighting_core::gpu::{GpuContext, GpuOptions};
 /// // Storage bindings of at most 64 KiB: large batches go in several dispatches.
 /// let ctx = GpuContext::with_options(GpuOptions {
@@ -434,7 +436,8 @@ impl GpuContext {
     /// binding of at least one argument tuple; anything less is
     /// [`GpuError::Unsuitable`].
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{gpu::GpuContext, light, wgpu};
     /// let instance = wgpu::Instance::default();
     /// let adapter = pollster::block_on(instance.request_adapter(&Default::default())).unwrap();
@@ -578,7 +581,8 @@ impl GpuContext {
     /// After a timeout the work may still be running; later calls on this
     /// context wait behind it.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::gpu::GpuContext;
     /// let mut ctx = GpuContext::new()?;
     /// ctx.set_wait_timeout(Some(std::time::Duration::from_secs(10)));
@@ -601,7 +605,8 @@ impl GpuContext {
     /// uses it when the app's device was opened with it), wall time from
     /// submission to completion elsewhere.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::gpu::{GpuContext, GpuTiming};
     /// let ctx = GpuContext::new()?;
     /// match ctx.timing() {
@@ -648,7 +653,8 @@ impl GpuContext {
     /// the app's device alive (the app keeps using it): it drops what it
     /// keeps (buffers, pipelines) and ends only itself.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{gpu::{GpuContext, GpuError}, light};
     /// let ctx = GpuContext::new()?;
     /// ctx.destroy();
@@ -861,7 +867,8 @@ impl GpuContext {
     /// copy and from the storage copy. Each must equal the values' own
     /// [`GpuValue::write_words`] lanes.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{glam::Vec3, gpu::GpuContext, light::PointLight, ogre, GpuValue};
     /// let ctx = GpuContext::new()?;
     /// let p = PointLight::new(Vec3::ONE, 0.1, Vec3::new(1.0, 2.0, 3.0), 1.0, ogre::RANGE_50.attenuation).unwrap();
@@ -1063,10 +1070,12 @@ fn build_pipeline(
     Ok(pipeline)
 }
 
-/// For tests: a context, or `None` after saying loudly why there is none.
-/// With `LIGHTING_REQUIRE_GPU=1` a missing adapter is an error instead.
+/// For tests: a context, or `None` after saying loudly why there is none:
+/// only where no adapter exists (`GpuError::NoAdapter`), and not even then
+/// with `LIGHTING_REQUIRE_GPU=1`. Any other failure (options refused, a
+/// device request that fails) is the test's error: never a skip.
 ///
-/// ```no_run
+/// ```
 /// if let Some(ctx) = lighting_core::gpu::test_context().unwrap() {
 ///     println!("testing on {}", ctx.adapter_name());
 /// }
@@ -1079,7 +1088,7 @@ pub fn test_context() -> Result<Option<GpuContext>, GpuError> {
 pub fn test_context_with(options: GpuOptions) -> Result<Option<GpuContext>, GpuError> {
     match GpuContext::with_options(options) {
         Ok(ctx) => Ok(Some(ctx)),
-        Err(e) => {
+        Err(e @ GpuError::NoAdapter { .. }) => {
             if std::env::var("LIGHTING_REQUIRE_GPU")
                 .map(|v| v == "1")
                 .unwrap_or(false)
@@ -1092,6 +1101,7 @@ pub fn test_context_with(options: GpuOptions) -> Result<Option<GpuContext>, GpuE
                 Ok(None)
             }
         }
+        Err(e) => Err(e),
     }
 }
 

@@ -48,7 +48,8 @@ impl GpuContext {
     /// rounded up to powers of two) and gives it back when its results are
     /// read; a call that fails drops its set.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{gpu::GpuContext, light};
     /// let ctx = GpuContext::new()?;
     /// ctx.eval(light::kernels::attenuation, &[(2.0, 1.0, 0.09, 0.032); 100])?;
@@ -75,7 +76,8 @@ impl GpuContext {
     /// [`EVAL_CHUNK_BYTES`] of arguments or results, or what the device's
     /// limits allow) are split, the chunks overlapped.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{gpu::GpuContext, light};
     /// let ctx = GpuContext::new()?;
     /// let d: Vec<(f32, f32, f32, f32)> = (0..8).map(|i| (i as f32, 1.0, 0.09, 0.032)).collect();

@@ -14,7 +14,8 @@
 //! one set of slices, shared by every argument tuple of a batch, bound as
 //! those storage buffers.
 //!
-//! ```no_run
+//! ```
+//! # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
 //! use lighting_core::{gpu::GpuContext, light_model, parity};
 //! #[light_model]
 //! mod m {

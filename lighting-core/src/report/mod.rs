@@ -19,7 +19,8 @@
 //!
 //! A family of your own in a few lines:
 //!
-//! ```no_run
+//! ```
+//! # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
 //! use lighting_core::{gpu::GpuContext, light_model, report::{self, Family}};
 //! #[light_model]
 //! mod falloffs {
@@ -32,6 +33,9 @@
 //! let ctx = GpuContext::new()?;
 //! let r = report::run(&ctx, &[&family], &|_| {})?;
 //! println!("{}", r.to_markdown());
+//! # let dir = std::env::temp_dir().join(format!("lighting-report-doc-{}", std::process::id()));
+//! # std::fs::create_dir_all(&dir)?;
+//! # std::env::set_current_dir(&dir)?;
 //! std::fs::write("report.json", r.to_json())?;
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```

@@ -8,7 +8,8 @@
 //! albedo is ray cast once on the CPU, and both sides shade exactly those
 //! values, so every difference between the images is the lighting's.
 //!
-//! ```no_run
+//! ```
+//! # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
 //! use lighting_core::{gpu::GpuContext, scene::{self, GBuffer, Shading}};
 //! let s = scene::presets::default_scene();
 //! let g = GBuffer::of(&s, 160, 120)?;

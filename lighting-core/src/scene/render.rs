@@ -243,7 +243,8 @@ impl<'a> Shading<'a> {
     /// (its lights are the model's own constants), given by its kernel
     /// descriptor and the model's WGSL.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{glam::Vec3, light_model, scene::{self, GBuffer, Shading}};
     /// #[light_model]
     /// mod mine {
@@ -331,7 +332,8 @@ impl<'a> Shading<'a> {
     /// slices go to those bindings, and the CPU side calls the function
     /// with the same slices.
     ///
-    /// ```no_run
+    /// ```
+    /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
     /// use lighting_core::{glam::Vec3, light_model, scene::{self, GBuffer, Shading}};
     /// #[light_model]
     /// mod mine {
