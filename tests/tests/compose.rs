@@ -176,7 +176,13 @@ fn short_names_are_renamed_but_not_inside_numbers_or_attributes() {
         wgsl.contains("fn short_names_a_f(") && wgsl.contains("fn short_names_b_f("),
         "{wgsl}"
     );
-    assert!(wgsl.contains("2f") || wgsl.contains("2.0f"), "{wgsl}");
+    // No renamed name follows a digit: numbers' suffixes are untouched.
+    assert!(
+        !wgsl
+            .match_indices("short_names_")
+            .any(|(i, _)| wgsl[..i].ends_with(|c: char| c.is_ascii_digit() || c == '.')),
+        "{wgsl}"
+    );
     assert!(
         !wgsl.contains("short_names_a_size(16)") && !wgsl.contains("@short"),
         "{wgsl}"

@@ -248,13 +248,29 @@ fn float_remainder_with_a_huge_quotient_is_reported_not_bounded() {
 fn f64_twins_compute_the_same_algorithm_in_f64() {
     assert_eq!(s::f64::round(2.5), 3.0);
     assert_eq!(subset::f64::later(1.0), 1.5);
-    let v = subset::f64::lets_and_assignments(1.0, 5.0);
-    let w = subset::lets_and_assignments(1.0, 5.0);
-    assert!(
-        (v.x - w.x as f64).abs() < 1e-6
-            && (v.y - w.y as f64).abs() < 1e-6
-            && (v.z - w.z as f64).abs() < 1e-6
-    );
+    // Inputs f32 does not hold: the twin is the same steps in f64, to the
+    // bit, and not the f32 function's result widened.
+    let (a, b) = (0.1f64, 5.3f64);
+    let v = subset::f64::lets_and_assignments(a, b);
+    let c = a * 2.0;
+    let mut d = c;
+    let e = d + 1.0;
+    d += e;
+    d -= 0.25;
+    d *= 2.0;
+    d /= 4.0;
+    let b = b % 3.0;
+    let mut want = lighting_core::glam::DVec3::new(a, b, c);
+    want += lighting_core::glam::DVec3::ONE;
+    want *= 2.0;
+    want -= lighting_core::glam::DVec3::splat(0.5);
+    want /= lighting_core::glam::DVec3::new(1.0, 2.0, 4.0);
+    want.x = d;
+    want.y += e;
+    want.z *= -1.0;
+    assert_eq!(v, want);
+    let w = subset::lets_and_assignments(0.1, 5.3).as_dvec3();
+    assert_ne!(v, w, "the f32 function's result, widened, is another");
     assert_eq!(lighting_tests::falloff::f64::EPS, 1.0e-4);
 }
 
