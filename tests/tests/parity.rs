@@ -253,17 +253,21 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
     use lighting_tests::bound_review as r;
     let held = |s: parity::PairStats| assert_eq!(s.outside_bound, 0, "{s:?}");
     // Measured on glibc 2.36: 2.10, 1.62 and 1.41 ULP from the exact value
-    // (more than the 1 ULP the bound assumed for every libm function).
+    // (more than the 1 ULP the bound assumed for every libm function). That
+    // these inputs are hard is glibc's (another libm may round them better,
+    // which the bound allows as well): checked on glibc only; held to the
+    // bound everywhere.
+    let glibc = cfg!(all(target_os = "linux", target_env = "gnu"));
     for (k, x, more_than) in [
         (r::kernels::tanh, 0.234_726_79f32, 2.0),
         (r::kernels::sinh, 0.750_071_6, 1.5),
     ] {
         let s = parity::check_cpu(&k, &[(x,)]).unwrap();
-        assert!(s.max_ulp > more_than, "{s:?}");
+        assert!(!glibc || s.max_ulp > more_than, "{s:?}");
         held(s);
     }
     let s = parity::check_cpu(&r::kernels::atan2, &[(1.583_336_7, 6.259_121_4)]).unwrap();
-    assert!(s.max_ulp > 1.3, "{s:?}");
+    assert!(!glibc || s.max_ulp > 1.3, "{s:?}");
     held(s);
     held(parity::check_cpu(&r::kernels::pow_big, &[(0.800_184_7, 1.249_128_8)]).unwrap());
     // Beyond [-pi, pi] only WGSL's accuracy rule ends: the CPU is still held

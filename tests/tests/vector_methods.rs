@@ -76,12 +76,22 @@ macro_rules! lanes_eq {
 fn each_lane_is_the_f32_method_on_the_cpu() {
     for v in vec4s() {
         // SIMD glam's Vec4 rounds halfway cases to even (WGSL's `round`),
-        // up to the sign of a zero (compared as values).
-        assert_eq!(
-            m::round4(v).to_array(),
+        // up to the sign of a zero (compared as values): SSE2's build, which
+        // this workspace's glam is on x86_64 (CI checks that nothing turns
+        // on its `scalar-math`); a scalar build rounds them away from zero.
+        let (even, away) = (
             lanes_eq!(v, round_ties_even, [x, y, z, w]),
-            "{v}"
+            lanes_eq!(v, round, [x, y, z, w]),
         );
+        let got = m::round4(v).to_array();
+        if cfg!(target_feature = "sse2") {
+            assert_eq!(got, even, "{v}");
+        } else {
+            assert!(
+                (0..4).all(|i| got[i] == even[i] || got[i] == away[i]),
+                "{v}"
+            );
+        }
         assert_eq!(m::floor4(v).to_array(), lanes_eq!(v, floor, [x, y, z, w]));
         assert_eq!(
             m::signum4(v).to_array().map(f32::to_bits),
