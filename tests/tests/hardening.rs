@@ -584,8 +584,10 @@ fn a_wait_limit_ends_a_call_whose_work_the_gpu_does_not_finish_in_time() {
     assert_eq!(ctx.wait_timeout(), None);
     // The pipeline is built first, without a limit: this test is of the
     // wait for the dispatch (the next one is of the build's).
-    let golden = ctx.eval(h::kernels::spin, &[(1,)]).unwrap()[0];
-    assert!((golden - h::spin(1)).abs() < 1e-5, "{golden}");
+    // (Within the bound the twin derives for its 1000 square roots.)
+    parity::check(&ctx, h::kernels::spin, &[(1,)])
+        .unwrap()
+        .assert_within_bounds();
     // 16384 invocations of 2e7 dependent square roots (20000 rounds of
     // 1000; lavapipe stops each after about 65535 iterations in all, see
     // below): a large fraction of a second on lavapipe and on a GPU, far

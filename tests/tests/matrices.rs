@@ -239,13 +239,8 @@ fn a_light_transformed_by_matrices_from_a_struct_holds_its_bound() {
             )
         })
         .collect();
-    let gpu_out = ctx.eval(m::kernels::transformed, &args).unwrap();
+    // Every input held to its derived bound: a matrix read from the buffer
+    // other than the one the CPU used (transposed, shifted) is outside it.
     let r = held(parity::check(&ctx, m::kernels::transformed, &args).unwrap());
     assert_eq!(r.bounded, args.len(), "{r}");
-    // The matrix read from the buffer is the one the CPU used.
-    let (t, p, n) = args[9];
-    let g = gpu_out[9];
-    assert!(
-        (g - m::transformed(t, p, n)).abs().max_element() < 1e-3 * g.abs().max_element().max(1.0)
-    );
 }

@@ -132,12 +132,7 @@ fn slice_kernels_hold_their_bounds_on_the_gpu() {
         .collect();
     let ps: Vec<(Vec3,)> = frags.iter().map(|f| (f.0,)).collect();
     let k = m::kernels::nearest.with((pts.clone(),));
-    let g = ctx.eval(&k, &ps).unwrap();
-    for ((p,), g) in ps.iter().zip(&g) {
-        // `min` and `length` on the same values: within the sqrt bound.
-        let c = m::nearest(&pts, *p);
-        assert!((c - g).abs() <= 1e-5 * c.abs().max(1.0), "{p} {c} {g}");
-    }
+    // `min` and `length` on the same values: each within its derived bound.
     parity::check(&ctx, &k, &ps).unwrap().assert_within_bounds();
 }
 
@@ -172,11 +167,9 @@ fn slices_are_uploaded_once_per_context_and_shared_by_clones() {
     assert_eq!(ctx.eval(&k, &frags[..5]).unwrap(), first[..5].to_vec());
     // Other slices are another `WithSlices`, with buffers of their own.
     let other = m::kernels::shade.with((lights(3),));
-    let g = ctx.eval(&other, &frags).unwrap();
-    for ((p, n), g) in frags.iter().zip(&g) {
-        let c = m::shade(&lights(3), *p, *n);
-        assert!((c - *g).abs().max_element() <= 1e-3 * c.abs().max_element().max(1.0));
-    }
+    let r = parity::check(&ctx, &other, &frags).unwrap();
+    r.assert_within_bounds();
+    assert_eq!(r.bounded, frags.len(), "{r}");
     assert_eq!(ctx.eval(&k, &frags).unwrap(), first);
     // Four evaluations on this context (one through the clone), and a
     // benchmark of the kernel: one upload.
