@@ -8,6 +8,15 @@ use lighting_core::{
 };
 use proptest::prelude::*;
 
+/// `a` (the f32 model) within `rel` of the exact value `b` worked out by
+/// hand. Each f32 operation and each f32 input (a coefficient like 0.032
+/// f32 does not hold) adds at most 2^-24 = 6e-8 of relative error to first
+/// order, so a formula of `k` of them is within `k * 6e-8`: `1e-6` is
+/// sixteen, more than any formula checked with it has (at most ten: three
+/// inputs, five operations and the division); `1e-5` where the table's
+/// coefficients span seven orders of magnitude and their products cancel
+/// in part, which multiplies the inputs' errors by the ratio of the terms
+/// to the sum (up to about ten here).
 fn close(a: f32, b: f64, rel: f64) -> bool {
     ((a as f64) - b).abs() <= rel * b.abs().max(1e-30)
 }
