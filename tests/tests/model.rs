@@ -13,10 +13,11 @@ use proptest::prelude::*;
 /// f32 does not hold) adds at most 2^-24 = 6e-8 of relative error to first
 /// order, so a formula of `k` of them is within `k * 6e-8`: `1e-6` is
 /// sixteen, more than any formula checked with it has (at most ten: three
-/// inputs, five operations and the division); `1e-5` where the table's
-/// coefficients span seven orders of magnitude and their products cancel
-/// in part, which multiplies the inputs' errors by the ratio of the terms
-/// to the sum (up to about ten here).
+/// inputs, five operations and the division). `1e-5` where the exact
+/// value is not at hand to more digits: the lecture's five-digit 0.98481
+/// for cos 10 deg (2.3e-6 from it), the evaluation at a solved cull radius
+/// (the solve's error is carried into the falloff, times its slope), a
+/// sum of seven lights' terms.
 fn close(a: f32, b: f64, rel: f64) -> bool {
     ((a as f64) - b).abs() <= rel * b.abs().max(1e-30)
 }
@@ -46,7 +47,7 @@ fn ogre_rows_by_hand() {
     assert!(close(p.at(7.0), 1.0 / 94.1, 1e-6));
     let p = ogre::RANGE_3250.attenuation;
     // 1 / (0.000007 * 3250^2 + 0.0014 * 3250 + 1) = 1 / (73.9375 + 4.55 + 1) = 1 / 79.4875
-    assert!(close(p.at(3250.0), 1.0 / 79.4875, 1e-5));
+    assert!(close(p.at(3250.0), 1.0 / 79.4875, 1e-6));
     // Every row: at its range the light is still about 1.1-1.3 % (a visible step).
     for row in OGRE_PRESETS {
         let a = row.attenuation.at(row.range);
