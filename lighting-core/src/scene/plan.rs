@@ -179,7 +179,12 @@ pub(crate) fn reserved_name(model_wgsl: &str) -> Option<String> {
         match (rest.find("//"), rest.find("/*")) {
             (Some(l), b) if b.is_none_or(|b| l < b) => {
                 code.push_str(&rest[..l]);
-                rest = rest[l..].find('\n').map_or("", |e| &rest[l + e..]);
+                // A line comment ends at any of WGSL's line breaks, as in
+                // naga's lexer (not only at `\n`).
+                let breaks = [
+                    '\n', '\r', '\u{b}', '\u{c}', '\u{85}', '\u{2028}', '\u{2029}',
+                ];
+                rest = rest[l..].find(breaks).map_or("", |e| &rest[l + e..]);
             }
             (_, Some(b)) => {
                 code.push_str(&rest[..b]);
@@ -747,6 +752,14 @@ mod tests {
         assert_eq!(reserved_name("// entry_fs\n/* EntryOut */ fn f() {}"), None);
         assert_eq!(reserved_name("fn entryway() {} // ends in a comment"), None);
         assert_eq!(reserved_name("/* open comment entry_x"), None);
+        // A line comment ends at every WGSL line break, as naga reads it.
+        for br in ["\r", "\u{b}", "\u{c}", "\u{85}", "\u{2028}", "\u{2029}"] {
+            assert_eq!(
+                reserved_name(&format!("// a comment{br}fn entry_x() {{}}")),
+                Some("entry_x".into()),
+                "{br:?}"
+            );
+        }
         // The scene shaders' own model passes.
         assert_eq!(reserved_name(crate::light::WGSL), None);
     }
