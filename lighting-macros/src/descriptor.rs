@@ -243,7 +243,10 @@ fn descriptor(
                 .bindings
                 .iter()
                 .position(|b| b.wgsl_name == p.wgsl_name)
-                .unwrap_or(0);
+                // The front end makes every slice parameter a binding of
+                // its own name: a slice without one would read another's
+                // buffer, so this is loud, never binding 0.
+                .expect("every slice parameter is one of the model's storage bindings");
             format!("{b}u32")
         })
         .collect();
