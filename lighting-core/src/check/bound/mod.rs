@@ -423,17 +423,19 @@ impl B {
             return B::exact(self.v);
         }
         let r = self.v.max(0.0).sqrt();
-        let prop = self.map(|e| {
+        let mut prop = self.map(|e| {
             if self.v > e {
                 e / ((self.v - e).sqrt() + r)
             } else {
                 (self.v.max(0.0) + e).sqrt()
             }
         });
-        // WGSL: sqrt is inherited from 1 / inverseSqrt(x): 2 ULP, then 2.5 ULP.
-        let mut out = rounded(r, prop, 0.5, 2.5, 0.5);
-        out.eg += 2.0 * f32::EPSILON as f64 * r;
-        out
+        // WGSL: sqrt is inherited from 1 / inverseSqrt(x): 2 ULP, then 2.5
+        // ULP of the division's result. inverseSqrt's error is carried
+        // into 1/g before its rounding, so that the 2.5 ULP are taken where
+        // 1/g may lie (the next binade up, near a power of two).
+        prop[1] += 2.0 * f32::EPSILON as f64 * r;
+        rounded(r, prop, 0.5, 2.5, 0.5)
     }
     #[track_caller]
     pub fn recip(self) -> B {
@@ -473,11 +475,19 @@ impl B {
             }
         });
         let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
-        if (0.5..=2.0).contains(&self.v) {
-            out.eg += 2f64.powi(-21);
+        // WGSL: 2^-21 absolute inside [0.5, 2], 3 ULP outside; where the
+        // GPU's argument (within its bound) may lie on either side, the
+        // larger of the two.
+        let (lo, hi) = (self.v - self.eg, self.v + self.eg);
+        let inside = lo >= 0.5 && hi <= 2.0;
+        let outside = hi < 0.5 || lo > 2.0;
+        out.eg += if inside {
+            2f64.powi(-21)
+        } else if outside {
+            3.0 * ulp32(r)
         } else {
-            out.eg += 3.0 * ulp32(r);
-        }
+            2f64.powi(-21).max(3.0 * ulp32(r))
+        };
         out
     }
     #[track_caller]
@@ -531,8 +541,14 @@ impl B {
                 );
                 return B::exact(f64::NAN);
             }
-            // An integer exponent: |x|^y, negative for odd y.
-            let m = (-self).powf(y);
+            // An integer exponent: |x|^y, negative for odd y. The WGSL
+            // helper decides only +1 by its bits: for -1 it computes
+            // pow(1, y) as exp2(y * log2(1)), whose log2 may be off by
+            // 2^-21, so that |1|^y is not exact on the GPU.
+            let mut m = (-self).powf(y);
+            if x == -1.0 {
+                m.eg = m.eg.max((y * B::exact(1.0).log2_inexact()).exp2().eg);
+            }
             let odd = (yv.abs() < 2f64.powi(24)) && (yv as i64) % 2 != 0;
             return if odd { -m } else { m };
         }
@@ -566,6 +582,14 @@ impl B {
         let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
         // GPU: inherited from exp2(y * log2(x)).
         out.eg = (y * self.log2()).exp2().eg;
+        out
+    }
+    /// `log2` of this value as the GPU's `log2` gives it, without the
+    /// shortcut of an exact 1 (`log2(1)` may be off by 2^-21 in WGSL).
+    #[track_caller]
+    fn log2_inexact(self) -> B {
+        let mut out = self.log2();
+        out.eg = out.eg.max(2f64.powi(-21));
         out
     }
     #[track_caller]
@@ -676,7 +700,7 @@ impl B {
         B::atan_like(yv.atan2(xv), prop)
     }
     #[track_caller]
-    fn inv_trig(self, f: impl Fn(f64) -> f64, gpu: impl Fn(B) -> B) -> B {
+    fn inv_trig(self, f: impl Fn(f64) -> f64, floor: f64, gpu: impl Fn(B) -> B) -> B {
         if self.v.abs() > 1.0 {
             flag_domain("asin/acos beyond [-1, 1]", self.v);
         } else if self.v.abs() + self.worst() > 1.0 {
@@ -694,46 +718,52 @@ impl B {
         // decisions on the sign of a zero (`atan2(0, -1)` for `acos(-1)`)
         // are not WGSL's `asin`/`acos`, which decide nothing: no ambiguity
         // from them.
-        out.eg = without_ambiguity(|| gpu(self)).eg;
+        // WGSL: the worse of an absolute error (`floor`, at the GPU's
+        // argument, which is its bound away) and the inherited formula.
+        out.eg = without_ambiguity(|| gpu(self)).eg.max(floor + prop[1]);
         out
     }
     #[track_caller]
     pub fn asin(self) -> B {
-        // WGSL: inherited from atan2(x, sqrt(1 - x * x)).
-        self.inv_trig(f64::asin, |x| x.atan2((B::exact(1.0) - x * x).sqrt()))
+        // WGSL: the worse of 6.81e-5 absolute and the inherited
+        // atan2(x, sqrt(1 - x * x)).
+        self.inv_trig(f64::asin, 6.81e-5, |x| {
+            x.atan2((B::exact(1.0) - x * x).sqrt())
+        })
     }
     #[track_caller]
     pub fn acos(self) -> B {
-        self.inv_trig(f64::acos, |x| (B::exact(1.0) - x * x).sqrt().atan2(x))
+        // WGSL: the worse of 6.77e-5 absolute and the inherited
+        // atan2(sqrt(1 - x * x), x).
+        self.inv_trig(f64::acos, 6.77e-5, |x| {
+            (B::exact(1.0) - x * x).sqrt().atan2(x)
+        })
     }
     #[track_caller]
-    fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, gpu: B) -> B {
+    fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, floor: f64, gpu: B) -> B {
         let r = f(self.v);
-        let mut out = rounded(
-            r,
-            self.map(|e| d * e * (1.0 + e)),
-            LIBM_HYPERBOLIC_ULPS,
-            0.0,
-            LIBM_HYPERBOLIC_ULPS,
-        );
-        out.eg = gpu.eg;
+        let prop = self.map(|e| d * e * (1.0 + e));
+        let mut out = rounded(r, prop, LIBM_HYPERBOLIC_ULPS, 0.0, LIBM_HYPERBOLIC_ULPS);
+        // WGSL: inherited from the exp formula; for tanh the worse of that
+        // and 1e-5 absolute (`floor`, 0 for sinh and cosh).
+        out.eg = gpu.eg.max(floor + prop[1]);
         out
     }
     #[track_caller]
     pub fn sinh(self) -> B {
         let g = (self.exp() - (-self).exp()) * B::exact(0.5);
-        self.hyperbolic(f64::sinh, self.v.cosh(), g)
+        self.hyperbolic(f64::sinh, self.v.cosh(), 0.0, g)
     }
     #[track_caller]
     pub fn cosh(self) -> B {
         let g = (self.exp() + (-self).exp()) * B::exact(0.5);
-        self.hyperbolic(f64::cosh, self.v.sinh().abs().max(self.v.cosh()), g)
+        self.hyperbolic(f64::cosh, self.v.sinh().abs().max(self.v.cosh()), 0.0, g)
     }
     #[track_caller]
     pub fn tanh(self) -> B {
         let g = self.sinh() / self.cosh();
         let t = self.v.tanh();
-        self.hyperbolic(f64::tanh, 1.0 - t * t, g)
+        self.hyperbolic(f64::tanh, 1.0 - t * t, 1.0e-5, g)
     }
     #[track_caller]
     pub fn floor(self) -> B {
@@ -1518,5 +1548,27 @@ mod tests {
         reset_flags();
         let _ = a < B::exact(0.5);
         assert_eq!(flags().ambiguous, 0);
+    }
+
+    #[test]
+    fn the_gpu_bounds_follow_every_wgsl_rule_the_review_found_missing() {
+        // asin, acos, tanh: the worse of an absolute error and the
+        // inherited formula (6.81e-5, 6.77e-5, 1e-5).
+        assert!(B::input(1e-3).asin().eg >= 6.81e-5);
+        assert!(B::input(0.99999).acos().eg >= 6.77e-5);
+        assert!(B::input(0.1).tanh().eg >= 1.0e-5);
+        // pow(-1, odd) computes pow(1, y) = exp2(y * log2(1)) on the GPU,
+        // whose log2 may be off by 2^-21: not exact.
+        let p = B::input(-1.0).powf(B::input(1001.0));
+        assert_eq!(p.v, -1.0);
+        assert!(p.eg >= 1001.0 * 2f64.powi(-21) * 0.5, "{p:?}");
+        // ln of a product just past 2 that the GPU may round to 2.0,
+        // inside [0.5, 2], where ln may be off by 2^-21.
+        let x = B::input(1.1) * B::input(1.818_181_9);
+        assert!(x.v > 2.0 && x.v - x.eg <= 2.0, "{x:?}");
+        assert!(x.ln().eg >= 2f64.powi(-21), "{:?}", x.ln());
+        // sqrt just below 4: the division's 2.5 ULP taken in the binade
+        // of 2, where 1 / inverseSqrt may land: 1.07e-6 is permitted.
+        assert!(B::input(3.999_999_8).sqrt().eg >= 1.07e-6);
     }
 }
