@@ -681,8 +681,9 @@ impl B {
                 xv,
             );
         }
-        if self.worst() >= yv.abs() && xv < 0.0 {
-            // y may have either sign: the result jumps between -π and π.
+        if self.worst() >= yv.abs() && xv - x.worst() < 0.0 {
+            // y may have either sign and x may be negative (on some side):
+            // the result jumps between -π and π.
             flag_ambiguous(
                 "atan2 with y of either sign within its bound and x < 0 (+-pi)",
                 yv,
@@ -1570,5 +1571,16 @@ mod tests {
         // sqrt just below 4: the division's 2.5 ULP taken in the binade
         // of 2, where 1 / inverseSqrt may land: 1.07e-6 is permitted.
         assert!(B::input(3.999_999_8).sqrt().eg >= 1.07e-6);
+        // atan2 with y of either sign and an x that may be negative on one
+        // side: the ±π jump is within reach, ambiguous.
+        reset_flags();
+        let e = B {
+            v: 1e-7,
+            ec: 2e-7,
+            eg: 2e-7,
+            ef: 2e-7,
+        };
+        let _ = e.atan2(e);
+        assert!(flags().ambiguous > 0);
     }
 }
