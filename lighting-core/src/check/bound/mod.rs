@@ -619,7 +619,9 @@ impl B {
         let r = f(self.v);
         let prop = self.map(|e| (lipschitz * e).min(2.0));
         let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
-        if self.v.abs() <= std::f64::consts::PI {
+        // The GPU's argument is within its bound of the value: all of that
+        // interval must be in [-pi, pi] for WGSL's 2^-11.
+        if self.v.abs() + self.eg <= std::f64::consts::PI {
             out.eg += 2f64.powi(-11);
         } else {
             flag_domain_gpu(
@@ -1010,8 +1012,11 @@ impl Div for B {
                 f64::INFINITY
             }
         };
-        // WGSL: 2.5 ULP for |y| in [2^-126, 2^126], unbounded outside.
-        let in_range = (F32_MIN_NORMAL..=2f64.powi(126)).contains(&b);
+        // WGSL: 2.5 ULP for |y| in [2^-126, 2^126], unbounded outside; the
+        // GPU's divisor is within its bound of the value, so all of that
+        // interval must be in range.
+        let range = F32_MIN_NORMAL..=2f64.powi(126);
+        let in_range = range.contains(&(b - o.eg)) && range.contains(&(b + o.eg));
         if !in_range {
             // A zero divisor's CPU bound is infinite and flags itself.
             flag_domain_gpu("division by a zero, subnormal or huge divisor", o.v);
@@ -1582,5 +1587,25 @@ mod tests {
         };
         let _ = e.atan2(e);
         assert!(flags().ambiguous > 0);
+        // sin of a value just below pi whose GPU bound reaches past it:
+        // outside WGSL's accuracy domain on the GPU.
+        reset_flags();
+        let near_pi = B {
+            v: std::f64::consts::PI - 1e-8,
+            ec: 0.0,
+            eg: 1e-7,
+            ef: 0.0,
+        };
+        assert!(near_pi.sin().eg.is_infinite());
+        assert!(flags().out_of_domain > 0);
+        // A divisor just above 2^-126 whose GPU bound reaches below it.
+        reset_flags();
+        let small = B {
+            v: 1.2e-38,
+            ec: 0.0,
+            eg: 1e-39,
+            ef: 0.0,
+        };
+        assert!((B::exact(1.0) / small).eg.is_infinite());
     }
 }
