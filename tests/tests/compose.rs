@@ -28,13 +28,7 @@ fn lighting_cores_model_and_a_user_model_with_a_colliding_struct_compose_and_val
         .unwrap();
     assert_eq!(mapped.composed, "user_lights_PointLight");
     // The result is one valid module.
-    let module = naga::front::wgsl::parse_str(&wgsl).unwrap();
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap();
+    lighting_core::scene::validate_wgsl(&wgsl).unwrap();
 }
 
 #[test]
@@ -64,13 +58,7 @@ fn a_renamed_item_never_takes_the_name_of_a_parameter() {
     assert_eq!(k("cb"), "cb_K_1");
     assert!(wgsl.contains("cb_K * cb_K_1"), "{wgsl}");
     // The parameter times the constant, as in the model, and valid.
-    let module = naga::front::wgsl::parse_str(&wgsl).unwrap();
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap();
+    lighting_core::scene::validate_wgsl(&wgsl).unwrap();
     assert_eq!(cb::g(3.0), 6.0);
 }
 

@@ -430,34 +430,36 @@ mod tests {
             Err(BackendError::Write { .. })
         ));
         assert!(hlsl(&shader(254)).unwrap().contains("space254"));
+        // `n` one-word buffers, each written by `main`, and `tail`: the
+        // declarations, and the statements to end `main` with.
+        let buffers = |n: u32, tail: (&str, &str)| {
+            let (mut decls, mut body) = (String::new(), String::new());
+            for i in 0..n {
+                decls.push_str(&format!(
+                    "@group(0) @binding({i}) var<storage, read_write> b{i}: array<u32, 1>;\n"
+                ));
+                body.push_str(&format!("b{i}[0] = 1u; "));
+            }
+            format!(
+                "{decls}{}\n@compute @workgroup_size(1) fn main() {{ {body} {} }}",
+                tail.0, tail.1
+            )
+        };
         // 32 buffers: one more than Metal's table.
-        let mut many = String::new();
-        let mut body = String::new();
-        for i in 0..32 {
-            many.push_str(&format!(
-                "@group(0) @binding({i}) var<storage, read_write> b{i}: array<u32, 1>;\n"
-            ));
-            body.push_str(&format!("b{i}[0] = 1u; "));
-        }
-        many.push_str(&format!(
-            "@compute @workgroup_size(1) fn main() {{ {body} }}"
+        assert!(matches!(
+            msl(&buffers(32, ("", ""))),
+            Err(BackendError::Write { .. })
         ));
-        assert!(matches!(msl(&many), Err(BackendError::Write { .. })));
         // 31 buffers, one of them runtime-sized: no slot for the lengths'
         // buffer, so the entry point cannot be written: an error, not a
         // shader without it.
-        let mut full = String::new();
-        let mut body = String::new();
-        for i in 0..30 {
-            full.push_str(&format!(
-                "@group(0) @binding({i}) var<storage, read_write> b{i}: array<u32, 1>;\n"
-            ));
-            body.push_str(&format!("b{i}[0] = 1u; "));
-        }
-        full.push_str("@group(0) @binding(30) var<storage, read_write> r: array<u32>;\n");
-        full.push_str(&format!(
-            "@compute @workgroup_size(1) fn main() {{ {body} r[0] = arrayLength(&r); }}"
-        ));
+        let full = buffers(
+            30,
+            (
+                "@group(0) @binding(30) var<storage, read_write> r: array<u32>;",
+                "r[0] = arrayLength(&r);",
+            ),
+        );
         match msl(&full) {
             Err(BackendError::Write { message, .. }) => {
                 assert!(message.contains("main"), "{message}")

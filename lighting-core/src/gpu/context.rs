@@ -693,11 +693,6 @@ impl GpuContext {
         }
     }
 
-    /// Whether the device was lost or this context destroyed.
-    pub(super) fn is_lost(&self) -> bool {
-        lock(&self.lost).is_some()
-    }
-
     pub(super) fn check_lost(&self) -> Result<(), GpuError> {
         match lock(&self.lost).clone() {
             Some(m) => Err(GpuError::DeviceLost(m)),

@@ -572,7 +572,7 @@ impl GpuContext {
         // A context destroyed meanwhile keeps no buffers (checked under
         // the pool's lock, which `destroy` takes after marking the loss).
         let mut pool = lock(&self.buffers);
-        if !self.is_lost() {
+        if self.check_lost().is_ok() {
             pool.give(sent.set);
         }
         Ok(words)

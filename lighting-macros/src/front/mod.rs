@@ -559,13 +559,7 @@ fn path_value(p: &syn::ExprPath, consts: &HashMap<String, u128>) -> Option<u128>
     if let Some(n) = item_path_name(p) {
         return consts.get(&n).copied();
     }
-    let segs: Vec<String> = p
-        .path
-        .segments
-        .iter()
-        .map(|s| names::plain(&s.ident))
-        .collect();
-    match segs.as_slice() {
+    match path_segments(p).as_slice() {
         [.., t, m] if t == "u32" && m == "MAX" => Some(u32::MAX as u128),
         [.., t, m] if t == "u32" && m == "MIN" => Some(0),
         _ => None,
@@ -617,18 +611,21 @@ pub(super) fn is_arith(op: &syn::BinOp) -> bool {
     )
 }
 
+/// A path's segments as plain names (`r#type` as `type`).
+fn path_segments(p: &syn::ExprPath) -> Vec<String> {
+    p.path
+        .segments
+        .iter()
+        .map(|s| names::plain(&s.ident))
+        .collect()
+}
+
 /// The module item a path names by its own name: `N` or `self::N`.
 pub(super) fn item_path_name(p: &syn::ExprPath) -> Option<String> {
     if p.qself.is_some() {
         return None;
     }
-    let segs: Vec<String> = p
-        .path
-        .segments
-        .iter()
-        .map(|s| names::plain(&s.ident))
-        .collect();
-    match segs.as_slice() {
+    match path_segments(p).as_slice() {
         [n] => Some(n.clone()),
         [s, n] if s == "self" => Some(n.clone()),
         _ => None,
