@@ -12,9 +12,12 @@
 //! - a name that two different declarations would still share after that
 //!   (two models of the same module name) is [`ComposeError::Conflict`];
 //! - storage bindings (the slice parameters of [`crate::slices`]) of
-//!   different models that share a binding number in group 1 are
-//!   renumbered: the first keeps its number, each later one takes the next
-//!   free number, and [`ComposedName::binding`] says which.
+//!   different models are different buffers, whatever their names and
+//!   declarations: a name they share is renamed as above, and a binding
+//!   number in group 1 they share is renumbered: the first keeps its
+//!   number, each later one takes the next free number, and
+//!   [`ComposedName::binding`] says which. A model selected twice keeps
+//!   one binding.
 //!
 //! [`compose_with_names`] also returns the mapping, so callers know what to
 //! call. The result is validated by naga.
@@ -41,6 +44,19 @@ impl std::fmt::Display for ComposeError {
         match self {
             ComposeError::NotFound { module, name } => {
                 write!(f, "light model `{module}` has no item named `{name}`")
+            }
+            ComposeError::Conflict {
+                name,
+                first,
+                second,
+            } if first == second => {
+                let module = first.split("::").next().unwrap_or(first);
+                write!(
+                    f,
+                    "two different light models are both named `{module}`, and each has its own \
+                     `{first}`: they cannot both have the WGSL name `{name}`; give one of the \
+                     modules another name (the `mod` under `#[light_model]`)"
+                )
             }
             ComposeError::Conflict {
                 name,
@@ -158,11 +174,24 @@ pub fn compose_with_names(
             if lookup(&renamed, *t, a.wgsl_name).is_some() {
                 continue;
             }
+            // Two models' storage bindings are two buffers, however alike
+            // their declarations: only a model's own binding is shared.
+            let distinct_bindings = |b: &Item| {
+                a.kind == ItemKind::Binding && b.kind == ItemKind::Binding && a.module != b.module
+            };
             let clash = chosen.iter().enumerate().any(|(j, (u, b))| {
-                j != k && u != t && b.wgsl_name == a.wgsl_name && texts[j] != texts[k]
+                j != k
+                    && u != t
+                    && b.wgsl_name == a.wgsl_name
+                    && (texts[j] != texts[k] || distinct_bindings(b))
             });
             if clash {
-                let base = format!("{}_{}", a.module, a.wgsl_name);
+                // WGSL reserves names that start with `__`: a module named
+                // `__m` qualifies as `m_helper`.
+                let base = match a.module.trim_start_matches('_') {
+                    "" => format!("m_{}", a.wgsl_name),
+                    m => format!("{m}_{}", a.wgsl_name),
+                };
                 // Another table's item of the same module and name takes
                 // the same new name (and is a conflict if it differs).
                 let taken = |n: &str| {
@@ -190,7 +219,7 @@ pub fn compose_with_names(
     let mut names = Vec::new();
     // Binding numbers taken so far, with the declaration that holds each
     // (identical declarations are one binding, as they are one item).
-    let mut bindings: Vec<(u32, String)> = Vec::new();
+    let mut bindings: Vec<(u32, String, &'static str)> = Vec::new();
     // The number each binding item got, by its module, name and own text:
     // a model selected twice keeps the number its first selection was
     // given. Another model of the same module name is another item unless
@@ -213,7 +242,7 @@ pub fn compose_with_names(
         } else if item.kind == ItemKind::Binding {
             if let Some(b) = binding_number(&text) {
                 let number = match bindings.iter().find(|x| x.0 == b) {
-                    Some((_, held)) if *held == text => b,
+                    Some((_, held, module)) if *held == text && *module == item.module => b,
                     Some(_) => {
                         let mut free = 0;
                         while bindings.iter().any(|x| x.0 == free) {
@@ -225,7 +254,7 @@ pub fn compose_with_names(
                     None => b,
                 };
                 if !bindings.iter().any(|x| x.0 == number) {
-                    bindings.push((number, text.clone()));
+                    bindings.push((number, text.clone(), item.module));
                 }
                 numbered.push((item.module, item.wgsl_name, item.wgsl, number, text.clone()));
                 binding = Some(number);

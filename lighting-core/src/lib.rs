@@ -49,7 +49,7 @@ pub use wgpu;
 pub use gpu::backends;
 pub use gpu::buffers;
 mod check;
-pub use check::{bound, domains, parity};
+pub use check::{bound, domains, layouts, parity};
 mod compose;
 pub mod gpu;
 mod items;

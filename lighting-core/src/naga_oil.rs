@@ -57,17 +57,33 @@
 //! assert_eq!((binding.group, binding.binding), (1, 0));
 //! ```
 //!
-//! A limitation of naga_oil 0.23, not of the model: it writes each imported
-//! module's header back with naga's WGSL writer, which drops `@align` and
-//! `@size`. A struct whose layout attributes change its natural WGSL layout
-//! (`Material`: two `f32` padded to 16 bytes for uniform arrays) then has a
-//! different type in the header than in the module's functions, and naga
-//! rejects passing one as the other. Structs whose attributes only restate
-//! their natural layout (`PointLight`, `SpotLight`, `DirectionalLight`:
-//! they hold `vec3`s) import and pass as values; for the others, import the
-//! functions and pass fields.
+//! The model's structs keep their layout through naga_oil: their WGSL
+//! states it with explicit padding members, not `@align`/`@size` (which
+//! naga_oil's writer drops), so an imported `array<Material>` has the
+//! stride of `Material`'s GPU twin and a struct passes as a value.
+//! [`check_layouts`] checks a composed module for it:
+//!
+//! ```
+//! use lighting_core::{light, naga_oil::{check_layouts, descriptor}};
+//! use naga_oil::compose::{Composer, NagaModuleDescriptor};
+//! let mut composer = Composer::default();
+//! composer.add_composable_module(descriptor(light::ITEMS, "lighting::light")).unwrap();
+//! let shader = "
+//! #import lighting::light::{Material, phong}
+//! @group(0) @binding(0) var<storage, read> materials: array<Material>;
+//! @fragment
+//! fn main(@location(0) n: vec3<f32>) -> @location(0) vec4<f32> {
+//!     // A struct from the buffer, passed by value to the model's function.
+//!     return vec4<f32>(phong(n, 0.1, 0.9, n, materials[1], n, n), 1.0);
+//! }";
+//! let module = composer
+//!     .make_naga_module(NagaModuleDescriptor { source: shader, file_path: "m.wgsl", ..Default::default() })
+//!     .unwrap();
+//! check_layouts(&module, light::ITEMS).unwrap();
+//! ```
 
-use std::sync::Mutex;
+use std::collections::HashMap;
+use std::sync::{LazyLock, Mutex};
 
 pub use naga_oil as upstream;
 use naga_oil::compose::{ComposableModuleDescriptor, ShaderLanguage};
@@ -75,13 +91,17 @@ use naga_oil::compose::{ComposableModuleDescriptor, ShaderLanguage};
 use crate::Item;
 
 /// Texts made for `'static` descriptors: a table's source once per first
-/// binding, however often and under however many names it is asked for,
-/// and a file path once per module name. What they hold grows only with
-/// the distinct tables, first bindings and names a program uses.
-static SOURCES: Mutex<Vec<(SourceKey, &'static str)>> = Mutex::new(Vec::new());
-/// A table (its address and length) and the first binding of its slices.
+/// binding that changes it (a table without slices has one text, whatever
+/// `first` is), however often and under however many names it is asked
+/// for, and a file path once per module name. What they hold grows only
+/// with the distinct texts and names a program uses; finding one is a hash
+/// lookup.
+static SOURCES: LazyLock<Mutex<HashMap<SourceKey, &'static str>>> =
+    LazyLock::new(Mutex::default);
+/// A table (its address and length) and the first binding of its slices
+/// (0 for a table without slices).
 type SourceKey = (usize, usize, u32);
-static PATHS: Mutex<Vec<(String, &'static str)>> = Mutex::new(Vec::new());
+static PATHS: LazyLock<Mutex<HashMap<String, &'static str>>> = LazyLock::new(Mutex::default);
 
 /// The model's items (all of them, in table order) as a naga_oil module
 /// named `name`, whose items a shader imports with `#import name::{..}`.
@@ -155,11 +175,17 @@ pub fn descriptor_with_first_binding(
     name: &str,
     first: u32,
 ) -> ComposableModuleDescriptor<'static> {
+    // Only slices' bindings move: without any, every `first` is one text.
+    let first = if items.iter().any(|i| i.kind == crate::ItemKind::Binding) {
+        first
+    } else {
+        0
+    };
     let key = (items.as_ptr() as usize, items.len(), first);
     let source = {
         let mut sources = SOURCES.lock().unwrap_or_else(|p| p.into_inner());
-        match sources.iter().find(|(k, _)| *k == key) {
-            Some((_, s)) => *s,
+        match sources.get(&key) {
+            Some(s) => *s,
             None => {
                 let text: String = items
                     .iter()
@@ -172,18 +198,18 @@ pub fn descriptor_with_first_binding(
                     .collect::<Vec<_>>()
                     .join("\n");
                 let source: &'static str = Box::leak(text.into_boxed_str());
-                sources.push((key, source));
+                sources.insert(key, source);
                 source
             }
         }
     };
     let path = {
         let mut paths = PATHS.lock().unwrap_or_else(|p| p.into_inner());
-        match paths.iter().find(|(n, _)| n == name) {
-            Some((_, p)) => *p,
+        match paths.get(name) {
+            Some(p) => *p,
             None => {
                 let path: &'static str = Box::leak(format!("{name}.wgsl").into_boxed_str());
-                paths.push((name.to_string(), path));
+                paths.insert(name.to_string(), path);
                 path
             }
         }
@@ -195,4 +221,15 @@ pub fn descriptor_with_first_binding(
         as_name: Some(name.to_string()),
         ..Default::default()
     }
+}
+
+/// Checks every struct of the model `items` in a module composed by
+/// naga_oil (under its mangled name) against the model's own declaration,
+/// and every array of one for the GPU twin's stride: see
+/// [`crate::layouts::check_items`].
+pub fn check_layouts(
+    module: &naga::Module,
+    items: &[Item],
+) -> Result<(), crate::layouts::LayoutError> {
+    crate::layouts::check_items_as(module, items, "naga_oil")
 }

@@ -141,7 +141,11 @@ pub fn write_struct(s: &Struct, model: &Model, attrs: &[String]) -> Frag {
     let start = out.text.len();
     out.push(&format!("struct {} {{\n", s.wgsl_name));
     out.mark(start, s.sp);
+    let mut pads = pad_names(s);
     for (i, f) in s.fields.iter().enumerate() {
+        for _ in 0..pad_words(s, i) {
+            out.push(&format!("    {}: u32,\n", pads.next().unwrap_or_default()));
+        }
         let start = out.text.len();
         let a = attrs.get(i).map(|a| a.as_str()).unwrap_or("");
         out.push(&format!(
@@ -151,8 +155,42 @@ pub fn write_struct(s: &Struct, model: &Model, attrs: &[String]) -> Frag {
         ));
         out.mark(start, f.sp);
     }
+    for _ in 0..pad_words(s, s.fields.len()) {
+        out.push(&format!("    {}: u32,\n", pads.next().unwrap_or_default()));
+    }
     out.push("}\n");
     out
+}
+
+/// Words of explicit padding before field `k` of `s` (`k == fields.len()`:
+/// after the last field); see [`Struct::pads`].
+pub fn pad_words(s: &Struct, k: usize) -> u32 {
+    s.pads.get(k).copied().unwrap_or(0)
+}
+
+/// The padding members' names, in order: `_pad0`, `_pad1`, .., skipping
+/// any name a field of the struct has.
+fn pad_names(s: &Struct) -> impl Iterator<Item = String> + '_ {
+    (0usize..)
+        .map(|k| format!("_pad{k}"))
+        .filter(|n| s.fields.iter().all(|f| &f.wgsl_name != n))
+}
+
+/// The padding arguments of a padded element's constructor (`, 0u, 0u, 0u`).
+fn pad_zeros(pad: Pad) -> String {
+    (0..pad.words()).map(|_| ", 0u").collect()
+}
+
+/// A WGSL constructor of `s` from its fields' values (`args`, in field
+/// order), with a `0u` for every padding member.
+pub fn construct_text(s: &Struct, args: &[String]) -> String {
+    let mut all = Vec::new();
+    for (k, a) in args.iter().enumerate() {
+        all.extend((0..pad_words(s, k)).map(|_| "0u".to_string()));
+        all.push(a.clone());
+    }
+    all.extend((0..pad_words(s, s.fields.len())).map(|_| "0u".to_string()));
+    format!("{}({})", s.wgsl_name, all.join(", "))
 }
 
 pub fn write_const(c: &Const, model: &Model) -> Frag {
@@ -313,7 +351,7 @@ impl<'m> Writer<'m> {
                     f.push(&format!("{elem}("));
                     let a = self.expr(a, true);
                     f.append(a);
-                    f.push(")");
+                    f.push(&format!("{})", pad_zeros(pad)));
                 }
                 f.push(")");
             }
@@ -327,7 +365,7 @@ impl<'m> Writer<'m> {
                     }
                     f.push(&format!("{elem}("));
                     f.append(v.clone());
-                    f.push(&format!("[{k}])"));
+                    f.push(&format!("[{k}]{})", pad_zeros(pad)));
                 }
                 f.push(")");
             }
@@ -717,17 +755,31 @@ impl<'m> Writer<'m> {
                     .iter()
                     .map(|fl| padded_field(&fl.ty))
                     .collect();
-                f.push(&self.model.structs[*si].wgsl_name.clone());
+                let st = &self.model.structs[*si];
+                let pads: Vec<u32> = (0..=st.fields.len()).map(|k| pad_words(st, k)).collect();
+                f.push(&st.wgsl_name.clone());
                 f.push("(");
-                for (k, a) in args.iter().enumerate() {
-                    if k > 0 {
+                let mut first = true;
+                let mut sep = |f: &mut Frag| {
+                    if !std::mem::take(&mut first) {
                         f.push(", ");
                     }
+                };
+                for (k, a) in args.iter().enumerate() {
+                    for _ in 0..pads.get(k).copied().unwrap_or(0) {
+                        sep(&mut f);
+                        f.push("0u");
+                    }
+                    sep(&mut f);
                     let v = match fields.get(k).copied().flatten() {
                         Some((pad, n)) => self.repad(a, pad, n),
                         None => self.expr(a, true),
                     };
                     f.append(v);
+                }
+                for _ in 0..pads.get(args.len()).copied().unwrap_or(0) {
+                    sep(&mut f);
+                    f.push("0u");
                 }
                 f.push(")");
             }

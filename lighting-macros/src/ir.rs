@@ -280,6 +280,12 @@ pub struct Struct {
     pub sp: Sp,
     /// Structs used by its fields.
     pub structs: Vec<usize>,
+    /// Explicit padding of the WGSL declaration, in 4-byte words: before
+    /// each field, then at the end (`fields.len() + 1` entries once laid
+    /// out, empty before). The WGSL struct holds these as `u32` members, so
+    /// its natural layout is its GPU layout and no consumer that drops
+    /// `@align`/`@size` (naga's writers, naga_oil) can change it.
+    pub pads: Vec<u32>,
 }
 
 /// A module-scope storage binding: every slice parameter of that name, in

@@ -1,15 +1,22 @@
 //! GPU layout of light-model structs, read back from naga.
 //!
-//! Every struct is emitted so that one declaration is valid both in the
+//! Every struct is laid out so that one declaration is valid both in the
 //! uniform and in the storage address space, and as the element of an array
-//! in either: its first member gets `@align(16)` (so the struct's alignment,
-//! and an array's stride, is a multiple of 16), members of struct type get
-//! `@align(16) @size(roundUp(16, size))`, array members `@align(16)`. Arrays
-//! whose element stride is not a multiple of 16 (`[f32; N]`, `[Vec2; N]`,
-//! `[i32; N]`, `[u32; N]`) hold padded elements (`names::Pad`); arrays of
-//! arrays are rejected. The offsets and
-//! sizes are then taken from naga's own parse of the emitted WGSL, and the
-//! module is validated with a uniform and a storage binding of every struct.
+//! in either: its size is a multiple of 16 (so an array's stride is), members
+//! of struct type and arrays start at a multiple of 16. Arrays whose element
+//! stride is not a multiple of 16 (`[f32; N]`, `[Vec2; N]`, `[i32; N]`,
+//! `[u32; N]`) hold padded elements (`names::Pad`); arrays of arrays are
+//! rejected.
+//!
+//! The layout is first computed by naga from a declaration with `@align` and
+//! `@size` attributes (the rules above, in WGSL's own terms). The emitted
+//! declaration then states it with explicit `u32` padding members instead
+//! (`Struct::pads`), so that its natural layout is the GPU layout: naga's
+//! writers (GLSL, HLSL, MSL, SPIR-V, WGSL) and naga_oil drop the attributes,
+//! and a struct that needed them would change its offsets on the way out.
+//! The padded declaration is parsed again and must give the same offsets and
+//! size, and the module is validated with a uniform and a storage binding of
+//! every struct.
 
 use crate::back;
 use crate::ir::*;
@@ -20,16 +27,15 @@ pub struct StructLayout {
     pub size: u32,
     /// Byte offset of every field, in declaration order.
     pub offsets: Vec<u32>,
-    /// `@align/@size` attributes written before every field.
-    pub attrs: Vec<String>,
 }
 
 fn round_up(align: u32, x: u32) -> u32 {
     x.div_ceil(align) * align
 }
 
-/// Lays out every struct of `model`. Errors go under the offending field.
-pub fn layout(model: &Model, errors: &mut Errors) -> Vec<StructLayout> {
+/// Lays out every struct of `model` and sets its padding
+/// ([`Struct::pads`]). Errors go under the offending field.
+pub fn layout(model: &mut Model, errors: &mut Errors) -> Vec<StructLayout> {
     let n = model.structs.len();
     if n == 0 {
         return Vec::new();
@@ -47,6 +53,7 @@ pub fn layout(model: &Model, errors: &mut Errors) -> Vec<StructLayout> {
         return vec![StructLayout::default(); n];
     }
     let mut layouts: Vec<StructLayout> = vec![StructLayout::default(); n];
+    let mut pads: Vec<Vec<u32>> = vec![Vec::new(); n];
     // Sizes of nested structs feed `@size` attributes: iterate to a fixed point
     // (nesting depth is at most the number of structs).
     for _ in 0..=n {
@@ -78,29 +85,109 @@ pub fn layout(model: &Model, errors: &mut Errors) -> Vec<StructLayout> {
                 return layouts;
             }
         };
-        let mut next = Vec::new();
-        for (s, a) in model.structs.iter().zip(attrs) {
-            let found = module
-                .types
-                .iter()
-                .find(|(_, t)| t.name.as_deref() == Some(s.wgsl_name.as_str()));
-            match found.map(|(_, t)| &t.inner) {
-                Some(naga::TypeInner::Struct { members, span }) => next.push(StructLayout {
-                    size: *span,
-                    offsets: members.iter().map(|m| m.offset).collect(),
-                    attrs: a,
-                }),
-                _ => next.push(StructLayout::default()),
-            }
-        }
+        let next = read_layouts(model, &module);
+        // The padding that gives each field its offset in a declaration
+        // without attributes: the gap between a field's offset and the end
+        // of the one before (its natural size), and the tail to the size.
+        pads = model
+            .structs
+            .iter()
+            .map(|s| match struct_members(&module, &s.wgsl_name) {
+                Some((members, span)) => {
+                    let mut cursor = 0;
+                    let mut p: Vec<u32> = members
+                        .iter()
+                        .map(|m| {
+                            let gap = m.offset.saturating_sub(cursor) / 4;
+                            cursor = m.offset + module.types[m.ty].inner.size(module.to_ctx());
+                            gap
+                        })
+                        .collect();
+                    p.push(span.saturating_sub(cursor) / 4);
+                    p
+                }
+                None => Vec::new(),
+            })
+            .collect();
         let stable = next == layouts;
         layouts = next;
         if stable {
             break;
         }
     }
-    validate_bindings(model, &layouts, errors);
+    for (s, p) in model.structs.iter_mut().zip(pads) {
+        s.pads = p;
+    }
+    // The padded declarations, without attributes, must lay out the same.
+    let mut text = back::struct_prelude(model);
+    for s in &model.structs {
+        text.push_str(&back::write_struct(s, model, &[]).text);
+    }
+    match naga::front::wgsl::parse_str(&text) {
+        Ok(module) => {
+            let padded = read_layouts(model, &module);
+            for ((s, want), got) in model.structs.iter().zip(&layouts).zip(&padded) {
+                if want != got {
+                    errors.at(
+                        s.sp,
+                        format!(
+                            "internal error: the padded WGSL declaration of `{}` lays out as {got:?}, \
+                             not as its GPU layout {want:?}",
+                            s.name
+                        ),
+                    );
+                }
+            }
+        }
+        Err(e) => errors.at(
+            model.structs[0].sp,
+            format!(
+                "the padded struct layout could not be parsed by naga: {}",
+                e.message()
+            ),
+        ),
+    }
+    validate_bindings(model, errors);
     layouts
+}
+
+/// The members and size of the struct named `name` in `module`.
+fn struct_members<'m>(
+    module: &'m naga::Module,
+    name: &str,
+) -> Option<(&'m [naga::StructMember], u32)> {
+    module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .and_then(|(_, t)| match &t.inner {
+            naga::TypeInner::Struct { members, span } => Some((members.as_slice(), *span)),
+            _ => None,
+        })
+}
+
+/// Every struct's size and its fields' offsets (padding members skipped),
+/// as naga laid out `module`.
+fn read_layouts(model: &Model, module: &naga::Module) -> Vec<StructLayout> {
+    model
+        .structs
+        .iter()
+        .map(|s| match struct_members(module, &s.wgsl_name) {
+            Some((members, span)) => StructLayout {
+                size: span,
+                offsets: members
+                    .iter()
+                    .filter(|m| {
+                        s.fields
+                            .iter()
+                            .any(|f| m.name.as_deref() == Some(f.wgsl_name.as_str()))
+                    })
+                    .map(|m| m.offset)
+                    .collect(),
+            },
+            None => StructLayout::default(),
+        })
+        .collect()
 }
 
 fn attr_for(index: usize, ty: &Ty, layouts: &[StructLayout]) -> String {
@@ -145,10 +232,10 @@ fn check_array(ty: &Ty, model: &Model) -> Result<(), String> {
 
 /// Validates a uniform and a storage binding of every struct (and of an
 /// array of it), so a layout that WGSL rejects is a compile error.
-fn validate_bindings(model: &Model, layouts: &[StructLayout], errors: &mut Errors) {
+fn validate_bindings(model: &Model, errors: &mut Errors) {
     let mut text = back::struct_prelude(model);
-    for (s, l) in model.structs.iter().zip(layouts) {
-        text.push_str(&back::write_struct(s, model, &l.attrs).text);
+    for s in &model.structs {
+        text.push_str(&back::write_struct(s, model, &[]).text);
     }
     let mut binding = 0;
     for s in &model.structs {

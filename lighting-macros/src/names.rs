@@ -449,7 +449,7 @@ pub enum Helper {
     /// glam `max_element`.
     MaxElement(u8),
     /// An array element of a struct field padded to the 16-byte stride of
-    /// uniform buffers: `struct rs_pad_f32 { @size(16) v: f32 }` (see [`Pad`]).
+    /// uniform buffers: `struct rs_pad_f32 { v: f32, _pad0: u32, .. }` (see [`Pad`]).
     PadElem(Pad),
     /// `array<rs_pad_E, N>` to `array<E, N>`: reading a padded field whole.
     Unpad(Pad, u32),
@@ -538,6 +538,21 @@ impl Pad {
     /// The padded element struct's name (`rs_pad_f32`).
     pub fn struct_name(self) -> String {
         format!("rs_pad_{}", self.suffix())
+    }
+
+    /// Words of padding after the element's value (to 16 bytes).
+    pub fn words(self) -> u32 {
+        match self {
+            Pad::Vec2 => 2,
+            _ => 3,
+        }
+    }
+
+    /// The padded element's constructor around a value's WGSL text:
+    /// `rs_pad_f32(x, 0u, 0u, 0u)`.
+    pub fn construct(self, value: &str) -> String {
+        let zeros: String = (0..self.words()).map(|_| ", 0u").collect();
+        format!("{}({value}{zeros})", self.struct_name())
     }
 }
 
@@ -739,9 +754,13 @@ impl Helper {
                 )
             }
             Helper::PadElem(p) => format!(
-                "// An array element of a struct field, padded to the 16-byte stride uniform buffers need.\n\
-                 struct {name} {{\n    @size(16) v: {},\n}}\n",
-                p.wgsl()
+                "// An array element of a struct field, padded to the 16-byte stride uniform buffers need\n\
+                 // (with members, not attributes, so every consumer keeps the stride).\n\
+                 struct {name} {{\n    v: {},\n{}}}\n",
+                p.wgsl(),
+                (0..p.words())
+                    .map(|k| format!("    _pad{k}: u32,\n"))
+                    .collect::<String>()
             ),
             Helper::Unpad(p, n) => format!(
                 "// A padded struct field read whole: `array<{e}, {n}>`.\n\

@@ -36,8 +36,10 @@ fn rs_powf(x: f32, y: f32) -> f32 {
 // A private struct with private fields, used by a private function:
 // the generated twins and kernels must not trip over either.
 struct Window {
-    @align(16) range: f32,
+    range: f32,
     sharpness: f32,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 const EPS: f32 = 0.0001f;
@@ -59,5 +61,5 @@ fn windowed(d: f32, w: Window) -> f32 {
 }
 
 fn window_falloff(d: f32, range: f32) -> f32 {
-    return windowed(d, Window(range, 4.0f));
+    return windowed(d, Window(range, 4.0f, 0u, 0u));
 }

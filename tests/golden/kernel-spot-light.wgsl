@@ -35,7 +35,7 @@ fn rs_powf(x: f32, y: f32) -> f32 {
 // `clamp_to_one` != 0 clamps the attenuation to at most 1 (see
 // [`crate::Attenuation::amplification`]).
 struct PointLight {
-    @align(16) colour: vec3<f32>,
+    colour: vec3<f32>,
     ambient_intensity: f32,
     position: vec3<f32>,
     diffuse_intensity: f32,
@@ -49,17 +49,21 @@ struct PointLight {
 // `cos_cutoff` and `one_minus_cos_cutoff` are computed on the CPU in f64
 // ([`crate::SpotCone`]); the shader never evaluates `cos` of the angle.
 struct SpotLight {
-    @align(16) @size(48) point: PointLight,
+    point: PointLight,
     direction: vec3<f32>,
     cos_cutoff: f32,
     one_minus_cos_cutoff: f32,
     fade_scale: f32,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 // Specular intensity and shininess of a surface.
 struct Material {
-    @align(16) specular_intensity: f32,
+    specular_intensity: f32,
     shininess: f32,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 // Ambient term: `colour * ambient_intensity`.
@@ -152,8 +156,8 @@ fn spot_light(light: SpotLight, material: Material, frag_pos: vec3<f32>, normal:
 
 // Reads one argument tuple of `spot_light` (33 word(s) from `base_in`) and calls it.
 fn kernel_call_spot_light(base_in: u32) -> vec3<f32> {
-    let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]));
-    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]));
+    let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]), 0u, 0u);
+    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]), 0u, 0u);
     let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]), bitcast<f32>(kernel_in[base_in + 26u]));
     let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]), bitcast<f32>(kernel_in[base_in + 29u]));
     let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 30u]), bitcast<f32>(kernel_in[base_in + 31u]), bitcast<f32>(kernel_in[base_in + 32u]));
@@ -163,8 +167,8 @@ fn kernel_call_spot_light(base_in: u32) -> vec3<f32> {
 // Reads one argument tuple of `spot_light` as `kernel_call_spot_light` does, and folds its words.
 fn kernel_fold_spot_light(base_in: u32) -> u32 {
     var acc: u32 = 0u;
-    let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]));
-    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]));
+    let arg_light: SpotLight = SpotLight(PointLight(vec3<f32>(bitcast<f32>(kernel_in[base_in + 0u]), bitcast<f32>(kernel_in[base_in + 1u]), bitcast<f32>(kernel_in[base_in + 2u])), bitcast<f32>(kernel_in[base_in + 3u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 4u]), bitcast<f32>(kernel_in[base_in + 5u]), bitcast<f32>(kernel_in[base_in + 6u])), bitcast<f32>(kernel_in[base_in + 7u]), bitcast<f32>(kernel_in[base_in + 8u]), bitcast<f32>(kernel_in[base_in + 9u]), bitcast<f32>(kernel_in[base_in + 10u]), kernel_in[base_in + 11u]), vec3<f32>(bitcast<f32>(kernel_in[base_in + 12u]), bitcast<f32>(kernel_in[base_in + 13u]), bitcast<f32>(kernel_in[base_in + 14u])), bitcast<f32>(kernel_in[base_in + 15u]), bitcast<f32>(kernel_in[base_in + 16u]), bitcast<f32>(kernel_in[base_in + 17u]), 0u, 0u);
+    let arg_material: Material = Material(bitcast<f32>(kernel_in[base_in + 20u]), bitcast<f32>(kernel_in[base_in + 21u]), 0u, 0u);
     let arg_frag_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 24u]), bitcast<f32>(kernel_in[base_in + 25u]), bitcast<f32>(kernel_in[base_in + 26u]));
     let arg_normal: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 27u]), bitcast<f32>(kernel_in[base_in + 28u]), bitcast<f32>(kernel_in[base_in + 29u]));
     let arg_eye_pos: vec3<f32> = vec3<f32>(bitcast<f32>(kernel_in[base_in + 30u]), bitcast<f32>(kernel_in[base_in + 31u]), bitcast<f32>(kernel_in[base_in + 32u]));

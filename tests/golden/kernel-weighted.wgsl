@@ -1,5 +1,5 @@
 struct Light {
-    @align(16) position: vec3<f32>,
+    position: vec3<f32>,
     intensity: f32,
     color: vec3<f32>,
     radius: f32,

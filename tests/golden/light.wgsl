@@ -57,7 +57,7 @@ fn rs_max_element_vec3(v: vec3<f32>) -> f32 {
 // A directional light: colour, ambient and diffuse intensity, direction
 // (the way the light travels).
 struct DirectionalLight {
-    @align(16) colour: vec3<f32>,
+    colour: vec3<f32>,
     ambient_intensity: f32,
     direction: vec3<f32>,
     diffuse_intensity: f32,
@@ -67,7 +67,7 @@ struct DirectionalLight {
 // `clamp_to_one` != 0 clamps the attenuation to at most 1 (see
 // [`crate::Attenuation::amplification`]).
 struct PointLight {
-    @align(16) colour: vec3<f32>,
+    colour: vec3<f32>,
     ambient_intensity: f32,
     position: vec3<f32>,
     diffuse_intensity: f32,
@@ -81,17 +81,21 @@ struct PointLight {
 // `cos_cutoff` and `one_minus_cos_cutoff` are computed on the CPU in f64
 // ([`crate::SpotCone`]); the shader never evaluates `cos` of the angle.
 struct SpotLight {
-    @align(16) @size(48) point: PointLight,
+    point: PointLight,
     direction: vec3<f32>,
     cos_cutoff: f32,
     one_minus_cos_cutoff: f32,
     fade_scale: f32,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 // Specular intensity and shininess of a surface.
 struct Material {
-    @align(16) specular_intensity: f32,
+    specular_intensity: f32,
     shininess: f32,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 // Smallest squared distance the physically based falloffs divide by

@@ -1,7 +1,7 @@
 // WGSL of light model `many_lights`, generated from its Rust source by #[light_model].
 
 struct Light {
-    @align(16) position: vec3<f32>,
+    position: vec3<f32>,
     intensity: f32,
     color: vec3<f32>,
     radius: f32,

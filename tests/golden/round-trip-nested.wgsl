@@ -1,13 +1,20 @@
 // WGSL of light model `round trip of Nested`, generated from its Rust source by #[light_model].
 
 struct Inner {
-    @align(16) v: vec3<f32>,
+    v: vec3<f32>,
+    _pad0: u32,
 }
 
 struct Nested {
-    @align(16) head: f32,
-    @align(16) @size(16) inner: Inner,
+    head: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+    inner: Inner,
     tail: f32,
+    _pad3: u32,
+    _pad4: u32,
+    _pad5: u32,
 }
 
 @group(0) @binding(0) var<uniform> round_trip_uniform: array<Nested, 4>;

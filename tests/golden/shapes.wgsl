@@ -1,23 +1,38 @@
 // WGSL of light model `shapes`, generated from its Rust source by #[light_model].
 
-// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need
+// (with members, not `@size`, so every consumer keeps the stride).
 struct rs_pad_f32 {
-    @size(16) v: f32,
+    v: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
-// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need
+// (with members, not `@size`, so every consumer keeps the stride).
 struct rs_pad_i32 {
-    @size(16) v: i32,
+    v: i32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
-// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need
+// (with members, not `@size`, so every consumer keeps the stride).
 struct rs_pad_u32 {
-    @size(16) v: u32,
+    v: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
-// An array element of a struct field, padded to the 16-byte stride uniform buffers need.
+// An array element of a struct field, padded to the 16-byte stride uniform buffers need
+// (with members, not `@size`, so every consumer keeps the stride).
 struct rs_pad_vec2 {
-    @size(16) v: vec2<f32>,
+    v: vec2<f32>,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 // A padded struct field read whole: `array<f32, 3>`.
@@ -48,72 +63,97 @@ fn rs_repad_u32_x2(a: array<u32, 2>) -> array<rs_pad_u32, 2> {
 }
 
 struct Vec3ThenF32 {
-    @align(16) v: vec3<f32>,
+    v: vec3<f32>,
     s: f32,
 }
 
 struct F32ThenVec3 {
-    @align(16) s: f32,
+    s: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
     v: vec3<f32>,
+    _pad3: u32,
 }
 
 struct Vec2ThenVec3 {
-    @align(16) a: vec2<f32>,
+    a: vec2<f32>,
+    _pad0: u32,
+    _pad1: u32,
     b: vec3<f32>,
+    _pad2: u32,
 }
 
 struct Inner {
-    @align(16) v: vec3<f32>,
+    v: vec3<f32>,
+    _pad0: u32,
 }
 
 struct Nested {
-    @align(16) head: f32,
-    @align(16) @size(16) inner: Inner,
+    head: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+    inner: Inner,
     tail: f32,
+    _pad3: u32,
+    _pad4: u32,
+    _pad5: u32,
 }
 
 struct ArrayOfVec3 {
-    @align(16) points: array<vec3<f32>, 3>,
+    points: array<vec3<f32>, 3>,
     count: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 struct Mixed {
-    @align(16) a: u32,
+    a: u32,
     b: f32,
     c: i32,
+    _pad0: u32,
     d: vec4<f32>,
     e: u32,
+    _pad1: u32,
     f: vec2<f32>,
 }
 
 // Arrays of scalars and Vec2 in a struct: padded to 16 bytes per
 // element in WGSL, plain arrays in Rust.
 struct ScalarArrays {
-    @align(16) weights: array<rs_pad_f32, 3>,
-    @align(16) uv: array<rs_pad_vec2, 2>,
-    @align(16) ids: array<rs_pad_u32, 2>,
-    @align(16) offsets: array<rs_pad_i32, 2>,
+    weights: array<rs_pad_f32, 3>,
+    uv: array<rs_pad_vec2, 2>,
+    ids: array<rs_pad_u32, 2>,
+    offsets: array<rs_pad_i32, 2>,
     tail: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 // Padded arrays one and two levels down: in a nested struct and in an
 // array of structs.
 struct Holder {
-    @align(16) head: f32,
-    @align(16) @size(160) arrays: ScalarArrays,
-    @align(16) many: array<ScalarArrays, 2>,
-    @align(16) last: array<rs_pad_f32, 3>,
+    head: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+    arrays: ScalarArrays,
+    many: array<ScalarArrays, 2>,
+    last: array<rs_pad_f32, 3>,
 }
 
 // An array length given by a module `const`.
 const POINTS: u32 = 3u;
 
-const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(0.25f), rs_pad_f32(0.5f), rs_pad_f32(0.25f)), array<rs_pad_vec2, 2>(rs_pad_vec2(vec2<f32>(0.0f, 0.0f)), rs_pad_vec2(vec2<f32>(1.0f, 1.0f))), array<rs_pad_u32, 2>(rs_pad_u32(1u), rs_pad_u32(2u)), array<rs_pad_i32, 2>(rs_pad_i32((-1i)), rs_pad_i32(1i)), 1.0f);
+const DEFAULT_ARRAYS: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(0.25f, 0u, 0u, 0u), rs_pad_f32(0.5f, 0u, 0u, 0u), rs_pad_f32(0.25f, 0u, 0u, 0u)), array<rs_pad_vec2, 2>(rs_pad_vec2(vec2<f32>(0.0f, 0.0f), 0u, 0u), rs_pad_vec2(vec2<f32>(1.0f, 1.0f), 0u, 0u)), array<rs_pad_u32, 2>(rs_pad_u32(1u, 0u, 0u, 0u), rs_pad_u32(2u, 0u, 0u, 0u)), array<rs_pad_i32, 2>(rs_pad_i32((-1i), 0u, 0u, 0u), rs_pad_i32(1i, 0u, 0u, 0u)), 1.0f, 0u, 0u, 0u);
 
 // Functions take and return structs, read fields, index arrays and build values.
 fn shift(n: Nested, by: f32) -> Nested {
-    let inner: Inner = Inner(n.inner.v + vec3<f32>(by));
-    return Nested(n.head + by, inner, n.tail);
+    let inner: Inner = Inner(n.inner.v + vec3<f32>(by), 0u);
+    return Nested(n.head + by, 0u, 0u, 0u, inner, n.tail, 0u, 0u, 0u);
 }
 
 fn rotate(h: Holder) -> Holder {
@@ -135,9 +175,9 @@ fn blend(a: ScalarArrays, t: f32) -> ScalarArrays {
     out.uv[0u].v += a.uv[1u].v * t;
     out.uv[1u].v.x = a.weights[0u].v;
     out.ids[0u].v += a.ids[1u].v;
-    out.offsets = array<rs_pad_i32, 2>(rs_pad_i32(a.offsets[1u].v), rs_pad_i32(a.offsets[0u].v));
+    out.offsets = array<rs_pad_i32, 2>(rs_pad_i32(a.offsets[1u].v, 0u, 0u, 0u), rs_pad_i32(a.offsets[0u].v, 0u, 0u, 0u));
     var ids: array<u32, 2> = rs_unpad_u32_x2(out.ids);
-    let made: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(t), rs_pad_f32(w[1u]), rs_pad_f32(w[2u] + DEFAULT_ARRAYS.weights[0u].v)), out.uv, rs_repad_u32_x2(ids), out.offsets, a.tail + f32(a.ids[0u].v));
+    let made: ScalarArrays = ScalarArrays(array<rs_pad_f32, 3>(rs_pad_f32(t, 0u, 0u, 0u), rs_pad_f32(w[1u], 0u, 0u, 0u), rs_pad_f32(w[2u] + DEFAULT_ARRAYS.weights[0u].v, 0u, 0u, 0u)), out.uv, rs_repad_u32_x2(ids), out.offsets, a.tail + f32(a.ids[0u].v), 0u, 0u, 0u);
     var sum: f32 = 0.0f;
     {
         let i_end: u32 = 3u;

@@ -29,8 +29,15 @@ fn layouts_match_wgsl_rules() {
     assert_eq!(std::mem::offset_of!(shapes::gpu::Nested, inner), 16);
     assert_eq!(std::mem::offset_of!(shapes::gpu::Nested, tail), 32);
     assert_eq!(std::mem::offset_of!(shapes::gpu::ArrayOfVec3, count), 48);
+    // The layout is stated with padding members, never with attributes a
+    // consumer may drop (naga's writers and naga_oil do).
     assert!(
-        shapes::WGSL.contains("@align(16) @size(16) inner: Inner"),
+        shapes::WGSL.contains("    head: f32,\n    _pad0: u32,\n    _pad1: u32,\n    _pad2: u32,\n    inner: Inner,"),
+        "{}",
+        shapes::WGSL
+    );
+    assert!(
+        !shapes::WGSL.contains("@align") && !shapes::WGSL.contains("@size"),
         "{}",
         shapes::WGSL
     );

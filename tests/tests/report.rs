@@ -76,11 +76,22 @@ fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
             assert_eq!((row.cpu_ratio, row.gpu_ratio), (1.0, 1.0));
         }
     }
-    // Each domain has a non-empty front on each side.
+    // Each domain has a non-empty front on each side wherever the timer
+    // resolved a cost there (what it resolves on a loaded machine is not
+    // the test's to assert), and a cost it did not resolve is on no front.
     for d in ["near", "far"] {
-        assert!(r.rows.iter().any(|x| x.domain == d && x.pareto_cpu));
-        assert!(r.rows.iter().any(|x| x.domain == d && x.pareto_gpu));
+        let here = || r.rows.iter().filter(|x| x.domain == d);
+        if here().any(|x| x.cpu_ns > 0.0 && x.cpu.bits_mean.is_finite()) {
+            assert!(here().any(|x| x.pareto_cpu), "{d}: {:?}", r.rows);
+        }
+        if here().any(|x| x.gpu_ns > 0.0 && x.gpu.bits_mean.is_finite()) {
+            assert!(here().any(|x| x.pareto_gpu), "{d}: {:?}", r.rows);
+        }
+        assert!(here().all(|x| x.cpu_ns > 0.0 || !x.pareto_cpu), "{:?}", r.rows);
+        assert!(here().all(|x| x.gpu_ns > 0.0 || !x.pareto_gpu), "{:?}", r.rows);
     }
+    // An unresolved ratio is `-` in the table, never `NaNx`.
+    assert!(!r.to_markdown().contains("NaN"), "{}", r.to_markdown());
     let json = r.to_json();
     for key in [
         "\"adapter\"",

@@ -32,6 +32,9 @@ pub enum BackendError {
         backend: &'static str,
         message: String,
     },
+    /// The output, read back, lays a buffer out differently from the WGSL
+    /// (and so from the GPU twins that fill it).
+    Layout(crate::layouts::LayoutError),
 }
 
 impl std::fmt::Display for BackendError {
@@ -44,6 +47,7 @@ impl std::fmt::Display for BackendError {
             BackendError::ReadBack { backend, message } => {
                 write!(f, "the {backend} output does not read back: {message}")
             }
+            BackendError::Layout(e) => e.fmt(f),
         }
     }
 }
@@ -126,6 +130,16 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
         backend: "GLSL",
         message: e.to_string(),
     };
+    if let Some(index) = m
+        .entry_points
+        .iter()
+        .position(|ep| ep.name == entry && ep.stage == stage)
+    {
+        let ep = info.get_entry_point(index);
+        if let Some(e) = crate::layouts::std140_mismatch(&m, |g| !ep[g].is_empty()) {
+            return Err(BackendError::Layout(e));
+        }
+    }
     let mut out = String::new();
     glsl::Writer::new(&mut out, &m, &info, &options, &pipeline, bounds())
         .map_err(write)?
@@ -143,6 +157,12 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
             backend: "GLSL",
             message: e.to_string(),
         })?;
+    // The buffers as GLSL lays them out (std140, std430), against the WGSL.
+    crate::layouts::check_bindings(&m, &back, "GLSL", |rb| naga::ResourceBinding {
+        group: 0,
+        binding: rb.group * 16 + rb.binding,
+    })
+    .map_err(BackendError::Layout)?;
     Ok(out)
 }
 
@@ -314,6 +334,7 @@ pub fn spirv(wgsl: &str) -> Result<Vec<u32>, BackendError> {
             backend: "SPIR-V",
             message: e.to_string(),
         })?;
+    crate::layouts::check_bindings(&m, &back, "SPIR-V", |rb| rb).map_err(BackendError::Layout)?;
     Ok(words)
 }
 
@@ -361,6 +382,118 @@ mod tests {
             }
             s
         }
+    }
+
+    /// One struct of each layout shape.
+    #[crate::light_model]
+    mod shapes {
+        use crate::glam::{Mat2, Mat3, Mat4, Vec2, Vec3};
+        #[derive(Clone, Copy, Debug)]
+        pub struct Scalars {
+            pub power: f32,
+            pub range: f32,
+        }
+        #[derive(Clone, Copy, Debug)]
+        pub struct Vec3ThenScalar {
+            pub v: Vec3,
+            pub s: f32,
+        }
+        #[derive(Clone, Copy, Debug)]
+        pub struct ScalarThenVec3 {
+            pub s: f32,
+            pub v: Vec3,
+        }
+        #[derive(Clone, Copy, Debug)]
+        pub struct Arrays {
+            pub weights: [f32; 3],
+            pub uvs: [Vec2; 2],
+            pub count: u32,
+        }
+        #[derive(Clone, Copy, Debug)]
+        pub struct Spot {
+            pub pos: Vec3,
+            pub w: [f32; 2],
+            pub inner: Scalars,
+            pub more: [Scalars; 2],
+        }
+        #[derive(Clone, Copy, Debug)]
+        pub struct Matrices {
+            pub rotation: Mat2,
+            pub normal: Mat3,
+            pub view: Mat4,
+            pub s: f32,
+        }
+        #[derive(Clone, Copy, Debug)]
+        pub struct Mat3s {
+            pub normal: Mat3,
+            pub cascades: [Mat3; 2],
+            pub s: f32,
+        }
+        pub fn rotate(m: Mat2, v: Vec2) -> Vec2 {
+            m * v
+        }
+    }
+
+    /// A compute shader that copies `name` from a uniform array to a
+    /// storage array and back: both layouts, every member used.
+    fn buffers_of(name: &str) -> String {
+        format!(
+            "{}\n@group(0) @binding(0) var<uniform> u: array<{name}, 2>;\n\
+             @group(1) @binding(3) var<storage, read_write> s: array<{name}>;\n\
+             @compute @workgroup_size(1) fn main() {{ s[0] = u[1]; s[1] = s[0]; }}\n",
+            crate::select(shapes::ITEMS, &[name]).unwrap()
+        )
+    }
+
+    #[test]
+    fn every_struct_shape_keeps_its_layout_in_glsl_and_spirv() {
+        for name in [
+            "Scalars",
+            "Vec3ThenScalar",
+            "ScalarThenVec3",
+            "Arrays",
+            "Spot",
+            "Mat3s",
+        ] {
+            let w = buffers_of(name);
+            // Each read back and compared with the WGSL, binding by binding.
+            glsl(&w, "main", Stage::Compute).unwrap_or_else(|e| panic!("{name}: {e}\n{w}"));
+            spirv(&w).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(!hlsl(&w).unwrap().is_empty());
+            assert!(!msl(&w).unwrap().is_empty());
+        }
+        // A `Mat2` (columns 8 bytes apart in WGSL) in a uniform block:
+        // GLSL's std140 puts its columns 16 apart. Never silently.
+        match glsl(&buffers_of("Matrices"), "main", Stage::Compute) {
+            Err(BackendError::Layout(e)) => {
+                assert!(e.place.contains("rotation"), "{e}");
+            }
+            other => panic!("{other:?}"),
+        }
+        spirv(&buffers_of("Matrices")).unwrap();
+    }
+
+    #[test]
+    fn a_layout_that_needs_attributes_is_refused_where_glsl_drops_them() {
+        // Hand-written WGSL whose stride comes from `@align`: GLSL's std430
+        // lays `array<Lamp>` out 8 bytes apart, the WGSL 16.
+        let w = "struct Lamp { @align(16) power: f32, range: f32 }\n\
+                 @group(0) @binding(0) var<storage, read_write> lamps: array<Lamp>;\n\
+                 @compute @workgroup_size(1) fn main() { lamps[0] = lamps[1]; }\n";
+        match glsl(w, "main", Stage::Compute) {
+            Err(BackendError::Layout(e)) => {
+                assert_eq!(e.output, "GLSL");
+                assert!(e.place.starts_with("@group(0) @binding(0)"), "{e}");
+                assert!(e.expected.contains("16") && e.found.contains('8'), "{e}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // SPIR-V states every offset and stride: it keeps them.
+        spirv(w).unwrap();
+        // The model's own struct of the same fields states its padding.
+        let own = buffers_of("Scalars");
+        assert!(own.contains("_pad0: u32"), "{own}");
+        glsl(&own, "main", Stage::Compute).unwrap();
     }
 
     #[test]

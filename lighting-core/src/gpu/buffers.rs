@@ -49,7 +49,8 @@ impl std::fmt::Display for ArrayError {
             ArrayError::InvalidName { name } => write!(
                 f,
                 "`{name}` is not a WGSL identifier one may declare: use ASCII letters, digits \
-                 and `_`, not starting with a digit or `__`, and not a WGSL keyword or reserved word"
+                 and `_`, not starting with a digit or `__`, and not a WGSL keyword, reserved \
+                 word, predeclared type (`f32`, `vec4f`) or built-in function (`sin`)"
             ),
             ArrayError::ZeroCapacity => write!(f, "a uniform array needs a length of at least 1"),
             ArrayError::TooLarge { bytes, max } => write!(
@@ -144,7 +145,23 @@ pub fn check_name(name: &str) -> Result<&str, ArrayError> {
     // cannot change what the probe means).
     let probe = format!("const {name}: i32 = 0;");
     naga::front::wgsl::parse_str(&probe).map_err(|_| invalid())?;
-    Ok(name)
+    // WGSL lets a module shadow its predeclared types and built-in
+    // functions (`f32`, `vec4f`, `sin`), but a binding or struct so named
+    // would change what the declarations around it mean (`array<f32>` over
+    // a struct's bytes). A name nothing declares is "no definition in
+    // scope" used as a type and called as a function; a predeclared one is
+    // something else in one of the two.
+    let unknown = |probe: String| {
+        matches!(naga::front::wgsl::parse_str(&probe),
+            Err(e) if e.message().contains("no definition in scope"))
+    };
+    if unknown(format!("alias probe = {name};"))
+        && unknown(format!("fn probe() {{ {name}(); }}"))
+    {
+        Ok(name)
+    } else {
+        Err(invalid())
+    }
 }
 
 /// `T`'s WGSL name, checked as [`check_name`] checks a binding's: the

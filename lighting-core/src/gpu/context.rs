@@ -3,7 +3,6 @@
 
 use std::sync::{Arc, Mutex};
 
-use wgpu::util::DeviceExt;
 
 use crate::value::GpuValue;
 
@@ -436,14 +435,29 @@ impl GpuContext {
     /// binding of at least one argument tuple; anything less is
     /// [`GpuError::Unsuitable`].
     ///
+    /// Timing ([`report::run`](crate::report::run),
+    /// [`GpuContext::time_kernel`], frame times) uses timestamp queries
+    /// only where the app's device was opened with
+    /// `wgpu::Features::TIMESTAMP_QUERY`; a device opened with
+    /// `Default::default()` has none, and costs below the wall clock's
+    /// resolution then measure 0 (the report's `gpu_method` says so). Ask
+    /// for the feature where the adapter offers it, as below.
+    ///
     /// ```
     /// # if lighting_core::gpu::test_context()?.is_none() { return Ok(()); }
-    /// use lighting_core::{gpu::GpuContext, light, wgpu};
+    /// use lighting_core::{gpu::{GpuContext, GpuTiming}, light, wgpu};
     /// let instance = wgpu::Instance::default();
     /// let adapter = pollster::block_on(instance.request_adapter(&Default::default())).unwrap();
-    /// let (device, queue) =
-    ///     pollster::block_on(adapter.request_device(&Default::default())).unwrap();
+    /// let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+    ///     // Timestamp queries where the adapter has them (lavapipe does).
+    ///     required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+    ///     ..Default::default()
+    /// }))
+    /// .unwrap();
     /// let ctx = GpuContext::from_wgpu(&adapter, device, queue)?;
+    /// if adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY) {
+    ///     assert!(matches!(ctx.timing(), GpuTiming::Timestamps { .. }));
+    /// }
     /// let out = ctx.eval(light::kernels::attenuation, &[(0.0, 1.0, 0.0, 0.0)])?;
     /// assert_eq!(out, vec![1.0]);
     /// // The app keeps using the same device for its own work:
@@ -693,7 +707,33 @@ impl GpuContext {
         }
     }
 
-    pub(super) fn check_lost(&self) -> Result<(), GpuError> {
+    /// After an error scope caught an error: [`GpuError::DeviceLost`] where
+    /// the cause is a device that is gone (an app that destroyed the device
+    /// it lent to [`GpuContext::from_wgpu`], whose loss callback is the
+    /// app's, makes every later object invalid), found by an empty
+    /// submission the device refuses, and recorded so later calls stop at
+    /// [`GpuContext::check_lost`]. `Ok` where the device is alive: the
+    /// error is the caller's to report.
+    pub(crate) fn lost_after_error(&self) -> Result<(), GpuError> {
+        self.check_lost()?;
+        let index = self.queue.submit(std::iter::empty());
+        let waited = self.device.poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: Some(std::time::Duration::from_secs(10)),
+        });
+        if let Err(e @ wgpu::PollError::WrongSubmissionIndex(..)) = waited {
+            let message = format!(
+                "the device refuses submissions, as a destroyed or lost device does ({e})"
+            );
+            let mut lost = lock(&self.lost);
+            return Err(GpuError::DeviceLost(lost.get_or_insert(message).clone()));
+        }
+        Ok(())
+    }
+
+    /// [`GpuError::DeviceLost`] once the device is lost or this context
+    /// was ended: every GPU entry point asks first.
+    pub(crate) fn check_lost(&self) -> Result<(), GpuError> {
         match lock(&self.lost).clone() {
             Some(m) => Err(GpuError::DeviceLost(m)),
             None => Ok(()),
@@ -892,16 +932,20 @@ impl GpuContext {
         let bytes = crate::buffers::storage_array_bytes(values);
         let device = &self.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("round trip uniform"),
-            contents: &uniform_bytes,
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let storage = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("round trip storage"),
-            contents: &bytes,
-            usage: wgpu::BufferUsages::STORAGE,
-        });
+        let uniform = super::upload(
+            device,
+            &self.queue,
+            "round trip uniform",
+            &uniform_bytes,
+            wgpu::BufferUsages::UNIFORM,
+        );
+        let storage = super::upload(
+            device,
+            &self.queue,
+            "round trip storage",
+            &bytes,
+            wgpu::BufferUsages::STORAGE,
+        );
         let words = 8 * T::WORDS;
         let out_bytes = (words.max(1) * 4) as u64;
         let dst = device.create_buffer(&wgpu::BufferDescriptor {
@@ -972,6 +1016,7 @@ impl GpuContext {
     ) -> Result<Mapping, GpuError> {
         let index = self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(scope.pop()) {
+            self.lost_after_error()?;
             return Err(GpuError::Shader {
                 kernel: name.to_string(),
                 message: e.to_string(),

@@ -3,7 +3,6 @@
 //! the dispatch buffers kept between calls (see [`super::pool`]) and kernel
 //! benchmark timing.
 
-use wgpu::util::DeviceExt;
 
 use crate::value::{GpuArgs, GpuValue};
 
@@ -250,11 +249,13 @@ impl GpuContext {
         let group = kept.unwrap_or_else(|| {
             super::slices::bind_group(
                 &self.device,
+                &self.queue,
                 &group_layout,
                 storage.iter().map(|(b, _, w)| (*b, *w)),
             )
         });
         if let Some(e) = pollster::block_on(scope.pop()) {
+            self.lost_after_error()?;
             return Err(GpuError::Shader {
                 kernel: name.to_string(),
                 message: e.to_string(),
@@ -416,16 +417,20 @@ impl GpuContext {
         }
         let device = &self.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let src = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("benchmark input"),
-            contents: bytemuck::cast_slice(&words),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
-        let count = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("benchmark count"),
-            contents: bytemuck::cast_slice(&[n as u32, reps, call as u32, 0]),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
+        let src = super::upload(
+            device,
+            &self.queue,
+            "benchmark input",
+            bytemuck::cast_slice(&words),
+            wgpu::BufferUsages::STORAGE,
+        );
+        let count = super::upload(
+            device,
+            &self.queue,
+            "benchmark count",
+            bytemuck::cast_slice(&[n as u32, reps, call as u32, 0]),
+            wgpu::BufferUsages::UNIFORM,
+        );
         let dst = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("benchmark output"),
             size: ((n * k.words_out).max(1) * 4) as u64,
@@ -468,6 +473,7 @@ impl GpuContext {
             }
         }
         if let Some(e) = pollster::block_on(scope.pop()) {
+            self.lost_after_error()?;
             return Err(GpuError::Shader {
                 kernel: name,
                 message: e.to_string(),

@@ -26,3 +26,48 @@ pub use error::GpuError;
 pub use eval::EVAL_CHUNK_BYTES;
 pub(crate) use timing::{submit_timed, wait, Timestamps};
 pub use timing::{timestamp_ms, GpuTiming};
+
+/// A buffer that holds `contents` (padded to WebGPU's 4-byte copy
+/// alignment, at least 4 bytes), written through the queue. Not made mapped:
+/// on a device the app destroyed the buffer is invalid, and a mapped
+/// creation (`create_buffer_init`) panics on reading its range where this
+/// reports the error to the caller's error scope.
+pub(crate) fn upload(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    contents: &[u8],
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
+    let align = wgpu::COPY_BUFFER_ALIGNMENT;
+    let size = (contents.len() as u64).div_ceil(align).max(1) * align;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: usage | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    if contents.len() as u64 == size {
+        queue.write_buffer(&buffer, 0, contents);
+    } else if !contents.is_empty() {
+        let mut padded = contents.to_vec();
+        padded.resize(size as usize, 0);
+        queue.write_buffer(&buffer, 0, &padded);
+    }
+    buffer
+}
+
+/// Runs a future to completion on this thread: wgpu's adapter and device
+/// requests and buffer maps, so an app that opens its own device needs no
+/// executor crate of its own (the one lighting-core blocks with).
+///
+/// ```
+/// use lighting_core::{gpu::block_on, wgpu};
+/// let instance = wgpu::Instance::default();
+/// // `None` where the machine has no adapter.
+/// let adapter = block_on(instance.request_adapter(&Default::default())).ok();
+/// # let _ = adapter;
+/// ```
+pub fn block_on<F: std::future::Future>(f: F) -> F::Output {
+    pollster::block_on(f)
+}

@@ -358,17 +358,19 @@ impl<S: GpuSlices, A: GpuArgs, O: GpuValue> KernelRef for WithSlices<S, A, O> {
 /// `(binding, words)`, at group [`BINDING_GROUP`] of `layout`.
 pub(crate) fn bind_group<'a>(
     device: &wgpu::Device,
+    queue: &wgpu::Queue,
     layout: &wgpu::BindGroupLayout,
     slices: impl Iterator<Item = (u32, &'a [u32])>,
 ) -> wgpu::BindGroup {
-    use wgpu::util::DeviceExt;
     let buffers: Vec<(u32, wgpu::Buffer)> = slices
         .map(|(b, words)| {
-            let buf = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(&format!("slice at binding {b}")),
-                contents: bytemuck::cast_slice(words),
-                usage: wgpu::BufferUsages::STORAGE,
-            });
+            let buf = super::upload(
+                device,
+                queue,
+                &format!("slice at binding {b}"),
+                bytemuck::cast_slice(words),
+                wgpu::BufferUsages::STORAGE,
+            );
             (b, buf)
         })
         .collect();

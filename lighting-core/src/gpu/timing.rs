@@ -18,7 +18,11 @@ pub(crate) fn wait(
         Err(wgpu::PollError::Timeout) => Err(GpuError::Timeout {
             waited: timeout.unwrap_or_default(),
         }),
-        Err(e) => Err(GpuError::Readback(e.to_string())),
+        // A submission that did not go through: the device is gone (an app
+        // that destroyed the device it lent, or a loss nothing reported).
+        Err(e @ wgpu::PollError::WrongSubmissionIndex(..)) => Err(GpuError::DeviceLost(format!(
+            "the device refused the submission, as a destroyed or lost device does ({e})"
+        ))),
     }
 }
 
@@ -65,7 +69,10 @@ impl GpuTiming {
                 "timestamp queries at the start and end of the compute pass"
             }
             GpuTiming::WallClock => {
-                "wall time from submission to completion (the device has no timestamp queries)"
+                "wall time from submission to completion (the device has no timestamp queries: \
+                 costs below the wall clock's resolution measure 0; open the device with \
+                 `required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY`, as \
+                 GpuContext::new does, to time the compute pass itself)"
             }
         }
     }

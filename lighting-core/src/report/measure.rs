@@ -558,15 +558,15 @@ impl Report {
         };
         for r in &self.rows {
             s.push_str(&format!(
-                "| {} | `{}`{} | {} | {:.2} | {:.2}x | {:.3} | {:.2}x | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} | {} / {} / {} of {} | {} / {} |\n",
+                "| {} | `{}`{} | {} | {:.2} | {} | {:.3} | {} | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} | {} / {} / {} of {} | {} / {} |\n",
                 cell(&r.family),
                 cell(&r.variant),
                 if r.baseline { " (base)" } else { "" },
                 cell(&r.domain),
                 r.cpu_ns,
-                r.cpu_ratio,
+                ratio_cell(r.cpu_ratio),
                 r.gpu_ns,
-                r.gpu_ratio,
+                ratio_cell(r.gpu_ratio),
                 f(r.cpu.ulp_p50),
                 f(r.cpu.ulp_p99),
                 f(r.cpu.ulp_max),
@@ -587,7 +587,27 @@ impl Report {
                 if r.pareto_gpu { "yes" } else { "-" },
             ));
         }
+        if self
+            .rows
+            .iter()
+            .any(|r| !r.cpu_ratio.is_finite() || !r.gpu_ratio.is_finite())
+        {
+            s.push_str(
+                "\n`-` in a \"vs base\" column: the variant's or the baseline's cost was below \
+                 what the cost method resolves (it measured 0 ns), so their ratio is unknown; \
+                 such a variant is on no Pareto front and pushes none off it.\n",
+            );
+        }
         s
+    }
+}
+
+/// A cost ratio as the table shows it: `1.23x`, or `-` where it is unknown.
+fn ratio_cell(r: f64) -> String {
+    if r.is_finite() {
+        format!("{r:.2}x")
+    } else {
+        "-".to_string()
     }
 }
 

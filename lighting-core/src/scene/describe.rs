@@ -328,6 +328,42 @@ impl Scene {
         objects: Vec<Object>,
         allow_amplifying: bool,
     ) -> Result<Scene, SceneError> {
+        check_parts(&lights, &material, &camera, &objects, allow_amplifying)?;
+        Ok(Scene {
+            name: name.to_string(),
+            lights,
+            material,
+            camera,
+            objects,
+        })
+    }
+
+    /// Checks the scene as [`Scene::allow_amplifying`] does: its fields are
+    /// public, so a scene changed field by field (a NaN position, a zero
+    /// shininess) is checked again where it is shaded
+    /// ([`Shading::of_scene`](super::Shading::of_scene) and the others)
+    /// and cast ([`GBuffer::of`](super::GBuffer::of)).
+    ///
+    /// ```
+    /// use lighting_core::scene::presets;
+    /// let mut s = presets::default_scene();
+    /// assert!(s.validate().is_ok());
+    /// s.material.shininess = f32::NAN;
+    /// assert!(s.validate().unwrap_err().to_string().contains("shininess"));
+    /// ```
+    pub fn validate(&self) -> Result<(), SceneError> {
+        check_parts(&self.lights, &self.material, &self.camera, &self.objects, true)
+    }
+}
+
+fn check_parts(
+    lights: &[Light],
+    material: &SurfaceMaterial,
+    camera: &Camera,
+    objects: &[Object],
+    allow_amplifying: bool,
+) -> Result<(), SceneError> {
+    {
         for (i, l) in lights.iter().enumerate() {
             check_vec(i, "colour", l.colour)?;
             // A light emits no negative light, as its intensities are not
@@ -407,7 +443,7 @@ impl Scene {
         if !(material.shininess.is_finite() && material.shininess > 0.0) {
             return Err(other("material", "shininess", "must be finite and > 0"));
         }
-        let c = &camera;
+        let c = camera;
         if !(c.eye.is_finite() && c.target.is_finite() && c.up.is_finite()) {
             return Err(other("camera", "eye", "eye, target and up must be finite"));
         }
@@ -458,12 +494,6 @@ impl Scene {
                 ));
             }
         }
-        Ok(Scene {
-            name: name.to_string(),
-            lights,
-            material,
-            camera,
-            objects,
-        })
+        Ok(())
     }
 }

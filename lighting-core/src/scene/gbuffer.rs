@@ -66,8 +66,9 @@ impl GBuffer {
                 ),
             });
         }
-        // A scene's fields are public: its camera is checked here too, as
-        // `Scene::new` checks it.
+        // A scene's fields are public: its camera and objects are checked
+        // here too, as `Scene::new` checks them.
+        scene.validate()?;
         let Some(rays) = Rays::new(&scene.camera, width, height) else {
             return Err(SceneError::Other {
                 part: "camera".to_string(),
@@ -75,7 +76,18 @@ impl GBuffer {
                 problem: "the view direction and `up` give no basis in f32".to_string(),
             });
         };
-        let mut texels = Vec::with_capacity(pixels as usize);
+        // Fallible: a frame this machine cannot hold is an error, not an abort.
+        let mut texels = Vec::new();
+        if texels.try_reserve_exact(pixels as usize).is_err() {
+            return Err(SceneError::Other {
+                part: "G-buffer".to_string(),
+                field: "width × height",
+                problem: format!(
+                    "{width} × {height} needs {} bytes of memory, which could not be allocated",
+                    pixels.saturating_mul(std::mem::size_of::<Option<Texel>>() as u64)
+                ),
+            });
+        }
         for y in 0..height {
             for x in 0..width {
                 let d = rays.dir(x, y);
@@ -87,6 +99,56 @@ impl GBuffer {
             height,
             texels,
         })
+    }
+
+    /// [`GBuffer::of`] for a frame that `ctx`'s device can render, checked
+    /// before anything is cast or allocated: a side past the device's
+    /// largest texture, or more pixels than its largest storage binding
+    /// holds (48 bytes a pixel, [`GBuffer::max_pixels_on`]), is
+    /// [`SceneError::Other`] naming the device's limit.
+    ///
+    /// ```
+    /// # let Some(ctx) = lighting_core::gpu::test_context().unwrap() else { return Ok(()) };
+    /// use lighting_core::scene::{presets, GBuffer};
+    /// let s = presets::default_scene();
+    /// assert_eq!(GBuffer::for_device(&ctx, &s, 16, 8)?.texels.len(), 128);
+    /// let max = GBuffer::max_pixels_on(&ctx);
+    /// let err = GBuffer::for_device(&ctx, &s, 16384, 16384).unwrap_err();
+    /// assert!(max >= 16384 * 16384 || err.to_string().contains(&max.to_string()), "{err}");
+    /// # Ok::<(), lighting_core::scene::SceneError>(())
+    /// ```
+    pub fn for_device(
+        ctx: &crate::gpu::GpuContext,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<GBuffer, SceneError> {
+        let side = ctx.device().limits().max_texture_dimension_2d;
+        let max = Self::max_pixels_on(ctx);
+        let pixels = width as u64 * height as u64;
+        if width > side || height > side || pixels > max {
+            return Err(SceneError::Other {
+                part: "G-buffer".to_string(),
+                field: "width × height",
+                problem: format!(
+                    "{width} × {height} ({pixels} pixels) does not fit this device: each side at \
+                     most {side} (its largest texture), and at most {max} pixels (its largest \
+                     storage binding, 48 bytes a pixel)"
+                ),
+            });
+        }
+        Self::of(scene, width, height)
+    }
+
+    /// The most pixels `ctx`'s device renders in one frame: its largest
+    /// storage binding over the G-buffer's 48 bytes a pixel, and at most
+    /// [`MAX_PIXELS`].
+    pub fn max_pixels_on(ctx: &crate::gpu::GpuContext) -> u64 {
+        let limits = ctx.device().limits();
+        let side = u64::from(limits.max_texture_dimension_2d);
+        (u64::from(limits.max_storage_buffer_binding_size) / 48)
+            .min(side * side)
+            .min(MAX_PIXELS)
     }
 
     /// Pixels that show a surface.

@@ -323,10 +323,10 @@ pub(crate) fn scene_body(scene: &Scene, loop_min: usize) -> (String, Vec<&'stati
     let spec_on = scene.lights.iter().any(|l| l.terms.specular);
     let spec_off = scene.lights.iter().any(|l| !l.terms.specular);
     if spec_on {
-        body.push_str("    let mat = Material(entry_frame[1].x, entry_frame[0].w);\n");
+        body.push_str(&material_decl("mat", "entry_frame[1].x"));
     }
     if spec_off {
-        body.push_str("    let mat_nospec = Material(0.0f, entry_frame[0].w);\n");
+        body.push_str(&material_decl("mat_nospec", "0.0f"));
     }
     for g in [Geometry::Lecture, Geometry::Stable] {
         if scene.lights.iter().any(|l| l.geometry == g) {
@@ -510,15 +510,25 @@ const GENERAL_ITEMS: [&str; 20] = [
     "spot_fade",
 ];
 
+/// A `Material` variable with the frame's shininess, its fields assigned
+/// one by one: the WGSL struct has padding members (its natural layout is its
+/// GPU layout), which a constructor call would have to name.
+fn material_decl(name: &str, specular_intensity: &str) -> String {
+    format!(
+        "    var {name}: Material;\n    {name}.specular_intensity = {specular_intensity};\n    \
+         {name}.shininess = entry_frame[0].w;\n"
+    )
+}
+
 /// The general shader (an über-shader, the baseline engines ship): every
 /// light kind and formula, chosen per light at run time from the codes at
 /// binding 3, the light count from the buffer's length. It makes the same
 /// calls as a specialised shader, in the same order, for each light.
 pub(crate) fn general_wgsl() -> Result<String, crate::SelectError> {
     let model = crate::select(crate::light::ITEMS, &GENERAL_ITEMS)?;
-    let body = "    let mat = Material(entry_frame[1].x, entry_frame[0].w);
-    let mat_nospec = Material(0.0f, entry_frame[0].w);
-    let to_eye_lecture = lecture_direction(eye, p);
+    let body = material_decl("mat", "entry_frame[1].x")
+        + &material_decl("mat_nospec", "0.0f")
+        + "    let to_eye_lecture = lecture_direction(eye, p);
     let to_eye_stable = stable_direction(eye, p);
     var total = vec3<f32>(0.0f);
     let count = arrayLength(&entry_codes);

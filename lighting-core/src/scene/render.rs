@@ -35,6 +35,15 @@ pub enum RenderError {
         height: u32,
         max: u32,
     },
+    /// The frame has more pixels than the device's largest storage binding
+    /// holds as a G-buffer (48 bytes a pixel); each side may still be
+    /// within [`RenderError::Size`]'s limit (3000 × 100 renders where
+    /// 1700 × 1700 does not).
+    Pixels {
+        width: u32,
+        height: u32,
+        max_pixels: u64,
+    },
 }
 
 impl std::fmt::Display for RenderError {
@@ -50,7 +59,19 @@ impl std::fmt::Display for RenderError {
             ),
             RenderError::Size { width, height, max } => write!(
                 f,
-                "cannot render {width}x{height}: each side must be 1 to {max} pixels on this device"
+                "cannot render {width}x{height}: each side must be 1 to {max} pixels on this \
+                 device (its largest texture)"
+            ),
+            RenderError::Pixels {
+                width,
+                height,
+                max_pixels,
+            } => write!(
+                f,
+                "cannot render {width}x{height} ({} pixels): this device holds at most \
+                 {max_pixels} pixels a frame (its largest storage binding, 48 bytes of G-buffer \
+                 a pixel)",
+                u64::from(*width) * u64::from(*height)
             ),
         }
     }
@@ -173,6 +194,7 @@ impl<'a> Shading<'a> {
     }
 
     fn specialised(scene: &'a Scene, loop_min: usize) -> Result<Shading<'a>, RenderError> {
+        scene.validate()?;
         // Checked before the text is made: its size grows with the blocks.
         let blocks = plan::shader_blocks(scene, loop_min);
         if blocks > plan::MAX_SHADER_BLOCKS {
@@ -226,6 +248,7 @@ impl<'a> Shading<'a> {
     /// time; the CPU side is the scene's own (the same calls in the same
     /// order).
     pub fn general(scene: &'a Scene) -> Result<Shading<'a>, RenderError> {
+        scene.validate()?;
         let wgsl = plan::general_wgsl().map_err(|e| RenderError::Shader(e.to_string()))?;
         let mut s = Self::scene_side(scene, wgsl);
         s.codes = scene.lights.iter().map(plan::light_codes).collect();
@@ -478,6 +501,7 @@ impl<'c> GpuFrame<'c> {
         shading: &Shading<'_>,
         g: &GBuffer,
     ) -> Result<GpuFrame<'c>, RenderError> {
+        ctx.check_lost()?;
         if let Some(field) = shading.changed() {
             return Err(RenderError::Changed { field });
         }
@@ -502,17 +526,30 @@ impl<'c> GpuFrame<'c> {
             }
             .into());
         }
+        // Each slice against the binding size, as `eval` checks it, before
+        // wgpu sees a buffer it would refuse.
+        for (binding, words) in &shading.storage {
+            let bytes = words.len() as u64 * 4;
+            if bytes > storage_max as u64 {
+                return Err(GpuError::SliceTooLarge {
+                    kernel: "the scene's fragment shader".to_string(),
+                    binding: *binding,
+                    bytes,
+                    max_bytes: storage_max as u64,
+                }
+                .into());
+            }
+        }
         // Three vec4s (48 bytes) a pixel, checked before they are made.
         if g.texels.len().saturating_mul(48) > storage_max {
-            return Err(RenderError::Size {
+            return Err(RenderError::Pixels {
                 width: g.width,
                 height: g.height,
-                max: ((storage_max / 48) as f64).sqrt() as u32,
+                max_pixels: (storage_max / 48) as u64,
             });
         }
         let gwords = g.words();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        use wgpu::util::DeviceExt;
         // The build catches its own errors (it may run on a thread of its
         // own, under a wait limit): one that raised any is not cached.
         let build = {
@@ -535,11 +572,7 @@ impl<'c> GpuFrame<'c> {
             crate::gpu::BuildError::Shader(m) => RenderError::Shader(m),
         })?;
         let buffer = |label, contents: &[u8], usage| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents,
-                usage,
-            })
+            crate::gpu::upload(device, ctx.queue(), label, contents, usage)
         };
         let gbuf = buffer(
             "g-buffer",
@@ -587,6 +620,7 @@ impl<'c> GpuFrame<'c> {
         } else {
             Some(crate::slices::bind_group(
                 device,
+                ctx.queue(),
                 &pipeline.get_bind_group_layout(crate::slices::BINDING_GROUP),
                 shading.storage.iter().map(|(b, w)| (*b, &w[..])),
             ))
@@ -615,6 +649,7 @@ impl<'c> GpuFrame<'c> {
         if let Some(e) = pollster::block_on(scope.pop()) {
             // A pipeline that raised an error is not kept for the next frame.
             ctx.forget_render_pipeline(&shading.wgsl);
+            ctx.lost_after_error()?;
             return Err(RenderError::Shader(e.to_string()));
         }
         Ok(GpuFrame {
@@ -644,6 +679,7 @@ impl<'c> GpuFrame<'c> {
     /// has them ([`GpuContext::timing`]), otherwise from submission to
     /// completion.
     pub fn draw(&self) -> Result<f64, RenderError> {
+        self.ctx.check_lost()?;
         let device = self.ctx.device();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         // The kept queries, or new ones where another draw holds them or
@@ -690,6 +726,7 @@ impl<'c> GpuFrame<'c> {
             self.ctx.wait_timeout(),
         )?;
         if let Some(e) = pollster::block_on(scope.pop()) {
+            self.ctx.lost_after_error()?;
             return Err(RenderError::Shader(e.to_string()));
         }
         if let (Some(t), Ok(mut kept)) = (stamps, self.stamps.lock()) {
@@ -700,6 +737,7 @@ impl<'c> GpuFrame<'c> {
 
     /// The last frame drawn, read back (`frame_ms` left 0).
     pub fn read(&self) -> Result<Image, RenderError> {
+        self.ctx.check_lost()?;
         let linear_bytes = read_texture(self.ctx, &self.linear_tex, self.size, 16)?;
         let view_bytes = read_texture(self.ctx, &self.view_tex, self.size, 4)?;
         let linear = bytemuck::cast_slice::<u8, [f32; 4]>(&linear_bytes)
@@ -866,6 +904,7 @@ fn read_texture(
     );
     let index = ctx.queue().submit([encoder.finish()]);
     if let Some(e) = pollster::block_on(scope.pop()) {
+        ctx.lost_after_error()?;
         return Err(GpuError::Readback(e.to_string()));
     }
     let (tx, rx) = std::sync::mpsc::channel();
@@ -1123,11 +1162,16 @@ pub struct Comparison {
 
 impl Comparison {
     /// Whether every surface pixel was compared (no image was short, the
-    /// CPU shading did not panic) and
+    /// CPU shading did not panic, no image is NaN or infinite at every
+    /// surface pixel) and
     /// every bounded pixel is within its bounds: GPU against CPU, and each
     /// against the f64 twin.
     pub fn complete(&self) -> bool {
-        self.missing == 0
+        // An image with surface pixels but not one finite pixel compared
+        // nothing (every pixel unbounded), whatever the counts say.
+        let all_non_finite = self.pixels > 0 && self.non_finite.iter().any(|&n| n >= self.pixels);
+        !all_non_finite
+            && self.missing == 0
             && self.cpu_panicked.is_none()
             && self.outside_bound == 0
             && self.cpu_f64_outside == 0

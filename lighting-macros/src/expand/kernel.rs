@@ -169,7 +169,7 @@ impl Place<'_> {
                     })
                     .collect();
                 *off = start + l.map_or(0, |l| l.size as usize / 4);
-                format!("{}({})", s.wgsl_name, fields.join(", "))
+                back::construct_text(s, &fields)
             }
             Ty::Array(e, n) if *n > UNROLL_MAX => {
                 let start = *off;
@@ -190,7 +190,7 @@ impl Place<'_> {
                 };
                 let v = elem.load(e, &mut 0, in_struct);
                 let v = match pad {
-                    Some(p) => format!("{}({v})", p.struct_name()),
+                    Some(p) => p.construct(&v),
                     None => v,
                 };
                 let body = format!(
@@ -215,7 +215,7 @@ impl Place<'_> {
                         let mut eo = start + k * stride;
                         let v = self.load(e, &mut eo, in_struct);
                         match pad {
-                            Some(p) => format!("{}({v})", p.struct_name()),
+                            Some(p) => p.construct(&v),
                             None => v,
                         }
                     })

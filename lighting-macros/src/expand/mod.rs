@@ -214,15 +214,15 @@ pub fn start(
     items: &[syn::Item],
     errors: &mut Errors,
 ) -> Option<(Generated, Pending)> {
-    let model = front::lower(items, errors);
+    let mut model = front::lower(items, errors);
     if !errors.is_empty() {
         return None;
     }
-    let layouts = crate::layout::layout(&model, errors);
+    let layouts = crate::layout::layout(&mut model, errors);
     if !errors.is_empty() {
         return None;
     }
-    let infos = item_table(&model, &layouts);
+    let infos = item_table(&model);
     let (wgsl, spans) = join(module_name, &infos, None);
     let mut texts: Vec<(String, Ranges, Sp)> = model
         .structs

@@ -3,7 +3,7 @@
 
 use super::*;
 
-pub(super) fn item_table(model: &Model, layouts: &[crate::layout::StructLayout]) -> Vec<ItemInfo> {
+pub(super) fn item_table(model: &Model) -> Vec<ItemInfo> {
     let fns: Vec<(Frag, Vec<Helper>)> = model
         .fns
         .iter()
@@ -41,12 +41,12 @@ pub(super) fn item_table(model: &Model, layouts: &[crate::layout::StructLayout])
             deps: h.deps().into_iter().map(|d| d.wgsl_name()).collect(),
         });
     }
-    for (s, l) in model.structs.iter().zip(layouts) {
+    for s in &model.structs {
         infos.push(ItemInfo {
             name: s.name.clone(),
             wgsl_name: s.wgsl_name.clone(),
             kind: "Struct",
-            text: back::write_struct(s, model, &l.attrs),
+            text: back::write_struct(s, model, &[]),
             deps: s
                 .structs
                 .iter()

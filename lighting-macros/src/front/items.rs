@@ -200,6 +200,7 @@ pub(super) fn lower_struct(s: &syn::ItemStruct, cx: &ModuleCx, errors: &mut Erro
         fields,
         sp: Sp::of(&s.ident),
         structs: structs.into_iter().collect(),
+        pads: Vec::new(),
     }
 }
 

@@ -39,6 +39,16 @@ pub(super) fn lower_type(ty: &syn::Type, cx: &ModuleCx, errors: &mut Errors, usa
                 );
                 return Ty::Error;
             }
+            if let Some(lt) = &r.lifetime {
+                errors.at(
+                    Sp::of(lt),
+                    format!(
+                        "a slice parameter takes no lifetime: write `&[T]`, not `&{lt} [T]`; \
+                         a caller's `&{lt} [T]` passes as `&[T]`"
+                    ),
+                );
+                return Ty::Error;
+            }
             let elem = lower_type(&sl.elem, cx, errors, TypeUse::Field);
             match elem {
                 Ty::F32 | Ty::I32 | Ty::U32 | Ty::Vec(_) | Ty::Struct(_) | Ty::Error => {

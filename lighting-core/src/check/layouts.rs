@@ -1,0 +1,487 @@
+//! Buffer layouts checked on every path out of the library.
+//!
+//! A light model's WGSL structs state their GPU layout with explicit padding
+//! members, so their natural layout is the one the GPU twins (`to_gpu()`,
+//! [`crate::buffers`], [`crate::slices`]) promise. A translator or composer
+//! could still lay a buffer out differently (GLSL's `std140` rounds a
+//! `vec2`'s array stride up to 16; a writer that drops `@align`/`@size` on a
+//! hand-written struct moves its members). The functions here read the
+//! layout back from the output and compare it, member by member, with what
+//! the WGSL said:
+//!
+//! - [`check_bindings`]: every uniform and storage binding of a translated
+//!   module (GLSL and SPIR-V read back by naga's front ends) against the
+//!   source module's; [`crate::backends`] calls it on every output it reads
+//!   back.
+//! - [`check_items`]: every struct of a light model found in a composed
+//!   module (naga_oil's, WESL's, or any text that includes the model's WGSL),
+//!   and every array of it, against the model's own declaration.
+//!
+//! ```
+//! use lighting_core::{layouts, light};
+//! // A shader that declares the model's structs and reads an array of one.
+//! let shader = format!(
+//!     "{}\n@group(0) @binding(0) var<storage, read> lights: array<PointLight>;\n\
+//!      @compute @workgroup_size(1) fn main() {{ _ = lights[0].colour; }}",
+//!     lighting_core::select(light::ITEMS, &["PointLight"]).unwrap()
+//! );
+//! let module = naga::front::wgsl::parse_str(&shader).unwrap();
+//! layouts::check_items(&module, light::ITEMS).unwrap();
+//! // The same struct with a field moved is refused, naming the field.
+//! let moved = shader.replacen("struct PointLight {", "struct PointLight {\n    @align(32) dummy: f32,", 1);
+//! let err = layouts::check_items(&naga::front::wgsl::parse_str(&moved).unwrap(), light::ITEMS).unwrap_err();
+//! assert!(err.to_string().contains("PointLight"), "{err}");
+//! ```
+
+use naga::{Handle, Module, ResourceBinding, Type, TypeInner};
+
+use crate::{Item, ItemKind};
+
+/// A buffer whose layout differs between the WGSL and an output.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LayoutError {
+    /// The output whose layout differs (`"GLSL"`, `"SPIR-V"`, `"naga_oil"`..).
+    pub output: String,
+    /// What differs: the binding or struct, then the member path
+    /// (`@group(0) @binding(1) [].range`).
+    pub place: String,
+    /// The WGSL's (and the GPU twin's) layout there.
+    pub expected: String,
+    /// The output's layout there.
+    pub found: String,
+}
+
+impl std::fmt::Display for LayoutError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the {} output lays out {} as {}, where the WGSL and its GPU twin have {}: \
+             buffers filled for one would be misread by the other",
+            self.output, self.place, self.found, self.expected
+        )
+    }
+}
+
+impl std::error::Error for LayoutError {}
+
+/// A difference found under a type: its member path, expected and found.
+struct Mismatch {
+    path: String,
+    expected: String,
+    found: String,
+}
+
+fn mismatch(path: &str, expected: String, found: String) -> Mismatch {
+    Mismatch {
+        path: path.to_string(),
+        expected,
+        found,
+    }
+}
+
+/// Compares the layout of `ta` in `a` with `tb` in `b`: sizes, members'
+/// offsets, arrays' strides and lengths, recursively. Names may differ (a
+/// writer renames); the shape and the bytes may not.
+fn compare(
+    a: &Module,
+    ta: Handle<Type>,
+    b: &Module,
+    tb: Handle<Type>,
+    path: &str,
+) -> Result<(), Mismatch> {
+    let (ia, ib) = (&a.types[ta].inner, &b.types[tb].inner);
+    match (ia, ib) {
+        (
+            TypeInner::Struct {
+                members: ma,
+                span: sa,
+            },
+            TypeInner::Struct {
+                members: mb,
+                span: sb,
+            },
+        ) => {
+            if ma.len() != mb.len() {
+                return Err(mismatch(
+                    path,
+                    format!("{} members", ma.len()),
+                    format!("{} members", mb.len()),
+                ));
+            }
+            for (k, (x, y)) in ma.iter().zip(mb).enumerate() {
+                let name = x.name.clone().unwrap_or_else(|| format!("member {k}"));
+                let p = format!("{path}.{name}");
+                if x.offset != y.offset {
+                    return Err(mismatch(
+                        &p,
+                        format!("offset {}", x.offset),
+                        format!("offset {}", y.offset),
+                    ));
+                }
+                compare(a, x.ty, b, y.ty, &p)?;
+            }
+            if sa != sb {
+                return Err(mismatch(path, format!("{sa} bytes"), format!("{sb} bytes")));
+            }
+            Ok(())
+        }
+        (
+            TypeInner::Array {
+                base: ba,
+                size: na,
+                stride: xa,
+            },
+            TypeInner::Array {
+                base: bb,
+                size: nb,
+                stride: xb,
+            },
+        ) => {
+            // The element first: a moved member is the cause of a stride
+            // that differs, and the more useful place to name.
+            compare(a, *ba, b, *bb, &format!("{path}[]"))?;
+            if xa != xb {
+                return Err(mismatch(
+                    path,
+                    format!("an array stride of {xa} bytes"),
+                    format!("an array stride of {xb} bytes"),
+                ));
+            }
+            if na != nb {
+                return Err(mismatch(
+                    path,
+                    format!("{na:?} elements"),
+                    format!("{nb:?} elements"),
+                ));
+            }
+            Ok(())
+        }
+        _ => {
+            let (sa, sb) = (ia.size(a.to_ctx()), ib.size(b.to_ctx()));
+            if shape(ia) != shape(ib) || sa != sb {
+                return Err(mismatch(
+                    path,
+                    format!("{} ({sa} bytes)", shape(ia)),
+                    format!("{} ({sb} bytes)", shape(ib)),
+                ));
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The layout-relevant shape of a type that is neither a struct nor an
+/// array (a scalar's kind does not change its bytes' places).
+fn shape(t: &TypeInner) -> String {
+    match t {
+        TypeInner::Scalar(s) | TypeInner::Atomic(s) => format!("a {}-byte scalar", s.width),
+        TypeInner::Vector { size, scalar } => {
+            format!("a {}-vector of {}-byte scalars", *size as u8, scalar.width)
+        }
+        TypeInner::Matrix {
+            columns,
+            rows,
+            scalar,
+        } => format!(
+            "a {}x{} matrix of {}-byte scalars",
+            *columns as u8, *rows as u8, scalar.width
+        ),
+        TypeInner::Struct { .. } => "a struct".to_string(),
+        TypeInner::Array { .. } => "an array".to_string(),
+        other => format!("{other:?}"),
+    }
+}
+
+/// Compares `ta` with `tb`, or with the one member of `tb` where `tb` is a
+/// block that wraps the source's type (GLSL's interface blocks, SPIR-V's
+/// wrapper structs of buffers that are not structs).
+fn compare_binding(
+    a: &Module,
+    ta: Handle<Type>,
+    b: &Module,
+    tb: Handle<Type>,
+    path: &str,
+) -> Result<(), Mismatch> {
+    if let TypeInner::Struct { members, .. } = &b.types[tb].inner {
+        if let [only] = members.as_slice() {
+            if only.offset == 0 {
+                let unwrapped = compare(a, ta, b, only.ty, path);
+                if unwrapped.is_ok() || compare(a, ta, b, tb, path).is_err() {
+                    return unwrapped;
+                }
+                return Ok(());
+            }
+        }
+    }
+    compare(a, ta, b, tb, path)
+}
+
+/// Checks every uniform and storage binding of `source` that `output` also
+/// has (an output may leave out what its entry point does not use) for the
+/// same layout. `slot` maps a source binding to the output's (GLSL's slots
+/// are one number).
+///
+/// ```
+/// use lighting_core::layouts::check_bindings;
+/// let parse = |s: &str| naga::front::wgsl::parse_str(s).unwrap();
+/// let a = parse("struct L { p: f32, r: f32 }\n@group(0) @binding(0) var<storage> l: array<L>;");
+/// let b = parse("struct L { @size(16) p: f32, r: f32 }\n@group(0) @binding(0) var<storage> l: array<L>;");
+/// check_bindings(&a, &a, "WGSL", |rb| rb).unwrap();
+/// let e = check_bindings(&a, &b, "WGSL", |rb| rb).unwrap_err();
+/// assert_eq!((e.place.as_str(), e.expected.as_str()), ("@group(0) @binding(0) [].r", "offset 4"));
+/// ```
+pub fn check_bindings(
+    source: &Module,
+    output: &Module,
+    output_name: &str,
+    slot: impl Fn(ResourceBinding) -> ResourceBinding,
+) -> Result<(), LayoutError> {
+    for (_, g) in source.global_variables.iter() {
+        let Some(rb) = g.binding else { continue };
+        if !matches!(
+            g.space,
+            naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }
+        ) {
+            continue;
+        }
+        let want = slot(rb);
+        let Some((_, o)) = output
+            .global_variables
+            .iter()
+            .find(|(_, o)| o.binding == Some(want))
+        else {
+            continue;
+        };
+        let place = format!("@group({}) @binding({})", rb.group, rb.binding);
+        compare_binding(source, g.ty, output, o.ty, &place).map_err(|m| LayoutError {
+            output: output_name.to_string(),
+            place: format!("{place} {}", m.path.trim_start_matches(&place).trim())
+                .trim_end()
+                .to_string(),
+            expected: m.expected,
+            found: m.found,
+        })?;
+    }
+    Ok(())
+}
+
+/// The first matrix of two rows (`matCx2`) under `ty`, by member path:
+/// WGSL puts its columns 8 bytes apart, GLSL's `std140` 16.
+#[cfg(feature = "backends")]
+fn cx2_matrix(module: &Module, ty: Handle<Type>, path: &str) -> Option<String> {
+    match &module.types[ty].inner {
+        TypeInner::Matrix { rows, .. } if *rows == naga::VectorSize::Bi => Some(path.to_string()),
+        TypeInner::Struct { members, .. } => members.iter().enumerate().find_map(|(k, m)| {
+            let name = m.name.clone().unwrap_or_else(|| format!("member {k}"));
+            cx2_matrix(module, m.ty, &format!("{path}.{name}"))
+        }),
+        TypeInner::Array { base, .. } => cx2_matrix(module, *base, &format!("{path}[]")),
+        _ => None,
+    }
+}
+
+/// A uniform binding that GLSL's `std140` would lay out differently from
+/// the WGSL, for the globals `used` keeps (an entry point's): a `matCx2`
+/// (naga's GLSL front end refuses to read one back, so this says where).
+#[cfg(feature = "backends")]
+pub(crate) fn std140_mismatch(
+    module: &Module,
+    used: impl Fn(Handle<naga::GlobalVariable>) -> bool,
+) -> Option<LayoutError> {
+    module.global_variables.iter().find_map(|(h, g)| {
+        let rb = g.binding?;
+        if g.space != naga::AddressSpace::Uniform || !used(h) {
+            return None;
+        }
+        let place = format!("@group({}) @binding({})", rb.group, rb.binding);
+        cx2_matrix(module, g.ty, "").map(|path| LayoutError {
+            output: "GLSL".to_string(),
+            place: format!("{place} {path}"),
+            expected: "a matrix of two rows with columns 8 bytes apart".to_string(),
+            found: "std140's columns 16 bytes apart (put the matrix in a storage buffer, or \
+                    pass its columns as vec4s)"
+                .to_string(),
+        })
+    })
+}
+
+/// Whether `name` is the struct `wgsl_name` as `module` names it: itself,
+/// or mangled by a composer (naga_oil's `NameX_naga_oil_mod_X..`).
+fn names_struct(name: &str, wgsl_name: &str) -> bool {
+    name == wgsl_name
+        || name
+            .strip_prefix(wgsl_name)
+            .is_some_and(|rest| rest.starts_with("X_naga_oil_mod_X"))
+}
+
+/// Checks every struct of the model `items` that `module` holds (under its
+/// own name or a composer's mangled one) against the model's declaration,
+/// and every array of it in `module` for the stride the GPU twin's size
+/// gives (an importing shader's `array<Lamp>` is filled from `to_gpu()`).
+pub fn check_items(module: &Module, items: &[Item]) -> Result<(), LayoutError> {
+    check_items_as(module, items, "composed")
+}
+
+/// [`check_items`], naming the output in the error.
+pub fn check_items_as(module: &Module, items: &[Item], output: &str) -> Result<(), LayoutError> {
+    let structs: Vec<&Item> = items
+        .iter()
+        .filter(|i| i.kind == ItemKind::Struct)
+        .collect();
+    if structs.is_empty() {
+        return Ok(());
+    }
+    let found: Vec<(&Item, Handle<Type>)> = module
+        .types
+        .iter()
+        .filter_map(|(h, t)| {
+            let name = t.name.as_deref()?;
+            structs
+                .iter()
+                .find(|s| names_struct(name, s.wgsl_name))
+                .map(|s| (*s, h))
+        })
+        .collect();
+    if found.is_empty() {
+        return Ok(());
+    }
+    let text = crate::select(
+        items,
+        &found.iter().map(|(s, _)| s.name).collect::<Vec<_>>(),
+    )
+    .map_err(|e| LayoutError {
+        output: output.to_string(),
+        place: e.name.clone(),
+        expected: "the model's struct".to_string(),
+        found: e.to_string(),
+    })?;
+    let own = naga::front::wgsl::parse_str(&text).map_err(|e| LayoutError {
+        output: output.to_string(),
+        place: "the model's structs".to_string(),
+        expected: "WGSL that parses".to_string(),
+        found: e.message().to_string(),
+    })?;
+    for (s, h) in &found {
+        let Some((oh, ot)) = own
+            .types
+            .iter()
+            .find(|(_, t)| t.name.as_deref() == Some(s.wgsl_name))
+        else {
+            continue;
+        };
+        let place = format!("struct `{}::{}`", s.module, s.name);
+        compare(&own, oh, module, *h, "").map_err(|m| LayoutError {
+            output: output.to_string(),
+            place: format!("{place}{}", m.path),
+            expected: m.expected,
+            found: m.found,
+        })?;
+        let TypeInner::Struct { span, .. } = ot.inner else {
+            continue;
+        };
+        for (_, t) in module.types.iter() {
+            if let TypeInner::Array { base, stride, .. } = t.inner {
+                if base == *h && stride != span {
+                    return Err(LayoutError {
+                        output: output.to_string(),
+                        place: format!("an array of {place}"),
+                        expected: format!("an array stride of {span} bytes"),
+                        found: format!("an array stride of {stride} bytes"),
+                    });
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(s: &str) -> Module {
+        naga::front::wgsl::parse_str(s).unwrap()
+    }
+
+    #[test]
+    fn a_moved_member_a_stride_a_size_and_a_shape_are_each_found() {
+        let base = parse(
+            "struct L { p: vec3<f32>, r: f32, w: array<vec4<f32>, 2> }\n\
+             @group(0) @binding(0) var<uniform> u: L;\n\
+             @group(0) @binding(1) var<storage> s: array<L>;",
+        );
+        let variant = |l: &str| {
+            parse(&format!(
+                "{l}\n@group(0) @binding(0) var<uniform> u: L;\n\
+                 @group(0) @binding(1) var<storage> s: array<L>;"
+            ))
+        };
+        check_bindings(&base, &base, "WGSL", |rb| rb).unwrap();
+        let cases = [
+            (
+                "struct L { p: vec3<f32>, @align(16) r: f32, w: array<vec4<f32>, 2> }",
+                ".r",
+            ),
+            (
+                "struct L { p: vec3<f32>, r: f32, w: array<vec4<f32>, 3> }",
+                ".w",
+            ),
+            (
+                "struct L { p: vec3<f32>, r: f32, w: array<vec4<f32>, 2>, @size(16) x: f32 }",
+                "",
+            ),
+            (
+                "struct L { p: vec4<f32>, w: array<vec4<f32>, 2> }",
+                "",
+            ),
+            (
+                "struct L { p: vec3<f32>, r: i32, w: array<mat2x2<f32>, 2> }",
+                ".w[]",
+            ),
+        ];
+        for (l, path) in cases {
+            let e = check_bindings(&base, &variant(l), "test", |rb| rb).unwrap_err();
+            assert!(e.place.starts_with("@group(0) @binding(0)"), "{l}: {e}");
+            assert!(e.place.ends_with(path), "{l}: {} does not end with {path}", e.place);
+            assert_ne!(e.expected, e.found, "{l}");
+        }
+        // A scalar's kind does not move bytes: i32 for f32 is the same layout.
+        check_bindings(
+            &base,
+            &variant("struct L { p: vec3<f32>, r: i32, w: array<vec4<f32>, 2> }"),
+            "test",
+            |rb| rb,
+        )
+        .unwrap();
+    }
+
+    #[test]
+    fn a_block_that_wraps_the_source_type_is_looked_into() {
+        let a = parse("@group(0) @binding(0) var<storage> s: array<vec2<f32>>;");
+        let wrapped = parse(
+            "struct B { v: array<vec2<f32>> }\n@group(0) @binding(0) var<storage> s: B;",
+        );
+        check_bindings(&a, &wrapped, "test", |rb| rb).unwrap();
+        let wrong = parse(
+            "struct E { @size(16) v: vec2<f32> }\nstruct B { v: array<E> }\n\
+             @group(0) @binding(0) var<storage> s: B;",
+        );
+        let e = check_bindings(&a, &wrong, "test", |rb| rb).unwrap_err();
+        assert_eq!(e.place, "@group(0) @binding(0) []", "{e}");
+        assert!(e.expected.contains("2-vector") && e.found.contains("16 bytes"), "{e}");
+        // The same element shape at another stride.
+        let strided = parse(
+            "struct B { v: array<vec2<f32>, 4> }\n@group(0) @binding(0) var<storage> s: B;",
+        );
+        let fixed = parse("@group(0) @binding(0) var<storage> s: array<vec2<f32>, 4>;");
+        check_bindings(&fixed, &strided, "test", |rb| rb).unwrap();
+    }
+
+    #[test]
+    fn mangled_names_are_the_models_structs() {
+        assert!(names_struct("Material", "Material"));
+        assert!(names_struct("MaterialX_naga_oil_mod_XNRUWO2DUNFXGOOR2NRUWO2DUX", "Material"));
+        assert!(!names_struct("MaterialX", "Material"));
+        assert!(!names_struct("Materials", "Material"));
+    }
+}
