@@ -290,6 +290,7 @@ pub fn compose_with_names(
     )
     .validate(&module)
     .map_err(|e| ComposeError::Invalid(e.emit_to_string(&out)))?;
+    crate::corpus::record("compose", &out);
     Ok((out, names))
 }
 

@@ -51,6 +51,7 @@ pub use gpu::buffers;
 mod check;
 pub use check::{bound, domains, layouts, parity};
 mod compose;
+pub mod corpus;
 pub mod gpu;
 mod items;
 mod model;

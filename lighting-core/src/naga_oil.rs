@@ -96,8 +96,7 @@ use crate::Item;
 /// for, and a file path once per module name. What they hold grows only
 /// with the distinct texts and names a program uses; finding one is a hash
 /// lookup.
-static SOURCES: LazyLock<Mutex<HashMap<SourceKey, &'static str>>> =
-    LazyLock::new(Mutex::default);
+static SOURCES: LazyLock<Mutex<HashMap<SourceKey, &'static str>>> = LazyLock::new(Mutex::default);
 /// A table (its address and length) and the first binding of its slices
 /// (0 for a table without slices).
 type SourceKey = (usize, usize, u32);
@@ -232,4 +231,82 @@ pub fn check_layouts(
     items: &[Item],
 ) -> Result<(), crate::layouts::LayoutError> {
     crate::layouts::check_items_as(module, items, "naga_oil")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::layouts::{shape_shaders, shapes};
+    use naga_oil::compose::{Composer, NagaModuleDescriptor};
+
+    fn compose(source: &str) -> naga::Module {
+        let mut composer = Composer::default();
+        composer
+            .add_composable_module(descriptor(shapes::ITEMS, "lighting::shapes"))
+            .unwrap();
+        composer
+            .make_naga_module(NagaModuleDescriptor {
+                source,
+                file_path: "shapes.wgsl",
+                ..Default::default()
+            })
+            .unwrap_or_else(|e| panic!("{e:?}\n{source}"))
+    }
+
+    #[test]
+    fn every_struct_shape_keeps_its_layout_through_an_import() {
+        for name in shape_shaders::STD140_SAFE.iter().chain(&["Matrices"]) {
+            let source = format!(
+                "#import lighting::shapes::{name}\n{}",
+                shape_shaders::copy_shader(name)
+            );
+            let module = compose(&source);
+            check_layouts(&module, shapes::ITEMS).unwrap_or_else(|e| panic!("{name}: {e}"));
+            // And binding by binding, against the model's own declaration.
+            let own = naga::front::wgsl::parse_str(&format!(
+                "{}\n{}",
+                crate::select(shapes::ITEMS, &[name]).unwrap(),
+                shape_shaders::copy_shader(name)
+            ))
+            .unwrap();
+            crate::layouts::check_bindings(&own, &module, "naga_oil", |rb| rb)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+        }
+    }
+
+    #[test]
+    fn a_layout_stated_with_attributes_is_found_changed_by_naga_oil() {
+        // naga_oil writes an imported module's header back without
+        // `@align`/`@size`: a hand-written struct that needs them comes out
+        // with another stride, and the check says so.
+        let lamp = "struct Lamp { @align(16) power: f32, range: f32 }\n";
+        let mut composer = Composer::default();
+        composer
+            .add_composable_module(ComposableModuleDescriptor {
+                source: lamp,
+                file_path: "lamp.wgsl",
+                as_name: Some("lamps".to_string()),
+                ..Default::default()
+            })
+            .unwrap();
+        let user = "@group(0) @binding(0) var<storage, read_write> ls: array<Lamp>;\n\
+                    @compute @workgroup_size(1) fn main() { ls[0] = ls[1]; }\n";
+        let module = composer
+            .make_naga_module(NagaModuleDescriptor {
+                source: &format!("#import lamps::Lamp\n{user}"),
+                file_path: "user.wgsl",
+                ..Default::default()
+            })
+            .unwrap();
+        let own = naga::front::wgsl::parse_str(&format!("{lamp}{user}")).unwrap();
+        let e = crate::layouts::check_bindings(&own, &module, "naga_oil", |rb| rb).unwrap_err();
+        assert!(e.expected.contains("16") && e.found.contains('8'), "{e}");
+    }
+
+    #[test]
+    fn a_table_without_slices_has_one_source_whatever_the_first_binding() {
+        let a = descriptor_with_first_binding(shapes::ITEMS, "s", 0);
+        let b = descriptor_with_first_binding(shapes::ITEMS, "s", 7);
+        assert!(std::ptr::eq(a.source, b.source));
+    }
 }

@@ -5,7 +5,7 @@
 //! in the generated text can be reported under the user's code.
 
 use crate::ir::*;
-use crate::names::{Fresh, Helper, Pad};
+use crate::names::{f32_lit, Fresh, Helper, Pad};
 use crate::span::Sp;
 
 /// Generated text plus the Rust origin of its byte ranges.
@@ -92,21 +92,6 @@ pub fn struct_prelude(model: &Model) -> String {
     h.into_iter().map(|h| h.wgsl()).collect()
 }
 
-/// An f32 literal that WGSL parses back to the same value.
-pub fn f32_lit(v: f32) -> String {
-    let s = format!("{v:?}");
-    let s = if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
-        s
-    } else {
-        format!("{s}.0")
-    };
-    if v.is_sign_negative() {
-        format!("({s}f)")
-    } else {
-        format!("{s}f")
-    }
-}
-
 /// WGSL ends a line comment at any of these (the spec's line breaks); user
 /// text must not end one, or the rest of the line would become WGSL.
 const WGSL_LINE_BREAKS: [char; 7] = [
@@ -168,11 +153,12 @@ pub fn pad_words(s: &Struct, k: usize) -> u32 {
     s.pads.get(k).copied().unwrap_or(0)
 }
 
-/// The padding members' names, in order: `_pad0`, `_pad1`, .., skipping
-/// any name a field of the struct has.
+/// The padding members' names, in order: `_pad_a`, `_pad_b`, ..
+/// ([`crate::names::pad_member`]), skipping any name a field of the struct
+/// has.
 fn pad_names(s: &Struct) -> impl Iterator<Item = String> + '_ {
     (0usize..)
-        .map(|k| format!("_pad{k}"))
+        .map(crate::names::pad_member)
         .filter(|n| s.fields.iter().all(|f| &f.wgsl_name != n))
 }
 

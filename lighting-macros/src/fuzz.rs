@@ -327,7 +327,7 @@ fn edge_models() {
                         "{ ".repeat(n),
                         " }".repeat(n)
                     ),
-                    n < 127,
+                    n < crate::valid::MAX_PORTABLE_DEPTH,
                 )
             }
         };

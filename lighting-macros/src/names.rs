@@ -449,7 +449,7 @@ pub enum Helper {
     /// glam `max_element`.
     MaxElement(u8),
     /// An array element of a struct field padded to the 16-byte stride of
-    /// uniform buffers: `struct rs_pad_f32 { v: f32, _pad0: u32, .. }` (see [`Pad`]).
+    /// uniform buffers: `struct rs_pad_f32 { v: f32, _pad_a: u32, .. }` (see [`Pad`]).
     PadElem(Pad),
     /// `array<rs_pad_E, N>` to `array<E, N>`: reading a padded field whole.
     Unpad(Pad, u32),
@@ -693,7 +693,12 @@ impl Helper {
                     "// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.\n\
                      // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.\n\
                      fn {name}(v: {t}) -> {t} {{\n    let l = length(v);\n    \
-                     return select({t}(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);\n}}\n"
+                     return select({t}(0.0f), v * (1.0f / l), l >= {min} && l <= {max});\n}}\n",
+                    // Written as every other literal (shortest round trip,
+                    // inside f32's range): `3.40282347e38` lies above
+                    // f32::MAX, which naga rounds down and Tint refuses.
+                    min = f32_lit(f32::MIN_POSITIVE),
+                    max = f32_lit(f32::MAX)
                 )
             }
             Helper::LengthSquared(n) => {
@@ -758,8 +763,8 @@ impl Helper {
                  // (with members, not attributes, so every consumer keeps the stride).\n\
                  struct {name} {{\n    v: {},\n{}}}\n",
                 p.wgsl(),
-                (0..p.words())
-                    .map(|k| format!("    _pad{k}: u32,\n"))
+                (0..p.words() as usize)
+                    .map(|k| format!("    {}: u32,\n", pad_member(k)))
                     .collect::<String>()
             ),
             Helper::Unpad(p, n) => format!(
@@ -781,6 +786,73 @@ impl Helper {
                 s = p.struct_name()
             ),
         }
+    }
+}
+
+/// The name of padding member `k` of a WGSL struct: `_pad_a`, `_pad_b`,
+/// .., `_pad_z`, `_pad_aa`, ..: letters, since naga's writers append `_` to
+/// a name that ends in a digit (`_pad0` comes back as `_pad0_`), and
+/// naga_oil refuses a module whose member names its writer changed.
+pub fn pad_member(k: usize) -> String {
+    let mut letters = Vec::new();
+    let mut n = k + 1;
+    while n > 0 {
+        n -= 1;
+        letters.push(b'a' + (n % 26) as u8);
+        n /= 26;
+    }
+    letters.reverse();
+    format!("_pad_{}", String::from_utf8(letters).unwrap_or_default())
+}
+
+/// An f32 literal that every WGSL implementation parses back to the same
+/// value: Rust's shortest round-trip decimal, which never lies outside
+/// f32's finite range (`3.4028235e38f` for `f32::MAX`, where the 9-digit
+/// `3.40282347e38` exceeds it: naga rounds that down, Tint refuses it).
+pub fn f32_lit(v: f32) -> String {
+    let s = format!("{v:?}");
+    let s = if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    };
+    // naga reads a decimal straight to f32; Tint reads it as an f64, refuses
+    // it above f32::MAX and rounds it to f32 from there. Where either would
+    // not give `v` (only f32::MAX's neighbourhood: the shortest decimal of
+    // f32::MAX lies above it), the exact hexadecimal float.
+    let read_alike = s
+        .parse::<f64>()
+        .is_ok_and(|d| d.abs() <= f32::MAX as f64 && d as f32 == v);
+    let s = if read_alike || !v.is_finite() {
+        s
+    } else {
+        hex_f32(v)
+    };
+    if v.is_sign_negative() {
+        format!("({s}f)")
+    } else {
+        format!("{s}f")
+    }
+}
+
+/// `v` as a WGSL hexadecimal float, exactly (`0x1.fffffep127` for
+/// `f32::MAX`), without a suffix; `-` first where negative.
+pub fn hex_f32(v: f32) -> String {
+    let bits = v.to_bits();
+    let sign = if v.is_sign_negative() { "-" } else { "" };
+    let exponent = ((bits >> 23) & 0xff) as i32;
+    let mantissa = bits & 0x7f_ffff;
+    let (lead, exp) = if exponent == 0 {
+        (0, -126)
+    } else {
+        (1, exponent - 127)
+    };
+    let digits = format!("{:06x}", mantissa << 1);
+    let frac = digits.trim_end_matches('0');
+    if frac.is_empty() {
+        format!("{sign}0x{lead}p{exp}")
+    } else {
+        format!("{sign}0x{lead}.{frac}p{exp}")
     }
 }
 
@@ -824,5 +896,65 @@ pub(crate) fn peel(mut e: &syn::Expr) -> &syn::Expr {
             syn::Expr::Group(g) => e = &g.expr,
             _ => return e,
         }
+    }
+}
+
+#[cfg(test)]
+mod literal_tests {
+    use super::f32_lit;
+
+    /// The f32 naga reads `lit` as, from a module-scope constant.
+    fn naga_value(lit: &str) -> f32 {
+        let module = naga::front::wgsl::parse_str(&format!("const c: f32 = {lit};"))
+            .unwrap_or_else(|e| panic!("{lit}: {}", e.message()));
+        let (_, c) = module.constants.iter().next().unwrap();
+        match module.global_expressions[c.init] {
+            naga::Expression::Literal(naga::Literal::F32(v)) => v,
+            ref other => panic!("{lit}: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn every_f32_literal_reads_back_as_its_value_in_naga_and_as_tint_reads_it() {
+        let mut values = vec![
+            f32::MAX,
+            f32::MIN,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::EPSILON,
+            f32::from_bits(1),
+            f32::from_bits(0x007f_ffff),
+            f32::from_bits(0x7f7f_fffe),
+            0.1,
+            1.0e-4,
+            -2.5,
+            16_777_217.0,
+            3.4028233e38,
+        ];
+        // A deterministic spread of bit patterns over every binade.
+        let mut x: u32 = 0x9e37_79b9;
+        for _ in 0..20_000 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            let v = f32::from_bits(x);
+            if v.is_finite() {
+                values.push(v);
+            }
+        }
+        for v in values {
+            let lit = f32_lit(v);
+            assert_eq!(naga_value(&lit).to_bits(), v.to_bits(), "{v:e}: {lit}");
+            let bare = lit.trim_start_matches('(').trim_end_matches(')');
+            let bare = bare.strip_suffix('f').unwrap_or(bare);
+            if !bare.contains("0x") {
+                // Tint's reading: an f64, within f32's range, rounded to f32.
+                let d: f64 = bare.parse().unwrap();
+                assert!(d.abs() <= f32::MAX as f64, "{v:e}: {lit}");
+                assert_eq!((d as f32).to_bits(), v.to_bits(), "{v:e}: {lit}");
+            }
+        }
+        assert_eq!(f32_lit(f32::MAX), "0x1.fffffep127f");
+        assert_eq!(f32_lit(0.5), "0.5f");
     }
 }

@@ -30,8 +30,16 @@ impl Failure {
 }
 
 /// Parses and validates `text` against the WebGPU baseline (no
-/// capabilities); touches no tokens.
+/// capabilities); touches no tokens. Nesting is checked first as Tint,
+/// Chrome's WGSL compiler, counts it ([`portable_nesting`]), which is
+/// stricter than naga.
 pub fn check(text: &str) -> Result<naga::Module, Failure> {
+    if let Some(at) = portable_nesting(text) {
+        return Err(Failure {
+            message: STATEMENT_NESTING.to_string(),
+            ranges: vec![(at..at + 1, String::new())],
+        });
+    }
     let module = match naga::front::wgsl::parse_str(text) {
         Ok(m) => m,
         Err(e) => {
@@ -79,6 +87,106 @@ pub fn check(text: &str) -> Result<naga::Module, Failure> {
     Ok(module)
 }
 
+/// The message of a [`portable_nesting`] failure.
+const STATEMENT_NESTING: &str = "statement nesting limit reached";
+
+/// The deepest a block may be in a function, as Tint counts: the body is
+/// 1, a block statement adds 1, an `if`, `else`, loop or `switch` with its
+/// block adds 2, and each `else if` of a chain 1 more for the rest of the
+/// chain. Tint refuses a statement deeper than 127, one more than a block's
+/// depth (seen with the `webgpu` npm package's Tint: a body with 125 nested
+/// blocks passes, 126 do not; a chain of 124 `if`s passes, 125 do not).
+pub const MAX_PORTABLE_DEPTH: usize = 126;
+
+/// The byte offset of the first `{` of `text` (generated WGSL) deeper than
+/// [`MAX_PORTABLE_DEPTH`] as Tint counts nesting, if any. naga counts only
+/// braces (127 with the body): every text it accepts and this passes, Tint
+/// accepts too.
+pub fn portable_nesting(text: &str) -> Option<usize> {
+    const COMPOUND: [&str; 9] = [
+        "if",
+        "else",
+        "for",
+        "while",
+        "loop",
+        "switch",
+        "case",
+        "default",
+        "continuing",
+    ];
+    struct Frame {
+        depth: usize,
+        /// `else if` links of the chain of `if`s directly in this block.
+        links: usize,
+    }
+    let b = text.as_bytes();
+    let mut frames: Vec<Frame> = Vec::new();
+    let mut compound = false;
+    let mut parens = 0usize;
+    let mut i = 0;
+    while i < b.len() {
+        let c = b[i];
+        if c == b'/' && b.get(i + 1) == Some(&b'/') {
+            i = text[i..].find('\n').map_or(b.len(), |e| i + e);
+            continue;
+        }
+        if c.is_ascii_alphabetic() || c == b'_' {
+            let start = i;
+            while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
+                i += 1;
+            }
+            if parens == 0 && COMPOUND.contains(&&text[start..i]) {
+                compound = true;
+            }
+            continue;
+        }
+        match c {
+            b'(' => parens += 1,
+            b')' => parens = parens.saturating_sub(1),
+            b';' if parens == 0 => compound = false,
+            b'{' => {
+                let depth = match frames.last() {
+                    // A function's body (or a struct's, which holds none).
+                    None => 1,
+                    Some(parent) if compound => parent.depth + 2 + parent.links,
+                    Some(parent) => parent.depth + 1,
+                };
+                if depth > MAX_PORTABLE_DEPTH {
+                    return Some(i);
+                }
+                frames.push(Frame { depth, links: 0 });
+                compound = false;
+            }
+            b'}' => {
+                frames.pop();
+                compound = false;
+                let rest = text[i + 1..].trim_start();
+                let word = |w: &str| {
+                    rest.strip_prefix(w)
+                        .map(|r| !r.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
+                        .unwrap_or(false)
+                };
+                if let Some(parent) = frames.last_mut() {
+                    if word("else") {
+                        let after = rest["else".len()..].trim_start();
+                        if after.starts_with("if")
+                            && !after[2..]
+                                .starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
+                        {
+                            parent.links += 1;
+                        }
+                    } else {
+                        parent.links = 0;
+                    }
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
+
 fn report(
     text: &str,
     spans: &[(usize, usize, Sp)],
@@ -90,18 +198,19 @@ fn report(
     // (a hoisted condition's block, an `if`'s body) and has no Rust range
     // of its own; the construct written just before it is the one nested
     // too deep.
-    let brace_limit = message.contains("brace nesting limit");
+    let brace_limit =
+        message.contains("brace nesting limit") || message.contains(STATEMENT_NESTING);
     if let (true, Some((r, _))) = (brace_limit, ranges.first()) {
         let sp = innermost(spans, r.start, r.start + 1)
             .or_else(|| preceding(text, spans, r.start))
             .unwrap_or(fallback);
         return sp.error(format!(
-            "this code is nested too deep for WGSL, which allows {} nested blocks in a \
-             function (its body included): each `if`, `else`, loop and block counts, and so does \
-             an `else if` condition or a `&&`/`||` operand that needs statements of its own \
-             (a block, an `if` or a `match` inside it); move the inner part into a function of \
-             the module",
-            crate::front::MAX_BLOCK_NESTING
+            "this code is nested too deep for WGSL: Tint (Chrome's compiler) allows blocks \
+             {MAX_PORTABLE_DEPTH} deep in a function, counting the body as 1, each block as 1, \
+             each `if`, `else` or loop with its block as 2 and each `else if` of a chain as 1 \
+             more (naga allows 127 braces); an `else if` condition or a `&&`/`||` operand that \
+             needs statements of its own (a block, an `if` or a `match` inside it) opens blocks \
+             too; move the inner part into a function of the module"
         ));
     }
     let (sp, detail) = match ranges.first() {
@@ -178,6 +287,56 @@ pub fn innermost(spans: &[(usize, usize, Sp)], start: usize, end: usize) -> Opti
 
 #[cfg(test)]
 mod tests {
+
+    fn blocks(b: usize) -> String {
+        format!(
+            "fn f(x: f32) -> f32 {{\n{}return x;{}\n}}\n",
+            "{ ".repeat(b),
+            " }".repeat(b)
+        )
+    }
+
+    /// A chain of `k` `if`s inside `d` blocks, with `inner` blocks inside
+    /// its last `if`.
+    fn chain(d: usize, k: usize, inner: usize) -> String {
+        let mut c = "if x > 0.0 { return 1.0; }".to_string();
+        for i in 1..k {
+            if i + 1 == k {
+                c.push_str(&format!(
+                    " else if x > {i}.0 {{ {}return 2.0;{} }}",
+                    "{ ".repeat(inner),
+                    " }".repeat(inner)
+                ));
+            } else {
+                c.push_str(&format!(" else if x > {i}.0 {{ return {i}.0; }}"));
+            }
+        }
+        format!(
+            "fn f(x: f32) -> f32 {{\n{}{c}{}\n return x;\n}}\n",
+            "{ ".repeat(d),
+            " }".repeat(d)
+        )
+    }
+
+    #[test]
+    fn nesting_is_refused_exactly_where_tint_refuses_it() {
+        use super::portable_nesting as p;
+        // Tint 0.6.2's (the `webgpu` npm package) own boundaries, measured.
+        assert!(p(&blocks(125)).is_none() && p(&blocks(126)).is_some());
+        assert!(p(&chain(0, 124, 0)).is_none() && p(&chain(0, 125, 0)).is_some());
+        assert!(p(&chain(50, 74, 0)).is_none() && p(&chain(50, 75, 0)).is_some());
+        assert!(p(&chain(100, 24, 0)).is_none() && p(&chain(100, 25, 0)).is_some());
+        assert!(p(&chain(0, 2, 122)).is_none() && p(&chain(0, 2, 123)).is_some());
+        assert!(p(&chain(0, 10, 114)).is_none() && p(&chain(0, 10, 115)).is_some());
+        // naga accepts all of these but the two deepest plain blocks.
+        assert!(naga::front::wgsl::parse_str(&chain(0, 125, 0)).is_ok());
+        assert!(naga::front::wgsl::parse_str(&blocks(126)).is_ok());
+        // Comments and parentheses do not count; a chain ends where its
+        // last block does.
+        let text = "fn f(x: f32) -> f32 {\n// { { {\nfor (var i = 0; i < 2; i++) { }\nif x > 0.0 { } else if x > 1.0 { }\nif x > 2.0 { }\nreturn x;\n}\n";
+        assert!(p(text).is_none());
+    }
+
     use super::*;
 
     #[test]

@@ -38,8 +38,8 @@ fn rs_powf(x: f32, y: f32) -> f32 {
 struct Window {
     range: f32,
     sharpness: f32,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
 }
 
 const EPS: f32 = 0.0001f;

@@ -54,16 +54,16 @@ struct SpotLight {
     cos_cutoff: f32,
     one_minus_cos_cutoff: f32,
     fade_scale: f32,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
 }
 
 // Specular intensity and shininess of a surface.
 struct Material {
     specular_intensity: f32,
     shininess: f32,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
 }
 
 // Ambient term: `colour * ambient_intensity`.

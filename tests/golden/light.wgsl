@@ -37,7 +37,7 @@ fn rs_powf(x: f32, y: f32) -> f32 {
 // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
     let l = length(v);
-    return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
+    return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.1754944e-38f && l <= 0x1.fffffep127f);
 }
 
 // glam `distance_squared`: |a - b|^2.
@@ -86,16 +86,16 @@ struct SpotLight {
     cos_cutoff: f32,
     one_minus_cos_cutoff: f32,
     fade_scale: f32,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
 }
 
 // Specular intensity and shininess of a surface.
 struct Material {
     specular_intensity: f32,
     shininess: f32,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
 }
 
 // Smallest squared distance the physically based falloffs divide by
@@ -103,7 +103,7 @@ struct Material {
 const MIN_DISTANCE_SQUARED: f32 = 0.0001f;
 
 // The largest finite f32.
-const F32_MAX: f32 = 3.4028235e38f;
+const F32_MAX: f32 = 0x1.fffffep127f;
 
 // Capacity of the light arrays in one shading call.
 const MAX_DIRECTIONAL_LIGHTS: u32 = 4u;

@@ -63,7 +63,7 @@ fn surface(position: vec3<f32>, normal: vec3<f32>, albedo: vec3<f32>, eye: vec3<
 
 // A slice of vectors (16-byte stride in the storage buffer).
 fn nearest(p: vec3<f32>) -> f32 {
-    var best: f32 = 3.4028235e38f;
+    var best: f32 = 0x1.fffffep127f;
     {
         let i_end: u32 = arrayLength(&points);
         for (var i: u32 = 0u; i < i_end; i = i + 1u) {

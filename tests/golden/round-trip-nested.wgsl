@@ -2,19 +2,19 @@
 
 struct Inner {
     v: vec3<f32>,
-    _pad0: u32,
+    _pad_a: u32,
 }
 
 struct Nested {
     head: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
     inner: Inner,
     tail: f32,
-    _pad3: u32,
-    _pad4: u32,
-    _pad5: u32,
+    _pad_d: u32,
+    _pad_e: u32,
+    _pad_f: u32,
 }
 
 @group(0) @binding(0) var<uniform> round_trip_uniform: array<Nested, 4>;

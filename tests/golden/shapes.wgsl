@@ -1,38 +1,38 @@
 // WGSL of light model `shapes`, generated from its Rust source by #[light_model].
 
 // An array element of a struct field, padded to the 16-byte stride uniform buffers need
-// (with members, not `@size`, so every consumer keeps the stride).
+// (with members, not attributes, so every consumer keeps the stride).
 struct rs_pad_f32 {
     v: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
 }
 
 // An array element of a struct field, padded to the 16-byte stride uniform buffers need
-// (with members, not `@size`, so every consumer keeps the stride).
+// (with members, not attributes, so every consumer keeps the stride).
 struct rs_pad_i32 {
     v: i32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
 }
 
 // An array element of a struct field, padded to the 16-byte stride uniform buffers need
-// (with members, not `@size`, so every consumer keeps the stride).
+// (with members, not attributes, so every consumer keeps the stride).
 struct rs_pad_u32 {
     v: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
 }
 
 // An array element of a struct field, padded to the 16-byte stride uniform buffers need
-// (with members, not `@size`, so every consumer keeps the stride).
+// (with members, not attributes, so every consumer keeps the stride).
 struct rs_pad_vec2 {
     v: vec2<f32>,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
 }
 
 // A padded struct field read whole: `array<f32, 3>`.
@@ -69,54 +69,54 @@ struct Vec3ThenF32 {
 
 struct F32ThenVec3 {
     s: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
     v: vec3<f32>,
-    _pad3: u32,
+    _pad_d: u32,
 }
 
 struct Vec2ThenVec3 {
     a: vec2<f32>,
-    _pad0: u32,
-    _pad1: u32,
+    _pad_a: u32,
+    _pad_b: u32,
     b: vec3<f32>,
-    _pad2: u32,
+    _pad_c: u32,
 }
 
 struct Inner {
     v: vec3<f32>,
-    _pad0: u32,
+    _pad_a: u32,
 }
 
 struct Nested {
     head: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
     inner: Inner,
     tail: f32,
-    _pad3: u32,
-    _pad4: u32,
-    _pad5: u32,
+    _pad_d: u32,
+    _pad_e: u32,
+    _pad_f: u32,
 }
 
 struct ArrayOfVec3 {
     points: array<vec3<f32>, 3>,
     count: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
 }
 
 struct Mixed {
     a: u32,
     b: f32,
     c: i32,
-    _pad0: u32,
+    _pad_a: u32,
     d: vec4<f32>,
     e: u32,
-    _pad1: u32,
+    _pad_b: u32,
     f: vec2<f32>,
 }
 
@@ -128,18 +128,18 @@ struct ScalarArrays {
     ids: array<rs_pad_u32, 2>,
     offsets: array<rs_pad_i32, 2>,
     tail: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
 }
 
 // Padded arrays one and two levels down: in a nested struct and in an
 // array of structs.
 struct Holder {
     head: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    _pad_a: u32,
+    _pad_b: u32,
+    _pad_c: u32,
     arrays: ScalarArrays,
     many: array<ScalarArrays, 2>,
     last: array<rs_pad_f32, 3>,

@@ -118,21 +118,21 @@ fn rs_f32_to_u32(x: f32) -> u32 {
 // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec2(v: vec2<f32>) -> vec2<f32> {
     let l = length(v);
-    return select(vec2<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
+    return select(vec2<f32>(0.0f), v * (1.0f / l), l >= 1.1754944e-38f && l <= 0x1.fffffep127f);
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
 // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
     let l = length(v);
-    return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
+    return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.1754944e-38f && l <= 0x1.fffffep127f);
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
 // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
 fn rs_normalize_or_zero_vec4(v: vec4<f32>) -> vec4<f32> {
     let l = length(v);
-    return select(vec4<f32>(0.0f), v * (1.0f / l), l >= 1.17549435e-38f && l <= 3.40282347e38f);
+    return select(vec4<f32>(0.0f), v * (1.0f / l), l >= 1.1754944e-38f && l <= 0x1.fffffep127f);
 }
 
 // glam `length_squared`: dot(v, v).

@@ -32,7 +32,7 @@ fn layouts_match_wgsl_rules() {
     // The layout is stated with padding members, never with attributes a
     // consumer may drop (naga's writers and naga_oil do).
     assert!(
-        shapes::WGSL.contains("    head: f32,\n    _pad0: u32,\n    _pad1: u32,\n    _pad2: u32,\n    inner: Inner,"),
+        shapes::WGSL.contains("    head: f32,\n    _pad_a: u32,\n    _pad_b: u32,\n    _pad_c: u32,\n    inner: Inner,"),
         "{}",
         shapes::WGSL
     );

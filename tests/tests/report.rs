@@ -87,8 +87,16 @@ fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
         if here().any(|x| x.gpu_ns > 0.0 && x.gpu.bits_mean.is_finite()) {
             assert!(here().any(|x| x.pareto_gpu), "{d}: {:?}", r.rows);
         }
-        assert!(here().all(|x| x.cpu_ns > 0.0 || !x.pareto_cpu), "{:?}", r.rows);
-        assert!(here().all(|x| x.gpu_ns > 0.0 || !x.pareto_gpu), "{:?}", r.rows);
+        assert!(
+            here().all(|x| x.cpu_ns > 0.0 || !x.pareto_cpu),
+            "{:?}",
+            r.rows
+        );
+        assert!(
+            here().all(|x| x.gpu_ns > 0.0 || !x.pareto_gpu),
+            "{:?}",
+            r.rows
+        );
     }
     // An unresolved ratio is `-` in the table, never `NaNx`.
     assert!(!r.to_markdown().contains("NaN"), "{}", r.to_markdown());

@@ -45,7 +45,10 @@ fn fn_text<'a>(wgsl: &'a str, name: &str) -> &'a str {
 
 #[test]
 fn two_models_slices_of_one_name_and_number_stay_two_buffers() {
-    assert_eq!((m1::shade(&[1.0, 2.0], 2.0), m2::other(&[1.0], 2.0)), (6.0, 3.0));
+    assert_eq!(
+        (m1::shade(&[1.0, 2.0], 2.0), m2::other(&[1.0], 2.0)),
+        (6.0, 3.0)
+    );
     let (wgsl, names) =
         compose_with_names(&[(m1::ITEMS, &["shade"][..]), (m2::ITEMS, &["other"][..])]).unwrap();
     let slices: Vec<_> = names.iter().filter(|n| n.binding.is_some()).collect();
@@ -55,7 +58,14 @@ fn two_models_slices_of_one_name_and_number_stay_two_buffers() {
     assert_ne!(a.binding, b.binding, "{wgsl}");
     assert_ne!(a.composed, b.composed, "{wgsl}");
     // Each function reads its own model's buffer and not the other's.
-    let by = |m: &str| slices.iter().find(|n| n.module == m).unwrap().composed.clone();
+    let by = |m: &str| {
+        slices
+            .iter()
+            .find(|n| n.module == m)
+            .unwrap()
+            .composed
+            .clone()
+    };
     let (w1, w2) = (by("m1"), by("m2"));
     let (shade, other) = (fn_text(&wgsl, "shade"), fn_text(&wgsl, "other"));
     assert!(shade.contains(&w1) && !shade.contains(&w2), "{wgsl}");
@@ -124,7 +134,10 @@ fn composed_names_are_valid_wgsl_and_a_shared_module_name_is_explained() {
     .unwrap_or_else(|e| panic!("{e}"));
     let renamed = names.iter().find(|n| n.module == "__m").unwrap();
     assert!(!renamed.composed.starts_with("__"), "{wgsl}");
-    assert!(wgsl.contains(&format!("fn {}(", renamed.composed)), "{wgsl}");
+    assert!(
+        wgsl.contains(&format!("fn {}(", renamed.composed)),
+        "{wgsl}"
+    );
     // Two models both named `shading`: the error says so and how to fix it.
     let e = compose(&[
         (one::shading::ITEMS, &["helper"][..]),
@@ -183,7 +196,10 @@ fn compose_and_bindings_keep_the_twins_layouts() {
     let moved = text.replace("    shininess: f32,", "    @align(8) shininess: f32,");
     let module = naga::front::wgsl::parse_str(&moved).unwrap();
     let e = layouts::check_items(&module, light::ITEMS).unwrap_err();
-    assert!(e.place.contains("Material") && e.place.contains("shininess"), "{e}");
+    assert!(
+        e.place.contains("Material") && e.place.contains("shininess"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -253,8 +269,10 @@ fn an_app_that_destroys_its_own_device_gets_device_lost() {
     drop(probe);
     use lighting_core::wgpu;
     let instance = wgpu::Instance::default();
-    let adapter = lighting_core::gpu::block_on(instance.request_adapter(&Default::default())).unwrap();
-    let (device, queue) = lighting_core::gpu::block_on(adapter.request_device(&Default::default())).unwrap();
+    let adapter =
+        lighting_core::gpu::block_on(instance.request_adapter(&Default::default())).unwrap();
+    let (device, queue) =
+        lighting_core::gpu::block_on(adapter.request_device(&Default::default())).unwrap();
     let ctx = GpuContext::from_wgpu(&adapter, device.clone(), queue).unwrap();
     assert_eq!(
         ctx.eval(light::kernels::attenuation, &[(0.0, 1.0, 0.0, 0.0)])
@@ -313,8 +331,8 @@ mod lamps {
     use lighting_core::glam::Vec3;
     pub fn shade(lights: &[Vec3], position: Vec3, normal: Vec3, albedo: Vec3, eye: Vec3) -> Vec3 {
         let mut c = Vec3::ZERO;
-        for i in 0..lights.len() {
-            c += albedo * normal.dot((lights[i] - position).normalize()).max(0.0);
+        for &l in lights {
+            c += albedo * normal.dot((l - position).normalize()).max(0.0);
         }
         c + (eye - position) * 0.0
     }

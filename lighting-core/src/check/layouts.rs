@@ -6,12 +6,13 @@
 //! could still lay a buffer out differently (GLSL's `std140` rounds a
 //! `vec2`'s array stride up to 16; a writer that drops `@align`/`@size` on a
 //! hand-written struct moves its members). The functions here read the
-//! layout back from the output and compare it, member by member, with what
-//! the WGSL said:
+//! layout back from the output and compare it with what the WGSL said,
+//! scalar by scalar (every value's byte offset and size, every array's
+//! stride and length; names and grouping may differ):
 //!
 //! - [`check_bindings`]: every uniform and storage binding of a translated
 //!   module (GLSL and SPIR-V read back by naga's front ends) against the
-//!   source module's; [`crate::backends`] calls it on every output it reads
+//!   source module's; the `backends` module (feature `backends`) calls it on every output it reads
 //!   back.
 //! - [`check_items`]: every struct of a light model found in a composed
 //!   module (naga_oil's, WESL's, or any text that includes the model's WGSL),
@@ -79,9 +80,180 @@ fn mismatch(path: &str, expected: String, found: String) -> Mismatch {
     }
 }
 
-/// Compares the layout of `ta` in `a` with `tb` in `b`: sizes, members'
-/// offsets, arrays' strides and lengths, recursively. Names may differ (a
-/// writer renames); the shape and the bytes may not.
+/// One scalar of a buffer, or one array (its element's scalars, relative
+/// to the element's start): where the bytes of each value lie.
+struct Leaf {
+    /// The member path in its own module (`.point.colour.x`, `.w[]`).
+    path: String,
+    offset: u32,
+    kind: LeafKind,
+}
+
+enum LeafKind {
+    /// A scalar (or atomic) of this many bytes.
+    Scalar(u8),
+    Array {
+        stride: u32,
+        /// `None`: runtime-sized.
+        count: Option<u32>,
+        elem: Vec<Leaf>,
+    },
+    /// Something no buffer holds (an image, a sampler).
+    Other(String),
+}
+
+/// The scalars of `ty` at `offset`, in order: members at their offsets,
+/// vector components 1 scalar apart, matrix columns at the stride of
+/// their column vector (8 bytes for two rows, 16 for three and four), arrays
+/// as one leaf each. Two types with the same leaves put every value at the
+/// same bytes, however a writer groups them (naga's SPIR-V writer splits a
+/// `mat2x2` in a uniform buffer into two `vec2` members; an interface block
+/// wraps a buffer's type in a struct of one member).
+fn leaves(m: &Module, ty: Handle<Type>, offset: u32, path: &str, out: &mut Vec<Leaf>) {
+    const LANES: [&str; 4] = ["x", "y", "z", "w"];
+    let scalar = |out: &mut Vec<Leaf>, path: String, offset: u32, width: u8| {
+        out.push(Leaf {
+            path,
+            offset,
+            kind: LeafKind::Scalar(width),
+        })
+    };
+    match &m.types[ty].inner {
+        TypeInner::Scalar(s) | TypeInner::Atomic(s) => {
+            scalar(out, path.to_string(), offset, s.width)
+        }
+        TypeInner::Vector { size, scalar: s } => {
+            for (k, lane) in LANES.iter().enumerate().take(*size as usize) {
+                let at = offset + k as u32 * u32::from(s.width);
+                scalar(out, format!("{path}.{lane}"), at, s.width);
+            }
+        }
+        TypeInner::Matrix {
+            columns,
+            rows,
+            scalar: s,
+        } => {
+            let w = u32::from(s.width);
+            let column = if *rows == naga::VectorSize::Bi {
+                2 * w
+            } else {
+                4 * w
+            };
+            for c in 0..*columns as u32 {
+                for r in 0..*rows as u32 {
+                    let at = offset + c * column + r * w;
+                    scalar(out, format!("{path}[{c}][{r}]"), at, s.width);
+                }
+            }
+        }
+        TypeInner::Struct { members, .. } => {
+            for (k, member) in members.iter().enumerate() {
+                let name = member.name.clone().unwrap_or_else(|| format!("member {k}"));
+                let p = format!("{path}.{name}");
+                leaves(m, member.ty, offset + member.offset, &p, out);
+            }
+        }
+        TypeInner::Array { base, size, stride } => {
+            let mut elem = Vec::new();
+            leaves(m, *base, 0, &format!("{path}[]"), &mut elem);
+            let count = match size {
+                naga::ArraySize::Constant(n) => Some(n.get()),
+                _ => None,
+            };
+            out.push(Leaf {
+                path: path.to_string(),
+                offset,
+                kind: LeafKind::Array {
+                    stride: *stride,
+                    count,
+                    elem,
+                },
+            });
+        }
+        other => out.push(Leaf {
+            path: path.to_string(),
+            offset,
+            kind: LeafKind::Other(format!("{other:?}")),
+        }),
+    }
+}
+
+/// The first difference between two leaf lists, named by `a`'s paths.
+fn compare_leaves(a: &[Leaf], b: &[Leaf]) -> Result<(), Mismatch> {
+    for (k, x) in a.iter().enumerate() {
+        let Some(y) = b.get(k) else {
+            return Err(mismatch(
+                &x.path,
+                format!("a value at offset {}", x.offset),
+                "nothing there".to_string(),
+            ));
+        };
+        if x.offset != y.offset {
+            return Err(mismatch(
+                &x.path,
+                format!("offset {}", x.offset),
+                format!("offset {} (as `{}`)", y.offset, y.path),
+            ));
+        }
+        match (&x.kind, &y.kind) {
+            (LeafKind::Scalar(p), LeafKind::Scalar(q)) if p == q => {}
+            (
+                LeafKind::Array {
+                    stride: sa,
+                    count: na,
+                    elem: ea,
+                },
+                LeafKind::Array {
+                    stride: sb,
+                    count: nb,
+                    elem: eb,
+                },
+            ) => {
+                // The element first: a moved member is the cause of a
+                // stride that differs, and the more useful place to name.
+                compare_leaves(ea, eb)?;
+                if sa != sb {
+                    return Err(mismatch(
+                        &x.path,
+                        format!("an array stride of {sa} bytes"),
+                        format!("an array stride of {sb} bytes"),
+                    ));
+                }
+                if na != nb {
+                    let n = |c: &Option<u32>| {
+                        c.map_or("a runtime-sized".to_string(), |n| n.to_string())
+                    };
+                    return Err(mismatch(
+                        &x.path,
+                        format!("{} elements", n(na)),
+                        format!("{} elements", n(nb)),
+                    ));
+                }
+            }
+            (p, q) => {
+                let what = |k: &LeafKind| match k {
+                    LeafKind::Scalar(w) => format!("a {w}-byte scalar"),
+                    LeafKind::Array { .. } => "an array".to_string(),
+                    LeafKind::Other(t) => t.clone(),
+                };
+                return Err(mismatch(&x.path, what(p), what(q)));
+            }
+        }
+    }
+    if let Some(extra) = b.get(a.len()) {
+        return Err(mismatch(
+            &extra.path,
+            "nothing there".to_string(),
+            format!("a value at offset {}", extra.offset),
+        ));
+    }
+    Ok(())
+}
+
+/// Compares where `ta` in `a` and `tb` in `b` put their bytes: every
+/// scalar's offset and size, every array's stride and length, recursively.
+/// Names and grouping may differ (a writer renames, wraps and splits); the
+/// bytes may not.
 fn compare(
     a: &Module,
     ta: Handle<Type>,
@@ -89,131 +261,10 @@ fn compare(
     tb: Handle<Type>,
     path: &str,
 ) -> Result<(), Mismatch> {
-    let (ia, ib) = (&a.types[ta].inner, &b.types[tb].inner);
-    match (ia, ib) {
-        (
-            TypeInner::Struct {
-                members: ma,
-                span: sa,
-            },
-            TypeInner::Struct {
-                members: mb,
-                span: sb,
-            },
-        ) => {
-            if ma.len() != mb.len() {
-                return Err(mismatch(
-                    path,
-                    format!("{} members", ma.len()),
-                    format!("{} members", mb.len()),
-                ));
-            }
-            for (k, (x, y)) in ma.iter().zip(mb).enumerate() {
-                let name = x.name.clone().unwrap_or_else(|| format!("member {k}"));
-                let p = format!("{path}.{name}");
-                if x.offset != y.offset {
-                    return Err(mismatch(
-                        &p,
-                        format!("offset {}", x.offset),
-                        format!("offset {}", y.offset),
-                    ));
-                }
-                compare(a, x.ty, b, y.ty, &p)?;
-            }
-            if sa != sb {
-                return Err(mismatch(path, format!("{sa} bytes"), format!("{sb} bytes")));
-            }
-            Ok(())
-        }
-        (
-            TypeInner::Array {
-                base: ba,
-                size: na,
-                stride: xa,
-            },
-            TypeInner::Array {
-                base: bb,
-                size: nb,
-                stride: xb,
-            },
-        ) => {
-            // The element first: a moved member is the cause of a stride
-            // that differs, and the more useful place to name.
-            compare(a, *ba, b, *bb, &format!("{path}[]"))?;
-            if xa != xb {
-                return Err(mismatch(
-                    path,
-                    format!("an array stride of {xa} bytes"),
-                    format!("an array stride of {xb} bytes"),
-                ));
-            }
-            if na != nb {
-                return Err(mismatch(
-                    path,
-                    format!("{na:?} elements"),
-                    format!("{nb:?} elements"),
-                ));
-            }
-            Ok(())
-        }
-        _ => {
-            let (sa, sb) = (ia.size(a.to_ctx()), ib.size(b.to_ctx()));
-            if shape(ia) != shape(ib) || sa != sb {
-                return Err(mismatch(
-                    path,
-                    format!("{} ({sa} bytes)", shape(ia)),
-                    format!("{} ({sb} bytes)", shape(ib)),
-                ));
-            }
-            Ok(())
-        }
-    }
-}
-
-/// The layout-relevant shape of a type that is neither a struct nor an
-/// array (a scalar's kind does not change its bytes' places).
-fn shape(t: &TypeInner) -> String {
-    match t {
-        TypeInner::Scalar(s) | TypeInner::Atomic(s) => format!("a {}-byte scalar", s.width),
-        TypeInner::Vector { size, scalar } => {
-            format!("a {}-vector of {}-byte scalars", *size as u8, scalar.width)
-        }
-        TypeInner::Matrix {
-            columns,
-            rows,
-            scalar,
-        } => format!(
-            "a {}x{} matrix of {}-byte scalars",
-            *columns as u8, *rows as u8, scalar.width
-        ),
-        TypeInner::Struct { .. } => "a struct".to_string(),
-        TypeInner::Array { .. } => "an array".to_string(),
-        other => format!("{other:?}"),
-    }
-}
-
-/// Compares `ta` with `tb`, or with the one member of `tb` where `tb` is a
-/// block that wraps the source's type (GLSL's interface blocks, SPIR-V's
-/// wrapper structs of buffers that are not structs).
-fn compare_binding(
-    a: &Module,
-    ta: Handle<Type>,
-    b: &Module,
-    tb: Handle<Type>,
-    path: &str,
-) -> Result<(), Mismatch> {
-    if let TypeInner::Struct { members, .. } = &b.types[tb].inner {
-        if let [only] = members.as_slice() {
-            if only.offset == 0 {
-                let unwrapped = compare(a, ta, b, only.ty, path);
-                if unwrapped.is_ok() || compare(a, ta, b, tb, path).is_err() {
-                    return unwrapped;
-                }
-                return Ok(());
-            }
-        }
-    }
-    compare(a, ta, b, tb, path)
+    let (mut la, mut lb) = (Vec::new(), Vec::new());
+    leaves(a, ta, 0, path, &mut la);
+    leaves(b, tb, 0, path, &mut lb);
+    compare_leaves(&la, &lb)
 }
 
 /// Checks every uniform and storage binding of `source` that `output` also
@@ -253,7 +304,7 @@ pub fn check_bindings(
             continue;
         };
         let place = format!("@group({}) @binding({})", rb.group, rb.binding);
-        compare_binding(source, g.ty, output, o.ty, &place).map_err(|m| LayoutError {
+        compare(source, g.ty, output, o.ty, &place).map_err(|m| LayoutError {
             output: output_name.to_string(),
             place: format!("{place} {}", m.path.trim_start_matches(&place).trim())
                 .trim_end()
@@ -395,6 +446,84 @@ pub fn check_items_as(module: &Module, items: &[Item], output: &str) -> Result<(
     Ok(())
 }
 
+/// One struct of each layout shape, for the tests of every output path
+/// (their WGSL; the Rust structs are never built).
+#[cfg(all(test, any(feature = "backends", feature = "naga_oil")))]
+#[allow(dead_code)]
+#[crate::light_model]
+pub(crate) mod shapes {
+    use crate::glam::{Mat2, Mat3, Mat4, Vec2, Vec3};
+    #[derive(Clone, Copy, Debug)]
+    pub struct Scalars {
+        pub power: f32,
+        pub range: f32,
+    }
+    #[derive(Clone, Copy, Debug)]
+    pub struct Vec3ThenScalar {
+        pub v: Vec3,
+        pub s: f32,
+    }
+    #[derive(Clone, Copy, Debug)]
+    pub struct ScalarThenVec3 {
+        pub s: f32,
+        pub v: Vec3,
+    }
+    #[derive(Clone, Copy, Debug)]
+    pub struct Arrays {
+        pub weights: [f32; 3],
+        pub uvs: [Vec2; 2],
+        pub count: u32,
+    }
+    #[derive(Clone, Copy, Debug)]
+    pub struct Spot {
+        pub pos: Vec3,
+        pub w: [f32; 2],
+        pub inner: Scalars,
+        pub more: [Scalars; 2],
+    }
+    #[derive(Clone, Copy, Debug)]
+    pub struct Matrices {
+        pub rotation: Mat2,
+        pub normal: Mat3,
+        pub view: Mat4,
+        pub s: f32,
+    }
+    #[derive(Clone, Copy, Debug)]
+    pub struct Mat3s {
+        pub normal: Mat3,
+        pub cascades: [Mat3; 2],
+        pub s: f32,
+    }
+    pub fn rotate(m: Mat2, v: Vec2) -> Vec2 {
+        m * v
+    }
+}
+
+/// The shapes whose uniform layout GLSL's `std140` keeps (all but a
+/// `Mat2`'s), and a compute shader that copies one from a uniform array to
+/// a storage array and back: both layouts, every member used.
+#[cfg(all(test, any(feature = "backends", feature = "naga_oil")))]
+pub(crate) mod shape_shaders {
+    pub(crate) const STD140_SAFE: [&str; 6] = [
+        "Scalars",
+        "Vec3ThenScalar",
+        "ScalarThenVec3",
+        "Arrays",
+        "Spot",
+        "Mat3s",
+    ];
+
+    /// The bindings and entry point (the struct's declaration comes from
+    /// whoever provides it: a selection, an import).
+    pub(crate) fn copy_shader(name: &str) -> String {
+        format!(
+            "@group(0) @binding(0) var<uniform> u: array<{name}, 2>;\n\
+             @group(1) @binding(3) var<storage, read_write> s: array<{name}>;\n\
+             @compute @workgroup_size(1) fn main() {{ s[0] = u[1]; s[1] = s[0]; }}\n"
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -431,48 +560,59 @@ mod tests {
                 "",
             ),
             (
-                "struct L { p: vec4<f32>, w: array<vec4<f32>, 2> }",
-                "",
+                "struct L { p: vec3<f32>, r: f32, w: array<vec2<f32>, 2> }",
+                ".w[].z",
             ),
             (
-                "struct L { p: vec3<f32>, r: i32, w: array<mat2x2<f32>, 2> }",
-                ".w[]",
+                "struct L { p: vec3<f32>, r: f32, w: array<mat3x3<f32>, 2> }",
+                ".w[].w",
             ),
         ];
         for (l, path) in cases {
             let e = check_bindings(&base, &variant(l), "test", |rb| rb).unwrap_err();
             assert!(e.place.starts_with("@group(0) @binding(0)"), "{l}: {e}");
-            assert!(e.place.ends_with(path), "{l}: {} does not end with {path}", e.place);
+            assert!(
+                e.place.ends_with(path),
+                "{l}: {} does not end with {path}",
+                e.place
+            );
             assert_ne!(e.expected, e.found, "{l}");
         }
-        // A scalar's kind does not move bytes: i32 for f32 is the same layout.
-        check_bindings(
-            &base,
-            &variant("struct L { p: vec3<f32>, r: i32, w: array<vec4<f32>, 2> }"),
-            "test",
-            |rb| rb,
-        )
-        .unwrap();
+        // The same bytes, grouped otherwise, are the same layout: a scalar's
+        // kind, a vec4 for a vec3 and its f32, a mat2x2 for a vec4, a
+        // matrix split into its columns.
+        for same in [
+            "struct L { p: vec3<f32>, r: i32, w: array<vec4<f32>, 2> }",
+            "struct L { p: vec4<f32>, w: array<vec4<f32>, 2> }",
+            "struct L { p: vec3<f32>, r: f32, w: array<mat2x2<f32>, 2> }",
+        ] {
+            check_bindings(&base, &variant(same), "test", |rb| rb)
+                .unwrap_or_else(|e| panic!("{same}: {e}"));
+        }
+        let m = parse("@group(0) @binding(0) var<uniform> m: mat2x2<f32>;");
+        let split = parse(
+            "struct M { c0: vec2<f32>, c1: vec2<f32> }\n@group(0) @binding(0) var<uniform> m: M;",
+        );
+        check_bindings(&m, &split, "test", |rb| rb).unwrap();
     }
 
     #[test]
     fn a_block_that_wraps_the_source_type_is_looked_into() {
         let a = parse("@group(0) @binding(0) var<storage> s: array<vec2<f32>>;");
-        let wrapped = parse(
-            "struct B { v: array<vec2<f32>> }\n@group(0) @binding(0) var<storage> s: B;",
-        );
+        let wrapped =
+            parse("struct B { v: array<vec2<f32>> }\n@group(0) @binding(0) var<storage> s: B;");
         check_bindings(&a, &wrapped, "test", |rb| rb).unwrap();
         let wrong = parse(
             "struct E { @size(16) v: vec2<f32> }\nstruct B { v: array<E> }\n\
              @group(0) @binding(0) var<storage> s: B;",
         );
         let e = check_bindings(&a, &wrong, "test", |rb| rb).unwrap_err();
-        assert_eq!(e.place, "@group(0) @binding(0) []", "{e}");
-        assert!(e.expected.contains("2-vector") && e.found.contains("16 bytes"), "{e}");
+        assert_eq!(e.place, "@group(0) @binding(0)", "{e}");
+        assert_eq!(e.expected, "an array stride of 8 bytes", "{e}");
+        assert_eq!(e.found, "an array stride of 16 bytes", "{e}");
         // The same element shape at another stride.
-        let strided = parse(
-            "struct B { v: array<vec2<f32>, 4> }\n@group(0) @binding(0) var<storage> s: B;",
-        );
+        let strided =
+            parse("struct B { v: array<vec2<f32>, 4> }\n@group(0) @binding(0) var<storage> s: B;");
         let fixed = parse("@group(0) @binding(0) var<storage> s: array<vec2<f32>, 4>;");
         check_bindings(&fixed, &strided, "test", |rb| rb).unwrap();
     }
@@ -480,7 +620,10 @@ mod tests {
     #[test]
     fn mangled_names_are_the_models_structs() {
         assert!(names_struct("Material", "Material"));
-        assert!(names_struct("MaterialX_naga_oil_mod_XNRUWO2DUNFXGOOR2NRUWO2DUX", "Material"));
+        assert!(names_struct(
+            "MaterialX_naga_oil_mod_XNRUWO2DUNFXGOOR2NRUWO2DUX",
+            "Material"
+        ));
         assert!(!names_struct("MaterialX", "Material"));
         assert!(!names_struct("Materials", "Material"));
     }

@@ -341,6 +341,7 @@ pub fn spirv(wgsl: &str) -> Result<Vec<u32>, BackendError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::layouts::{shape_shaders, shapes};
 
     #[test]
     fn the_light_model_and_a_scene_shader_in_every_back_end() {
@@ -384,77 +385,19 @@ mod tests {
         }
     }
 
-    /// One struct of each layout shape.
-    #[crate::light_model]
-    mod shapes {
-        use crate::glam::{Mat2, Mat3, Mat4, Vec2, Vec3};
-        #[derive(Clone, Copy, Debug)]
-        pub struct Scalars {
-            pub power: f32,
-            pub range: f32,
-        }
-        #[derive(Clone, Copy, Debug)]
-        pub struct Vec3ThenScalar {
-            pub v: Vec3,
-            pub s: f32,
-        }
-        #[derive(Clone, Copy, Debug)]
-        pub struct ScalarThenVec3 {
-            pub s: f32,
-            pub v: Vec3,
-        }
-        #[derive(Clone, Copy, Debug)]
-        pub struct Arrays {
-            pub weights: [f32; 3],
-            pub uvs: [Vec2; 2],
-            pub count: u32,
-        }
-        #[derive(Clone, Copy, Debug)]
-        pub struct Spot {
-            pub pos: Vec3,
-            pub w: [f32; 2],
-            pub inner: Scalars,
-            pub more: [Scalars; 2],
-        }
-        #[derive(Clone, Copy, Debug)]
-        pub struct Matrices {
-            pub rotation: Mat2,
-            pub normal: Mat3,
-            pub view: Mat4,
-            pub s: f32,
-        }
-        #[derive(Clone, Copy, Debug)]
-        pub struct Mat3s {
-            pub normal: Mat3,
-            pub cascades: [Mat3; 2],
-            pub s: f32,
-        }
-        pub fn rotate(m: Mat2, v: Vec2) -> Vec2 {
-            m * v
-        }
-    }
-
     /// A compute shader that copies `name` from a uniform array to a
     /// storage array and back: both layouts, every member used.
     fn buffers_of(name: &str) -> String {
         format!(
-            "{}\n@group(0) @binding(0) var<uniform> u: array<{name}, 2>;\n\
-             @group(1) @binding(3) var<storage, read_write> s: array<{name}>;\n\
-             @compute @workgroup_size(1) fn main() {{ s[0] = u[1]; s[1] = s[0]; }}\n",
-            crate::select(shapes::ITEMS, &[name]).unwrap()
+            "{}\n{}",
+            crate::select(shapes::ITEMS, &[name]).unwrap(),
+            shape_shaders::copy_shader(name)
         )
     }
 
     #[test]
     fn every_struct_shape_keeps_its_layout_in_glsl_and_spirv() {
-        for name in [
-            "Scalars",
-            "Vec3ThenScalar",
-            "ScalarThenVec3",
-            "Arrays",
-            "Spot",
-            "Mat3s",
-        ] {
+        for name in shape_shaders::STD140_SAFE {
             let w = buffers_of(name);
             // Each read back and compared with the WGSL, binding by binding.
             glsl(&w, "main", Stage::Compute).unwrap_or_else(|e| panic!("{name}: {e}\n{w}"));
@@ -492,7 +435,7 @@ mod tests {
         spirv(w).unwrap();
         // The model's own struct of the same fields states its padding.
         let own = buffers_of("Scalars");
-        assert!(own.contains("_pad0: u32"), "{own}");
+        assert!(own.contains("_pad_a: u32"), "{own}");
         glsl(&own, "main", Stage::Compute).unwrap();
     }
 

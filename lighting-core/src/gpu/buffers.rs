@@ -155,9 +155,7 @@ pub fn check_name(name: &str) -> Result<&str, ArrayError> {
         matches!(naga::front::wgsl::parse_str(&probe),
             Err(e) if e.message().contains("no definition in scope"))
     };
-    if unknown(format!("alias probe = {name};"))
-        && unknown(format!("fn probe() {{ {name}(); }}"))
-    {
+    if unknown(format!("alias probe = {name};")) && unknown(format!("fn probe() {{ {name}(); }}")) {
         Ok(name)
     } else {
         Err(invalid())

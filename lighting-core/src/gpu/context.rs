@@ -3,7 +3,6 @@
 
 use std::sync::{Arc, Mutex};
 
-
 use crate::value::GpuValue;
 
 use super::build::{InFlight, Waited};
@@ -722,9 +721,8 @@ impl GpuContext {
             timeout: Some(std::time::Duration::from_secs(10)),
         });
         if let Err(e @ wgpu::PollError::WrongSubmissionIndex(..)) = waited {
-            let message = format!(
-                "the device refuses submissions, as a destroyed or lost device does ({e})"
-            );
+            let message =
+                format!("the device refuses submissions, as a destroyed or lost device does ({e})");
             let mut lost = lock(&self.lost);
             return Err(GpuError::DeviceLost(lost.get_or_insert(message).clone()));
         }
@@ -1106,6 +1104,9 @@ fn build_pipeline(
             message: e.to_string(),
         });
     }
+    // Only a shader the device accepted: a test's deliberately invalid
+    // WGSL is no text a second compiler must accept.
+    crate::corpus::record("compute", &shader.text);
     lock(cache).insert(shader, entry, pipeline.clone());
     Ok(pipeline)
 }

@@ -3,7 +3,6 @@
 //! the dispatch buffers kept between calls (see [`super::pool`]) and kernel
 //! benchmark timing.
 
-
 use crate::value::{GpuArgs, GpuValue};
 
 use super::context::{buffers_bind_group, lock, Mapping, ShaderText, WORKGROUP_SIZE};

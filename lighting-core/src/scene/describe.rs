@@ -352,7 +352,13 @@ impl Scene {
     /// assert!(s.validate().unwrap_err().to_string().contains("shininess"));
     /// ```
     pub fn validate(&self) -> Result<(), SceneError> {
-        check_parts(&self.lights, &self.material, &self.camera, &self.objects, true)
+        check_parts(
+            &self.lights,
+            &self.material,
+            &self.camera,
+            &self.objects,
+            true,
+        )
     }
 }
 

@@ -146,7 +146,7 @@ impl GBuffer {
     pub fn max_pixels_on(ctx: &crate::gpu::GpuContext) -> u64 {
         let limits = ctx.device().limits();
         let side = u64::from(limits.max_texture_dimension_2d);
-        (u64::from(limits.max_storage_buffer_binding_size) / 48)
+        (limits.max_storage_buffer_binding_size / 48)
             .min(side * side)
             .min(MAX_PIXELS)
     }

@@ -102,6 +102,7 @@ pub fn validate_wgsl(wgsl: &str) -> Result<naga::Module, RenderError> {
     )
     .validate(&module)
     .map_err(|e| RenderError::Shader(e.emit_to_string(wgsl)))?;
+    crate::corpus::record("scene", wgsl);
     Ok(module)
 }
 

@@ -23,8 +23,8 @@ pub(super) struct FnCx<'a> {
     pub(super) ops: OpCounts,
     /// Depth of expressions nested inside other expressions (for hoisting).
     pub(super) nesting: usize,
-    /// Blocks open around the current one (the function body is 1): WGSL
-    /// allows 127 nested braces in a function.
+    /// Blocks open around the current one (the function body is 1): see
+    /// `MAX_BLOCK_NESTING`.
     pub(super) blocks: usize,
     /// Whether the nesting limit was reported (once per function).
     pub(super) nesting_reported: bool,

@@ -33,8 +33,10 @@ use types::*;
 /// implements `GpuArgs` (and `Debug`) up to 12 elements.
 const MAX_PARAMS: usize = 12;
 
-/// WGSL's limit on brace-enclosed statements nested in a function.
-pub(crate) const MAX_BLOCK_NESTING: usize = 127;
+/// The deepest a block may be nested in a function (its body included) for
+/// every WGSL compiler: naga allows 127 braces, Tint one level less
+/// (`valid::MAX_PORTABLE_DEPTH`, which also counts an `if` as two).
+pub(crate) const MAX_BLOCK_NESTING: usize = crate::valid::MAX_PORTABLE_DEPTH;
 
 /// Names the attribute adds to the module; user items may not take them.
 pub const GENERATED: &[&str] = &["WGSL", "f64", "ITEMS", "kernels", "gpu", "__bound"];
