@@ -1,7 +1,7 @@
 //! The WGSL corpus: every shader text the library hands to a GPU or
 //! composes, written to a folder when the environment names one
 //! (`LIGHTING_WGSL_CORPUS=target/wgsl-corpus`), so that a second WGSL
-//! implementation (Tint, through the `webgpu` npm package: `tools/tint`)
+//! implementation (Tint, through the `webgpu` npm package: `tools/webgpu`)
 //! can check that it accepts all of them. Without the variable nothing is
 //! written and the cost is one check of a cached flag.
 //!

@@ -3,7 +3,7 @@
 //! round-trip shader, and every preset's three scene shaders. Each is
 //! validated by naga here, and written to the corpus folder when
 //! `LIGHTING_WGSL_CORPUS` names one (`.ci/run` does, then checks the whole
-//! folder with Tint: `tools/tint/check.mjs`).
+//! folder with Tint: `tools/webgpu/check.mjs`).
 
 use lighting_core::scene::{presets, validate_wgsl, Shading};
 use lighting_core::{corpus, light, select, GpuStruct, Item, ItemKind};

@@ -30,43 +30,6 @@ fn row(domain: Domain, r: &ParityReport) -> String {
     )
 }
 
-/// Every lighting-core function with the generator of its input domains.
-macro_rules! with_all_kernels {
-    ($mac:ident ! ($($pre:tt)*)) => {
-        $mac!($($pre)*
-            ambient => domains::ambient,
-            diffuse_factor => domains::diffuse_factor,
-            specular_factor => domains::specular_factor,
-            phong => domains::phong,
-            directional_light => domains::directional_light,
-            linear_falloff => domains::linear_falloff,
-            attenuation => domains::attenuation,
-            attenuation_clamped => domains::attenuation,
-            attenuation_horner => domains::attenuation,
-            attenuation_fma => domains::attenuation,
-            point_light => domains::point_light_args,
-            point_light_stable => domains::point_light_args,
-            angle_to_fragment => domains::rays,
-            hard_cutoff => domains::angle_and_cutoff,
-            spot_fade => domains::angle_and_cutoff,
-            spot_light => domains::spot_light_args,
-            spot_light_stable => domains::spot_light_args,
-            shade => domains::shade,
-            stable_length => domains::vectors,
-            safe_normalize => domains::vectors,
-            half_difference => domains::position_pairs,
-            one_minus_dot => domains::rays,
-            spot_fade_stable => domains::rays_with_cone,
-            hard_cutoff_stable => domains::rays_with_one_minus_cos,
-            cull_radius => domains::cull_radius,
-            inverse_square_windowed => domains::distance_and_range,
-            gltf_range_attenuation => domains::distance_and_range,
-            unreal_inverse_square => domains::distances,
-            smooth_cone => domains::smooth_cone,
-        )
-    };
-}
-
 macro_rules! suite {
     ($ctx:expr, $reports:expr, $( $kernel:ident => $gen:path ),* $(,)?) => {
         $(
@@ -95,7 +58,7 @@ macro_rules! suite_cpu {
 #[test]
 fn every_light_model_function_is_within_its_cpu_bound_on_every_domain() {
     let mut reports: Vec<(&str, Domain, parity::PairStats)> = Vec::new();
-    with_all_kernels!(suite_cpu!(reports,));
+    lighting_core::with_light_kernels!(suite_cpu!(reports,));
     assert_eq!(reports.len(), 29 * 3);
     let failures: Vec<String> = reports
         .iter()
@@ -119,7 +82,7 @@ fn every_light_model_function_agrees_with_the_cpu_on_every_domain() {
         return;
     };
     let mut reports: Vec<(Domain, ParityReport)> = Vec::new();
-    with_all_kernels!(suite!(ctx, reports,));
+    lighting_core::with_light_kernels!(suite!(ctx, reports,));
     let mut table = format!(
         "Adapter: {}\n\n| function | domain | lanes | cpu-gpu max ULP | cpu-gpu p99 | gpu-f64 max ULP | cpu-f64 max ULP | worst err/bound | bounded inputs | ambiguous | out of domain |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         ctx.describe()

@@ -22,6 +22,58 @@
 use glam::Vec3;
 
 use crate::light::{DirectionalLight, Material, PointLight, SpotLight};
+
+/// Calls `$mac!($($pre)* name => generator, ..)` with every function of the
+/// shipped light model (`light::kernels::name`) and the generator of its
+/// input domains in this module: one list for the parity suite, the report
+/// and the second-implementation run.
+///
+/// ```
+/// macro_rules! count {
+///     ($n:ident, $( $kernel:ident => $gen:path ),* $(,)?) => {
+///         $( $n += $gen(lighting_core::domains::Domain::Typical, 1).len(); )*
+///     };
+/// }
+/// let mut n = 0;
+/// lighting_core::with_light_kernels!(count!(n,));
+/// assert_eq!(n, 29);
+/// ```
+#[macro_export]
+macro_rules! with_light_kernels {
+    ($mac:ident ! ($($pre:tt)*)) => {
+        $mac!($($pre)*
+            ambient => $crate::domains::ambient,
+            diffuse_factor => $crate::domains::diffuse_factor,
+            specular_factor => $crate::domains::specular_factor,
+            phong => $crate::domains::phong,
+            directional_light => $crate::domains::directional_light,
+            linear_falloff => $crate::domains::linear_falloff,
+            attenuation => $crate::domains::attenuation,
+            attenuation_clamped => $crate::domains::attenuation,
+            attenuation_horner => $crate::domains::attenuation,
+            attenuation_fma => $crate::domains::attenuation,
+            point_light => $crate::domains::point_light_args,
+            point_light_stable => $crate::domains::point_light_args,
+            angle_to_fragment => $crate::domains::rays,
+            hard_cutoff => $crate::domains::angle_and_cutoff,
+            spot_fade => $crate::domains::angle_and_cutoff,
+            spot_light => $crate::domains::spot_light_args,
+            spot_light_stable => $crate::domains::spot_light_args,
+            shade => $crate::domains::shade,
+            stable_length => $crate::domains::vectors,
+            safe_normalize => $crate::domains::vectors,
+            half_difference => $crate::domains::position_pairs,
+            one_minus_dot => $crate::domains::rays,
+            spot_fade_stable => $crate::domains::rays_with_cone,
+            hard_cutoff_stable => $crate::domains::rays_with_one_minus_cos,
+            cull_radius => $crate::domains::cull_radius,
+            inverse_square_windowed => $crate::domains::distance_and_range,
+            gltf_range_attenuation => $crate::domains::distance_and_range,
+            unreal_inverse_square => $crate::domains::distances,
+            smooth_cone => $crate::domains::smooth_cone,
+        )
+    };
+}
 use crate::model::lights::{SmoothCone, SpotCone, OGRE_PRESETS};
 
 /// Which inputs to draw.

@@ -406,7 +406,7 @@ pub fn check<K: KernelRef>(
     // Before any GPU work: a kernel without twins has nothing to check.
     require_twins(&kernel)?;
     let gpu = ctx.eval(&kernel, args)?;
-    check_against(ctx.adapter_name(), kernel, args, &gpu)
+    check_outputs(ctx.adapter_name(), kernel, args, &gpu)
 }
 
 fn require_twins<K: KernelRef>(kernel: &K) -> Result<(), GpuError> {
@@ -421,8 +421,18 @@ fn require_twins<K: KernelRef>(kernel: &K) -> Result<(), GpuError> {
 
 /// [`check`] on GPU results already evaluated (`gpu[i]` of `args[i]` on
 /// the adapter `adapter`): the report runs the GPU once for its own
-/// statistics and the parity counts.
-pub(crate) fn check_against<K: KernelRef>(
+/// statistics and the parity counts, and results from another WebGPU
+/// implementation (Dawn) are held to the same bounds this way.
+///
+/// ```
+/// use lighting_core::{light, parity};
+/// let args = [(2.0f32, 1.0f32, 0.09f32, 0.032f32)];
+/// // The CPU's own results stand in for another GPU's here.
+/// let gpu = [light::attenuation(2.0, 1.0, 0.09, 0.032)];
+/// let r = parity::check_outputs("another GPU", light::kernels::attenuation, &args, &gpu).unwrap();
+/// assert!(r.violations.is_empty() && r.bounded == 1, "{r}");
+/// ```
+pub fn check_outputs<K: KernelRef>(
     adapter: &str,
     kernel: K,
     args: &[K::Args],

@@ -250,7 +250,7 @@ fn errors<A: GpuArgs, O: GpuValue>(
     // (integer overflow in a debug build, an index out of bounds) is this
     // call's typed error, `GpuError::CpuPanicked`, before the loop below
     // calls it again.
-    let p = parity::check_against(ctx.adapter_name(), k, inputs, &gpu)?;
+    let p = parity::check_outputs(ctx.adapter_name(), k, inputs, &gpu)?;
     let (mut cu, mut gu) = (Vec::new(), Vec::new());
     let (mut cn, mut gn) = (0, 0);
     let (mut cl, mut gl, mut fl) = (Vec::new(), Vec::new(), Vec::new());

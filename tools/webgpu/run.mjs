@@ -2,7 +2,7 @@
 // compiles WGSL with Tint) through the `webgpu` npm package, for
 // `cargo run -p lighting-examples --example second_implementation`.
 //
-//   node tools/dawn/run.mjs JOBS_DIR
+//   node tools/webgpu/run.mjs JOBS_DIR
 //
 // JOBS_DIR/manifest.json lists the jobs the example wrote; each job's
 // shader is JOBS_DIR/<id>.wgsl and its input words JOBS_DIR/<id>.<name>.bin

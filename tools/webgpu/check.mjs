@@ -2,7 +2,7 @@
 // binding (the `webgpu` npm package) and its null back end, which parses and
 // resolves shaders without a GPU.
 //
-//   node tools/tint/check.mjs FILE_OR_FOLDER...
+//   node tools/webgpu/check.mjs FILE_OR_FOLDER...
 //
 // Prints one line per refused file (file, line:column, Tint's message) and a
 // summary; exits 1 if Tint refuses any file, or if there is none to check.
