@@ -66,10 +66,10 @@ impl std::fmt::Display for LayoutError {
 impl std::error::Error for LayoutError {}
 
 /// A difference found under a type: its member path, expected and found.
-struct Mismatch {
-    path: String,
-    expected: String,
-    found: String,
+pub(crate) struct Mismatch {
+    pub(crate) path: String,
+    pub(crate) expected: String,
+    pub(crate) found: String,
 }
 
 fn mismatch(path: &str, expected: String, found: String) -> Mismatch {
@@ -82,14 +82,14 @@ fn mismatch(path: &str, expected: String, found: String) -> Mismatch {
 
 /// One scalar of a buffer, or one array (its element's scalars, relative
 /// to the element's start): where the bytes of each value lie.
-struct Leaf {
+pub(crate) struct Leaf {
     /// The member path in its own module (`.point.colour.x`, `.w[]`).
-    path: String,
-    offset: u32,
-    kind: LeafKind,
+    pub(crate) path: String,
+    pub(crate) offset: u32,
+    pub(crate) kind: LeafKind,
 }
 
-enum LeafKind {
+pub(crate) enum LeafKind {
     /// A scalar (or atomic) of this many bytes.
     Scalar(u8),
     Array {
@@ -109,7 +109,7 @@ enum LeafKind {
 /// same bytes, however a writer groups them (naga's SPIR-V writer splits a
 /// `mat2x2` in a uniform buffer into two `vec2` members; an interface block
 /// wraps a buffer's type in a struct of one member).
-fn leaves(m: &Module, ty: Handle<Type>, offset: u32, path: &str, out: &mut Vec<Leaf>) {
+pub(crate) fn leaves(m: &Module, ty: Handle<Type>, offset: u32, path: &str, out: &mut Vec<Leaf>) {
     const LANES: [&str; 4] = ["x", "y", "z", "w"];
     let scalar = |out: &mut Vec<Leaf>, path: String, offset: u32, width: u8| {
         out.push(Leaf {
@@ -179,7 +179,7 @@ fn leaves(m: &Module, ty: Handle<Type>, offset: u32, path: &str, out: &mut Vec<L
 }
 
 /// The first difference between two leaf lists, named by `a`'s paths.
-fn compare_leaves(a: &[Leaf], b: &[Leaf]) -> Result<(), Mismatch> {
+pub(crate) fn compare_leaves(a: &[Leaf], b: &[Leaf]) -> Result<(), Mismatch> {
     for (k, x) in a.iter().enumerate() {
         let Some(y) = b.get(k) else {
             return Err(mismatch(
@@ -354,6 +354,39 @@ pub(crate) fn std140_mismatch(
                 .to_string(),
         })
     })
+}
+
+/// Checks every uniform and storage binding of `source` for which `found`
+/// gives the output's scalars (read from a text no naga front end reads:
+/// MSL, HLSL) against the WGSL's.
+#[cfg(feature = "backends")]
+pub(crate) fn check_leaf_bindings(
+    source: &Module,
+    output_name: &str,
+    mut found: impl FnMut(ResourceBinding, &naga::GlobalVariable) -> Option<Vec<Leaf>>,
+) -> Result<(), LayoutError> {
+    for (_, g) in source.global_variables.iter() {
+        let Some(rb) = g.binding else { continue };
+        if !matches!(
+            g.space,
+            naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }
+        ) {
+            continue;
+        }
+        let Some(theirs) = found(rb, g) else { continue };
+        let place = format!("@group({}) @binding({})", rb.group, rb.binding);
+        let mut ours = Vec::new();
+        leaves(source, g.ty, 0, &place, &mut ours);
+        compare_leaves(&ours, &theirs).map_err(|m| LayoutError {
+            output: output_name.to_string(),
+            place: format!("{place} {}", m.path.trim_start_matches(&place).trim())
+                .trim_end()
+                .to_string(),
+            expected: m.expected,
+            found: m.found,
+        })?;
+    }
+    Ok(())
 }
 
 /// Whether `name` is the struct `wgsl_name` as `module` names it: itself,

@@ -200,6 +200,15 @@ pub fn hlsl(wgsl: &str) -> Result<String, BackendError> {
             backend: "HLSL",
             message: e.to_string(),
         })?;
+    // Constant buffers as HLSL packs the structs naga wrote, against the
+    // WGSL (storage buffers are byte-addressed at the WGSL's offsets).
+    let mut cbuffers = super::text_layouts::hlsl_cbuffers(&out);
+    crate::layouts::check_leaf_bindings(&m, "HLSL", |rb, g| {
+        (g.space == naga::AddressSpace::Uniform)
+            .then(|| cbuffers.remove(&(rb.group, rb.binding)))
+            .flatten()
+    })
+    .map_err(BackendError::Layout)?;
     Ok(out)
 }
 
@@ -303,6 +312,13 @@ pub fn msl(wgsl: &str) -> Result<String, BackendError> {
             });
         }
     }
+    // The buffers as Metal lays out the structs naga wrote, against the WGSL.
+    let mut buffers = super::text_layouts::msl_buffers(&out);
+    crate::layouts::check_leaf_bindings(&m, "MSL", |rb, _| {
+        let slot = resources.get(&rb)?.buffer?;
+        buffers.remove(&u32::from(slot))
+    })
+    .map_err(BackendError::Layout)?;
     Ok(out)
 }
 
@@ -402,8 +418,13 @@ mod tests {
             // Each read back and compared with the WGSL, binding by binding.
             glsl(&w, "main", Stage::Compute).unwrap_or_else(|e| panic!("{name}: {e}\n{w}"));
             spirv(&w).unwrap_or_else(|e| panic!("{name}: {e}"));
-            assert!(!hlsl(&w).unwrap().is_empty());
-            assert!(!msl(&w).unwrap().is_empty());
+        }
+        // MSL and HLSL are laid out from their own declarations (Metal's C
+        // rules, HLSL's constant-buffer packing), every shape, Mat2 too.
+        for name in shape_shaders::STD140_SAFE.iter().chain(&["Matrices"]) {
+            let w = buffers_of(name);
+            hlsl(&w).unwrap_or_else(|e| panic!("{name}: {e}"));
+            msl(&w).unwrap_or_else(|e| panic!("{name}: {e}"));
         }
         // A `Mat2` (columns 8 bytes apart in WGSL) in a uniform block:
         // GLSL's std140 puts its columns 16 apart. Never silently.

@@ -17,6 +17,8 @@ mod error;
 mod eval;
 pub mod pool;
 pub mod slices;
+#[cfg(feature = "backends")]
+mod text_layouts;
 mod timing;
 pub(crate) mod value;
 
