@@ -19,9 +19,13 @@ use lighting_core::scene::{self, presets, Comparison, GBuffer, Image, Shading};
 const USAGE: &str = "usage: render [--list] [--scene NAME|all] [--size WxH]
   --list         list the preset scenes, one a line, name first
   --scene NAME   render one preset (default: default); `all` renders every preset
-  --size WxH     image size in pixels (default 320x240)";
+  --size WxH     image size in pixels (default 320x240)
+  --help         this text
+Writes target/render/<scene>/{gpu.png,cpu.png,diff.png,shader.wgsl,uber.wgsl,figures.json};
+a scene rendered again (at any size) overwrites its folder; figures.json states the size.";
 
 struct Args {
+    help: bool,
     list: bool,
     scenes: Vec<String>,
     width: u32,
@@ -30,6 +34,7 @@ struct Args {
 
 fn parse(args: &[String]) -> Result<Args, String> {
     let mut a = Args {
+        help: false,
         list: false,
         scenes: vec!["default".to_string()],
         width: 320,
@@ -65,7 +70,7 @@ fn parse(args: &[String]) -> Result<Args, String> {
                 a.width = parse(w)?;
                 a.height = parse(h)?;
             }
-            "--help" | "-h" => return Err(String::new()),
+            "--help" | "-h" => a.help = true,
             other => return Err(format!("unknown argument `{other}`")),
         }
     }
@@ -297,9 +302,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if args.help {
+        println!("{USAGE}");
+        return ExitCode::SUCCESS;
+    }
     if args.list {
+        let wide = presets::NAMES.iter().map(|n| n.len()).max().unwrap_or(0);
         for n in presets::NAMES {
-            println!("{n}  {}", presets::description(n));
+            println!("{n:wide$}  {}", presets::description(n));
         }
         return ExitCode::SUCCESS;
     }
@@ -311,7 +321,13 @@ fn main() -> ExitCode {
         }
     };
     println!("adapter: {}", ctx.describe());
-    let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/render");
+    // The workspace's target folder, as a plain path (no `examples/..`).
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
+    let root = root.canonicalize().unwrap_or(root);
+    let out: PathBuf = root.join("target/render");
     for name in &args.scenes {
         if let Err(e) = render(&ctx, name, args.width, args.height, &out) {
             eprintln!("render: {name}: {e}");

@@ -347,3 +347,140 @@ fn more_storage_buffers_than_the_device_offers_is_a_typed_error() {
         .unwrap();
     assert_eq!(d, vec![1.0]);
 }
+
+/// An app's own render pipeline, its own fragment shader calling the
+/// model's WGSL, checked per pixel against the derived bounds with one
+/// call: `scene::compare_target` reads the target back and compares it
+/// with the model's CPU function on the app's G-buffer.
+#[test]
+fn an_apps_own_render_pipeline_is_compared_with_the_model_per_pixel() {
+    use lighting_core::scene::{self, GBuffer, Shading};
+    use lighting_tests::user_shading;
+    let Some((adapter, device, queue)) = app_device() else {
+        return;
+    };
+    let s = scene::presets::default_scene();
+    let g = GBuffer::of(&s, 40, 30).unwrap();
+    let eye = s.camera.eye;
+    // The app's shader: the model's function, the app's bindings and entry points.
+    let wgsl = format!(
+        "{}\n@group(0) @binding(0) var<storage, read> gbuf: array<vec4<f32>>;\n\
+         @group(0) @binding(1) var<uniform> eye_width: vec4<f32>;\n\
+         @vertex fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {{\n\
+             let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));\n\
+             return vec4<f32>(uv * 2.0 - 1.0, 0.0, 1.0);\n}}\n\
+         @fragment fn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {{\n\
+             let k = (u32(p.y) * u32(eye_width.w) + u32(p.x)) * 3u;\n\
+             if gbuf[k].w == 0.0 {{ return vec4<f32>(0.0, 0.0, 0.0, 1.0); }}\n\
+             return vec4<f32>(shade(gbuf[k].xyz, gbuf[k + 1u].xyz, gbuf[k + 2u].xyz, eye_width.xyz), 1.0);\n}}\n",
+        lighting_core::select(user_shading::ITEMS, &["shade"]).unwrap()
+    );
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: None,
+        source: wgpu::ShaderSource::Wgsl(wgsl.as_str().into()),
+    });
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: None,
+        layout: None,
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::TextureFormat::Rgba32Float.into())],
+        }),
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        multiview_mask: None,
+        cache: None,
+    });
+    let buffer = |bytes: &[u8], usage| {
+        let b = device.create_buffer(&wgpu::BufferDescriptor {
+            label: None,
+            size: bytes.len() as u64,
+            usage: usage | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        queue.write_buffer(&b, 0, bytes);
+        b
+    };
+    let words = g.words();
+    let gbuf = buffer(
+        lighting_core::bytemuck::cast_slice(&words),
+        wgpu::BufferUsages::STORAGE,
+    );
+    let frame = buffer(
+        lighting_core::bytemuck::cast_slice(&[eye.x, eye.y, eye.z, g.width as f32]),
+        wgpu::BufferUsages::UNIFORM,
+    );
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: gbuf.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: frame.as_entire_binding(),
+            },
+        ],
+    });
+    let target = device.create_texture(&wgpu::TextureDescriptor {
+        label: None,
+        size: wgpu::Extent3d {
+            width: g.width,
+            height: g.height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba32Float,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = target.create_view(&Default::default());
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: None,
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.draw(0..3, 0..1);
+    }
+    queue.submit([encoder.finish()]);
+    // The lighting-specific part: wrap the device, describe the function
+    // the shader called, compare.
+    let ctx = GpuContext::from_wgpu(&adapter, device, queue).unwrap();
+    let shading = Shading::of_model(user_shading::WGSL, user_shading::kernels::shade, eye).unwrap();
+    let c = scene::compare_target(&ctx, &target, &g, &shading).unwrap();
+    assert!(c.complete(), "{c}");
+    assert_eq!(c.pixels, g.surface_pixels());
+    assert!(c.bounded_pixels > 0, "{c}");
+    assert!(c.to_string().contains("complete"), "{c}");
+    // A target of another format or size is a typed error.
+    let small = GBuffer::of(&s, 20, 15).unwrap();
+    assert!(scene::compare_target(&ctx, &target, &small, &shading).is_err());
+}

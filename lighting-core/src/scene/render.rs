@@ -845,6 +845,65 @@ pub fn render_gpu(
     Ok(image)
 }
 
+/// An app's own render target, read back: `texture` (format `Rgba32Float`,
+/// usage `COPY_SRC`, one texel per pixel of `g`) as an [`Image`] (the sRGB
+/// view computed from it), checked against `g`'s size.
+pub fn read_target(
+    ctx: &GpuContext,
+    texture: &wgpu::Texture,
+    g: &GBuffer,
+) -> Result<Image, RenderError> {
+    ctx.check_lost()?;
+    if texture.format() != LINEAR_FORMAT {
+        return Err(RenderError::Shader(format!(
+            "the render target is {:?}; read_target reads {LINEAR_FORMAT:?} (the linear colour \
+             the model computes, unrounded)",
+            texture.format()
+        )));
+    }
+    let size = texture.size();
+    if (size.width, size.height) != (g.width, g.height) {
+        return Err(RenderError::Size {
+            width: size.width,
+            height: size.height,
+            max: g.width.max(g.height),
+        });
+    }
+    let bytes = read_texture(ctx, texture, size, 16)?;
+    let linear: Vec<Vec3> = bytemuck::cast_slice::<u8, [f32; 4]>(&bytes)
+        .iter()
+        .map(|p| Vec3::new(p[0], p[1], p[2]))
+        .collect();
+    let srgb = linear
+        .iter()
+        .map(|c| [srgb8(c.x), srgb8(c.y), srgb8(c.z), 255])
+        .collect();
+    Ok(Image {
+        width: size.width,
+        height: size.height,
+        linear,
+        srgb,
+        frame_ms: 0.0,
+    })
+}
+
+/// An app's own pipeline checked: its render target (see [`read_target`])
+/// against `shading`'s CPU side on the G-buffer the app shaded, pixel by
+/// pixel, with the derived bounds: the same [`Comparison`] the scenes give.
+/// `shading` is the model function the app's shader calls
+/// ([`Shading::of_model`]), `g` the positions, normals and albedos it
+/// shaded (a [`GBuffer`]'s `words()` are one storage buffer of them).
+pub fn compare_target(
+    ctx: &GpuContext,
+    texture: &wgpu::Texture,
+    g: &GBuffer,
+    shading: &Shading<'_>,
+) -> Result<Comparison, RenderError> {
+    let image = read_target(ctx, texture, g)?;
+    let cpu = render_cpu(shading, g, &|_| {});
+    Ok(compare(g, &image, &cpu))
+}
+
 /// A texture's texels, rows unpadded.
 /// A model whose WGSL takes a name the scene shader keeps is a typed
 /// error naming it, not a redefinition naga reports in the composed shader.
@@ -1177,6 +1236,70 @@ impl Comparison {
             && self.outside_bound == 0
             && self.cpu_f64_outside == 0
             && self.gpu_f64_outside == 0
+    }
+}
+
+/// A summary for people: the frame, the verdict, how many pixels were held
+/// to a bound and how many left it, the GPU's distance from the CPU and
+/// f64 in ULP, and why pixels were not bounded (the three most frequent).
+///
+/// ```
+/// use lighting_core::scene::{self, presets, GBuffer, Shading};
+/// let s = presets::default_scene();
+/// let g = GBuffer::of(&s, 8, 6)?;
+/// let shading = Shading::of_scene(&s)?;
+/// let cpu = scene::render_cpu(&shading, &g, &|_| {});
+/// // The CPU's own image in the GPU's place: every pixel within bounds.
+/// let image = scene::Image { width: 8, height: 6, linear: cpu.cpu.clone(), srgb: vec![[0; 4]; 48], frame_ms: 0.0 };
+/// let text = scene::compare(&g, &image, &cpu).to_string();
+/// assert!(text.starts_with("8x6: complete"), "{text}");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+impl std::fmt::Display for Comparison {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use crate::parity::format_ulps as u;
+        writeln!(
+            f,
+            "{}x{}: {}; {} surface pixels, {} held to a derived bound, {} outside it \
+             (GPU vs CPU), {} GPU and {} CPU pixels outside their bound against f64",
+            self.width,
+            self.height,
+            if self.complete() {
+                "complete"
+            } else {
+                "NOT complete"
+            },
+            self.pixels,
+            self.bounded_pixels,
+            self.outside_bound,
+            self.gpu_f64_outside,
+            self.cpu_f64_outside,
+        )?;
+        for (pair, st) in [("GPU vs CPU", &self.gpu_cpu), ("GPU vs f64", &self.gpu_f64)] {
+            writeln!(
+                f,
+                "  {pair}: max {} ULP, p99 {} ULP",
+                u(st.max()),
+                u(st.p99())
+            )?;
+        }
+        if self.non_finite.iter().any(|&n| n > 0) {
+            writeln!(
+                f,
+                "  NaN or infinite pixels: GPU {}, CPU {}, f64 {}",
+                self.non_finite[0], self.non_finite[1], self.non_finite[2]
+            )?;
+        }
+        if self.missing > 0 {
+            writeln!(f, "  {} surface pixels missing from an image", self.missing)?;
+        }
+        if let Some(p) = &self.cpu_panicked {
+            writeln!(f, "  the CPU shading panicked: {p}")?;
+        }
+        for (reason, n) in self.unbounded.iter().take(3) {
+            writeln!(f, "  not bounded, {n} pixels: {reason}")?;
+        }
+        Ok(())
     }
 }
 
