@@ -24,6 +24,18 @@
 //! assert_eq!(falloff::kernels::attenuation.words_in, 4);
 //! ```
 //!
+//! ## Start here
+//!
+//! | you want to | use |
+//! |---|---|
+//! | write light math once | [`light_model`] on an inline module; [`light`] is the shipped model (the lecture, stable and physically based variants) |
+//! | render a scene on the GPU and the CPU and compare | [`scene`]: [`scene::presets`], [`scene::Shading`], [`scene::render_gpu`], [`scene::render_cpu`], [`scene::compare`] |
+//! | call the model from your own pipeline | `MODEL::WGSL` or [`select`] (a function and exactly its dependencies), [`compose`] (several models in one source), [`buffers::Binding`] (declaration, layout entry and bytes), the `naga_oil` feature for `#import` |
+//! | check your own pipeline against the CPU | [`gpu::GpuContext::from_wgpu`], then [`parity::check`] per function or [`scene::compare_target`] per pixel |
+//! | compare variants on error against cost | [`report`] |
+//! | know what a Rust construct means in WGSL | [`semantics`] (the subset and every Rust-versus-WGSL choice) |
+//! | check a layout on another output path | [`layouts`], the `backends` feature (GLSL, HLSL, MSL, SPIR-V) |
+//!
 //! Features: `twins` (default) gives every model function its f64 and
 //! error-bound twins, which [`parity`], [`report`] and the [`scene`]
 //! comparisons run; without it a model compiles faster and those checks
@@ -31,7 +43,6 @@
 //! twins whatever the features). `plots`, `naga_oil`, `backends` and `gles`
 //! add the report's plots, naga_oil composition, naga's other back ends and
 //! wgpu's GL back end.
-#![doc = include_str!("../SEMANTICS.md")]
 #![forbid(unsafe_code)]
 
 extern crate self as lighting_core;
@@ -60,6 +71,9 @@ pub mod naga_oil;
 pub mod report;
 pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
+pub mod semantics {
+    #![doc = include_str!("../SEMANTICS.md")]
+}
 pub use gpu::slices;
 pub(crate) use gpu::value;
 

@@ -41,8 +41,23 @@ use proc_macro::TokenStream;
 /// Translates an inline module of light-model functions to WGSL, validated by
 /// naga at compile time, and adds its f64 twin, item table and GPU kernels.
 ///
-/// See the `lighting_core` crate documentation for the supported subset and
-/// the table of Rust-versus-WGSL semantic choices.
+/// The module's own items stay as written (the CPU code, `#[inline]` added
+/// to functions). Beside them, inside the module, it generates:
+///
+/// | item | what it is | e.g. for `mod m { pub fn f(x: f32) -> f32 { .. } }` |
+/// |---|---|---|
+/// | `WGSL` | `&'static str`: the module in WGSL, validated by naga at compile time | `m::WGSL.contains("fn f(x: f32) -> f32")` |
+/// | `ITEMS` | the item table (WGSL text and dependencies of every item) for `lighting_core::select` and `compose` | `lighting_core::select(m::ITEMS, &["f"])` |
+/// | `f64` | a twin of every function and struct in f64 (`f32 -> f64`, `VecN -> DVecN`): the reference | `m::f64::f(2.0_f64)` |
+/// | `__bound` | the error-bound twin (`lighting_core::bound::B`), which `parity` and `report` run (hidden) | - |
+/// | `kernels` | one descriptor per function that runs it on a GPU (`ctx.eval`, `parity::check`) | `ctx.eval(m::kernels::f, &[(2.0,)])` |
+/// | `gpu` | a `#[repr(C)]` `bytemuck::Pod` twin of every struct at its WGSL offsets, with `GpuStruct` / `GpuValue` impls | `bytemuck::bytes_of(&light.to_gpu())` |
+///
+/// `#[light_model(twins)]` keeps the function twins whatever lighting-core's
+/// features. A construct outside the subset is a compile error under its
+/// tokens, saying what to write instead; the subset and every
+/// Rust-versus-WGSL choice are in `lighting_core::semantics`, and the
+/// `lighting_core` front page runs an example of each item above.
 #[proc_macro_attribute]
 pub fn light_model(args: TokenStream, item: TokenStream) -> TokenStream {
     // lighting-core's `twins` feature turns this crate's on: the functions'

@@ -1,7 +1,7 @@
 //! CPU-vs-GPU parity of every lighting-core function on all three input
 //! domains, on the adapter present, against bounds derived from the WGSL
 //! accuracy rules (see `lighting_core::bound`). Prints the table of measured
-//! errors; the README shows it.
+//! errors; docs/benchmarks.md shows it (the README a summary).
 
 use lighting_core::domains::{self, Domain};
 use lighting_core::gpu::test_context;

@@ -16,7 +16,7 @@ use super::{GpuContext, GpuError, KernelRef, Timestamps};
 /// chunk is submitted before the one before it is read, so the CPU packs
 /// and reads while the GPU computes. On lavapipe `spot_light_stable` over
 /// 1e6 inputs (80 MB of arguments) took 420 ms in one dispatch and 215-250
-/// ms in chunks of 1 to 32 MiB (README, "`eval` against a minimal host").
+/// ms in chunks of 1 to 32 MiB (docs/benchmarks.md, "`eval` against a minimal host").
 pub const EVAL_CHUNK_BYTES: u64 = 16 << 20;
 
 /// A kernel's storage bindings (group [`crate::slices::BINDING_GROUP`]):

@@ -14,6 +14,31 @@
 
 use crate::light_model;
 
+/// The shipped light model: the point-and-spot-light lecture's formulas
+/// exactly as written (`ambient`, `phong`, `attenuation`, `point_light`,
+/// `hard_cutoff`, `spot_fade`, `spot_light`, `shade`), the stable variants
+/// (`attenuation_horner`, `attenuation_fma`, `safe_normalize`,
+/// `one_minus_dot`, `spot_fade_stable`, `point_light_stable`,
+/// `spot_light_stable`, `cull_radius`) and the physically based falloffs
+/// (`inverse_square_windowed`, `gltf_range_attenuation`,
+/// `unreal_inverse_square`, `smooth_cone`), with the light structs
+/// (`PointLight`, `SpotLight`, `DirectionalLight`, `Material`).
+///
+/// Each function is an ordinary CPU function; the module's WGSL is [`WGSL`](light::WGSL),
+/// its f64 twins are in `light::f64`, and `light::kernels::NAME` runs one on
+/// a GPU. Build lights through the validated constructors
+/// (`PointLight::new`, [`crate::SpotCone`]), which compute cone parameters
+/// in f64.
+///
+/// ```
+/// use lighting_core::{glam::Vec3, light};
+/// let a = light::attenuation(2.0, 1.0, 0.09, 0.032);
+/// assert!((a - 1.0 / (0.032 * 4.0 + 0.09 * 2.0 + 1.0)).abs() < 1e-6);
+/// assert!(light::WGSL.contains("fn attenuation("));
+/// let wgsl = lighting_core::select(light::ITEMS, &["spot_light_stable"]).unwrap();
+/// assert!(wgsl.contains("fn spot_light_stable(") && !wgsl.contains("fn shade("));
+/// # let _ = Vec3::ZERO;
+/// ```
 #[light_model(twins)]
 pub mod light {
     // Light models index fixed arrays in loops: WGSL has no iterators.

@@ -405,6 +405,12 @@ pub fn run(
     families: &[&dyn Runnable],
     progress: &dyn Fn(&str),
 ) -> Result<Report, GpuError> {
+    if cfg!(debug_assertions) {
+        eprintln!(
+            "lighting-core: report::run in a debug build times unoptimised CPU code; \
+             run it with --release for costs a release build has"
+        );
+    }
     let mut rows = Vec::new();
     for f in families {
         rows.extend(f.rows(ctx, progress)?);
@@ -427,10 +433,16 @@ pub fn run(
              of 3 dispatches, rounds until two agree within 15 %",
             ctx.timing().describe()
         ),
-        cpu_method: "the CPU function over the domain's inputs through black_box, rounds of at \
-                     least 2 ms, minus the same loop calling a function of the same parameters \
-                     that does no work (the loop, the reads and the call), median of 5"
-            .to_string(),
+        cpu_method: format!(
+            "the CPU function over the domain's inputs through black_box, rounds of at least 2 \
+             ms, minus the same loop calling a function of the same parameters that does no \
+             work (the loop, the reads and the call), median of 5{}",
+            if cfg!(debug_assertions) {
+                " (a debug build: unoptimised code, not a release build's costs)"
+            } else {
+                ""
+            }
+        ),
         commit: commit(),
         rows,
         calibration: Calibration {
