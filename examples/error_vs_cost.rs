@@ -92,6 +92,7 @@ fn scene_rows(ctx: &GpuContext, width: u32, height: u32) -> Result<Vec<SceneRow>
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    lighting_examples::quiet_mesa();
     let n: usize = match std::env::args().nth(1) {
         Some(a) => a
             .parse()

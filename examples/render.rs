@@ -291,6 +291,7 @@ fn fmt(x: f64) -> String {
 }
 
 fn main() -> ExitCode {
+    lighting_examples::quiet_mesa();
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let args = match parse(&argv) {
         Ok(a) => a,

@@ -301,6 +301,7 @@ fn json_num(x: f64) -> String {
 }
 
 fn main() {
+    lighting_examples::quiet_mesa();
     let n: usize = std::env::args()
         .nth(1)
         .map(|a| {
