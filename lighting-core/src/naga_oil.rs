@@ -262,6 +262,21 @@ mod tests {
             );
             let module = compose(&source);
             check_layouts(&module, shapes::ITEMS).unwrap_or_else(|e| panic!("{name}: {e}"));
+            // The composed shader written back as WGSL, as Bevy hands it on:
+            // a text for the corpus (Tint checks it in CI).
+            let info = naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+            let text = naga::back::wgsl::write_string(
+                &module,
+                &info,
+                naga::back::wgsl::WriterFlags::empty(),
+            )
+            .unwrap();
+            crate::corpus::record("naga_oil", &text);
             // And binding by binding, against the model's own declaration.
             let own = naga::front::wgsl::parse_str(&format!(
                 "{}\n{}",
