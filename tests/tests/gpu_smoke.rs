@@ -44,3 +44,30 @@ fn attenuation_parity_report() {
     println!("{report}");
     report.assert_within_bounds();
 }
+
+/// A scene renders, or, on a device without `Rgba32Float` render targets
+/// (wgpu's GL back end on llvmpipe), says so before building anything:
+/// never a pipeline error, never a rounded stand-in.
+#[test]
+fn a_scene_renders_or_the_device_says_what_it_lacks() {
+    use lighting_core::gpu::GpuError;
+    use lighting_core::scene::{self, presets, GBuffer, RenderError, Shading};
+    let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
+        return;
+    };
+    let s = presets::default_scene();
+    let g = GBuffer::of(&s, 16, 12).unwrap();
+    let shading = Shading::of_scene(&s).unwrap();
+    match scene::render_gpu(&ctx, &shading, &g) {
+        Ok(image) => {
+            let cpu = scene::render_cpu(&shading, &g, &|_| {});
+            let c = scene::compare(&g, &image, &cpu);
+            assert!(c.complete(), "{c}");
+        }
+        Err(RenderError::Gpu(GpuError::Unsuitable { limit, .. })) => {
+            assert_eq!(ctx.adapter_info().backend, lighting_core::wgpu::Backend::Gl);
+            assert!(limit.contains("Rgba32Float"), "{limit}");
+        }
+        Err(e) => panic!("{e}"),
+    }
+}

@@ -205,6 +205,17 @@ fn matrices_in_a_light_struct_have_wgsls_layout() {
         assert_eq!(f32::from_bits(w[8 + 1]), v.normal_matrix.y_axis.y);
     }
     let Some(ctx) = gpu() else { return };
+    if ctx.adapter_info().backend == lighting_core::wgpu::Backend::Gl {
+        // wgpu's GL back end hands the driver GLSL, whose std140 puts a
+        // Mat2's columns 16 bytes apart: refused before it is built, never
+        // read from the wrong bytes.
+        let r = ctx.round_trip(&values);
+        assert!(
+            matches!(&r, Err(lighting_core::gpu::GpuError::Layout(e)) if e.place.contains("rotation")),
+            "{r:?}"
+        );
+        return;
+    }
     let (uniform, storage) = ctx.round_trip(&values).expect("round trip");
     let mut expected = Vec::new();
     for v in &values {

@@ -318,7 +318,6 @@ pub fn check_bindings(
 
 /// The first matrix of two rows (`matCx2`) under `ty`, by member path:
 /// WGSL puts its columns 8 bytes apart, GLSL's `std140` 16.
-#[cfg(feature = "backends")]
 fn cx2_matrix(module: &Module, ty: Handle<Type>, path: &str) -> Option<String> {
     match &module.types[ty].inner {
         TypeInner::Matrix { rows, .. } if *rows == naga::VectorSize::Bi => Some(path.to_string()),
@@ -334,7 +333,6 @@ fn cx2_matrix(module: &Module, ty: Handle<Type>, path: &str) -> Option<String> {
 /// A uniform binding that GLSL's `std140` would lay out differently from
 /// the WGSL, for the globals `used` keeps (an entry point's): a `matCx2`
 /// (naga's GLSL front end refuses to read one back, so this says where).
-#[cfg(feature = "backends")]
 pub(crate) fn std140_mismatch(
     module: &Module,
     used: impl Fn(Handle<naga::GlobalVariable>) -> bool,

@@ -62,6 +62,9 @@ pub struct GpuContext {
     /// Whether the device was opened here (not the app's, through
     /// [`GpuContext::from_wgpu`]): only then does `destroy` destroy it.
     own: bool,
+    /// Whether the adapter renders into `Rgba32Float` targets (the scenes'
+    /// unrounded linear colour): not on every GL driver.
+    pub(crate) float_targets: bool,
 }
 
 /// The next context's [`GpuContext::id`].
@@ -424,7 +427,8 @@ impl GpuContext {
             })
             .await
             .map_err(|e| GpuError::RequestDevice(e.to_string()))?;
-        Ok(Self::from_parts(device, queue, info, true))
+        let float_targets = renders_float(&adapter);
+        Ok(Self::from_parts(device, queue, info, true, float_targets))
     }
 
     /// Wraps a device the application opened itself, so that evaluation,
@@ -523,7 +527,13 @@ impl GpuContext {
                 need: 1,
             });
         }
-        Ok(Self::from_parts(device, queue, adapter.get_info(), false))
+        Ok(Self::from_parts(
+            device,
+            queue,
+            adapter.get_info(),
+            false,
+            renders_float(adapter),
+        ))
     }
 
     /// `own`: the device was opened here, so its loss callback and its
@@ -535,6 +545,7 @@ impl GpuContext {
         queue: wgpu::Queue,
         info: wgpu::AdapterInfo,
         own: bool,
+        float_targets: bool,
     ) -> GpuContext {
         let lost = Arc::new(Mutex::new(None));
         if own {
@@ -566,6 +577,7 @@ impl GpuContext {
             wait_timeout: None,
             id: NEXT_CONTEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             own,
+            float_targets,
         }
     }
 
@@ -729,6 +741,24 @@ impl GpuContext {
         Ok(())
     }
 
+    /// On wgpu's GL back end, which hands the shader to the driver as GLSL:
+    /// a uniform buffer that GLSL's `std140` lays out otherwise than the
+    /// WGSL (a matrix of two rows) is [`GpuError::Layout`] before anything
+    /// is built, where the GPU would read it from other bytes.
+    pub(crate) fn check_gl_layout(&self, wgsl: &str) -> Result<(), GpuError> {
+        if self.info.backend != wgpu::Backend::Gl {
+            return Ok(());
+        }
+        let Ok(module) = naga::front::wgsl::parse_str(wgsl) else {
+            // wgpu reports the parse error itself.
+            return Ok(());
+        };
+        match crate::layouts::std140_mismatch(&module, |_| true) {
+            Some(e) => Err(GpuError::Layout(e)),
+            None => Ok(()),
+        }
+    }
+
     /// [`GpuError::DeviceLost`] once the device is lost or this context
     /// was ended: every GPU entry point asks first.
     pub(crate) fn check_lost(&self) -> Result<(), GpuError> {
@@ -753,6 +783,7 @@ impl GpuContext {
         if let Some(p) = lock(&self.pipelines).get(shader, entry) {
             return Ok(p);
         }
+        self.check_gl_layout(&shader.text)?;
         let (device, cache) = (self.device.clone(), Arc::clone(&self.pipelines));
         let (name, key, layout) = (name.to_string(), shader.clone(), layout.clone());
         let shader = shader.clone();
@@ -1166,4 +1197,12 @@ pub(crate) fn buffers_bind_group(
         layout,
         entries: &entries,
     })
+}
+
+/// Whether `adapter` renders into `Rgba32Float` textures.
+fn renders_float(adapter: &wgpu::Adapter) -> bool {
+    adapter
+        .get_texture_format_features(wgpu::TextureFormat::Rgba32Float)
+        .allowed_usages
+        .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
 }

@@ -12,6 +12,11 @@ pub enum GpuError {
     RequestDevice(String),
     /// wgpu rejected a kernel's shader or pipeline.
     Shader { kernel: String, message: String },
+    /// The device's back end would lay a buffer of the shader out
+    /// differently from the WGSL (wgpu's GL back end: a matrix of two rows
+    /// in a uniform buffer, whose columns GLSL's `std140` puts 16 bytes
+    /// apart): refused, never misread.
+    Layout(crate::layouts::LayoutError),
     /// One argument tuple or one result is larger than a storage binding.
     BatchTooLarge {
         kernel: String,
@@ -159,6 +164,7 @@ impl std::fmt::Display for GpuError {
                 "the CPU function of `{kernel}` panicked at input {input}: {message}"
             ),
             GpuError::Readback(m) => write!(f, "reading results back from the GPU failed: {m}"),
+            GpuError::Layout(e) => write!(f, "{e}"),
             GpuError::NoTwins { kernel } => write!(
                 f,
                 "kernel `{kernel}` has no f64 and error-bound twins: its model was compiled \

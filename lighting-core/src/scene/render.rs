@@ -503,6 +503,16 @@ impl<'c> GpuFrame<'c> {
         g: &GBuffer,
     ) -> Result<GpuFrame<'c>, RenderError> {
         ctx.check_lost()?;
+        if !ctx.float_targets {
+            // The linear colour is compared unrounded: no f16 stand-in.
+            return Err(GpuError::Unsuitable {
+                limit: "Rgba32Float render targets (the scene's linear colour, unrounded)"
+                    .to_string(),
+                have: 0,
+                need: 1,
+            }
+            .into());
+        }
         if let Some(field) = shading.changed() {
             return Err(RenderError::Changed { field });
         }
