@@ -129,6 +129,18 @@ fn diff_image(gpu: &Image, cpu: &[Vec3]) -> (Vec<[u8; 4]>, f32) {
     (img, max)
 }
 
+/// What figures.json's fields mean, with their units.
+const LEGEND: &str = "width, height: pixels. pixels: surface pixels (the background is black on both \
+sides). bounded_pixels: surface pixels the error-bound twin could bound; outside_bound: bounded pixels \
+whose GPU-CPU difference exceeds the derived bound (must be 0); cpu_f64_outside, gpu_f64_outside: the \
+same against the f64 twin; missing: surface pixels an image lacks. *_ulp: units in the last place of \
+f32 between two images' linear colour, per channel, max or 99th percentile over bounded pixels; \
+*_8bit: difference of the 8-bit sRGB views. non_finite_gpu_cpu_f64: NaN or infinite surface pixels. \
+black_but_lit: pixels f64 lights that the GPU leaves black. wgsl_bytes: the shader's size. \
+*_frame_ms: milliseconds a frame (GPU: the render pass, median of 5; CPU: f32 shading on all cores). \
+diff_scale: the linear colour difference that is white in diff.png (black is 0; magenta: non-finite). \
+unbounded: why pixels were not bounded, with their counts.";
+
 fn figures_json(
     c: &Comparison,
     wgsl_bytes: usize,
@@ -148,7 +160,7 @@ fn figures_json(
          \"gpu_cpu_max_8bit\": {},\n  \"gpu_f64_max_ulp\": {},\n  \"gpu_f64_p99_ulp\": {},\n  \
          \"cpu_f64_max_ulp\": {},\n  \"cpu_f64_p99_ulp\": {},\n  \"gpu_cpu_max_ulp_rgb\": [{}],\n  \
          \"non_finite_gpu_cpu_f64\": [{}, {}, {}],\n  \"black_but_lit\": {},\n  \"wgsl_bytes\": {wgsl_bytes},\n  \
-         \"gpu_frame_ms\": {},\n  \"cpu_frame_ms\": {},\n  \"diff_scale\": {},\n  \"adapter\": {},\n  \"unbounded\": [{}]\n}}\n",
+         \"gpu_frame_ms\": {},\n  \"cpu_frame_ms\": {},\n  \"diff_scale\": {},\n  \"adapter\": {},\n  \"unbounded\": [{}],\n  \"legend\": {}\n}}\n",
         c.width,
         c.height,
         c.pixels,
@@ -173,7 +185,8 @@ fn figures_json(
         num(cpu_ms),
         num(diff_scale as f64),
         json_str(adapter),
-        reasons.join(", ")
+        reasons.join(", "),
+        json_str(LEGEND)
     )
 }
 
