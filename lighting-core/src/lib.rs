@@ -59,8 +59,9 @@ pub use wgpu;
 #[cfg(feature = "backends")]
 pub use gpu::backends;
 pub use gpu::buffers;
+pub use gpu::layouts;
 mod check;
-pub use check::{bound, domains, layouts, parity};
+pub use check::{bound, domains, parity};
 mod compose;
 pub mod corpus;
 pub mod gpu;

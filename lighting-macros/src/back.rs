@@ -55,7 +55,7 @@ pub fn wgsl_ty(t: &Ty, model: &Model) -> String {
 /// uniform buffers.
 pub fn field_ty(t: &Ty, model: &Model) -> String {
     match t {
-        Ty::Array(e, n) => match Pad::of(e) {
+        Ty::Array(e, n) => match crate::ir::pad_of(e) {
             Some(p) => format!("array<{}, {n}>", p.struct_name()),
             None => wgsl_ty(t, model),
         },
@@ -66,7 +66,7 @@ pub fn field_ty(t: &Ty, model: &Model) -> String {
 /// The padded element type of a struct field, if it is one.
 pub fn padded_field(t: &Ty) -> Option<(Pad, u32)> {
     match t {
-        Ty::Array(e, n) => Pad::of(e).map(|p| (p, *n)),
+        Ty::Array(e, n) => crate::ir::pad_of(e).map(|p| (p, *n)),
         _ => None,
     }
 }

@@ -13,7 +13,7 @@
 
 use std::fmt::Write;
 
-use crate::expand::{Generated, KernelInfo};
+use crate::generated::{Generated, KernelInfo};
 use crate::ir::*;
 use crate::names;
 

@@ -319,3 +319,16 @@ pub struct Model {
     /// names in the front end and the WGSL writer.
     pub scope: std::rc::Rc<std::collections::HashSet<String>>,
 }
+
+/// The padded element type of `[elem; N]` in a struct, if it needs padding
+/// (see [`crate::names::Pad`]).
+pub fn pad_of(elem: &Ty) -> Option<crate::names::Pad> {
+    use crate::names::Pad;
+    match elem {
+        Ty::F32 => Some(Pad::F32),
+        Ty::I32 | Ty::IntVar(_) => Some(Pad::I32),
+        Ty::U32 => Some(Pad::U32),
+        Ty::Vec(2) => Some(Pad::Vec2),
+        _ => None,
+    }
+}

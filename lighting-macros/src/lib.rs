@@ -26,6 +26,7 @@ mod back;
 mod descriptor;
 mod expand;
 mod front;
+mod generated;
 mod ir;
 mod layout;
 mod names;

@@ -503,18 +503,6 @@ pub enum Pad {
 }
 
 impl Pad {
-    /// The padded element type of `[elem; N]`, if it needs padding.
-    pub fn of(elem: &crate::ir::Ty) -> Option<Pad> {
-        use crate::ir::Ty;
-        match elem {
-            Ty::F32 => Some(Pad::F32),
-            Ty::I32 | Ty::IntVar(_) => Some(Pad::I32),
-            Ty::U32 => Some(Pad::U32),
-            Ty::Vec(2) => Some(Pad::Vec2),
-            _ => None,
-        }
-    }
-
     /// The WGSL element type.
     pub fn wgsl(self) -> &'static str {
         match self {
@@ -897,6 +885,24 @@ pub(crate) fn peel(mut e: &syn::Expr) -> &syn::Expr {
             _ => return e,
         }
     }
+}
+
+/// The name an item defines in its module, if it has one.
+pub fn item_name(i: &syn::Item) -> Option<String> {
+    let id = match i {
+        syn::Item::Const(c) => &c.ident,
+        syn::Item::Fn(f) => &f.sig.ident,
+        syn::Item::Struct(s) => &s.ident,
+        syn::Item::Mod(m) => &m.ident,
+        syn::Item::Static(s) => &s.ident,
+        syn::Item::Enum(e) => &e.ident,
+        syn::Item::Type(t) => &t.ident,
+        syn::Item::Trait(t) => &t.ident,
+        syn::Item::Union(u) => &u.ident,
+        _ => return None,
+    };
+    // `r#foo` names `foo`.
+    Some(plain(id))
 }
 
 #[cfg(test)]

@@ -468,7 +468,7 @@ pub fn bound_alias(items: &[syn::Item]) -> String {
                 use_leaves(&u.tree, &mut Vec::new(), &mut leaves);
                 taken.extend(leaves.into_iter().map(|(_, _, alias)| alias));
             }
-            other => taken.extend(crate::expand::item_name(other)),
+            other => taken.extend(crate::names::item_name(other)),
         }
     }
     let mut lb = String::from("__lb");

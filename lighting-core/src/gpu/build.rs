@@ -8,7 +8,11 @@
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::Duration;
 
-use super::context::lock;
+/// A mutex's guard, whether or not a thread panicked while holding it (the
+/// data the context keeps stays usable: caches, pools, flags).
+pub(super) fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
 
 /// Where a build stands.
 enum State<T> {

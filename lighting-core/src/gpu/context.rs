@@ -5,6 +5,7 @@ use std::sync::{Arc, Mutex};
 
 use crate::value::GpuValue;
 
+pub(super) use super::build::lock;
 use super::build::{InFlight, Waited};
 use super::{GpuError, GpuTiming};
 
@@ -264,10 +265,6 @@ impl std::fmt::Debug for GpuContext {
 }
 
 pub use crate::items::KernelRef;
-
-pub(super) fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
-    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
-}
 
 /// Limits a context keeps below what the adapter offers: to share a device
 /// with other work, or to exercise batch splitting. `None` takes the

@@ -15,6 +15,7 @@ mod build;
 mod context;
 mod error;
 mod eval;
+pub mod layouts;
 pub mod pool;
 pub mod slices;
 #[cfg(feature = "backends")]

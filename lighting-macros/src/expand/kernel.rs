@@ -174,7 +174,11 @@ impl Place<'_> {
             Ty::Array(e, n) if *n > UNROLL_MAX => {
                 let start = *off;
                 let stride = self.stride(e, in_struct);
-                let pad = if in_struct { Pad::of(e) } else { None };
+                let pad = if in_struct {
+                    crate::ir::pad_of(e)
+                } else {
+                    None
+                };
                 let ty = match pad {
                     Some(p) => format!("array<{}, {n}>", p.struct_name()),
                     None => back::wgsl_ty(t, self.model),
@@ -209,7 +213,11 @@ impl Place<'_> {
                 let start = *off;
                 let stride = self.stride(e, in_struct);
                 // In a struct, scalars and Vec2 sit in padded elements.
-                let pad = if in_struct { Pad::of(e) } else { None };
+                let pad = if in_struct {
+                    crate::ir::pad_of(e)
+                } else {
+                    None
+                };
                 let elems: Vec<String> = (0..*n as usize)
                     .map(|k| {
                         let mut eo = start + k * stride;
@@ -287,7 +295,7 @@ impl Place<'_> {
             Ty::Array(e, n) => {
                 let start = *off;
                 let stride = self.stride(e, in_struct);
-                let member = if in_struct && Pad::of(e).is_some() {
+                let member = if in_struct && crate::ir::pad_of(e).is_some() {
                     ".v"
                 } else {
                     ""

@@ -58,47 +58,7 @@ pub fn light_model_with(
     }
 }
 
-/// One entry of the item table.
-pub struct ItemInfo {
-    pub name: String,
-    pub wgsl_name: String,
-    pub kind: &'static str,
-    pub text: Frag,
-    pub deps: Vec<String>,
-}
-
-/// Everything generated from a model, before it becomes tokens.
-pub struct Generated {
-    pub model: Model,
-    pub layouts: Vec<crate::layout::StructLayout>,
-    pub items: Vec<ItemInfo>,
-    pub wgsl: String,
-    pub kernels: Vec<KernelInfo>,
-    /// The kernels' own texts, each once: `$0`, `$1`, .. where a kernel's
-    /// own names go (see [`template_of`]).
-    pub templates: Vec<String>,
-}
-
-pub struct KernelInfo {
-    pub func: usize,
-    /// The kernel's own WGSL, as a template of [`Generated::templates`]:
-    /// the bindings, its entry points and helpers (the items it needs come
-    /// from the item table at run time).
-    pub template: usize,
-    /// The names the template's `$0`, `$1`, .. stand for.
-    pub names: Vec<String>,
-    /// The names this kernel made or took from its function (the function's,
-    /// its entry points', helpers' and locals'), before templating.
-    pub own_names: Vec<String>,
-    /// The `@compute` entry point's name (fresh: never a user's name).
-    pub entry: String,
-    /// The benchmark entry points' names (with the call, without it).
-    pub bench_entry: String,
-    pub bench_empty_entry: String,
-    pub words_in: usize,
-    pub words_out: usize,
-    pub ops: OpCounts,
-}
+pub use crate::generated::{Generated, ItemInfo, KernelInfo};
 
 fn expand(args: TokenStream, item: TokenStream, twins: bool, lex: Lex) -> syn::Result<TokenStream> {
     // The one argument: `twins`, for a model whose own crate uses its twins
@@ -444,7 +404,7 @@ fn emit(
     );
     // A user item that takes a generated name has its own error already; the
     // generated item is left out so rustc adds no duplicate-name error.
-    let user_names: Vec<String> = items.iter().filter_map(item_name).collect();
+    let user_names: Vec<String> = items.iter().filter_map(names::item_name).collect();
     let unless_taken = |name: &str, tokens: TokenStream| {
         if user_names.iter().any(|n| n == name) {
             quote!()
@@ -547,24 +507,6 @@ fn strip_type(t: &syn::Type) -> &syn::Type {
         syn::Type::Group(g) => strip_type(&g.elem),
         _ => t,
     }
-}
-
-/// The name an item defines in its module, if it has one.
-pub fn item_name(i: &syn::Item) -> Option<String> {
-    let id = match i {
-        syn::Item::Const(c) => &c.ident,
-        syn::Item::Fn(f) => &f.sig.ident,
-        syn::Item::Struct(s) => &s.ident,
-        syn::Item::Mod(m) => &m.ident,
-        syn::Item::Static(s) => &s.ident,
-        syn::Item::Enum(e) => &e.ident,
-        syn::Item::Type(t) => &t.ident,
-        syn::Item::Trait(t) => &t.ident,
-        syn::Item::Union(u) => &u.ident,
-        _ => return None,
-    };
-    // `r#foo` names `foo`.
-    Some(crate::names::plain(id))
 }
 
 #[cfg(test)]

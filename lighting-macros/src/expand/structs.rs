@@ -234,8 +234,8 @@ pub(super) fn gpu_field(
                     quote!(::core::array::from_fn(|i| #value[i].to_array())),
                 ),
                 // Padded elements (`names::Pad`): the value, then zeros to 16 bytes.
-                e if Pad::of(e).is_some() => {
-                    let (lane, elem) = match Pad::of(e) {
+                e if crate::ir::pad_of(e).is_some() => {
+                    let (lane, elem) = match crate::ir::pad_of(e) {
                         Some(Pad::I32) => (quote!(i32), quote!([v, 0, 0, 0])),
                         Some(Pad::U32) => (quote!(u32), quote!([v, 0, 0, 0])),
                         Some(Pad::Vec2) => (quote!(f32), quote!([v.x, v.y, 0.0, 0.0])),
