@@ -49,7 +49,7 @@ fn attenuation_parity_report() {
 /// (wgpu's GL back end on llvmpipe), says so before building anything:
 /// never a pipeline error, never a rounded stand-in.
 #[test]
-fn a_scene_renders_or_the_device_says_what_it_lacks() {
+fn a_scene_draws_or_the_device_says_what_it_lacks() {
     use lighting_core::gpu::GpuError;
     use lighting_core::scene::{self, presets, GBuffer, RenderError, Shading};
     let Some(ctx) = lighting_core::gpu::test_context().expect("GPU required") else {
