@@ -221,44 +221,62 @@ impl Jobs {
     }
 }
 
+/// Why Dawn gave no rows: not set up here (a skip, said clearly), or it
+/// ran and a job failed (a failure of the run).
+enum NoDawn {
+    Skipped(String),
+    Failed(String),
+}
+
 /// Runs the jobs on Dawn: its rows, or why there are none.
-fn run_dawn(root: &Path, jobs: Jobs) -> Result<Vec<Row>, String> {
+fn run_dawn(root: &Path, jobs: Jobs) -> Result<Vec<Row>, NoDawn> {
     let mesa = std::env::var_os("LIGHTING_DAWN_MESA")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target/mesa25"));
     let icd = mesa.join("lvp.json");
     if !icd.exists() {
-        return Err(format!(
+        return Err(NoDawn::Skipped(format!(
             "no Mesa 25 lavapipe at {} (Dawn refuses Mesa 22's): run `bash tools/webgpu/setup-mesa.sh`",
             mesa.display()
-        ));
+        )));
     }
     if !root.join("tools/webgpu/node_modules/webgpu").exists() {
-        return Err(
+        return Err(NoDawn::Skipped(
             "the webgpu npm package is not installed: run `npm ci --prefix tools/webgpu`".into(),
-        );
+        ));
     }
     std::fs::write(
         jobs.dir.join("manifest.json"),
         format!("{{\"jobs\": [\n{}\n]}}\n", jobs.manifest.join(",\n")),
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| NoDawn::Failed(e.to_string()))?;
     let out = Command::new("node")
         .arg(root.join("tools/webgpu/run.mjs"))
         .arg(&jobs.dir)
         .env("VK_ICD_FILENAMES", &icd)
         .env("LD_LIBRARY_PATH", mesa.join("usr/lib/x86_64-linux-gnu"))
         .output()
-        .map_err(|e| format!("node could not be started: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "Dawn did not run (exit {:?}): {}",
-            out.status.code(),
-            String::from_utf8_lossy(&out.stderr).trim()
-        ));
+        .map_err(|e| NoDawn::Skipped(format!("node could not be started: {e}")))?;
+    let stderr = String::from_utf8_lossy(&out.stderr).trim().to_string();
+    match out.status.code() {
+        Some(0) => {}
+        // run.mjs: Dawn offers no adapter on this machine.
+        Some(2) => return Err(NoDawn::Skipped(format!("Dawn got no adapter: {stderr}"))),
+        code => {
+            return Err(NoDawn::Failed(format!(
+                "Dawn's runner failed (exit {code:?}): {stderr}"
+            )))
+        }
     }
-    let result =
-        std::fs::read_to_string(jobs.dir.join("result.json")).map_err(|e| e.to_string())?;
+    let result = std::fs::read_to_string(jobs.dir.join("result.json"))
+        .map_err(|e| NoDawn::Failed(e.to_string()))?;
+    // A job that raised an error on Dawn is a failure of the run.
+    if result.contains("\"error\": \"") {
+        return Err(NoDawn::Failed(format!(
+            "jobs failed on Dawn: {stderr} (see {})",
+            jobs.dir.join("result.json").display()
+        )));
+    }
     let adapter = result
         .split("\"adapter\": \"")
         .nth(1)
@@ -268,12 +286,12 @@ fn run_dawn(root: &Path, jobs: Jobs) -> Result<Vec<Row>, String> {
     let mut rows = Vec::new();
     for (id, check) in jobs.checks.into_iter().enumerate() {
         let bytes = std::fs::read(jobs.dir.join(format!("{id}.out.bin"))).map_err(|e| {
-            format!(
+            NoDawn::Failed(format!(
                 "job {id}: no result from Dawn ({e}); see {}",
                 jobs.dir.join("result.json").display()
-            )
+            ))
         })?;
-        rows.push(check(&bytes, &adapter).map_err(|e| format!("job {id}: {e}"))?);
+        rows.push(check(&bytes, &adapter).map_err(|e| NoDawn::Failed(format!("job {id}: {e}")))?);
     }
     Ok(rows)
 }
@@ -363,9 +381,13 @@ fn main() {
             rows.extend(d);
             None
         }
-        Err(why) => {
+        Err(NoDawn::Skipped(why)) => {
             eprintln!("Dawn skipped: {why}");
             Some(why)
+        }
+        Err(NoDawn::Failed(why)) => {
+            eprintln!("second_implementation: {why}");
+            std::process::exit(1);
         }
     };
     rows.sort_by(|a, b| {

@@ -92,7 +92,8 @@ pub struct ComposedName {
 /// One WGSL source holding each selection with its dependencies, once,
 /// naga-validated. Items of different models that share a WGSL name:
 /// identical declarations are emitted once; different ones are all renamed
-/// `{module}_{name}` (`{module}_{name}_1`, `_2`, .. where that is already
+/// `{module}_{name}` (the module's leading `_`s left out: `__m` gives
+/// `m_{name}`; `{module}_{name}_1`, `_2`, .. where that is already
 /// an identifier of the selected texts, a parameter say), in their own text
 /// and in every selected item of their model that refers to them; a name
 /// two different declarations would still share after that is
@@ -124,6 +125,8 @@ pub fn compose(selections: &[(&'static [Item], &[&str])]) -> Result<String, Comp
 pub fn compose_with_names(
     selections: &[(&'static [Item], &[&str])],
 ) -> Result<(String, Vec<ComposedName>), ComposeError> {
+    // A model is its table: two models may share a module name.
+    let table = |t: usize| selections[t].0.as_ptr() as usize;
     // The selected items of each table, in table order.
     let mut chosen: Vec<(usize, &'static Item)> = Vec::new();
     for (t, (items, roots)) in selections.iter().enumerate() {
@@ -175,15 +178,16 @@ pub fn compose_with_names(
                 continue;
             }
             // Two models' storage bindings are two buffers, however alike
-            // their declarations: only a model's own binding is shared.
-            let distinct_bindings = |b: &Item| {
-                a.kind == ItemKind::Binding && b.kind == ItemKind::Binding && a.module != b.module
+            // their declarations and module names: only a model's own
+            // binding (its table's) is shared.
+            let distinct_bindings = |b: &Item, u: usize| {
+                a.kind == ItemKind::Binding && b.kind == ItemKind::Binding && table(u) != table(*t)
             };
             let clash = chosen.iter().enumerate().any(|(j, (u, b))| {
                 j != k
                     && u != t
                     && b.wgsl_name == a.wgsl_name
-                    && (texts[j] != texts[k] || distinct_bindings(b))
+                    && (texts[j] != texts[k] || distinct_bindings(b, *u))
             });
             if clash {
                 // WGSL reserves names that start with `__`: a module named
@@ -197,7 +201,10 @@ pub fn compose_with_names(
                 let taken = |n: &str| {
                     words.contains(n)
                         || renamed.iter().chain(&added).any(|(u, m, q)| {
-                            q == n && !(*m == a.wgsl_name && chosen_module(&chosen, *u) == a.module)
+                            let same_item = *m == a.wgsl_name
+                                && chosen_module(&chosen, *u) == a.module
+                                && !(a.kind == ItemKind::Binding && table(*u) != table(*t));
+                            q == n && !same_item
                         })
                 };
                 let mut name = base.clone();
@@ -219,13 +226,12 @@ pub fn compose_with_names(
     let mut names = Vec::new();
     // Binding numbers taken so far, with the declaration that holds each
     // (identical declarations are one binding, as they are one item).
-    let mut bindings: Vec<(u32, String, &'static str)> = Vec::new();
-    // The number each binding item got, by its module, name and own text:
-    // a model selected twice keeps the number its first selection was
-    // given. Another model of the same module name is another item unless
-    // its declaration is the same text: its binding is numbered (and, where
-    // it clashes, renamed or refused) on its own.
-    let mut numbered: Vec<(&'static str, &'static str, &'static str, u32, String)> = Vec::new();
+    let mut bindings: Vec<(u32, String, usize)> = Vec::new();
+    // The number each binding item got, by its model (its table), name
+    // and own text: a model selected twice keeps the number its first
+    // selection was given; another model's binding, of whatever module
+    // name, is numbered (and, where it clashes, renamed) on its own.
+    let mut numbered: Vec<(usize, &'static str, &'static str, u32, String)> = Vec::new();
     for (t, item) in &chosen {
         let composed =
             lookup(&renamed, *t, item.wgsl_name).unwrap_or_else(|| item.wgsl_name.to_string());
@@ -233,7 +239,7 @@ pub fn compose_with_names(
         let mut binding = None;
         let again = numbered
             .iter()
-            .find(|(m, n, w, _, _)| *m == item.module && *n == item.wgsl_name && *w == item.wgsl);
+            .find(|(m, n, w, _, _)| *m == table(*t) && *n == item.wgsl_name && *w == item.wgsl);
         if let Some((_, _, _, number, first_text)) =
             again.filter(|_| item.kind == ItemKind::Binding)
         {
@@ -242,7 +248,7 @@ pub fn compose_with_names(
         } else if item.kind == ItemKind::Binding {
             if let Some(b) = binding_number(&text) {
                 let number = match bindings.iter().find(|x| x.0 == b) {
-                    Some((_, held, module)) if *held == text && *module == item.module => b,
+                    Some((_, held, owner)) if *held == text && *owner == table(*t) => b,
                     Some(_) => {
                         let mut free = 0;
                         while bindings.iter().any(|x| x.0 == free) {
@@ -254,9 +260,9 @@ pub fn compose_with_names(
                     None => b,
                 };
                 if !bindings.iter().any(|x| x.0 == number) {
-                    bindings.push((number, text.clone(), item.module));
+                    bindings.push((number, text.clone(), table(*t)));
                 }
-                numbered.push((item.module, item.wgsl_name, item.wgsl, number, text.clone()));
+                numbered.push((table(*t), item.wgsl_name, item.wgsl, number, text.clone()));
                 binding = Some(number);
             }
         }

@@ -44,8 +44,10 @@ pub fn record(kind: &str, wgsl: &str) {
     if !path.exists() {
         // Written under a temporary name and renamed: a reader never sees
         // half a file, whatever runs beside it.
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let tmp = dir.join(format!(
-            ".{kind}-{:016x}-{}.tmp",
+            ".{kind}-{:016x}-{}-{n}.tmp",
             h.finish(),
             std::process::id()
         ));

@@ -79,7 +79,7 @@
 //! let module = composer
 //!     .make_naga_module(NagaModuleDescriptor { source: shader, file_path: "m.wgsl", ..Default::default() })
 //!     .unwrap();
-//! check_layouts(&module, light::ITEMS).unwrap();
+//! check_layouts(&module, light::ITEMS, "lighting::light").unwrap();
 //! ```
 
 use std::collections::HashMap;
@@ -222,15 +222,20 @@ pub fn descriptor_with_first_binding(
     }
 }
 
-/// Checks every struct of the model `items` in a module composed by
-/// naga_oil (under its mangled name) against the model's own declaration,
-/// and every array of one for the GPU twin's stride: see
-/// [`crate::layouts::check_items`].
+/// Checks every struct of the model `items`, imported as the naga_oil
+/// module `name` (the name given to [`descriptor`]), in a module naga_oil
+/// composed: each under naga_oil's mangled name for that module (another
+/// model's struct of the same name is another module's), against the
+/// model's own declaration, and every array of one for the GPU twin's
+/// stride (see [`crate::layouts::check_items`]).
 pub fn check_layouts(
     module: &naga::Module,
     items: &[Item],
+    name: &str,
 ) -> Result<(), crate::layouts::LayoutError> {
-    crate::layouts::check_items_as(module, items, "naga_oil")
+    crate::layouts::check_items_named(module, items, "naga_oil", &|wgsl_name| {
+        naga_oil::compose::Composer::decorated_name(Some(name), wgsl_name)
+    })
 }
 
 #[cfg(test)]
@@ -261,7 +266,18 @@ mod tests {
                 shape_shaders::copy_shader(name)
             );
             let module = compose(&source);
-            check_layouts(&module, shapes::ITEMS).unwrap_or_else(|e| panic!("{name}: {e}"));
+            // The check finds the struct under naga_oil's name for it.
+            let mangled =
+                naga_oil::compose::Composer::decorated_name(Some("lighting::shapes"), name);
+            assert!(
+                module
+                    .types
+                    .iter()
+                    .any(|(_, t)| t.name.as_deref() == Some(&*mangled)),
+                "{name}: no {mangled}"
+            );
+            check_layouts(&module, shapes::ITEMS, "lighting::shapes")
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
             // The composed shader written back as WGSL, as Bevy hands it on:
             // a text for the corpus (Tint checks it in CI).
             let info = naga::valid::Validator::new(
@@ -316,6 +332,47 @@ mod tests {
         let own = naga::front::wgsl::parse_str(&format!("{lamp}{user}")).unwrap();
         let e = crate::layouts::check_bindings(&own, &module, "naga_oil", |rb| rb).unwrap_err();
         assert!(e.expected.contains("16") && e.found.contains('8'), "{e}");
+    }
+
+    /// A user's field named like the padding: the padding takes other names.
+    #[crate::light_model]
+    mod user_pads {
+        use crate::glam::Vec3;
+        #[derive(Clone, Copy, Debug)]
+        pub struct P {
+            pub _pad_a: f32,
+            pub v: Vec3,
+            pub w: f32,
+        }
+        pub fn f(p: P) -> f32 {
+            p._pad_a + p.v.x + p.w
+        }
+    }
+
+    #[test]
+    fn padding_never_takes_a_users_field_name_through_an_import() {
+        assert_eq!(
+            user_pads::f(user_pads::P {
+                _pad_a: 1.0,
+                v: crate::glam::Vec3::X,
+                w: 1.0
+            }),
+            3.0
+        );
+        let mut composer = Composer::default();
+        composer
+            .add_composable_module(descriptor(user_pads::ITEMS, "user::pads"))
+            .unwrap();
+        let module = composer
+            .make_naga_module(NagaModuleDescriptor {
+                source: "#import user::pads::{P, f}\n\
+                         @group(0) @binding(0) var<storage, read_write> ps: array<P>;\n\
+                         @compute @workgroup_size(1) fn main() { ps[0].v.x = f(ps[1]); }",
+                file_path: "pads.wgsl",
+                ..Default::default()
+            })
+            .unwrap_or_else(|e| panic!("{e:?}"));
+        check_layouts(&module, user_pads::ITEMS, "user::pads").unwrap();
     }
 
     #[test]

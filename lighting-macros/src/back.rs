@@ -157,9 +157,13 @@ pub fn pad_words(s: &Struct, k: usize) -> u32 {
 /// ([`crate::names::pad_member`]), skipping any name a field of the struct
 /// has.
 fn pad_names(s: &Struct) -> impl Iterator<Item = String> + '_ {
-    (0usize..)
-        .map(crate::names::pad_member)
-        .filter(|n| s.fields.iter().all(|f| &f.wgsl_name != n))
+    // naga's writers drop a name's trailing `_`s before they make it
+    // unique: a field `_pad_a_` would meet `_pad_a` there.
+    (0usize..).map(crate::names::pad_member).filter(|n| {
+        s.fields
+            .iter()
+            .all(|f| f.wgsl_name.trim_end_matches('_') != n)
+    })
 }
 
 /// The padding arguments of a padded element's constructor (`, 0u, 0u, 0u`).

@@ -682,9 +682,10 @@ impl Helper {
                      // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.\n\
                      fn {name}(v: {t}) -> {t} {{\n    let l = length(v);\n    \
                      return select({t}(0.0f), v * (1.0f / l), l >= {min} && l <= {max});\n}}\n",
-                    // Written as every other literal (shortest round trip,
-                    // inside f32's range): `3.40282347e38` lies above
-                    // f32::MAX, which naga rounds down and Tint refuses.
+                    // Written as every other literal (`f32_lit`: a decimal
+                    // both naga and Tint read as the value, or a hex float):
+                    // `3.40282347e38` lies above f32::MAX, which naga
+                    // rounds down and Tint refuses.
                     min = f32_lit(f32::MIN_POSITIVE),
                     max = f32_lit(f32::MAX)
                 )
@@ -794,9 +795,11 @@ pub fn pad_member(k: usize) -> String {
 }
 
 /// An f32 literal that every WGSL implementation parses back to the same
-/// value: Rust's shortest round-trip decimal, which never lies outside
-/// f32's finite range (`3.4028235e38f` for `f32::MAX`, where the 9-digit
-/// `3.40282347e38` exceeds it: naga rounds that down, Tint refuses it).
+/// value: Rust's shortest round-trip decimal where naga (which reads it
+/// straight to f32) and Tint (which reads it as an f64, refuses it above
+/// f32::MAX and rounds it from there) both get the value, and the exact
+/// hexadecimal float elsewhere: `f32::MAX` is `0x1.fffffep127f`, its
+/// shortest decimal `3.4028235e38` lying above it.
 pub fn f32_lit(v: f32) -> String {
     let s = format!("{v:?}");
     let s = if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {

@@ -126,8 +126,8 @@ pub fn portable_nesting(text: &str) -> Option<usize> {
     let mut i = 0;
     while i < b.len() {
         let c = b[i];
-        if c == b'/' && b.get(i + 1) == Some(&b'/') {
-            i = text[i..].find('\n').map_or(b.len(), |e| i + e);
+        if c == b'/' && matches!(b.get(i + 1), Some(b'/' | b'*')) {
+            i = skip_comment(text, i);
             continue;
         }
         if c.is_ascii_alphabetic() || c == b'_' {
@@ -160,7 +160,7 @@ pub fn portable_nesting(text: &str) -> Option<usize> {
             b'}' => {
                 frames.pop();
                 compound = false;
-                let rest = text[i + 1..].trim_start();
+                let rest = skip_space_and_comments(&text[i + 1..]);
                 let word = |w: &str| {
                     rest.strip_prefix(w)
                         .map(|r| !r.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
@@ -185,6 +185,45 @@ pub fn portable_nesting(text: &str) -> Option<usize> {
         i += 1;
     }
     None
+}
+
+/// The end of the comment that starts at `at` (`//` to the line's end;
+/// `/* */`, nested, as WGSL's are).
+fn skip_comment(text: &str, at: usize) -> usize {
+    let b = text.as_bytes();
+    if b.get(at + 1) == Some(&b'/') {
+        return text[at..].find('\n').map_or(b.len(), |e| at + e);
+    }
+    let (mut depth, mut i) = (0usize, at);
+    while i + 1 < b.len() {
+        match (b[i], b[i + 1]) {
+            (b'/', b'*') => {
+                depth += 1;
+                i += 2;
+            }
+            (b'*', b'/') => {
+                depth -= 1;
+                i += 2;
+                if depth == 0 {
+                    return i;
+                }
+            }
+            _ => i += 1,
+        }
+    }
+    b.len()
+}
+
+/// `text` after its leading white space and comments.
+fn skip_space_and_comments(mut text: &str) -> &str {
+    loop {
+        text = text.trim_start();
+        if text.starts_with("//") || text.starts_with("/*") {
+            text = &text[skip_comment(text, 0).min(text.len())..];
+        } else {
+            return text;
+        }
+    }
 }
 
 fn report(
@@ -333,8 +372,11 @@ mod tests {
         assert!(naga::front::wgsl::parse_str(&blocks(126)).is_ok());
         // Comments and parentheses do not count; a chain ends where its
         // last block does.
-        let text = "fn f(x: f32) -> f32 {\n// { { {\nfor (var i = 0; i < 2; i++) { }\nif x > 0.0 { } else if x > 1.0 { }\nif x > 2.0 { }\nreturn x;\n}\n";
+        let text = "fn f(x: f32) -> f32 {\n// { { {\n/* { { /* { */ } */\nfor (var i = 0; i < 2; i++) { }\nif x > 0.0 { } else if x > 1.0 { }\nif x > 2.0 { }\nreturn x;\n}\n";
         assert!(p(text).is_none());
+        // A comment between `}` and `else if` does not end the chain.
+        let commented = chain(0, 125, 0).replace("} else if", "} // more\n /* and */ else if");
+        assert!(p(&commented).is_some());
     }
 
     use super::*;

@@ -78,14 +78,24 @@ fn two_different_items_that_would_share_a_name_are_a_typed_error() {
         }
         other => panic!("expected a conflict, got {other:?}"),
     }
-    // The same for storage bindings: two models of one module name whose
-    // `w`s are different declarations (bindings 0 and 1) may not become one
-    // binding, which would let `g` read `f`'s buffer.
+    // Storage bindings of two models of one module name are two buffers:
+    // each model's `w` gets a name and a number of its own (never one
+    // binding, which would let `g` read `f`'s buffer).
     use lighting_tests::{binding_conflict_a as ba, binding_conflict_b as bb};
-    match compose(&[(ba::m::ITEMS, &["f"][..]), (bb::m::ITEMS, &["g"][..])]) {
-        Err(ComposeError::Conflict { name, .. }) => assert_eq!(name, "m_w"),
-        other => panic!("expected a conflict, got {other:?}"),
-    }
+    let (wgsl, names) =
+        compose_with_names(&[(ba::m::ITEMS, &["f"][..]), (bb::m::ITEMS, &["g"][..])]).unwrap();
+    let w: Vec<_> = names.iter().filter(|n| n.name == "w").collect();
+    assert_eq!(w.len(), 2, "{names:?}");
+    assert_ne!(w[0].composed, w[1].composed, "{wgsl}");
+    assert_ne!(w[0].binding, w[1].binding, "{wgsl}");
+    assert!(
+        wgsl.contains(&format!("return {}[0u] * x;", w[0].composed)),
+        "{wgsl}"
+    );
+    assert!(
+        wgsl.contains(&format!("({}[0u] * x)", w[1].composed)),
+        "{wgsl}"
+    );
     // A model selected twice still keeps one binding per slice.
     let (wgsl, names) =
         compose_with_names(&[(bb::m::ITEMS, &["g"][..]), (bb::m::ITEMS, &["g"][..])]).unwrap();

@@ -482,5 +482,12 @@ fn an_apps_own_render_pipeline_is_compared_with_the_model_per_pixel() {
     assert!(c.to_string().contains("complete"), "{c}");
     // A target of another format or size is a typed error.
     let small = GBuffer::of(&s, 20, 15).unwrap();
-    assert!(scene::compare_target(&ctx, &target, &small, &shading).is_err());
+    assert!(matches!(
+        scene::compare_target(&ctx, &target, &small, &shading),
+        Err(scene::RenderError::Target {
+            size: (40, 30),
+            gbuffer: (20, 15),
+            ..
+        })
+    ));
 }

@@ -400,3 +400,59 @@ fn a_comparison_without_one_finite_pixel_is_not_complete() {
     gpu.linear = cpu.cpu.clone();
     assert!(scene::compare(&g, &gpu, &cpu).non_finite[0] == 0);
 }
+
+mod first {
+    #[lighting_core::light_model]
+    pub mod m {
+        pub fn f(xs: &[f32], x: f32) -> f32 {
+            let mut s = 0.0;
+            for &v in xs {
+                s += v * x;
+            }
+            s
+        }
+    }
+}
+
+mod second {
+    #[lighting_core::light_model]
+    pub mod m {
+        pub fn g(xs: &[f32], x: f32) -> f32 {
+            let mut s = 0.0;
+            for &v in xs {
+                s += v + x;
+            }
+            s
+        }
+    }
+}
+
+#[test]
+fn two_models_of_one_module_name_keep_their_slices_apart() {
+    assert_eq!(
+        (first::m::f(&[1.0], 2.0), second::m::g(&[1.0], 2.0)),
+        (2.0, 3.0)
+    );
+    let (wgsl, names) = compose_with_names(&[
+        (first::m::ITEMS, &["f"][..]),
+        (second::m::ITEMS, &["g"][..]),
+    ])
+    .unwrap_or_else(|e| panic!("{e}"));
+    let slices: Vec<_> = names.iter().filter(|n| n.binding.is_some()).collect();
+    assert_eq!(slices.len(), 2, "{names:?}");
+    assert_ne!(slices[0].binding, slices[1].binding, "{wgsl}");
+    assert_ne!(slices[0].composed, slices[1].composed, "{wgsl}");
+    assert_eq!(wgsl.matches("var<storage").count(), 2, "{wgsl}");
+    // Each function measures its own buffer (whole names: one is a prefix
+    // of the other).
+    let (f, g) = (fn_text(&wgsl, "f"), fn_text(&wgsl, "g"));
+    let of = |n: &str| format!("arrayLength(&{n})");
+    assert!(
+        f.contains(&of(&slices[0].composed)) && !f.contains(&of(&slices[1].composed)),
+        "{wgsl}"
+    );
+    assert!(
+        g.contains(&of(&slices[1].composed)) && !g.contains(&of(&slices[0].composed)),
+        "{wgsl}"
+    );
+}

@@ -130,14 +130,16 @@ const results = [];
 for (const job of manifest.jobs) {
   device.pushErrorScope('validation');
   let error = null;
+  let out = null;
   try {
-    const out = job.kind === 'scene' ? await scene(job) : await kernel(job);
-    fs.writeFileSync(path.join(dir, `${job.id}.out.bin`), out);
+    out = job.kind === 'scene' ? await scene(job) : await kernel(job);
   } catch (e) {
     error = String(e.message || e);
   }
   const scoped = await device.popErrorScope();
   if (scoped && !error) error = scoped.message;
+  // Only a job that raised no error has a result: a failed one leaves none.
+  if (!error) fs.writeFileSync(path.join(dir, `${job.id}.out.bin`), out);
   results.push({ id: job.id, error });
   if (error) console.error(`dawn: job ${job.id} (${job.name}): ${error}`);
 }

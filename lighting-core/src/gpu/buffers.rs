@@ -3,8 +3,8 @@
 //! `array<T>` in a storage buffer.
 //!
 //! A light-model struct's GPU twin already has WGSL's size, which is a
-//! multiple of 16 (the struct's first member is `@align(16)`), so the array
-//! stride is the twin's size in both address spaces.
+//! multiple of 16 (the WGSL struct ends in explicit padding members), so the
+//! array stride is the twin's size in both address spaces.
 //!
 //! ```
 //! use lighting_core::{buffers, light::DirectionalLight, glam::Vec3};

@@ -361,7 +361,7 @@ pub(crate) fn std140_mismatch(
 pub(crate) fn check_leaf_bindings(
     source: &Module,
     output_name: &str,
-    mut found: impl FnMut(ResourceBinding, &naga::GlobalVariable) -> Option<Vec<Leaf>>,
+    mut found: impl FnMut(ResourceBinding, &naga::GlobalVariable) -> Option<Result<Vec<Leaf>, String>>,
 ) -> Result<(), LayoutError> {
     for (_, g) in source.global_variables.iter() {
         let Some(rb) = g.binding else { continue };
@@ -371,8 +371,16 @@ pub(crate) fn check_leaf_bindings(
         ) {
             continue;
         }
+        // Absent: the output does not declare it (its entry points do not
+        // use it). Declared but unreadable: an error, never a skip.
         let Some(theirs) = found(rb, g) else { continue };
         let place = format!("@group({}) @binding({})", rb.group, rb.binding);
+        let theirs = theirs.map_err(|what| LayoutError {
+            output: output_name.to_string(),
+            place: place.clone(),
+            expected: "a declaration laid out as the WGSL's".to_string(),
+            found: format!("a declaration the reader cannot lay out: `{what}`"),
+        })?;
         let mut ours = Vec::new();
         leaves(source, g.ty, 0, &place, &mut ours);
         compare_leaves(&ours, &theirs).map_err(|m| LayoutError {
@@ -387,25 +395,27 @@ pub(crate) fn check_leaf_bindings(
     Ok(())
 }
 
-/// Whether `name` is the struct `wgsl_name` as `module` names it: itself,
-/// or mangled by a composer (naga_oil's `NameX_naga_oil_mod_X..`).
-fn names_struct(name: &str, wgsl_name: &str) -> bool {
-    name == wgsl_name
-        || name
-            .strip_prefix(wgsl_name)
-            .is_some_and(|rest| rest.starts_with("X_naga_oil_mod_X"))
-}
-
-/// Checks every struct of the model `items` that `module` holds (under its
-/// own name or a composer's mangled one) against the model's declaration,
-/// and every array of it in `module` for the stride the GPU twin's size
-/// gives (an importing shader's `array<Lamp>` is filled from `to_gpu()`).
+/// Checks every struct of the model `items` that `module` holds under its
+/// own WGSL name (a module that includes or composes the model's WGSL)
+/// against the model's declaration, and every array of it in `module` for
+/// the stride the GPU twin's size gives (an importing shader's
+/// `array<Lamp>` is filled from `to_gpu()`).
 pub fn check_items(module: &Module, items: &[Item]) -> Result<(), LayoutError> {
-    check_items_as(module, items, "composed")
+    check_items_named(module, items, "composed", &|wgsl_name| {
+        wgsl_name.to_string()
+    })
 }
 
-/// [`check_items`], naming the output in the error.
-pub fn check_items_as(module: &Module, items: &[Item], output: &str) -> Result<(), LayoutError> {
+/// [`check_items`] for a module that names the model's structs otherwise:
+/// `name_of` gives the name a struct of the model has in `module` (a
+/// composer's mangled name: see `naga_oil::check_layouts`); `output` names
+/// the output in the error.
+pub fn check_items_named(
+    module: &Module,
+    items: &[Item],
+    output: &str,
+    name_of: &dyn Fn(&str) -> String,
+) -> Result<(), LayoutError> {
     let structs: Vec<&Item> = items
         .iter()
         .filter(|i| i.kind == ItemKind::Struct)
@@ -420,7 +430,7 @@ pub fn check_items_as(module: &Module, items: &[Item], output: &str) -> Result<(
             let name = t.name.as_deref()?;
             structs
                 .iter()
-                .find(|s| names_struct(name, s.wgsl_name))
+                .find(|s| name_of(s.wgsl_name) == name)
                 .map(|s| (*s, h))
         })
         .collect();
@@ -646,16 +656,5 @@ mod tests {
             parse("struct B { v: array<vec2<f32>, 4> }\n@group(0) @binding(0) var<storage> s: B;");
         let fixed = parse("@group(0) @binding(0) var<storage> s: array<vec2<f32>, 4>;");
         check_bindings(&fixed, &strided, "test", |rb| rb).unwrap();
-    }
-
-    #[test]
-    fn mangled_names_are_the_models_structs() {
-        assert!(names_struct("Material", "Material"));
-        assert!(names_struct(
-            "MaterialX_naga_oil_mod_XNRUWO2DUNFXGOOR2NRUWO2DUX",
-            "Material"
-        ));
-        assert!(!names_struct("MaterialX", "Material"));
-        assert!(!names_struct("Materials", "Material"));
     }
 }

@@ -168,7 +168,7 @@ impl<'a> Decls<'a> {
             return Some(l.clone());
         }
         const LANES: [&str; 4] = [".x", ".y", ".z", ".w"];
-        let laid = if matches!(ty, "float" | "int" | "uint") {
+        let laid = if matches!(ty, "float" | "int" | "uint" | "atomic_uint" | "atomic_int") {
             self.scalar()
         } else if let Some((n, packed)) = Self::vector(ty) {
             let leaves = (0..n)
@@ -318,7 +318,7 @@ impl<'a> Decls<'a> {
 
 /// The buffers an MSL text's entry points take, by `[[buffer(K)]]` slot:
 /// each one's scalars.
-pub(crate) fn msl_buffers(text: &str) -> HashMap<u32, Vec<Leaf>> {
+pub(crate) fn msl_buffers(text: &str) -> HashMap<u32, Result<Vec<Leaf>, String>> {
     let mut decls = Decls::read(text, Lang::Msl);
     let mut out = HashMap::new();
     for (at, _) in text.match_indices("[[buffer(") {
@@ -333,17 +333,21 @@ pub(crate) fn msl_buffers(text: &str) -> HashMap<u32, Vec<Leaf>> {
         // The parameter's declaration: back to the `(` or `,` before it.
         let start = text[..at].rfind([',', '(']).map_or(0, |p| p + 1);
         let decl = text[start..at].trim().replace('&', " ");
-        let Some(m) = member(&decl) else { continue };
-        if let Some(l) = decls.lay(&m.ty) {
-            out.insert(slot, to_leaves(&l.leaves, ""));
-        }
+        let read = match member(&decl) {
+            Some(m) => decls
+                .lay(&m.ty)
+                .map(|l| to_leaves(&l.leaves, ""))
+                .ok_or(m.ty),
+            None => Err(decl.clone()),
+        };
+        out.insert(slot, read);
     }
     out
 }
 
 /// The constant buffers of an HLSL text, by `(space, register)`: each
 /// one's scalars, laid out by HLSL's packing rules.
-pub(crate) fn hlsl_cbuffers(text: &str) -> HashMap<(u32, u32), Vec<Leaf>> {
+pub(crate) fn hlsl_cbuffers(text: &str) -> HashMap<(u32, u32), Result<Vec<Leaf>, String>> {
     let mut decls = Decls::read(text, Lang::Hlsl);
     let mut out = HashMap::new();
     let mut rest = text;
@@ -369,9 +373,12 @@ pub(crate) fn hlsl_cbuffers(text: &str) -> HashMap<(u32, u32), Vec<Leaf>> {
             .and_then(|s| s.parse::<u32>().ok())
             .unwrap_or(0);
         if let (Some(register), true) = (register, open < close) {
-            if let Some(l) = decls.structure(&after[open + 1..close]) {
-                out.insert((space, register), to_leaves(&l.leaves, ""));
-            }
+            let body = &after[open + 1..close];
+            let read = decls
+                .structure(body)
+                .map(|l| to_leaves(&l.leaves, ""))
+                .ok_or_else(|| body.trim().to_string());
+            out.insert((space, register), read);
         }
         rest = &after[close..];
     }
@@ -412,7 +419,9 @@ mod tests {
         let (module, wgsl) = shader("ScalarThenVec3");
         let msl = crate::backends::msl(&wgsl).unwrap();
         let hlsl = crate::backends::hlsl(&wgsl).unwrap();
-        assert_eq!(msl_buffers(&msl).len(), 3, "{msl}"); // u, s, the sizes
+        let read = msl_buffers(&msl);
+        assert_eq!(read.len(), 3, "{msl}"); // u, s, the sizes
+        assert!(read.values().all(Result::is_ok), "{msl}");
         assert_eq!(hlsl_cbuffers(&hlsl).len(), 1, "{hlsl}");
         msl_check(&module, &msl).unwrap();
         hlsl_check(&module, &hlsl).unwrap();
@@ -430,6 +439,10 @@ mod tests {
         let moved = hlsl.replace("float3 v;", "float4 v;");
         assert_ne!(moved, hlsl);
         assert!(hlsl_check(&module, &moved).is_err());
+        // A declaration the reader cannot lay out is an error, never a skip.
+        let unknown = msl.replace("metal::packed_float3 v;", "metal::mystery_t v;");
+        let e = msl_check(&module, &unknown).unwrap_err();
+        assert!(e.found.contains("cannot lay out"), "{e}");
     }
 
     #[test]
@@ -439,7 +452,7 @@ mod tests {
         let text = "struct S { float x; };\n\
                     cbuffer c : register(b0) { float a[2]; float b; S s; float t; row_major float3x3 m; float u; }";
         let cb = hlsl_cbuffers(text);
-        let leaves = &cb[&(0, 0)];
+        let leaves = cb[&(0, 0)].as_ref().unwrap();
         let offsets: Vec<u32> = leaves.iter().map(|l| l.offset).collect();
         // a, b, s.x, t, m (9 scalars), u
         assert_eq!(offsets[..4], [0, 20, 32, 48], "{offsets:?}");

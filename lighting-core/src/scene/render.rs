@@ -35,6 +35,13 @@ pub enum RenderError {
         height: u32,
         max: u32,
     },
+    /// An app's render target is not what [`read_target`] reads: its
+    /// format, or its size against the G-buffer's.
+    Target {
+        format: wgpu::TextureFormat,
+        size: (u32, u32),
+        gbuffer: (u32, u32),
+    },
     /// The frame has more pixels than the device's largest storage binding
     /// holds as a G-buffer (48 bytes a pixel); each side may still be
     /// within [`RenderError::Size`]'s limit (3000 × 100 renders where
@@ -61,6 +68,16 @@ impl std::fmt::Display for RenderError {
                 f,
                 "cannot render {width}x{height}: each side must be 1 to {max} pixels on this \
                  device (its largest texture)"
+            ),
+            RenderError::Target {
+                format,
+                size,
+                gbuffer,
+            } => write!(
+                f,
+                "the render target is {format:?}, {}x{}; read_target reads {LINEAR_FORMAT:?} (the \
+                 linear colour, unrounded) of the G-buffer's size, {}x{}",
+                size.0, size.1, gbuffer.0, gbuffer.1
             ),
             RenderError::Pixels {
                 width,
@@ -864,19 +881,12 @@ pub fn read_target(
     g: &GBuffer,
 ) -> Result<Image, RenderError> {
     ctx.check_lost()?;
-    if texture.format() != LINEAR_FORMAT {
-        return Err(RenderError::Shader(format!(
-            "the render target is {:?}; read_target reads {LINEAR_FORMAT:?} (the linear colour \
-             the model computes, unrounded)",
-            texture.format()
-        )));
-    }
     let size = texture.size();
-    if (size.width, size.height) != (g.width, g.height) {
-        return Err(RenderError::Size {
-            width: size.width,
-            height: size.height,
-            max: g.width.max(g.height),
+    if texture.format() != LINEAR_FORMAT || (size.width, size.height) != (g.width, g.height) {
+        return Err(RenderError::Target {
+            format: texture.format(),
+            size: (size.width, size.height),
+            gbuffer: (g.width, g.height),
         });
     }
     let bytes = read_texture(ctx, texture, size, 16)?;
