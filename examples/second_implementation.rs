@@ -25,6 +25,7 @@ use lighting_core::glam::Vec3;
 use lighting_core::gpu::{GpuContext, GpuError};
 use lighting_core::light::kernels as k;
 use lighting_core::parity::{self, ParityReport};
+use lighting_core::report::{json_str, num};
 use lighting_core::scene::{self, presets, Comparison, GBuffer, Image, Shading};
 use lighting_core::{bytemuck, GpuArgs, GpuValue, KernelRef};
 
@@ -164,17 +165,11 @@ impl Jobs {
         self.shader(id, &shading.wgsl);
         self.write(id, "gbuffer", bytemuck::cast_slice(&g.words()));
         self.write(id, "lights", bytemuck::cast_slice(&shading.lights));
-        let e = shading.eye;
-        let frame: [[f32; 4]; 2] = [
-            [e.x, e.y, e.z, shading.material.shininess],
-            [
-                shading.material.specular_intensity,
-                g.width as f32,
-                g.height as f32,
-                0.0,
-            ],
-        ];
-        self.write(id, "frame", bytemuck::cast_slice(&frame));
+        self.write(
+            id,
+            "frame",
+            bytemuck::cast_slice(&scene::frame_words(&shading, &g)),
+        );
         let bindings = if shading.codes.is_empty() {
             "[0, 1, 2]"
         } else {
@@ -296,28 +291,6 @@ fn run_dawn(root: &Path, jobs: Jobs) -> Result<Vec<Row>, NoDawn> {
     Ok(rows)
 }
 
-fn json_str(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
-
-fn json_num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x}")
-    } else {
-        "null".to_string()
-    }
-}
-
 fn main() {
     lighting_examples::quiet_mesa();
     let n: usize = std::env::args()
@@ -407,8 +380,8 @@ fn main() {
                 r.ambiguous,
                 r.out_of_domain,
                 r.outside,
-                json_num(r.gpu_cpu_max_ulp),
-                json_num(r.gpu_cpu_p99_ulp)
+                num(r.gpu_cpu_max_ulp),
+                num(r.gpu_cpu_p99_ulp)
             )
         })
         .collect();

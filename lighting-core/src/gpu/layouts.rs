@@ -267,6 +267,19 @@ fn compare(
     compare_leaves(&la, &lb)
 }
 
+/// A difference under the binding `place` (`@group(g) @binding(b)`), the
+/// member path after it.
+fn at_binding(output: &str, place: &str, m: Mismatch) -> LayoutError {
+    LayoutError {
+        output: output.to_string(),
+        place: format!("{place} {}", m.path.trim_start_matches(place).trim())
+            .trim_end()
+            .to_string(),
+        expected: m.expected,
+        found: m.found,
+    }
+}
+
 /// Checks every uniform and storage binding of `source` that `output` also
 /// has (an output may leave out what its entry point does not use) for the
 /// same layout. `slot` maps a source binding to the output's (GLSL's slots
@@ -304,14 +317,8 @@ pub fn check_bindings(
             continue;
         };
         let place = format!("@group({}) @binding({})", rb.group, rb.binding);
-        compare(source, g.ty, output, o.ty, &place).map_err(|m| LayoutError {
-            output: output_name.to_string(),
-            place: format!("{place} {}", m.path.trim_start_matches(&place).trim())
-                .trim_end()
-                .to_string(),
-            expected: m.expected,
-            found: m.found,
-        })?;
+        compare(source, g.ty, output, o.ty, &place)
+            .map_err(|m| at_binding(output_name, &place, m))?;
     }
     Ok(())
 }
@@ -383,14 +390,7 @@ pub(crate) fn check_leaf_bindings(
         })?;
         let mut ours = Vec::new();
         leaves(source, g.ty, 0, &place, &mut ours);
-        compare_leaves(&ours, &theirs).map_err(|m| LayoutError {
-            output: output_name.to_string(),
-            place: format!("{place} {}", m.path.trim_start_matches(&place).trim())
-                .trim_end()
-                .to_string(),
-            expected: m.expected,
-            found: m.found,
-        })?;
+        compare_leaves(&ours, &theirs).map_err(|m| at_binding(output_name, &place, m))?;
     }
     Ok(())
 }

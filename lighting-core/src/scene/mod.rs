@@ -38,6 +38,7 @@ pub use plan::{
     describe_light, light_codes, light_words, scene_light_words, MAX_SHADER_BLOCKS, WORDS_PER_LIGHT,
 };
 pub use render::{
-    compare, compare_target, image_ulps, read_target, render_cpu, render_gpu, srgb8, validate_wgsl,
-    ChannelStats, Comparison, CpuImages, GpuFrame, Image, PixelPanic, RenderError, Shading,
+    compare, compare_target, frame_words, image_ulps, read_target, render_cpu, render_gpu, srgb8,
+    validate_wgsl, ChannelStats, Comparison, CpuImages, GpuFrame, Image, PixelPanic, RenderError,
+    Shading,
 };

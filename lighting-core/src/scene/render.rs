@@ -622,16 +622,7 @@ impl<'c> GpuFrame<'c> {
             bytemuck::cast_slice(&codes),
             wgpu::BufferUsages::STORAGE,
         );
-        let e = shading.eye;
-        let frame_words: [[f32; 4]; 2] = [
-            [e.x, e.y, e.z, shading.material.shininess],
-            [
-                shading.material.specular_intensity,
-                g.width as f32,
-                g.height as f32,
-                0.0,
-            ],
-        ];
+        let frame_words = frame_words(shading, g);
         let frame = buffer(
             "frame",
             bytemuck::cast_slice(&frame_words),
@@ -870,6 +861,32 @@ pub fn render_gpu(
     let mut image = frame.read()?;
     image.frame_ms = times[times.len() / 2];
     Ok(image)
+}
+
+/// The scene shader's frame uniform (binding 2) for `shading` over `g`: the
+/// eye and shininess, then the specular intensity and the frame's size, for
+/// a pipeline of one's own that runs [`Shading::wgsl`].
+///
+/// ```
+/// use lighting_core::scene::{frame_words, presets, GBuffer, Shading};
+/// let s = presets::default_scene();
+/// let (shading, g) = (Shading::of_scene(&s)?, GBuffer::of(&s, 8, 6)?);
+/// let w = frame_words(&shading, &g);
+/// assert_eq!((w[1][1], w[1][2]), (8.0, 6.0));
+/// assert_eq!(w[0][..3], s.camera.eye.to_array());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_words(shading: &Shading<'_>, g: &GBuffer) -> [[f32; 4]; 2] {
+    let e = shading.eye;
+    [
+        [e.x, e.y, e.z, shading.material.shininess],
+        [
+            shading.material.specular_intensity,
+            g.width as f32,
+            g.height as f32,
+            0.0,
+        ],
+    ]
 }
 
 /// An app's own render target, read back: `texture` (format `Rgba32Float`,
