@@ -300,27 +300,16 @@ pub fn check_bindings(
     output_name: &str,
     slot: impl Fn(ResourceBinding) -> ResourceBinding,
 ) -> Result<(), LayoutError> {
-    for (_, g) in source.global_variables.iter() {
-        let Some(rb) = g.binding else { continue };
-        if !matches!(
-            g.space,
-            naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }
-        ) {
-            continue;
-        }
+    check_leaf_bindings(source, output_name, |rb, _| {
         let want = slot(rb);
-        let Some((_, o)) = output
+        let (_, o) = output
             .global_variables
             .iter()
-            .find(|(_, o)| o.binding == Some(want))
-        else {
-            continue;
-        };
-        let place = format!("@group({}) @binding({})", rb.group, rb.binding);
-        compare(source, g.ty, output, o.ty, &place)
-            .map_err(|m| at_binding(output_name, &place, m))?;
-    }
-    Ok(())
+            .find(|(_, o)| o.binding == Some(want))?;
+        let mut theirs = Vec::new();
+        leaves(output, o.ty, 0, "", &mut theirs);
+        Some(Ok(theirs))
+    })
 }
 
 /// The first matrix of two rows (`matCx2`) under `ty`, by member path:
@@ -363,8 +352,8 @@ pub(crate) fn std140_mismatch(
 
 /// Checks every uniform and storage binding of `source` for which `found`
 /// gives the output's scalars (read from a text no naga front end reads:
-/// MSL, HLSL) against the WGSL's.
-#[cfg(feature = "backends")]
+/// MSL, HLSL; or from a module a naga front end read back: see
+/// [`check_bindings`]) against the WGSL's.
 pub(crate) fn check_leaf_bindings(
     source: &Module,
     output_name: &str,
