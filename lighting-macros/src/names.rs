@@ -679,9 +679,10 @@ impl Helper {
                 let t = vec_ty(n);
                 format!(
                     "// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.\n\
-                     // Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.\n\
-                     fn {name}(v: {t}) -> {t} {{\n    let l = length(v);\n    \
-                     return select({t}(0.0f), v * (1.0f / l), l >= {min} && l <= {max});\n}}\n",
+                     // Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves\n\
+                     // sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.\n\
+                     fn {name}(v: {t}) -> {t} {{\n    let d = dot(v, v);\n    \
+                     return select({t}(0.0f), v * (1.0f / sqrt(d)), d >= {min} && d <= {max});\n}}\n",
                     // Written as every other literal (`f32_lit`: a decimal
                     // both naga and Tint read as the value, or a hex float):
                     // `3.40282347e38` lies above f32::MAX, which naga

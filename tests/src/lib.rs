@@ -4,6 +4,8 @@
 
 use lighting_core::light_model;
 
+pub mod acceptance;
+
 #[light_model]
 pub mod shapes {
     use lighting_core::glam::{Vec2, Vec3, Vec4};

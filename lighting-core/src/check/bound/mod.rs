@@ -11,16 +11,33 @@
 //!   transcendental functions 1 ULP, the inverse trigonometric ones and
 //!   `tan` 2, the hyperbolic ones 3, from glibc's measured errors);
 //! - `eg`: how far a GPU's f32 evaluation may be, by the WGSL accuracy rules
-//!   (`+ - *` correctly rounded, which WGSL defines as either neighbouring
-//!   f32, so 1 ULP unless exact; division 2.5 ULP, `sqrt` inherited from `1/inverseSqrt`, `exp` 3+2|x| ULP,
-//!   `log` 2^-21 absolute on [0.5, 2] else 3 ULP, `sin`/`cos` 2^-11 absolute on
-//!   [-π, π], `atan`/`atan2` 4096 ULP, `pow` inherited from
-//!   `exp2(y * log2(x))`, everything else inherited from its formula;
-//!   subnormal operands and results may flush to zero; fusing into fma is
-//!   never less accurate, so it stays inside the bound; `dot` (and `length`,
-//!   `distance`, `normalize`, `reflect`) gets a bound that holds for any order
-//!   of its sum; chains of scalar operators are taken in source order, as
-//!   naga emits them without reassociation flags);
+//!   (WGSL §15.7.2) as the WebGPU conformance suite (CTS) reads them, so
+//!   that a GPU that passes the CTS never leaves the bound: every operation's
+//!   exact result, over the values its operands may hold on the GPU, is taken
+//!   as each of its f32 neighbours, and 0 where one is subnormal; the rule
+//!   applies around each ("correctly rounded": the neighbour itself; "k
+//!   ULP": k ULP at that neighbour, 2^-126 at or below 2^-126; "absolute
+//!   error": around each), and the ends are rounded outward to f32, as the
+//!   next operation reads them (`accepted`, mirroring the CTS's
+//!   `correctlyRoundedInterval`, `ulpInterval`, `absoluteErrorInterval` and
+//!   `roundAndFlushScalarToInterval`). `+ - *` correctly rounded; division
+//!   2.5 ULP for |y| in [2^-126, 2^126]; `sqrt` inherited from
+//!   `1/inverseSqrt` (2 ULP, x > 0: undefined at 0 and subnormals); `exp`
+//!   3+2|x| ULP; `log` 2^-21 absolute on [0.5, 2] else 3 ULP (x > 0);
+//!   `sin`/`cos` 2^-11 absolute on [-π, π] (the f32 π, above π); `atan`/
+//!   `atan2` 4096 ULP (atan2: y normal and non-zero, |x| in [2^-126,
+//!   2^126]); `pow` inherited from `exp2(y * log2(x))`; `asin`/`acos` the
+//!   span of an absolute error and their inherited `atan2` formula; `tanh`
+//!   inherited from `sinh / cosh`; `min`/`max` of two subnormals (0
+//!   included) either operand; everything else inherited from its formula;
+//!   fusing into fma is never less accurate, so it stays inside the bound;
+//!   `dot` (and `length`, `distance`, `normalize`, `reflect`) gets a bound
+//!   that holds for any order of its sum; chains of scalar operators are
+//!   taken in source order, as naga emits them without reassociation flags.
+//!   Where the CTS accepts any value (outside a domain, or past f32's range),
+//!   the lane is flagged, not bounded, unless the WGSL helper the macro
+//!   writes decides the case on the bits (`rs_powf`, `rs_atan2`,
+//!   `rs_normalize_or_zero`);
 //! - `ef`: how far the f64 twin may be (0.5 ULP of f64 per operation).
 //!
 //! The parity harness accepts a CPU-vs-GPU difference up to `ec + eg`, a
@@ -196,6 +213,34 @@ fn flag_domain_gpu(why: &'static str, operand: f64) {
 const F32_MIN_NORMAL: f64 = 1.175_494_350_822_287_5e-38;
 /// One ULP of a normal f32 is at most this fraction of its magnitude.
 const F32_REL_ULP: f64 = 1.0 / 8_388_608.0; // 2^-23
+/// The f32 nearest π, which lies above π: the end of WGSL's accuracy
+/// domain of `sin` and `cos` (the CTS's `negPiToPiInterval`).
+const F32_PI: f64 = std::f32::consts::PI as f64;
+
+/// 2^e, exactly, for every e from -1074 to 1023 (`powi` multiplies, and in
+/// an unoptimised build its result below 2^-1022 underflows to 0).
+pub const fn pow2(e: i32) -> f64 {
+    if e < -1074 {
+        0.0
+    } else if e < -1022 {
+        f64::from_bits(1u64 << (e + 1074))
+    } else if e > 1023 {
+        f64::INFINITY
+    } else {
+        f64::from_bits(((e + 1023) as u64) << 52)
+    }
+}
+
+/// The binary exponent of a finite, non-zero `a`: `a` in [2^e, 2^(e+1)).
+fn exponent(a: f64) -> i32 {
+    let e = a.log2().floor() as i32;
+    // log2 may round up at exact powers of two from below.
+    if pow2(e) > a {
+        e - 1
+    } else {
+        e
+    }
+}
 
 /// The spacing of f32 values at `r` (the ULP at `r`).
 pub fn ulp32(r: f64) -> f64 {
@@ -204,12 +249,103 @@ pub fn ulp32(r: f64) -> f64 {
         return f64::INFINITY;
     }
     if a < F32_MIN_NORMAL {
-        return 2f64.powi(-149);
+        return pow2(-149);
     }
-    let e = a.log2().floor() as i32;
-    // log2 may round up at exact powers of two from below.
-    let e = if 2f64.powi(e) > a { e - 1 } else { e };
-    2f64.powi(e - 23)
+    pow2(exponent(a) - 23)
+}
+
+/// The ULP the WebGPU conformance suite measures a GPU's result in
+/// (`oneULPF32` in the CTS's `math.ts`, in its flush mode): 2^-126 for a
+/// value below 2^-126, since a GPU may flush it to zero (WGSL §15.7.2
+/// "Floating Point Accuracy"); otherwise the smaller of the gaps to an
+/// f32's neighbours (at a power of two, the gap below).
+pub fn ulp32_flush(r: f64) -> f64 {
+    let a = r.abs();
+    if a < F32_MIN_NORMAL {
+        return F32_MIN_NORMAL;
+    }
+    if a >= f32::MAX as f64 {
+        return pow2(104);
+    }
+    let f = f32_down(a);
+    let below = f - (f as f32).next_down() as f64;
+    let above = (f as f32).next_up() as f64 - f;
+    if f == a {
+        below.min(above)
+    } else {
+        above
+    }
+}
+
+/// The largest f32 at or below `x` (-inf below -f32::MAX).
+fn f32_down(x: f64) -> f64 {
+    if x.is_nan() {
+        return x;
+    }
+    let f = x as f32;
+    if f as f64 > x {
+        f.next_down() as f64
+    } else {
+        f as f64
+    }
+}
+
+/// The smallest f32 at or above `x` (inf above f32::MAX).
+fn f32_up(x: f64) -> f64 {
+    -f32_down(-x)
+}
+
+/// A GPU operation's accuracy in WGSL §15.7.2 terms.
+#[derive(Clone, Copy, Debug)]
+enum Rule {
+    /// Correctly rounded: either f32 neighbour (`correctlyRoundedInterval`).
+    Rounded,
+    /// k ULP (`ulpInterval`).
+    Ulps(f64),
+    /// An absolute error (`absoluteErrorInterval`).
+    Absolute(f64),
+}
+
+/// What a conforming GPU may return for an operation whose exact result,
+/// over the values its operands may hold on the GPU, lies in [lo, hi]: the
+/// CTS's reading of the rule. Each end is taken as each of its f32
+/// neighbours, and 0 where one is subnormal (flushing); the rule applies
+/// around each (k ULP in the ULP at that neighbour, [`ulp32_flush`]); and
+/// the ends of the result are rounded outward to f32, as the next
+/// operation reads them (`roundAndFlushScalarToInterval`).
+fn accepted(lo: f64, hi: f64, rule: Rule) -> (f64, f64) {
+    let (mut a, mut b) = (f64::INFINITY, f64::NEG_INFINITY);
+    for x in [lo, hi] {
+        let (d, u) = (f32_down(x), f32_up(x));
+        let flushable = d.abs() < F32_MIN_NORMAL || u.abs() < F32_MIN_NORMAL;
+        for c in [d, u, if flushable { 0.0 } else { d }] {
+            let (l, h) = match rule {
+                Rule::Rounded => (c, c),
+                Rule::Ulps(k) => {
+                    let e = k * ulp32_flush(c);
+                    (c - e, c + e)
+                }
+                Rule::Absolute(e) => (c - e, c + e),
+            };
+            a = a.min(l);
+            b = b.max(h);
+        }
+    }
+    let (mut a, mut b) = (f32_down(a), f32_up(b));
+    if a.abs() < F32_MIN_NORMAL {
+        a = a.min(0.0);
+    }
+    if b.abs() < F32_MIN_NORMAL {
+        b = b.max(0.0);
+    }
+    (a, b)
+}
+
+/// The GPU bound of an operation with exact result `r`, whose exact value
+/// over the GPU's operands may lie `p` away, under `rule`.
+fn gpu_bound(r: f64, p: f64, rule: Rule) -> f64 {
+    let (a, b) = accepted(r - p, r + p, rule);
+    (r - a).max(b - r)
 }
 
 /// The spacing of f64 values at `r`.
@@ -219,11 +355,9 @@ pub fn ulp64(r: f64) -> f64 {
         return f64::INFINITY;
     }
     if a < f64::MIN_POSITIVE {
-        return 2f64.powi(-1074);
+        return pow2(-1074);
     }
-    let e = a.log2().floor() as i32;
-    let e = if 2f64.powi(e) > a { e - 1 } else { e };
-    2f64.powi(e - 52)
+    pow2(exponent(a) - 52)
 }
 
 /// A value with first-order error bounds for the CPU, the GPU and the f64 twin.
@@ -251,8 +385,11 @@ const LIBM_ULPS: f64 = 1.0;
 const LIBM_INV_TRIG_ULPS: f64 = 2.0;
 const LIBM_HYPERBOLIC_ULPS: f64 = 3.0;
 
-/// Rounding added by one operation with result `r`: CPU `cpu_ulps` and GPU
-/// `gpu_ulps` of f32, f64 `f64_ulps` of f64.
+/// Rounding added by one operation with result `r`: CPU `cpu_ulps` of f32,
+/// f64 `f64_ulps` of f64, and on the GPU the WGSL rule `gpu_ulps`: 0 for
+/// none (an exact result, or a bound the caller derives), 1 for correctly
+/// rounded (either f32 neighbour, the CTS's `correctlyRoundedInterval`),
+/// more for k ULP (`ulpInterval`), as [`accepted`] reads them.
 #[track_caller]
 fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) -> B {
     if !r.is_finite() || r.abs() > f32::MAX as f64 {
@@ -262,38 +399,54 @@ fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) 
     // first-order analysis no longer holds: the input is outside the domain
     // where a bound can be given.
     let prop = prop.map(|p| if p.is_finite() { p } else { f64::INFINITY });
-    if prop.iter().any(|p| p.is_infinite()) {
+    if prop[0].is_infinite() || prop[2].is_infinite() {
         flag_domain("the first-order error bound is not finite", r);
+    } else if prop[1].is_infinite() {
+        flag_domain_gpu("the first-order WGSL error bound is not finite", r);
     }
     // Each side rounds the value it holds, which may be up to its bound
     // away from `r` (and in a larger binade): its unit is taken there.
     let u = ulp32(r);
     let unit = |side: usize| ulp32(r.abs() + prop[side]).max(u);
-    // Any result may be flushed to zero on the GPU if it is subnormal.
-    // An exact GPU result is `r` itself: flushing loses at most |r| (nothing
-    // for an exact zero); otherwise the GPU's value may be any subnormal.
-    let gpu_exact = prop[1] == 0.0 && gpu_ulps == 0.0;
-    let flush = if r.abs() < F32_MIN_NORMAL {
-        if gpu_exact {
-            r.abs()
-        } else {
-            r.abs().max(F32_MIN_NORMAL)
+    let eg = if gpu_ulps == 0.0 {
+        // No rounding of its own: a subnormal result may still be flushed.
+        // An exact GPU result is `r` itself: flushing loses at most |r|
+        // (nothing for an exact zero); otherwise the GPU's value may be any
+        // subnormal, or the flushed value of a normal one it may hold.
+        let mut eg = prop[1];
+        if r.abs() < F32_MIN_NORMAL {
+            eg += if prop[1] == 0.0 {
+                r.abs()
+            } else {
+                r.abs().max(F32_MIN_NORMAL)
+            };
+        } else if r.abs() - eg < F32_MIN_NORMAL {
+            eg += F32_MIN_NORMAL;
         }
+        eg
+    } else if prop[1].is_finite() {
+        let rule = if gpu_ulps == 1.0 {
+            Rule::Rounded
+        } else {
+            Rule::Ulps(gpu_ulps)
+        };
+        gpu_bound(r, prop[1], rule)
     } else {
-        0.0
+        f64::INFINITY
     };
-    let mut eg = prop[1] + gpu_ulps * unit(1) + flush;
-    // A normal result whose GPU value may be subnormal may flush as well.
-    if r.abs() >= F32_MIN_NORMAL && r.abs() - eg < F32_MIN_NORMAL {
-        eg += F32_MIN_NORMAL;
-    }
     let ec = prop[0] + cpu_ulps * unit(0);
-    // A finite result whose bound reaches past f32's range may be infinite
-    // on that side.
-    if r.abs() <= f32::MAX as f64
-        && (r.abs() + eg > f32::MAX as f64 || r.abs() + ec > f32::MAX as f64)
-    {
-        flag_domain("the result may overflow f32 within its error bound", r);
+    // A finite result whose value on some side may lie beyond f32's range
+    // may be infinite there (the CTS: any interval that is not finite in
+    // f32 accepts any value). Rounding to nearest of a value within the
+    // range stays within it; only a libm's ULPs beyond that may leave it.
+    if r.abs() <= f32::MAX as f64 {
+        let max = f32::MAX as f64;
+        let cpu_over = r.abs() + prop[0] + (cpu_ulps - 0.5).max(0.0) * unit(0) > max;
+        if cpu_over {
+            flag_domain("the result may overflow f32 within its error bound", r);
+        } else if r.abs() + eg > max {
+            flag_domain_gpu("the result may overflow f32 within its WGSL error bound", r);
+        }
     }
     B {
         v: r,
@@ -416,9 +569,20 @@ impl B {
     /// below zero.
     #[track_caller]
     fn sqrt_of_nonnegative(self) -> B {
-        // An exact zero: the square root is that zero on every side (WGSL's
-        // `1 / inverseSqrt(0)` is `1 / inf`), so a zero vector's length is
-        // exactly 0 and `normalize_or_zero` decides it without a flag.
+        // WGSL §15.7.2: sqrt is inherited from `1 / inverseSqrt(x)`, and
+        // inverseSqrt is bounded only for x > 0 (the CTS's
+        // `greaterThanZeroInterval`); a subnormal argument may be flushed to
+        // 0 first (`addFlushedIfNeeded`). So sqrt of 0, of a subnormal, or
+        // of a value whose GPU bound reaches below 2^-126 may be anything
+        // on a conforming GPU (`sqrtInterval` is unbounded there).
+        if self.v - self.eg < F32_MIN_NORMAL {
+            flag_domain_gpu(
+                "sqrt (or length) of 0 or of a subnormal value: WGSL's 1 / inverseSqrt(x) is undefined there",
+                self.v,
+            );
+        }
+        // An exact zero: the square root is that zero on the CPU and in f64
+        // (the GPU's side is flagged above, and carries no bound).
         if self.v == 0.0 && self.worst() == 0.0 {
             return B::exact(self.v);
         }
@@ -430,12 +594,21 @@ impl B {
                 (self.v.max(0.0) + e).sqrt()
             }
         });
-        // WGSL: sqrt is inherited from 1 / inverseSqrt(x): 2 ULP, then 2.5
-        // ULP of the division's result. inverseSqrt's error is carried
-        // into 1/g before its rounding, so that the 2.5 ULP are taken where
-        // 1/g may lie (the next binade up, near a power of two).
-        prop[1] += 2.0 * f32::EPSILON as f64 * r;
-        rounded(r, prop, 0.5, 2.5, 0.5)
+        // WGSL: sqrt is inherited from 1 / inverseSqrt(x): 2 ULP
+        // (`inverseSqrtInterval`), then 2.5 ULP of the division's result
+        // (`divisionInterval`), each as the CTS reads a rule ([`accepted`]),
+        // over the values x may hold on the GPU.
+        prop[1] = 0.0;
+        let mut out = rounded(r, prop, 0.5, 0.0, 0.5);
+        let (lo, hi) = ((self.v - self.eg).max(f64::MIN_POSITIVE), self.v + self.eg);
+        let (g_lo, g_hi) = accepted(1.0 / hi.sqrt(), 1.0 / lo.sqrt(), Rule::Ulps(2.0));
+        if g_lo > 0.0 {
+            let (a, b) = accepted(1.0 / g_hi, 1.0 / g_lo, Rule::Ulps(2.5));
+            out.eg = (r - a).max(b - r);
+        } else {
+            out.eg = f64::INFINITY;
+        }
+        out
     }
     #[track_caller]
     pub fn recip(self) -> B {
@@ -445,7 +618,10 @@ impl B {
     fn exp_with(self, base_ln: f64, f: impl Fn(f64) -> f64) -> B {
         let r = f(self.v);
         let prop = self.map(|e| r * ((base_ln * e).exp() - 1.0));
-        rounded(r, prop, LIBM_ULPS, 3.0 + 2.0 * self.v.abs(), LIBM_ULPS)
+        // WGSL §15.7.2: 3 + 2|x| ULP (`expInterval`, `exp2Interval`), with
+        // |x| at the GPU's argument, which may be its bound away.
+        let k = 3.0 + 2.0 * (self.v.abs() + self.eg);
+        rounded(r, prop, LIBM_ULPS, k, LIBM_ULPS)
     }
     #[track_caller]
     pub fn exp(self) -> B {
@@ -475,18 +651,28 @@ impl B {
             }
         });
         let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
-        // WGSL: 2^-21 absolute inside [0.5, 2], 3 ULP outside; where the
-        // GPU's argument (within its bound) may lie on either side, the
-        // larger of the two.
+        // WGSL §15.7.2 (`logInterval`, `log2Interval`): defined for x > 0;
+        // a subnormal argument may be flushed to 0 first.
         let (lo, hi) = (self.v - self.eg, self.v + self.eg);
+        if lo < F32_MIN_NORMAL {
+            flag_domain_gpu(
+                "ln/log2 of a value the GPU may hold as 0 or a subnormal (undefined in WGSL)",
+                self.v,
+            );
+        }
+        // 2^-21 absolute inside [0.5, 2], 3 ULP outside; where the GPU's
+        // argument (within its bound) may lie on either side, the larger of
+        // the two. The ULPs are the result's, at its GPU value.
         let inside = lo >= 0.5 && hi <= 2.0;
         let outside = hi < 0.5 || lo > 2.0;
-        out.eg += if inside {
-            2f64.powi(-21)
+        let absolute = gpu_bound(r, out.eg, Rule::Absolute(2f64.powi(-21)));
+        let ulps = gpu_bound(r, out.eg, Rule::Ulps(3.0));
+        out.eg = if inside {
+            absolute
         } else if outside {
-            3.0 * ulp32(r)
+            ulps
         } else {
-            2f64.powi(-21).max(3.0 * ulp32(r))
+            absolute.max(ulps)
         };
         out
     }
@@ -520,6 +706,15 @@ impl B {
             );
         }
         if x == 0.0 {
+            // The WGSL helper decides a zero base on its bits; a base the
+            // GPU may hold as a small non-zero value goes to WGSL's pow,
+            // which inherits log2's domain (x > 0, not subnormal).
+            if self.eg > 0.0 {
+                flag_domain_gpu(
+                    "powf of a base the GPU may hold as a subnormal (log2 is undefined there in WGSL)",
+                    x,
+                );
+            }
             if yv < 0.0 {
                 flag_domain("powf(0, y) with y < 0 (infinite)", yv);
                 return B::exact(f64::INFINITY);
@@ -619,10 +814,12 @@ impl B {
         let r = f(self.v);
         let prop = self.map(|e| (lipschitz * e).min(2.0));
         let mut out = rounded(r, prop, LIBM_ULPS, 0.0, LIBM_ULPS);
-        // The GPU's argument is within its bound of the value: all of that
-        // interval must be in [-pi, pi] for WGSL's 2^-11.
-        if self.v.abs() + self.eg <= std::f64::consts::PI {
-            out.eg += 2f64.powi(-11);
+        // WGSL §15.7.2: 2^-11 absolute inside [-π, π] (`sinInterval`,
+        // `cosInterval`: the domain ends at the f32 nearest π, which lies
+        // above π). The GPU's argument is within its bound of the value:
+        // all of that interval must be inside.
+        if self.v.abs() + self.eg <= F32_PI {
+            out.eg = gpu_bound(r, out.eg, Rule::Absolute(2f64.powi(-11)));
         } else {
             flag_domain_gpu(
                 "sin/cos/tan beyond [-pi, pi], outside WGSL's accuracy domain",
@@ -656,6 +853,7 @@ impl B {
     }
     #[track_caller]
     fn atan_like(r: f64, prop: [f64; 3]) -> B {
+        // WGSL §15.7.2: 4096 ULP (`atanInterval`, `atan2Interval`).
         rounded(r, prop, LIBM_INV_TRIG_ULPS, 4096.0, LIBM_INV_TRIG_ULPS)
     }
     #[track_caller]
@@ -665,6 +863,14 @@ impl B {
     }
     #[track_caller]
     pub fn atan2(self, x: B) -> B {
+        self.atan2_wgsl(x, true)
+    }
+    /// `atan2` as the WGSL helper computes it (`helper`: zeros and
+    /// infinities decided on the bits, as Rust does), or as WGSL's own
+    /// `atan2` inside an inherited formula (`asin`, `acos`), where a zero
+    /// `y` is outside its domain.
+    #[track_caller]
+    fn atan2_wgsl(self, x: B, helper: bool) -> B {
         let (yv, xv) = (self.v, x.v);
         // The WGSL helper decides zeros and infinities on the bits, as Rust
         // does; WGSL's atan2 is accurate only for normal, finite operands.
@@ -672,9 +878,19 @@ impl B {
             flag_domain("atan2 with an infinite or NaN operand", xv);
             return B::exact(yv.atan2(xv));
         }
-        let tiny = |v: f64| v != 0.0 && v.abs() < F32_MIN_NORMAL;
-        if tiny(xv) || tiny(yv) || xv.abs() > 2f64.powi(126) {
-            flag_domain_gpu("atan2 with a subnormal or huge operand", xv);
+        // WGSL §15.7.2 (`atan2Interval`): y normal and non-zero, |x| in
+        // [2^-126, 2^126], on the values the GPU may hold (its bound away);
+        // a subnormal may be flushed to 0 first. The helper decides an
+        // exact zero on its bits.
+        let decided = |b: B| helper && b.v == 0.0 && b.eg == 0.0;
+        let y_out = self.v.abs() - self.eg < F32_MIN_NORMAL && !decided(self);
+        let (xlo, xhi) = (xv.abs() - x.eg, xv.abs() + x.eg);
+        let x_out = (xlo < F32_MIN_NORMAL || xhi > 2f64.powi(126)) && !decided(x);
+        if y_out || x_out {
+            flag_domain_gpu(
+                "atan2 of a y that may be 0 or subnormal, or an x that may be 0, subnormal or beyond 2^126 (outside WGSL's domain)",
+                if y_out { yv } else { xv },
+            );
         }
         if yv == 0.0 && xv <= 0.0 {
             // ±π or ±0 by the sign of a zero, which WGSL may not keep.
@@ -723,7 +939,13 @@ impl B {
         // from them.
         // WGSL: the worse of an absolute error (`floor`, at the GPU's
         // argument, which is its bound away) and the inherited formula.
-        out.eg = without_ambiguity(|| gpu(self)).eg.max(floor + prop[1]);
+        // The CTS (`asinInterval`, `acosInterval`) spans both, so the
+        // inherited formula's domain (atan2's y not 0, sqrt's argument
+        // normal) is the builtin's.
+        out.eg =
+            without_ambiguity(|| gpu(self))
+                .eg
+                .max(gpu_bound(r, prop[1], Rule::Absolute(floor)));
         out
     }
     #[track_caller]
@@ -731,7 +953,7 @@ impl B {
         // WGSL: the worse of 6.81e-5 absolute and the inherited
         // atan2(x, sqrt(1 - x * x)).
         self.inv_trig(f64::asin, 6.81e-5, |x| {
-            x.atan2((B::exact(1.0) - x * x).sqrt())
+            x.atan2_wgsl((B::exact(1.0) - x * x).sqrt(), false)
         })
     }
     #[track_caller]
@@ -739,34 +961,34 @@ impl B {
         // WGSL: the worse of 6.77e-5 absolute and the inherited
         // atan2(sqrt(1 - x * x), x).
         self.inv_trig(f64::acos, 6.77e-5, |x| {
-            (B::exact(1.0) - x * x).sqrt().atan2(x)
+            (B::exact(1.0) - x * x).sqrt().atan2_wgsl(x, false)
         })
     }
     #[track_caller]
-    fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, floor: f64, gpu: B) -> B {
+    fn hyperbolic(self, f: impl Fn(f64) -> f64, d: f64, gpu: B) -> B {
         let r = f(self.v);
         let prop = self.map(|e| d * e * (1.0 + e));
         let mut out = rounded(r, prop, LIBM_HYPERBOLIC_ULPS, 0.0, LIBM_HYPERBOLIC_ULPS);
-        // WGSL: inherited from the exp formula; for tanh the worse of that
-        // and 1e-5 absolute (`floor`, 0 for sinh and cosh).
-        out.eg = gpu.eg.max(floor + prop[1]);
+        // WGSL §15.7.2: inherited from the exp formula (`sinhInterval`,
+        // `coshInterval`; tanh from sinh / cosh, `tanhInterval`).
+        out.eg = gpu.eg;
         out
     }
     #[track_caller]
     pub fn sinh(self) -> B {
         let g = (self.exp() - (-self).exp()) * B::exact(0.5);
-        self.hyperbolic(f64::sinh, self.v.cosh(), 0.0, g)
+        self.hyperbolic(f64::sinh, self.v.cosh(), g)
     }
     #[track_caller]
     pub fn cosh(self) -> B {
         let g = (self.exp() + (-self).exp()) * B::exact(0.5);
-        self.hyperbolic(f64::cosh, self.v.sinh().abs().max(self.v.cosh()), 0.0, g)
+        self.hyperbolic(f64::cosh, self.v.sinh().abs().max(self.v.cosh()), g)
     }
     #[track_caller]
     pub fn tanh(self) -> B {
         let g = self.sinh() / self.cosh();
         let t = self.v.tanh();
-        self.hyperbolic(f64::tanh, 1.0 - t * t, 1.0e-5, g)
+        self.hyperbolic(f64::tanh, 1.0 - t * t, g)
     }
     #[track_caller]
     pub fn floor(self) -> B {
@@ -835,10 +1057,17 @@ impl B {
                 a.max(b)
             }
         };
+        let mut eg = ch(self.eg, o.eg);
+        // WGSL §15.7.2 (the CTS's `minInterval`, `maxInterval`): where both
+        // operands may be subnormal (0 included), a GPU may return either.
+        let tiny = |b: B| b.v.abs() - b.eg < F32_MIN_NORMAL;
+        if tiny(self) && tiny(o) {
+            eg = eg.max(d + self.eg.max(o.eg));
+        }
         B {
             v,
             ec: ch(self.ec, o.ec),
-            eg: ch(self.eg, o.eg),
+            eg,
             ef: ch(self.ef, o.ef),
         }
     }
@@ -861,7 +1090,16 @@ impl B {
         let p = |ex: f64, ea: f64, eb: f64| self.v.abs() * ea + a.v.abs() * ex + ex * ea + eb;
         let prop = [p(self.ec, a.ec, b.ec), 0.0, p(self.ef, a.ef, b.ef)];
         let mut out = rounded(r, prop, 0.5, 0.0, 0.5);
-        out.eg = (self * a + b).eg;
+        // WGSL §15.7.2: `fma` is inherited from x * a + b (the CTS's
+        // `fmaInterval`): the product's accepted interval, then the sum's,
+        // each end read as the suite reads it.
+        let m = self.v * a.v;
+        let pm = self.v.abs() * a.eg + a.v.abs() * self.eg + self.eg * a.eg;
+        let (m_lo, m_hi) = accepted(m - pm, m + pm, Rule::Rounded);
+        let (lo, hi) = accepted(m_lo + b.v - b.eg, m_hi + b.v + b.eg, Rule::Rounded);
+        out.eg = (r - lo).max(hi - r);
+        // Flags (overflow of the product or the sum) as the two operations raise them.
+        let _ = self * a + b;
         out
     }
     #[track_caller]
@@ -951,6 +1189,36 @@ fn half_ulps(a: B, b: B, r: f64, exact_f64: bool) -> [f64; 3] {
     ]
 }
 
+/// What flushing may lose in the partial sums of a dot product taken in any
+/// order (WGSL leaves the order open): for each size from 2 to n - 1, the
+/// most that a subset of that many products may hold below 2^-126 on the
+/// GPU (its exact sum within its bound), summed over the sizes.
+fn flushable_partial_sums(p: &[B]) -> f64 {
+    let n = p.len();
+    let mut worst = [0.0f64; 4];
+    for mask in 1u32..(1 << n) {
+        let k = mask.count_ones() as usize;
+        if k < 2 || k >= n {
+            continue;
+        }
+        let (mut v, mut e) = (0.0, 0.0);
+        for (i, q) in p.iter().enumerate() {
+            if mask & (1 << i) != 0 {
+                v += q.v;
+                e += q.eg;
+            }
+        }
+        // The smallest magnitude the subset's sum may take; below 2^-126
+        // it may be flushed, losing up to the smaller of 2^-126 and the
+        // largest magnitude it may take there.
+        let near = (v.abs() - e).max(0.0);
+        if near < F32_MIN_NORMAL {
+            worst[k] = worst[k].max((v.abs() + e).min(F32_MIN_NORMAL));
+        }
+    }
+    worst.iter().sum()
+}
+
 /// Whether `x + y` is exact in f64 (Knuth's two-sum error is zero).
 #[track_caller]
 fn sum_is_exact(x: f64, y: f64, r: f64) -> bool {
@@ -1012,7 +1280,8 @@ impl Div for B {
                 f64::INFINITY
             }
         };
-        // WGSL: 2.5 ULP for |y| in [2^-126, 2^126], unbounded outside; the
+        // WGSL §15.7.2 (`divisionInterval`): 2.5 ULP for |y| in
+        // [2^-126, 2^126], unbounded outside; the
         // GPU's divisor is within its bound of the value, so all of that
         // interval must be in range.
         let range = F32_MIN_NORMAL..=2f64.powi(126);
@@ -1238,10 +1507,10 @@ macro_rules! bvec {
                 let (mut abs_g, mut abs_c) = (0.0f64, 0.0f64);
                 let (mut eg, mut ec) = (0.0f64, 0.0f64);
                 let mut n = 0u32;
-                let mut tiny = false;
+                let mut products: [B; 4] = [B::default(); 4];
                 $(
                     let p = self.$c * o.$c;
-                    tiny |= p.v != 0.0 && p.v.abs() < 2f64.powi(-102);
+                    products[n as usize] = p;
                     abs_g += p.v.abs() + p.eg;
                     abs_c += p.v.abs() + p.ec;
                     eg += p.eg;
@@ -1259,14 +1528,11 @@ macro_rules! bvec {
                 if out.v.abs() < F32_MIN_NORMAL && out.eg > 0.0 {
                     out.eg = out.eg.max(F32_MIN_NORMAL);
                 }
-                // In an order other than the source's, a partial sum may be
-                // subnormal and flushed where the final one is normal: only
-                // where a product is below 2^-102 (a difference of larger
-                // f32 values is a multiple of 2^-125 or more), up to the
-                // smallest normal per addition.
-                if tiny {
-                    out.eg += (n - 1) as f64 * F32_MIN_NORMAL;
-                }
+                // In an order other than the source's, a partial sum (of 2
+                // to n - 1 products) may be subnormal and flushed where the
+                // final one is normal: it loses what that partial sum may
+                // hold below 2^-126. Each size's worst subset, summed.
+                out.eg += flushable_partial_sums(&products[..n as usize]);
                 out
             }
             #[track_caller]
@@ -1287,10 +1553,29 @@ macro_rules! bvec {
             }
             #[track_caller]
             pub fn normalize_or_zero(self) -> $name {
-                // As the WGSL helper decides: on a normal, finite length.
-                let l = self.length();
-                if l >= B::exact(f32::MIN_POSITIVE as f64) && l <= B::exact(f32::MAX as f64) {
-                    self * l.recip()
+                // The WGSL helper decides on dot(v, v) in [2^-126, f32::MAX]
+                // (sqrt is undefined below 2^-126 in WGSL); glam on whether
+                // 1 / |v| is finite and positive. They agree where the GPU's
+                // dot is certainly inside, and on an exact zero vector.
+                let d = self.dot(self);
+                if d.v == 0.0 && d.worst() == 0.0 {
+                    return $name::ZERO;
+                }
+                let max = f32::MAX as f64;
+                if d.v - d.eg < F32_MIN_NORMAL || d.v + d.eg > max {
+                    flag_domain_gpu(
+                        "normalize_or_zero of a vector whose squared length the GPU may hold below 2^-126 or beyond f32::MAX (zero there, where glam may normalize)",
+                        d.v,
+                    );
+                }
+                if d.v - d.ec <= 0.0 || d.v + d.ec > max {
+                    flag_ambiguous(
+                        "normalize_or_zero of a vector whose squared length may round to 0 or overflow on the CPU",
+                        d.v,
+                    );
+                }
+                if d.v > 0.0 && d.v <= max {
+                    self * d.sqrt_of_nonnegative().recip()
                 } else {
                     $name::ZERO
                 }
@@ -1502,10 +1787,14 @@ mod tests {
     #[test]
     fn gpu_rounding_may_go_either_way_and_subnormals_flush() {
         // 1 + 2^-24 is halfway: the CPU rounds to even (0.5 ULP), a GPU may
-        // return either neighbour (1 ULP).
+        // return either neighbour, each 2^-24 away; just above halfway, the
+        // far neighbour is further than the CPU's.
         let s = B::input(1.0) + B::input(2f32.powi(-24));
         assert_eq!(s.ec, 0.5 * f32::EPSILON as f64);
-        assert_eq!(s.eg, f32::EPSILON as f64);
+        assert_eq!(s.eg, 0.5 * f32::EPSILON as f64);
+        let s = B::input(1.0) + B::input(2f32.powi(-24) + 2f32.powi(-30));
+        assert_eq!(s.eg, 0.5 * f32::EPSILON as f64 + 2f64.powi(-30));
+        assert!(s.ec <= s.eg);
         // A subnormal constant may be flushed on the GPU.
         let tiny = B::lit(1.0e-40, 1.0e-40);
         assert!(tiny.eg >= 1.0e-40 * 0.99);
@@ -1528,7 +1817,11 @@ mod tests {
         let q = B::input(1.0) / B::input(3.0);
         let u = ulp32(1.0 / 3.0);
         assert_eq!(q.ec, 0.5 * u);
-        assert_eq!(q.eg, 2.5 * u);
+        // The CTS's reading of 2.5 ULP: around either neighbour, rounded
+        // outward by the next operation.
+        // (1/3 lies between two f32s 2^-25 apart: 2.5 of them around
+        // each, then the far end rounded outward.)
+        assert!(q.eg >= 3.5 * u && q.eg <= 4.5 * u, "{q:?}");
     }
 
     #[test]
@@ -1558,11 +1851,13 @@ mod tests {
 
     #[test]
     fn the_gpu_bounds_follow_every_wgsl_rule_the_review_found_missing() {
-        // asin, acos, tanh: the worse of an absolute error and the
-        // inherited formula (6.81e-5, 6.77e-5, 1e-5).
+        // asin, acos: the worse of an absolute error and the inherited
+        // formula (6.81e-5, 6.77e-5); tanh: inherited from sinh / cosh
+        // alone (the CTS's `tanhInterval`), well below 1e-5 at 0.1.
         assert!(B::input(1e-3).asin().eg >= 6.81e-5);
         assert!(B::input(0.99999).acos().eg >= 6.77e-5);
-        assert!(B::input(0.1).tanh().eg >= 1.0e-5);
+        let t = B::input(0.1).tanh().eg;
+        assert!(t > 0.0 && t < 1.0e-5, "{t}");
         // pow(-1, odd) computes pow(1, y) = exp2(y * log2(1)) on the GPU,
         // whose log2 may be off by 2^-21: not exact.
         let p = B::input(-1.0).powf(B::input(1001.0));
