@@ -34,10 +34,11 @@ fn rs_powf(x: f32, y: f32) -> f32 {
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
-// Decided on the length (a normal, finite |v|), never on 1 / 0: WGSL leaves that indeterminate.
+// Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves
+// sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
-    let l = length(v);
-    return select(vec3<f32>(0.0f), v * (1.0f / l), l >= 1.1754944e-38f && l <= 0x1.fffffep127f);
+    let d = dot(v, v);
+    return select(vec3<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && d <= 0x1.fffffep127f);
 }
 
 // glam `distance_squared`: |a - b|^2.

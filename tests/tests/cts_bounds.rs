@@ -445,7 +445,14 @@ fn run(case: &Case, lanes: usize, seed: u64) -> Tally {
             use std::io::Write;
             let args: Vec<String> = x.iter().map(|&v| format!("{:e}", v as f64)).collect();
             for r in &r {
-                let _ = writeln!(d, "{}\t{}\t{:e}\t{:e}", case.name, args.join(","), r.lo, r.hi);
+                let _ = writeln!(
+                    d,
+                    "{}\t{}\t{:e}\t{:e}",
+                    case.name,
+                    args.join(","),
+                    r.lo,
+                    r.hi
+                );
             }
         }
         for (b, r) in b.iter().zip(&r) {

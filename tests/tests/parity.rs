@@ -278,14 +278,21 @@ fn review_cases_of_the_bounds_hold_or_are_flagged() {
     bound::reset_flags();
     let _ = bound::B::input(10.0).exp();
     assert_eq!(bound::flags(), bound::Flags::default());
-    // The light at the fragment: a zero vector's length is exactly 0, so
-    // `normalize_or_zero` decides without a flag; `acos(-1)` is pi with no
-    // sign of a zero to decide.
+    // The light at the fragment: a zero vector's dot product is exactly 0,
+    // so `normalize_or_zero` decides without a flag.
     bound::reset_flags();
     let z = bound::BVec3::input(Vec3::ZERO).normalize_or_zero();
+    assert_eq!(bound::flags(), bound::Flags::default(), "{z:?}");
+    assert_eq!((z.x.v, z.x.eg), (0.0, 0.0));
+    // `acos(-1)` is pi on the CPU and in f64 with no sign of a zero to
+    // decide; on the GPU it inherits `atan2(sqrt(1 - x x), x)`, whose
+    // `sqrt(0)` a conforming GPU may return anything for (the CTS's
+    // `acosInterval` is unbounded at -1): flagged, for the GPU alone.
+    bound::reset_flags();
     let pi = bound::B::input(-1.0).acos();
-    assert_eq!(bound::flags(), bound::Flags::default(), "{z:?} {pi:?}");
-    assert_eq!((z.x.v, z.x.eg, pi.v), (0.0, 0.0, std::f64::consts::PI));
+    let f = bound::flags();
+    assert!(f.cpu_bounded() && !f.bounded(), "{f:?} {pi:?}");
+    assert_eq!(pi.v, std::f64::consts::PI);
     let Some(ctx) = test_context().expect("LIGHTING_REQUIRE_GPU=1 but no GPU adapter") else {
         return;
     };

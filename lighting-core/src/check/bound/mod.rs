@@ -621,6 +621,14 @@ impl B {
         // WGSL §15.7.2: 3 + 2|x| ULP (`expInterval`, `exp2Interval`), with
         // |x| at the GPU's argument, which may be its bound away.
         let k = 3.0 + 2.0 * (self.v.abs() + self.eg);
+        if k > f32::MAX as f64 {
+            // The CTS accepts any value where the ULP count itself is past
+            // f32's range (`expInterval` of -3e38).
+            flag_domain_gpu(
+                "exp/exp2 of an argument whose WGSL error of 3 + 2|x| ULP is past f32's range",
+                self.v,
+            );
+        }
         rounded(r, prop, LIBM_ULPS, k, LIBM_ULPS)
     }
     #[track_caller]
