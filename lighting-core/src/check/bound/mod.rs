@@ -219,6 +219,12 @@ const F32_PI: f64 = std::f32::consts::PI as f64;
 
 /// 2^e, exactly, for every e from -1074 to 1023 (`powi` multiplies, and in
 /// an unoptimised build its result below 2^-1022 underflows to 0).
+///
+/// ```
+/// use lighting_core::bound::pow2;
+/// assert_eq!(pow2(-1074), f64::from_bits(1));
+/// assert_eq!(pow2(10), 1024.0);
+/// ```
 pub const fn pow2(e: i32) -> f64 {
     if e < -1074 {
         0.0
@@ -259,6 +265,13 @@ pub fn ulp32(r: f64) -> f64 {
 /// value below 2^-126, since a GPU may flush it to zero (WGSL §15.7.2
 /// "Floating Point Accuracy"); otherwise the smaller of the gaps to an
 /// f32's neighbours (at a power of two, the gap below).
+///
+/// ```
+/// use lighting_core::bound::ulp32_flush;
+/// assert_eq!(ulp32_flush(1.0e-40), f32::MIN_POSITIVE as f64);
+/// assert_eq!(ulp32_flush(1.0), (f32::EPSILON / 2.0) as f64);
+/// assert_eq!(ulp32_flush(1.5), f32::EPSILON as f64);
+/// ```
 pub fn ulp32_flush(r: f64) -> f64 {
     let a = r.abs();
     if a < F32_MIN_NORMAL {
