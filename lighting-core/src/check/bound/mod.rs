@@ -1191,8 +1191,9 @@ impl PartialOrd for B {
 /// provably has none: each side whose operands carry no error computes the
 /// same exact result `r`, and when `r` (exact in f64: `exact_f64`) is an f32
 /// value, rounding it to f32 (or f64) changes nothing.
-/// (The GPU side gets a whole ULP: WGSL's "correctly rounded" allows either
-/// neighbouring f32.)
+/// (The GPU side is WGSL §15.7.2's "correctly rounded", which allows either
+/// neighbouring f32: the CTS's `additionInterval`, `subtractionInterval`
+/// and `multiplicationInterval`, through `correctlyRoundedInterval`.)
 #[track_caller]
 fn half_ulps(a: B, b: B, r: f64, exact_f64: bool) -> [f64; 3] {
     let fits_f32 = exact_f64 && (r as f32) as f64 == r;
@@ -1517,7 +1518,9 @@ macro_rules! bvec {
             #[track_caller]
             pub fn dot(self, o: $name) -> B {
                 // f64: the left-to-right sum. GPU: WGSL leaves the order of
-                // the sum open, so its bound holds for any order: the
+                // the sum open (the CTS's `dotInterval` spans every
+                // permutation of a left-to-right sum), so its bound holds for
+                // any order: the
                 // products' own errors, plus one rounding of at most 2^-23 of
                 // the sum of |products| per addition. CPU: Vec2 and Vec3 are
                 // scalar in glam (left to right, as the f64 twin); Vec4 is a
