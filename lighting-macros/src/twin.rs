@@ -659,14 +659,21 @@ fn std_prefix<P>(segments: &syn::punctuated::Punctuated<syn::PathSegment, P>, k:
 
 /// The path `a::b::c` of `s` (`::a::b::c` when `s` starts with `::`),
 /// built from its segments (every caller writes a path of identifiers).
-fn bound_path(s: &str) -> syn::Path {
+/// Its identifiers take the span of `at` (the path they replace), which
+/// resolves as the call site does (a proc macro's call-site hygiene is the
+/// user's): an expression that contains the path keeps the model's source
+/// location. (`Span::to` of spans from two syntax contexts is the
+/// macro's call site, so a comparison `x < f32::MAX` would otherwise name
+/// the `#[light_model]` attribute in the flags it raises; `located_at`
+/// keeps the context, and with it that fallback.)
+fn bound_path(s: &str, at: Span) -> syn::Path {
+    let sp = at;
     let mut path = syn::Path {
         leading_colon: s.starts_with("::").then(Default::default),
         segments: syn::punctuated::Punctuated::new(),
     };
     for seg in s.trim_start_matches("::").split("::") {
-        path.segments
-            .push(syn::Ident::new(seg, Span::call_site()).into());
+        path.segments.push(syn::Ident::new(seg, sp).into());
     }
     path
 }
@@ -676,13 +683,17 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
     if segs.is_empty() {
         return;
     }
+    let at = path
+        .segments
+        .first()
+        .map_or_else(Span::call_site, |s| s.ident.span());
     // std::f32::consts::PI
     if let Some(i) = segs
         .windows(2)
         .position(|w| w[0] == "f32" && w[1] == "consts")
     {
         if let Some(name) = segs.get(i + 2) {
-            *path = bound_path(&format!("{lb}::consts::{name}"));
+            *path = bound_path(&format!("{lb}::consts::{name}"), at);
             return;
         }
     }
@@ -698,7 +709,7 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
             s.push_str("::");
             s.push_str(&r);
         }
-        *path = bound_path(&s);
+        *path = bound_path(&s, at);
         return;
     }
     if let Some(g) = segs.iter().position(|s| s == "glam") {
@@ -720,7 +731,7 @@ fn rewrite_path(path: &mut syn::Path, lb: &str) {
                 s.push_str("::");
                 s.push_str(r);
             }
-            *path = bound_path(&s);
+            *path = bound_path(&s, at);
         }
     }
 }
@@ -754,9 +765,11 @@ impl VisitMut for ToBound<'_> {
                     let wide = float_lit(&d, true, l.lit.span());
                     let narrow = float_lit(&d, false, l.lit.span());
                     // The literal's own span: a flag raised by an operation
-                    // on it names the model's source line.
+                    // on it names the model's source line (the alias too:
+                    // a call-site token first would make a comparison with
+                    // the literal span the attribute, see `bound_path`).
                     // Tokens, not a parsed expression: a call, printed as is.
-                    let lb = syn::Ident::new(self.lb, Span::call_site());
+                    let lb = syn::Ident::new(self.lb, l.lit.span());
                     *e = syn::Expr::Verbatim(
                         quote::quote_spanned!(l.lit.span()=> #lb::B::lit(#wide, #narrow)),
                     );
@@ -783,10 +796,10 @@ impl VisitMut for ToBound<'_> {
                     Some("usize") => "to_usize",
                     _ => return,
                 };
-                let f = syn::Ident::new(f, Span::call_site());
                 let inner = &c.expr;
                 let sp = syn::spanned::Spanned::span(&c.as_token);
-                let lb = syn::Ident::new(self.lb, Span::call_site());
+                let f = syn::Ident::new(f, sp);
+                let lb = syn::Ident::new(self.lb, sp);
                 *e = syn::Expr::Verbatim(quote::quote_spanned!(sp=> #lb::Cast::#f(#inner)));
             }
             _ => visit_mut::visit_expr_mut(self, e),

@@ -112,14 +112,19 @@ pub struct ParityReport {
 /// from the f64 reference.
 pub const STRICT_ULPS: f64 = 8.0;
 
-/// One reason inputs were not held to a bound, with how many inputs it
-/// concerned and the first of them.
+/// One cause of inputs not being held to a bound: the first flag an input
+/// raised (what came after it, such as the division by the zero length a
+/// `sqrt(0)` flagged, is its consequence), with how many inputs it
+/// concerned, the first of them, and how many further flags those inputs
+/// raised after it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unbounded {
     pub reason: bound::Reason,
     pub inputs: usize,
     pub first_index: usize,
     pub first_input: String,
+    /// Further distinct flags raised after the cause, over those inputs.
+    pub consequences: usize,
 }
 
 impl ParityReport {
@@ -215,8 +220,15 @@ impl fmt::Display for ParityReport {
         for u in &self.unbounded {
             writeln!(
                 f,
-                "  not bounded, {} input(s): {} (first: #{} {})",
-                u.inputs, u.reason, u.first_index, u.first_input
+                "  not bounded, {} input(s): {} (first: #{} {}){}",
+                u.inputs,
+                u.reason,
+                u.first_index,
+                u.first_input,
+                match u.consequences {
+                    0 => String::new(),
+                    n => format!("; then {n} flag(s) that follow from it"),
+                }
             )?;
         }
         Ok(())
@@ -365,11 +377,13 @@ fn lane_f64(l: &Lane) -> f64 {
 const TWIN_PANICKED: &str = "the f64 or error-bound twin panicked where the f32 function did not \
      (a value computed in f64 that the f32 code does not reach, such as an index one past the end)";
 
-/// Counts one more input not held to a bound for `reason` (grouped by
-/// kind, operation and source place), keeping the first such input.
+/// Counts one more input not held to a bound for `reason`, its cause
+/// (grouped by kind, operation and source place), with `consequences`
+/// further flags after it, keeping the first such input.
 fn count_reason(
     unbounded: &mut Vec<Unbounded>,
     reason: bound::Reason,
+    consequences: usize,
     index: usize,
     input: &impl std::fmt::Debug,
 ) {
@@ -378,12 +392,16 @@ fn count_reason(
         .iter_mut()
         .find(|u| key(&u.reason) == key(&reason))
     {
-        Some(u) => u.inputs += 1,
+        Some(u) => {
+            u.inputs += 1;
+            u.consequences += consequences;
+        }
         None => unbounded.push(Unbounded {
             reason,
             inputs: 1,
             first_index: index,
             first_input: format!("{input:?}"),
+            consequences,
         }),
     }
 }
@@ -502,18 +520,21 @@ pub fn check_outputs<K: KernelRef>(
                     column: 0,
                     operand: f64::NAN,
                 };
-                count_reason(&mut report.unbounded, reason, i, a);
+                count_reason(&mut report.unbounded, reason, 0, i, a);
                 continue;
             }
         };
+        // The first flag is the cause; the distinct ones after it are
+        // counted under it.
         let mut seen: Vec<(bool, &str, &str, u32, u32)> = Vec::new();
-        for r in reasons {
+        for r in &reasons {
             let key = (r.ambiguous, r.why, r.file, r.line, r.column);
-            if seen.contains(&key) {
-                continue;
+            if !seen.contains(&key) {
+                seen.push(key);
             }
-            seen.push(key);
-            count_reason(&mut report.unbounded, r, i, a);
+        }
+        if let Some(cause) = reasons.into_iter().next() {
+            count_reason(&mut report.unbounded, cause, seen.len() - 1, i, a);
         }
         c.lanes(&mut cl);
         g.lanes(&mut gl);

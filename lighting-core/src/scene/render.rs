@@ -1394,7 +1394,7 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         [Vec::new(), Vec::new(), Vec::new()],
         [Vec::new(), Vec::new(), Vec::new()],
     );
-    let mut reasons: Vec<(String, usize)> = Vec::new();
+    let mut reasons: Vec<(String, usize, usize)> = Vec::new();
     for (i, t) in g.texels.iter().enumerate() {
         if t.is_none() {
             continue;
@@ -1466,10 +1466,11 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
                 c.gpu_f64_outside += 1;
             }
         } else {
-            let mut seen: Vec<String> = Vec::new();
-            for r in why {
-                let key = format!(
-                    "{}: {} at {}:{}",
+            // The first flag is the pixel's cause; the distinct flags after
+            // it follow from it and are counted under it.
+            let key = |r: &crate::bound::Reason| {
+                format!(
+                    "{}: {} at {}:{}:{}",
                     if r.ambiguous {
                         "ambiguous"
                     } else {
@@ -1477,16 +1478,25 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
                     },
                     r.why,
                     r.file,
-                    r.line
-                );
-                if seen.contains(&key) {
-                    continue;
+                    r.line,
+                    r.column
+                )
+            };
+            let mut seen: Vec<String> = Vec::new();
+            for r in why.iter() {
+                let k = key(r);
+                if !seen.contains(&k) {
+                    seen.push(k);
                 }
-                match reasons.iter_mut().find(|(k, _)| *k == key) {
-                    Some(e) => e.1 += 1,
-                    None => reasons.push((key.clone(), 1)),
+            }
+            if let Some(cause) = seen.first() {
+                match reasons.iter_mut().find(|(k, _, _)| k == cause) {
+                    Some(e) => {
+                        e.1 += 1;
+                        e.2 += seen.len() - 1;
+                    }
+                    None => reasons.push((cause.clone(), 1, seen.len() - 1)),
                 }
-                seen.push(key);
             }
         }
         for k in 0..3 {
@@ -1508,7 +1518,13 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
         }
     }
     reasons.sort_by_key(|r| std::cmp::Reverse(r.1));
-    c.unbounded = reasons;
+    c.unbounded = reasons
+        .into_iter()
+        .map(|(k, n, then)| match then {
+            0 => (k, n),
+            t => (format!("{k}; then {t} flag(s) that follow from it"), n),
+        })
+        .collect();
     c.gpu_cpu = stats(gc);
     c.gpu_f64 = stats(gf);
     c.cpu_f64 = stats(cf);

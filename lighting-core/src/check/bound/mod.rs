@@ -405,7 +405,12 @@ const LIBM_HYPERBOLIC_ULPS: f64 = 3.0;
 /// more for k ULP (`ulpInterval`), as [`accepted`] reads them.
 #[track_caller]
 fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) -> B {
-    if !r.is_finite() || r.abs() > f32::MAX as f64 {
+    if r.is_nan() {
+        flag_domain(
+            "the result is NaN (0 / 0, inf - inf, 0 * inf, or a NaN operand)",
+            r,
+        );
+    } else if r.is_infinite() || r.abs() > f32::MAX as f64 {
         flag_domain("the result overflows f32", r);
     }
     // An error bound that is no longer finite (or NaN, from 0 * inf) means the
@@ -1860,6 +1865,18 @@ mod tests {
         let s = h.sin();
         let r2 = B::exact(2.0) * s * s;
         assert!(r2.ec < 1e-6 * r2.v, "{r2:?}");
+    }
+
+    #[test]
+    fn a_nan_is_named_as_nan_and_an_overflow_as_an_overflow() {
+        reset_flags();
+        let _ = B::input(0.0) / B::input(0.0);
+        let r = reasons();
+        assert!(r.iter().any(|r| r.why.contains("NaN")), "{r:?}");
+        assert!(!r.iter().any(|r| r.why.contains("overflows")), "{r:?}");
+        reset_flags();
+        let _ = B::input(f32::MAX) * B::input(2.0);
+        assert!(reasons().iter().any(|r| r.why.contains("overflows f32")));
     }
 
     #[test]
