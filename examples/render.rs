@@ -11,10 +11,9 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use lighting_core::glam::Vec3;
 use lighting_core::gpu::GpuContext;
 use lighting_core::report::{json_str, num};
-use lighting_core::scene::{self, presets, Comparison, GBuffer, Image, Shading};
+use lighting_core::scene::{self, presets, Comparison, GBuffer, Shading};
 
 const USAGE: &str = "usage: render [--list] [--scene NAME|all] [--size WxH]
   --list         list the preset scenes, one a line, name first
@@ -77,58 +76,6 @@ fn parse(args: &[String]) -> Result<Args, String> {
     Ok(a)
 }
 
-fn write_png(path: &Path, width: u32, height: u32, rgba: &[[u8; 4]]) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), width, height);
-    enc.set_color(png::ColorType::Rgba);
-    enc.set_depth(png::BitDepth::Eight);
-    enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-    let mut w = enc.write_header().map_err(|e| e.to_string())?;
-    w.write_image_data(bytemuck_flat(rgba))
-        .map_err(|e| e.to_string())
-}
-
-fn bytemuck_flat(rgba: &[[u8; 4]]) -> &[u8] {
-    lighting_core::bytemuck::cast_slice(rgba)
-}
-
-/// The GPU-CPU difference, amplified so that the largest difference is
-/// white: returns the image and the scale (linear units per 255).
-fn diff_image(gpu: &Image, cpu: &[Vec3]) -> (Vec<[u8; 4]>, f32) {
-    let d: Vec<f32> = gpu
-        .linear
-        .iter()
-        .zip(cpu)
-        .map(|(g, c)| {
-            let d = (*g - *c).abs().max_element();
-            if d.is_finite() {
-                d
-            } else {
-                f32::INFINITY
-            }
-        })
-        .collect();
-    let max = d
-        .iter()
-        .copied()
-        .filter(|x| x.is_finite())
-        .fold(0.0f32, f32::max);
-    let img = d
-        .iter()
-        .map(|&x| {
-            if !x.is_finite() {
-                [255, 0, 255, 255]
-            } else if max == 0.0 {
-                [0, 0, 0, 255]
-            } else {
-                let v = (x / max * 255.0).round() as u8;
-                [v, v, v, 255]
-            }
-        })
-        .collect();
-    (img, max)
-}
-
 /// What figures.json's fields mean, with their units.
 const LEGEND: &str = "width, height: pixels. pixels: surface pixels (the background is black on both \
 sides). bounded_pixels: surface pixels the error-bound twin could bound; outside_bound: bounded pixels \
@@ -138,7 +85,7 @@ f32 between two images' linear colour, per channel, max or 99th percentile over 
 *_8bit: difference of the 8-bit sRGB views. non_finite_gpu_cpu_f64: NaN or infinite surface pixels. \
 black_but_lit: pixels f64 lights that the GPU leaves black. wgsl_bytes: the shader's size. \
 *_frame_ms: milliseconds a frame (GPU: the render pass, median of 5; CPU: f32 shading on all cores). \
-diff_scale: the linear colour difference that is white in diff.png (black is 0; magenta: non-finite). \
+diff_scale: the linear colour difference that is white in diff.png (black is 0; magenta: non-finite; the strip at its foot is that scale). \
 unbounded: why pixels were not bounded, with their counts.";
 
 fn figures_json(
@@ -213,15 +160,19 @@ fn render(ctx: &GpuContext, name: &str, width: u32, height: u32, out: &Path) -> 
     let c = scene::compare(&g, &gpu, &cpu);
     let dir = out.join(name);
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    write_png(&dir.join("gpu.png"), width, height, &gpu.srgb)?;
+    let write_png = |file: &str, h: u32, rgba: &[[u8; 4]]| {
+        scene::write_png(&dir.join(file), width, h, rgba).map_err(|e| e.to_string())
+    };
+    write_png("gpu.png", height, &gpu.srgb)?;
     let cpu8: Vec<[u8; 4]> = cpu
         .cpu
         .iter()
         .map(|v| [scene::srgb8(v.x), scene::srgb8(v.y), scene::srgb8(v.z), 255])
         .collect();
-    write_png(&dir.join("cpu.png"), width, height, &cpu8)?;
-    let (diff, scale) = diff_image(&gpu, &cpu.cpu);
-    write_png(&dir.join("diff.png"), width, height, &diff)?;
+    write_png("cpu.png", height, &cpu8)?;
+    let diff = scene::difference_image(&gpu.linear, &cpu.cpu, width, height);
+    write_png("diff.png", diff.height, &diff.rgba)?;
+    let scale = diff.scale;
     std::fs::write(dir.join("shader.wgsl"), &shading.wgsl).map_err(|e| e.to_string())?;
     std::fs::write(dir.join("uber.wgsl"), &general.wgsl).map_err(|e| e.to_string())?;
     let mut json = figures_json(

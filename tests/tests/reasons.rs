@@ -37,6 +37,10 @@ pub mod m {
         }
     }
 
+    pub fn scaled(x: f32) -> f32 {
+        x * 1.0e-30
+    }
+
     pub fn quotient(x: f32, y: f32) -> f32 {
         // here: quotient (the next line)
         1.0 / (x - y)
@@ -100,4 +104,23 @@ fn a_division_by_zero_is_one_cause_with_its_consequences_under_it() {
     assert!(u.reason.why.contains("division"), "{r}");
     assert!(u.consequences >= 1, "{r}");
     assert!(r.to_string().contains("follow from it"), "{r}");
+}
+
+/// A value the GPU flushed to 0 (WGSL allows it) is millions of ULP from
+/// the CPU's subnormal: left out of the ULP headline, counted, and still
+/// held to its bound.
+#[test]
+fn flushed_values_are_counted_apart_from_the_ulp_figures() {
+    let args = [(1.0e-9f32,), (2.0,)];
+    let cpu: Vec<f32> = args.iter().map(|&(x,)| m::scaled(x)).collect();
+    assert!(cpu[0] != 0.0 && cpu[0].abs() < f32::MIN_POSITIVE);
+    // A GPU that flushes the subnormal product, and rounds the other alike.
+    let gpu = [0.0f32, cpu[1]];
+    let r = lighting_core::parity::check_outputs("a flushing GPU", m::kernels::scaled, &args, &gpu)
+        .expect("the twins");
+    assert!(r.violations.is_empty(), "{r}");
+    assert_eq!(r.cpu_vs_gpu.flushable, 1, "{r}");
+    assert_eq!(r.cpu_vs_gpu.max_ulp, 0.0, "{r}");
+    assert!(r.cpu_vs_gpu.max_abs > 0.0, "{r}");
+    assert!(r.to_string().contains("below 2^-126"), "{r}");
 }

@@ -52,6 +52,11 @@ pub struct PairStats {
     pub outside_bound: usize,
     /// Largest ratio of difference to derived bound (<= 1 means inside).
     pub worst_bound_ratio: f64,
+    /// Lanes left out of the ULP figures (max, p99, mean) because a GPU
+    /// value, or the value it is held against, is below 2^-126, where the
+    /// GPU may flush it to zero (WGSL allows it): a flushed 2.7e-38 is
+    /// 1.8e7 ULP of f32 from 0. Their difference is still held to the bound.
+    pub flushable: usize,
 }
 
 /// A lane whose difference exceeds its derived bound.
@@ -199,6 +204,13 @@ impl fmt::Display for ParityReport {
                 worst
             )?;
         }
+        let flushable = self.cpu_vs_gpu.flushable.max(self.gpu_vs_f64.flushable);
+        if flushable > 0 {
+            writeln!(
+                f,
+                "  (GPU pairs: {flushable} lane(s) with a value below 2^-126, which a GPU may flush to 0, left out of the ULP figures; held to their bounds)"
+            )?;
+        }
         let mut shown: Vec<usize> = Vec::new();
         for s in [&self.cpu_vs_gpu, &self.cpu_vs_f64, &self.gpu_vs_f64] {
             if let Some(i) = s.worst_index {
@@ -282,6 +294,9 @@ pub fn ulps_from_reference(x: f64, reference: f64) -> f64 {
 }
 
 struct Acc {
+    /// Whether a GPU value is one side of the pair.
+    gpu: bool,
+    flushable: usize,
     ulps: Vec<f64>,
     max_abs: f64,
     max_rel: f64,
@@ -292,8 +307,10 @@ struct Acc {
 }
 
 impl Acc {
-    fn new() -> Acc {
+    fn new(gpu: bool) -> Acc {
         Acc {
+            gpu,
+            flushable: 0,
             ulps: Vec::new(),
             max_abs: 0.0,
             max_rel: 0.0,
@@ -306,6 +323,12 @@ impl Acc {
 
     fn add(&mut self, index: usize, lane: usize, ulps: f64, a: f64, b: f64) {
         let abs = (a - b).abs();
+        let tiny = |x: f64| x.abs() < f32::MIN_POSITIVE as f64;
+        if self.gpu && ulps > 0.0 && (tiny(a) || tiny(b)) {
+            self.flushable += 1;
+            self.max_abs = self.max_abs.max(abs);
+            return;
+        }
         self.ulps.push(ulps);
         self.max_abs = self.max_abs.max(abs);
         if b != 0.0 {
@@ -361,6 +384,7 @@ impl Acc {
                 .unwrap_or_default(),
             outside_bound: self.outside,
             worst_bound_ratio: self.worst_ratio,
+            flushable: self.flushable,
         }
     }
 }
@@ -475,7 +499,7 @@ pub fn check_outputs<K: KernelRef>(
         strict_outside: 0,
         strict_worst: None,
     };
-    let (mut cg, mut cf, mut gf) = (Acc::new(), Acc::new(), Acc::new());
+    let (mut cg, mut cf, mut gf) = (Acc::new(true), Acc::new(false), Acc::new(true));
     let (mut cl, mut gl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::new(), Vec::<B>::new());
     for (i, (a, g)) in args.iter().zip(gpu).enumerate() {
         cl.clear();
@@ -652,7 +676,7 @@ pub fn check_cpu<A: GpuArgs, O: GpuValue>(
             kernel: format!("{}::{}", kernel.module, kernel.name),
         });
     };
-    let mut acc = Acc::new();
+    let mut acc = Acc::new(false);
     let (mut cl, mut fl, mut bl) = (Vec::new(), Vec::new(), Vec::<B>::new());
     for (i, a) in args.iter().enumerate() {
         cl.clear();

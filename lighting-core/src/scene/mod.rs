@@ -25,6 +25,7 @@
 
 mod describe;
 mod gbuffer;
+mod image_files;
 mod plan;
 pub mod presets;
 mod render;
@@ -34,6 +35,7 @@ pub use describe::{
     Terms,
 };
 pub use gbuffer::{GBuffer, Texel, MAX_PIXELS, MAX_SIDE};
+pub use image_files::{difference_image, write_png, DifferenceImage, ImageError, LEGEND_HEIGHT};
 pub use plan::{
     describe_light, light_codes, light_words, scene_light_words, MAX_SHADER_BLOCKS, WORDS_PER_LIGHT,
 };
