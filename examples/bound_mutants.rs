@@ -261,7 +261,7 @@ fn main() {
     let adapter = ctx.adapter_name();
     let mut total = Tally::default();
     let mut rows = String::new();
-    let bar = ProgressBar::new(29).with_style(
+    let bar = ProgressBar::new(lighting_core::domains::LIGHT_KERNELS as u64).with_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}").expect("a progress template"),
     );
     macro_rules! all {

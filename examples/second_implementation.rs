@@ -316,7 +316,7 @@ fn main() {
         checks: Vec::new(),
     };
     let mut rows = Vec::new();
-    let bar = ProgressBar::new(29 * 3 + 2).with_style(
+    let bar = ProgressBar::new(lighting_core::domains::LIGHT_KERNELS as u64 * 3 + 2).with_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} wgpu: {msg}")
             .expect("a progress template"),
     );

@@ -80,8 +80,8 @@ pub(crate) use gpu::value;
 
 pub use model::light;
 pub use model::lights::{
-    ogre, ogre_preset_for_range, shade, Attenuation, Fragment, LightError, Lights, OgrePreset,
-    ShadeArgs, SmoothCone, SpotCone, OGRE_PRESETS,
+    ogre, ogre_preset_for_range, shade, Attenuation, Fragment, GltfRange, LightError, Lights,
+    OgrePreset, ShadeArgs, SmoothCone, SpotCone, OGRE_PRESETS,
 };
 
 pub use items::{select, Item, ItemKind, Kernel, KernelInfo, KernelRef, OpCounts, SelectError};

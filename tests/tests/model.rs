@@ -203,6 +203,55 @@ fn smooth_cone_by_hand() {
     ));
 }
 
+/// Hard and very narrow cones keep what their f64 parameters say: the ramp
+/// of `smooth_cone` over the angle, measured in f32 as the shader evaluates
+/// it, is as wide as the cone asks, down to the few ULPs of f32's cosine
+/// (Bevy's constant floor of 1e-4 made a 1-degree hard cone ramp over 0.42
+/// degrees).
+#[test]
+fn narrow_and_hard_cones_ramp_where_the_f64_cone_does() {
+    // The last angle (degrees) where smooth_cone is 1 and the first where
+    // it is 0, scanning up in steps of `step`.
+    let ramp = |c: SmoothCone, from: f64, to: f64, step: f64| {
+        let (mut last_one, mut first_zero) = (f64::NAN, f64::NAN);
+        let mut a = from;
+        while a <= to {
+            let v = light::smooth_cone((a.to_radians().cos()) as f32, c.scale, c.offset);
+            assert!((0.0..=1.0).contains(&v), "{v} at {a} deg");
+            if v == 1.0 {
+                last_one = a;
+            }
+            if v == 0.0 && first_zero.is_nan() {
+                first_zero = a;
+            }
+            a += step;
+        }
+        (last_one, first_zero)
+    };
+    for (inner, outer) in [(1.0, 1.0), (0.05, 0.05), (0.5, 1.0), (0.04, 0.05)] {
+        let c = SmoothCone::from_degrees(inner, outer).unwrap();
+        assert!(
+            c.scale.is_finite() && c.offset.is_finite(),
+            "{inner} {outer}"
+        );
+        // The ramp's width against the f64 cone's: f32's cosine resolves
+        // about 2^-23 / sin(outer) radians there.
+        let resolution = (2f64.powi(-23) / outer.to_radians().sin()).to_degrees();
+        // Well inside the inner cone: 1; outside the outer: 0.
+        let at = |deg: f64| light::smooth_cone((deg.to_radians().cos()) as f32, c.scale, c.offset);
+        let beyond = outer + 8.0 * resolution;
+        assert_eq!(at(inner * 0.5), 1.0, "{inner} {outer}");
+        assert_eq!(at(beyond), 0.0, "{inner} {outer}");
+        let (lo, hi) = ramp(c, inner * 0.5, beyond + resolution, resolution / 8.0);
+        assert!(!lo.is_nan(), "{inner} {outer}: no ramp");
+        let width = hi - lo;
+        assert!(
+            width <= (outer - inner) + 8.0 * resolution,
+            "{inner}..{outer} deg: ramps over {width} deg (f32 resolves {resolution} deg)"
+        );
+    }
+}
+
 #[test]
 fn bad_lights_are_typed_errors() {
     assert!(matches!(

@@ -59,7 +59,7 @@ macro_rules! suite_cpu {
 fn every_light_model_function_is_within_its_cpu_bound_on_every_domain() {
     let mut reports: Vec<(&str, Domain, parity::PairStats)> = Vec::new();
     lighting_core::with_light_kernels!(suite_cpu!(reports,));
-    assert_eq!(reports.len(), 29 * 3);
+    assert_eq!(reports.len(), lighting_core::domains::LIGHT_KERNELS * 3);
     let failures: Vec<String> = reports
         .iter()
         .filter(|(_, _, s)| s.outside_bound != 0)

@@ -36,7 +36,7 @@ use crate::light::{DirectionalLight, Material, PointLight, SpotLight};
 /// }
 /// let mut n = 0;
 /// lighting_core::with_light_kernels!(count!(n,));
-/// assert_eq!(n, 29);
+/// assert_eq!(n, lighting_core::domains::LIGHT_KERNELS);
 /// ```
 #[macro_export]
 macro_rules! with_light_kernels {
@@ -68,9 +68,19 @@ macro_rules! with_light_kernels {
             hard_cutoff_stable => $crate::domains::rays_with_one_minus_cos,
             cull_radius => $crate::domains::cull_radius,
             inverse_square_windowed => $crate::domains::distance_and_range,
-            gltf_range_attenuation => $crate::domains::distance_and_range,
+            gltf_range_attenuation => $crate::domains::gltf_distance_and_range,
             unreal_inverse_square => $crate::domains::distances,
             smooth_cone => $crate::domains::smooth_cone,
+            inverse_square_windowed_from_squares => $crate::domains::squares_and_inverse_range,
+            gltf_viewer_spot_edge => $crate::domains::cone_cosines,
+            blinn_phong_specular => $crate::domains::specular_factor,
+            blinn_phong_normalized => $crate::domains::specular_factor,
+            ggx_distribution => $crate::domains::dot_and_roughness,
+            ggx_distribution_stable => $crate::domains::normal_half_roughness,
+            smith_ggx_correlated => $crate::domains::dots_and_roughness,
+            fresnel_schlick => $crate::domains::fresnel,
+            burley_diffuse => $crate::domains::burley,
+            microfacet_specular => $crate::domains::microfacet,
         )
     };
 }
@@ -561,5 +571,141 @@ pub fn smooth_cone(d: Domain, n: usize) -> Vec<(f32, f32, f32)> {
         });
         let angle = outer.to_radians() * r.unit() * 1.2;
         (angle.cos() as f32, cone.scale, cone.offset)
+    })
+}
+
+/// How many functions [`with_light_kernels!`] lists.
+pub const LIGHT_KERNELS: usize = 39;
+
+/// `distance_and_range`, with lights without a range (0 and infinity) on
+/// the extreme domain.
+pub fn gltf_distance_and_range(d: Domain, n: usize) -> Vec<(f32, f32)> {
+    gen(n, 19, |r| {
+        let range = match d {
+            Domain::Typical => r.range(1.0, 100.0),
+            Domain::Stiff => r.decades(-3.0, 6.0),
+            Domain::Extreme => r.pick(&[1.0e-20, 1.0, 1.0e30, 0.0, f32::INFINITY]),
+        };
+        (distance(r, d), range)
+    })
+}
+
+/// Bevy's form: the squared distance and the inverse squared range.
+pub fn squares_and_inverse_range(d: Domain, n: usize) -> Vec<(f32, f32)> {
+    distance_and_range(d, n)
+        .into_iter()
+        .map(|(x, range)| {
+            let (x, range) = (x as f64, range as f64);
+            (
+                (x * x).min(f32::MAX as f64) as f32,
+                (1.0 / (range * range)) as f32,
+            )
+        })
+        .collect()
+}
+
+/// A spot's `(cos_angle, cos_outer, cos_inner)`: cones as
+/// [`smooth_cone`] draws them (hard ones, with inner = outer, on the
+/// extreme domain), angles inside, across and outside the edge.
+pub fn cone_cosines(d: Domain, n: usize) -> Vec<(f32, f32, f32)> {
+    gen(n, 20, |r| {
+        let (inner, outer) = match d {
+            Domain::Typical => {
+                let o = r.range(10.0, 60.0) as f64;
+                (o * r.unit(), o)
+            }
+            Domain::Stiff => {
+                let o = r.range(1.0, 45.0) as f64;
+                (o - r.decades(-3.0, -1.0) as f64, o)
+            }
+            Domain::Extreme => {
+                let o = r.pick(&[1.0e-3, 45.0, 90.0]);
+                (o, o)
+            }
+        };
+        let angle = outer * 1.3 * r.unit();
+        (
+            angle.to_radians().cos() as f32,
+            outer.to_radians().cos() as f32,
+            inner.to_radians().cos() as f32,
+        )
+    })
+}
+
+/// A roughness (the perceptual roughness squared): rough to mirror-like;
+/// 0 and 1 on the extreme domain.
+fn roughness(r: &mut Rng, d: Domain) -> f32 {
+    match d {
+        Domain::Typical => r.range(0.05, 1.0),
+        Domain::Stiff => r.decades(-4.0, -1.0),
+        Domain::Extreme => r.pick(&[0.0, 1.0e-4, 1.0]),
+    }
+}
+
+/// A cosine between two unit vectors: any, near 1 (stiff), 0 or 1.
+fn cosine(r: &mut Rng, d: Domain) -> f32 {
+    match d {
+        Domain::Typical => r.range(0.0, 1.0),
+        Domain::Stiff => 1.0 - r.decades(-7.0, -2.0),
+        Domain::Extreme => r.pick(&[0.0, 1.0, 1.0e-4]),
+    }
+}
+
+/// `(n.h, roughness)` for [`crate::light::ggx_distribution`].
+pub fn dot_and_roughness(d: Domain, n: usize) -> Vec<(f32, f32)> {
+    gen(n, 21, |r| (cosine(r, d), roughness(r, d)))
+}
+
+/// `(normal, half vector, roughness)`: the half vector near the normal on
+/// the stiff domain, where a smooth surface's highlight peaks.
+pub fn normal_half_roughness(d: Domain, n: usize) -> Vec<(Vec3, Vec3, f32)> {
+    gen(n, 22, |r| {
+        let nrm = r.unit_vec();
+        let angle = match d {
+            Domain::Typical => r.unit() * 1.5,
+            Domain::Stiff => r.decades(-5.0, -2.0) as f64,
+            Domain::Extreme => r.pick(&[0.0, 1.0e-7, std::f64::consts::FRAC_PI_2]),
+        };
+        (nrm, at_angle(r, nrm, angle), roughness(r, d))
+    })
+}
+
+/// `(n.v, n.l, roughness)` for [`crate::light::smith_ggx_correlated`]:
+/// positive cosines (the engines clamp n.v to 1e-4).
+pub fn dots_and_roughness(d: Domain, n: usize) -> Vec<(f32, f32, f32)> {
+    gen(n, 23, |r| {
+        let a = cosine(r, d).max(1.0e-4);
+        let b = cosine(r, d).max(1.0e-4);
+        (a, b, roughness(r, d))
+    })
+}
+
+/// `(v.h, f0, f90)` for [`crate::light::fresnel_schlick`]: dielectric and
+/// metallic reflectances.
+pub fn fresnel(d: Domain, n: usize) -> Vec<(f32, Vec3, f32)> {
+    gen(n, 24, |r| {
+        let f0 = match d {
+            Domain::Extreme => Vec3::splat(r.pick(&[0.0, 1.0])),
+            _ => Vec3::new(r.range(0.02, 1.0), r.range(0.02, 1.0), r.range(0.02, 1.0)),
+        };
+        (cosine(r, d), f0, 1.0)
+    })
+}
+
+/// `(n.v, n.l, l.h, roughness)` for [`crate::light::burley_diffuse`].
+pub fn burley(d: Domain, n: usize) -> Vec<(f32, f32, f32, f32)> {
+    gen(n, 25, |r| {
+        (cosine(r, d), cosine(r, d), cosine(r, d), roughness(r, d))
+    })
+}
+
+/// `(normal, to_light, to_eye, roughness, f0)` for
+/// [`crate::light::microfacet_specular`]: the eye near the mirror direction
+/// on the stiff domain, grazing light and view on the extreme one.
+pub fn microfacet(d: Domain, n: usize) -> Vec<(Vec3, Vec3, Vec3, f32, Vec3)> {
+    let s = specular_factor(d, n);
+    gen(n, 26, |r| {
+        let (nrm, l, e, _) = s[(r.next_u64() % n.max(1) as u64) as usize];
+        (nrm, l, e, roughness(r, d), Vec3::splat(r.range(0.02, 1.0)))
     })
 }

@@ -447,11 +447,21 @@ pub mod light {
     }
 
     /// glTF KHR_lights_punctual: `clamp(1 - (d/r)^4, 0, 1) / d^2`, with the
-    /// same 1 cm guard as the engines (the extension itself leaves d = 0 open).
+    /// same 1 cm guard as the engines (the extension itself leaves d = 0
+    /// open). A light without a range (`range` 0, as the glTF Sample Viewer
+    /// passes it, or infinity) has no limit: `1 / max(d^2, 1e-4)`. The
+    /// distance comes first, then the range (the Sample Viewer's
+    /// `getRangeAttenuation(range, distance)` has them the other way round);
+    /// [`crate::GltfRange`] names them.
     pub fn gltf_range_attenuation(distance: f32, range: f32) -> f32 {
-        let x = (distance / range).min(1.0);
-        let x2 = x * x;
-        (1.0 - x2 * x2).clamp(0.0, 1.0) / (distance * distance).max(MIN_DISTANCE_SQUARED)
+        let window = if range > 0.0 {
+            let x = (distance / range).min(1.0);
+            let x2 = x * x;
+            (1.0 - x2 * x2).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        window / (distance * distance).max(MIN_DISTANCE_SQUARED)
     }
 
     /// Unreal's inverse square with a 1 unit (cm) offset: `1 / (d^2 + 1)`.
@@ -465,6 +475,149 @@ pub mod light {
     pub fn smooth_cone(cos_angle: f32, scale: f32, offset: f32) -> f32 {
         let t = (cos_angle * scale + offset).clamp(0.0, 1.0);
         t * t
+    }
+
+    /// Bevy's `getDistanceAttenuation(distanceSquare, inverseRangeSquared)`
+    /// (`bevy_pbr::lighting`), the windowed inverse square in the squared
+    /// form engines pass it: `saturate(1 - (d^2 / r^2)^2)^2 / max(d^2,
+    /// 1e-4)`, with no square root. An override of Bevy's function is one
+    /// call of this with its own arguments.
+    pub fn inverse_square_windowed_from_squares(
+        distance_squared: f32,
+        inverse_range_squared: f32,
+    ) -> f32 {
+        let factor = distance_squared * inverse_range_squared;
+        let smooth = (1.0 - factor * factor).clamp(0.0, 1.0);
+        smooth * smooth / distance_squared.max(MIN_DISTANCE_SQUARED)
+    }
+
+    /// The glTF Sample Viewer's spot edge (`punctual.glsl`):
+    /// `smoothstep(cos_outer, cos_inner, cos_angle)`, a cubic ramp. The
+    /// KHR_lights_punctual sample code (and Filament, Bevy) use a squared
+    /// linear ramp instead, [`smooth_cone`]: the two differ by up to 0.296
+    /// inside every cone. A cone with `cos_inner <= cos_outer` is a hard
+    /// edge at `cos_outer` (GLSL's smoothstep is undefined there).
+    pub fn gltf_viewer_spot_edge(cos_angle: f32, cos_outer: f32, cos_inner: f32) -> f32 {
+        let width = cos_inner - cos_outer;
+        if width > 0.0 {
+            let t = ((cos_angle - cos_outer) / width).clamp(0.0, 1.0);
+            t * t * (3.0 - 2.0 * t)
+        } else if cos_angle >= cos_outer {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    // ---- Shading models engines and tutorials use ----
+
+    /// Blinn-Phong specular factor as LearnOpenGL and learn-wgpu write it:
+    /// `max(dot(normal, h), 0)^shininess` with the half vector
+    /// `h = normalize(to_light + to_eye)`; zero where the surface faces
+    /// away from the light. `to_light` and `to_eye` are unit vectors; where
+    /// they are opposite the half vector has no direction and the factor
+    /// is 0.
+    pub fn blinn_phong_specular(normal: Vec3, to_light: Vec3, to_eye: Vec3, shininess: f32) -> f32 {
+        if normal.dot(to_light) <= 0.0 {
+            return 0.0;
+        }
+        let h = (to_light + to_eye).normalize_or_zero();
+        normal.dot(h).max(0.0).powf(shininess)
+    }
+
+    /// Energy-normalised Blinn-Phong: `(shininess + 8) / (8 pi)` times
+    /// [`blinn_phong_specular`], so that the highlight's total reflected
+    /// energy stays about constant as it narrows.
+    pub fn blinn_phong_normalized(
+        normal: Vec3,
+        to_light: Vec3,
+        to_eye: Vec3,
+        shininess: f32,
+    ) -> f32 {
+        (shininess + 8.0) / (8.0 * std::f32::consts::PI)
+            * blinn_phong_specular(normal, to_light, to_eye, shininess)
+    }
+
+    /// The GGX (Trowbridge-Reitz) normal distribution as the glTF Sample
+    /// Viewer evaluates it (`D_GGX`, operation for operation): `a^2 / (pi
+    /// ((n.h)^2 (a^2 - 1) + 1)^2)`, with `a = roughness` (the perceptual
+    /// roughness squared). For `a` near 0
+    /// and `n.h` near 1 the denominator cancels; [`ggx_distribution_stable`]
+    /// does not.
+    pub fn ggx_distribution(n_dot_h: f32, roughness: f32) -> f32 {
+        let a2 = roughness * roughness;
+        let f = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+        a2 / (std::f32::consts::PI * f * f)
+    }
+
+    /// Filament's stable GGX distribution (`D_GGX` in its shaders): `1 -
+    /// (n.h)^2` as `|n x h|^2`, computed without cancellation, so a smooth
+    /// surface's highlight keeps its peak in f32.
+    pub fn ggx_distribution_stable(normal: Vec3, h: Vec3, roughness: f32) -> f32 {
+        let c = normal.cross(h);
+        let one_minus_n_dot_h_squared = c.dot(c);
+        let a = normal.dot(h) * roughness;
+        let k = roughness / (one_minus_n_dot_h_squared + a * a);
+        k * k * (1.0 / std::f32::consts::PI)
+    }
+
+    /// The height-correlated Smith visibility term for GGX (Heitz 2014) as
+    /// Filament and Bevy write it (`V_SmithGGXCorrelated`, operation for
+    /// operation): `0.5 / (n.l sqrt((n.v - a^2 n.v) n.v + a^2) + n.v
+    /// sqrt((n.l - a^2 n.l) n.l + a^2))`. Both dot products must be
+    /// positive; engines clamp `n.v` to at least 1e-4, as
+    /// [`microfacet_specular`] does.
+    pub fn smith_ggx_correlated(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
+        let a2 = roughness * roughness;
+        let lambda_v = n_dot_l * ((n_dot_v - a2 * n_dot_v) * n_dot_v + a2).sqrt();
+        let lambda_l = n_dot_v * ((n_dot_l - a2 * n_dot_l) * n_dot_l + a2).sqrt();
+        0.5 / (lambda_v + lambda_l)
+    }
+
+    /// Schlick's Fresnel approximation: `f0 + (f90 - f0) (1 - v.h)^5`.
+    pub fn fresnel_schlick(v_dot_h: f32, f0: Vec3, f90: f32) -> Vec3 {
+        let m = (1.0 - v_dot_h).clamp(0.0, 1.0);
+        let m2 = m * m;
+        f0 + (Vec3::splat(f90) - f0) * (m2 * m2 * m)
+    }
+
+    /// Lambert's diffuse BRDF, `1 / pi`.
+    pub fn lambert_diffuse() -> f32 {
+        1.0 / std::f32::consts::PI
+    }
+
+    /// Burley's (Disney) diffuse BRDF as Filament writes it (`Fd_Burley`):
+    /// `F(n.l, 1, f90) F(n.v, 1, f90) / pi` with `f90 = 0.5 + 2 a (l.h)^2`.
+    pub fn burley_diffuse(n_dot_v: f32, n_dot_l: f32, l_dot_h: f32, roughness: f32) -> f32 {
+        let f90 = 0.5 + 2.0 * roughness * l_dot_h * l_dot_h;
+        let fl = 1.0 + (f90 - 1.0) * (1.0 - n_dot_l).powi(5);
+        let fv = 1.0 + (f90 - 1.0) * (1.0 - n_dot_v).powi(5);
+        fl * fv * (1.0 / std::f32::consts::PI)
+    }
+
+    /// The microfacet specular BRDF as Filament and Bevy evaluate a light:
+    /// `D(h) V(v, l) F(v, h)` with the stable GGX distribution,
+    /// height-correlated Smith visibility and Schlick's Fresnel (`f90` 1),
+    /// `n.v` clamped to 1e-4 as the engines do; zero where the light is
+    /// behind the surface. Multiply by `n.l` and the light's radiance for
+    /// the reflected light.
+    pub fn microfacet_specular(
+        normal: Vec3,
+        to_light: Vec3,
+        to_eye: Vec3,
+        roughness: f32,
+        f0: Vec3,
+    ) -> Vec3 {
+        let n_dot_l = normal.dot(to_light);
+        if n_dot_l <= 0.0 {
+            return Vec3::ZERO;
+        }
+        let h = (to_light + to_eye).normalize_or_zero();
+        let n_dot_v = normal.dot(to_eye).max(1.0e-4);
+        let d = ggx_distribution_stable(normal, h, roughness);
+        let v = smith_ggx_correlated(n_dot_v, n_dot_l.min(1.0), roughness);
+        let f = fresnel_schlick(to_eye.dot(h).max(0.0), f0, 1.0);
+        f * (d * v)
     }
 
     // ---- Scene building blocks ----

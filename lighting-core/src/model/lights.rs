@@ -383,10 +383,13 @@ impl SpotCone {
 
 /// The glTF/Filament/Bevy inner-outer cone: `scale = 1 / max(cos_inner -
 /// cos_outer, floor)`, `offset = -cos_outer * scale`, both computed in f64.
-/// The floor differs between them: the glTF KHR_lights_punctual
-/// specification uses 1e-3, Filament 1/1024, Bevy 1e-4; this one is Bevy's
-/// ([`SmoothCone::MIN_DIFFERENCE`]), the smallest, so narrow cones keep
-/// their shape longest.
+/// The engines' floors are constants (the glTF KHR_lights_punctual sample
+/// code 1e-3, Filament 1/1024, Bevy 1e-4), which widen every cone narrower
+/// than a few degrees: Bevy's makes a 1° cone with inner = outer ramp over
+/// 42 % of its width. This one scales with the cone
+/// ([`SmoothCone::min_difference`]): two ULPs of f32 at `cos_outer`, the
+/// finest ramp the shader's f32 cosine can resolve, so the cone keeps what
+/// the f64 parameters say down to a hard step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SmoothCone {
     pub scale: f32,
@@ -394,8 +397,25 @@ pub struct SmoothCone {
 }
 
 impl SmoothCone {
-    /// Smallest `cos_inner - cos_outer` the scale divides by (Bevy's 1e-4).
+    /// Bevy's constant floor of `cos_inner - cos_outer` (1e-4), for
+    /// comparison: [`SmoothCone::from_degrees`] uses
+    /// [`SmoothCone::min_difference`].
     pub const MIN_DIFFERENCE: f64 = 1.0e-4;
+
+    /// The smallest `cos_inner - cos_outer` the scale divides by: two ULPs
+    /// of f32 at `cos_outer` (the spacing of the cosines the shader's f32
+    /// `cos_angle` can hold there). A narrower ramp is a hard step in f32.
+    ///
+    /// ```
+    /// use lighting_core::SmoothCone;
+    /// let c = 30f64.to_radians().cos();
+    /// assert!(SmoothCone::min_difference(c) < 1.0e-6);
+    /// assert!(SmoothCone::min_difference(c) < SmoothCone::MIN_DIFFERENCE);
+    /// ```
+    pub fn min_difference(cos_outer: f64) -> f64 {
+        let c = cos_outer.abs() as f32;
+        2.0 * (c.next_up() as f64 - c as f64)
+    }
 
     /// The cone from its inner and outer half-angles in degrees, each in
     /// (0, 90], inner no wider than outer.
@@ -427,7 +447,7 @@ impl SmoothCone {
         // cos_inner - cos_outer = 2 sin((o+i)/2) sin((o-i)/2): no cancellation.
         let (i, o) = (inner_degrees.to_radians(), outer_degrees.to_radians());
         let diff = 2.0 * ((o + i) / 2.0).sin() * ((o - i) / 2.0).sin();
-        let scale = 1.0 / diff.max(Self::MIN_DIFFERENCE);
+        let scale = 1.0 / diff.max(Self::min_difference(co));
         Ok(SmoothCone {
             scale: scale as f32,
             offset: (-co * scale) as f32,
@@ -675,4 +695,53 @@ pub fn shade(lights: &Lights, fragment: &Fragment) -> Vec3 {
         total += light::shade(a.0, a.1, a.2, a.3, a.4, a.5, a.6, a.7, a.8, a.9);
     }
     total
+}
+
+/// A glTF light's range (KHR_lights_punctual `range`), named, so that a
+/// distance cannot be passed for it: `light::gltf_range_attenuation` takes
+/// `(distance, range)`, the glTF Sample Viewer's `getRangeAttenuation`
+/// `(range, distance)`, and both are `(f32, f32)`.
+///
+/// ```
+/// use lighting_core::{light, GltfRange};
+/// let r = GltfRange::new(10.0).unwrap();
+/// assert_eq!(r.attenuation(2.0), light::gltf_range_attenuation(2.0, 10.0));
+/// assert_eq!(r.attenuation(10.0), 0.0);
+/// // No range: 1/d^2 everywhere (the 1 cm guard at the light).
+/// assert_eq!(GltfRange::NONE.attenuation(1000.0), 1.0e-6);
+/// assert_eq!(GltfRange::new(0.0).unwrap(), GltfRange::NONE);
+/// assert!(GltfRange::new(-1.0).is_err() && GltfRange::new(f32::NAN).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GltfRange {
+    range: f32,
+}
+
+impl GltfRange {
+    /// A light without a range (glTF's absent `range`): no limit.
+    pub const NONE: GltfRange = GltfRange { range: 0.0 };
+
+    /// A range in scene units: positive (infinity and 0 mean no limit);
+    /// negative or NaN is [`LightError::RangeNotPositive`].
+    pub fn new(range: f32) -> Result<GltfRange, LightError> {
+        if range.is_nan() || range < 0.0 {
+            return Err(LightError::RangeNotPositive { value: range });
+        }
+        Ok(if range == f32::INFINITY {
+            GltfRange::NONE
+        } else {
+            GltfRange { range }
+        })
+    }
+
+    /// The range (0 for a light without one).
+    pub fn range(self) -> f32 {
+        self.range
+    }
+
+    /// The attenuation at `distance`:
+    /// `light::gltf_range_attenuation(distance, range)`.
+    pub fn attenuation(self, distance: f32) -> f32 {
+        light::gltf_range_attenuation(distance, self.range)
+    }
 }

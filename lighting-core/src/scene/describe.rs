@@ -17,7 +17,9 @@ pub enum Falloff {
     Linear { range: f32 },
     /// Frostbite/Filament/Bevy windowed inverse square.
     WindowedInverseSquare { range: f32 },
-    /// glTF KHR_lights_punctual range attenuation.
+    /// glTF KHR_lights_punctual range attenuation; a `range` of 0 or
+    /// infinity is a light without a range (no limit: 1/d², with the 1 cm
+    /// guard).
     GltfRange { range: f32 },
 }
 
@@ -258,6 +260,9 @@ fn check_falloff(light: usize, f: &Falloff, allow_amplifying: bool) -> Result<()
                 return Err(SceneError::Amplifying { light, gain });
             }
         }
+        // glTF: a light without a range (0 in the glTF Sample Viewer, or
+        // infinity) has no limit: 1/d^2 everywhere.
+        Falloff::GltfRange { range } if *range == 0.0 || *range == f32::INFINITY => {}
         Falloff::Linear { range }
         | Falloff::WindowedInverseSquare { range }
         | Falloff::GltfRange { range } => {
