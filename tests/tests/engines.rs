@@ -43,7 +43,8 @@ fn viewer_range(range: f64, distance: f64) -> f64 {
     if range <= 0.0 {
         return 1.0 / distance.powf(2.0);
     }
-    (1.0 - (distance / range).powf(4.0)).min(1.0).max(0.0) / distance.powf(2.0)
+    // GLSL: max(min(1 - pow(d / r, 4), 1), 0) / pow(d, 2).
+    (1.0 - (distance / range).powf(4.0)).clamp(0.0, 1.0) / distance.powf(2.0)
 }
 
 /// glTF Sample Viewer: `D_GGX(NdotH, alphaRoughness)`.

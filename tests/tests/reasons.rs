@@ -71,12 +71,29 @@ fn flags_name_the_expression_in_the_models_source() {
     let l = BVec3::new(B::input(0.3), near_zero, B::input(0.2));
     let tiny = near_zero * B::exact(1.0e-30);
     let cases: [(&str, Vec<bound::Reason>); 4] = [
-        ("literal", reasons_of(|| drop(m::__bound::literal(n, l)))),
-        ("constant", reasons_of(|| drop(m::__bound::constant(tiny)))),
-        ("cast", reasons_of(|| drop(m::__bound::cast(near_zero, 0)))),
+        (
+            "literal",
+            reasons_of(|| {
+                let _ = m::__bound::literal(n, l);
+            }),
+        ),
+        (
+            "constant",
+            reasons_of(|| {
+                let _ = m::__bound::constant(tiny);
+            }),
+        ),
+        (
+            "cast",
+            reasons_of(|| {
+                let _ = m::__bound::cast(near_zero, 0);
+            }),
+        ),
         (
             "quotient",
-            reasons_of(|| drop(m::__bound::quotient(B::input(1.0), B::input(1.0)))),
+            reasons_of(|| {
+                let _ = m::__bound::quotient(B::input(1.0), B::input(1.0));
+            }),
         ),
     ];
     for (name, reasons) in cases {
