@@ -166,6 +166,136 @@ pub fn glsl(wgsl: &str, entry: &str, stage: Stage) -> Result<String, BackendErro
     Ok(out)
 }
 
+/// The entry point [`glsl_library`] adds to write a module's items.
+const LIBRARY_ENTRY: &str = "lighting_glsl_library_entry";
+
+/// GLSL 4.50 (core) of a module's items alone, for a GLSL engine to include:
+/// its structs, its buffer blocks and every function, with no entry point,
+/// `#version` or workgroup size of its own. Written, read back, validated
+/// and layout-checked as [`glsl`] does it, through a compute entry point
+/// that uses every buffer (so every function is written, and every block
+/// is checked), which is then left out.
+///
+/// ```
+/// use lighting_core::{backends, light};
+/// let lib = backends::glsl_library(light::WGSL).unwrap();
+/// assert!(lib.contains("float spot_fade(") && lib.contains("struct SpotLight"));
+/// assert!(!lib.contains("void main") && !lib.contains("#version"));
+/// ```
+pub fn glsl_library(wgsl: &str) -> Result<String, BackendError> {
+    let (m, _) = module(wgsl)?;
+    if m.entry_points.iter().any(|e| e.name == LIBRARY_ENTRY) {
+        return Err(BackendError::Write {
+            backend: "GLSL",
+            message: format!("the module already has an entry point named `{LIBRARY_ENTRY}`"),
+        });
+    }
+    // naga writes the functions whose use of the buffers the entry point's
+    // covers: it calls each function, with zero values (every parameter of
+    // a model function is constructible), and takes each buffer's length.
+    let mut uses = String::new();
+    for (_, g) in m.global_variables.iter() {
+        let (Some(name), Some(_)) = (&g.name, &g.binding) else {
+            continue;
+        };
+        if let naga::TypeInner::Array {
+            size: naga::ArraySize::Dynamic,
+            ..
+        } = m.types[g.ty].inner
+        {
+            uses.push_str(&format!(
+                "    let _u{} = arrayLength(&{name});\n",
+                uses.len()
+            ));
+        }
+    }
+    for (_, f) in m.functions.iter() {
+        let Some(name) = &f.name else { continue };
+        let args: Option<Vec<String>> = f
+            .arguments
+            .iter()
+            .map(|a| wgsl_type(&m, a.ty).map(|t| format!("{t}()")))
+            .collect();
+        let Some(args) = args else {
+            return Err(BackendError::Write {
+                backend: "GLSL",
+                message: format!("`{name}` takes a parameter no zero value can be written for"),
+            });
+        };
+        let call = format!("{name}({})", args.join(", "));
+        if f.result.is_some() {
+            uses.push_str(&format!("    let _u{} = {call};\n", uses.len()));
+        } else {
+            uses.push_str(&format!("    {call};\n"));
+        }
+    }
+    let shader =
+        format!("{wgsl}\n@compute @workgroup_size(1)\nfn {LIBRARY_ENTRY}() {{\n{uses}}}\n");
+    let full = glsl(&shader, LIBRARY_ENTRY, Stage::Compute)?;
+    // What is the entry point's own: the version, extensions, the
+    // workgroup size and `main`.
+    let mut out = String::new();
+    let mut lines = full.lines().peekable();
+    while let Some(line) = lines.next() {
+        let t = line.trim_start();
+        if t.starts_with("#version")
+            || t.starts_with("#extension")
+            || t.starts_with("layout(local_size")
+        {
+            continue;
+        }
+        if t.starts_with("void main(") {
+            let mut depth = line.matches('{').count() as i64 - line.matches('}').count() as i64;
+            for l in lines.by_ref() {
+                depth += l.matches('{').count() as i64 - l.matches('}').count() as i64;
+                if depth <= 0 {
+                    break;
+                }
+            }
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    Ok(out.trim().to_string() + "\n")
+}
+
+/// A type's WGSL name, where it has a zero-value constructor.
+fn wgsl_type(m: &naga::Module, ty: naga::Handle<naga::Type>) -> Option<String> {
+    use naga::{ScalarKind, TypeInner};
+    let scalar = |s: naga::Scalar| match (s.kind, s.width) {
+        (ScalarKind::Float, 4) => Some("f32"),
+        (ScalarKind::Sint, 4) => Some("i32"),
+        (ScalarKind::Uint, 4) => Some("u32"),
+        (ScalarKind::Bool, _) => Some("bool"),
+        _ => None,
+    };
+    let t = &m.types[ty];
+    match &t.inner {
+        TypeInner::Scalar(s) => scalar(*s).map(str::to_string),
+        TypeInner::Vector { size, scalar: s } => {
+            Some(format!("vec{}<{}>", *size as u8, scalar(*s)?))
+        }
+        TypeInner::Matrix {
+            columns,
+            rows,
+            scalar: s,
+        } => Some(format!(
+            "mat{}x{}<{}>",
+            *columns as u8,
+            *rows as u8,
+            scalar(*s)?
+        )),
+        TypeInner::Struct { .. } => t.name.clone(),
+        TypeInner::Array {
+            base,
+            size: naga::ArraySize::Constant(len),
+            ..
+        } => Some(format!("array<{}, {len}>", wgsl_type(m, *base)?)),
+        _ => None,
+    }
+}
+
 /// HLSL (shader model 5.1), every entry point. A binding's register
 /// space is its group: a group past 254 (no space of its own: naga writes
 /// sampler index buffers in space 255) is an error, never a space another
@@ -435,6 +565,43 @@ mod tests {
             other => panic!("{other:?}"),
         }
         spirv(&buffers_of("Matrices")).unwrap();
+    }
+
+    #[test]
+    fn a_glsl_library_keeps_every_function_and_checks_every_block() {
+        // A model with a storage slice, a uniform and a plain function.
+        let w = "struct Lamp { power: f32, range: f32, _pad_a: u32, _pad_b: u32 }\n\
+                 @group(1) @binding(0) var<storage, read> lamps: array<Lamp>;\n\
+                 @group(0) @binding(2) var<uniform> gain: vec4<f32>;\n\
+                 fn twice(x: f32) -> f32 { return 2.0f * x; }\n\
+                 fn total() -> f32 { var s = 0.0f; for (var i = 0u; i < arrayLength(&lamps); i++) { s += lamps[i].power; } return s * gain.x; }\n";
+        let lib = glsl_library(w).unwrap();
+        for want in [
+            "float twice(",
+            "float total(",
+            "struct Lamp",
+            "buffer",
+            "uniform",
+        ] {
+            assert!(lib.contains(want), "{want}: {lib}");
+        }
+        assert!(
+            !lib.contains("void main") && !lib.contains("local_size"),
+            "{lib}"
+        );
+        // The same blocks with a stride GLSL would change: refused.
+        let aligned = "struct Lamp { @align(16) power: f32, range: f32 }\n\
+                       @group(0) @binding(0) var<storage, read> lamps: array<Lamp>;\n\
+                       fn first() -> f32 { return lamps[0].power; }\n";
+        assert!(matches!(
+            glsl_library(aligned),
+            Err(BackendError::Layout(_))
+        ));
+        // Bad WGSL is its own error.
+        assert!(matches!(
+            glsl_library("fn f( {"),
+            Err(BackendError::Wgsl(_))
+        ));
     }
 
     #[test]
