@@ -30,7 +30,7 @@
 //! |---|---|
 //! | write light math once | [`light_model`] on an inline module; [`light`] is the shipped model (the lecture, stable and physically based variants) |
 //! | render a scene on the GPU and the CPU and compare | [`scene`]: [`scene::presets`], [`scene::Shading`], [`scene::render_gpu`], [`scene::render_cpu`], [`scene::compare`] |
-//! | call the model from your own pipeline | `MODEL::WGSL` or [`select`] (a function and exactly its dependencies), [`compose`] (several models in one source), [`buffers::Binding`] (declaration, layout entry and bytes), the `naga_oil` feature for `#import` |
+//! | call the model from your own pipeline | `MODEL::WGSL` or [`select`] (a function and exactly its dependencies), [`compose`] (several models in one source), [`buffers::Binding`] (declaration, layout entry and bytes), the `naga_oil` feature for `#import`, the `wesl` feature for WESL's `import` (Bevy 0.20) |
 //! | check your own pipeline against the CPU | [`gpu::GpuContext::from_wgpu`], then [`parity::check`] per function or [`scene::compare_target`] per pixel |
 //! | compare variants on error against cost | [`report`] |
 //! | know what a Rust construct means in WGSL | [`semantics`] (the subset and every Rust-versus-WGSL choice) |
@@ -40,9 +40,9 @@
 //! error-bound twins, which [`parity`], [`report`] and the [`scene`]
 //! comparisons run; without it a model compiles faster and those checks
 //! return [`gpu::GpuError::NoTwins`] (`#[light_model(twins)]` keeps a model's
-//! twins whatever the features). `plots`, `naga_oil`, `backends` and `gles`
-//! add the report's plots, naga_oil composition, naga's other back ends and
-//! wgpu's GL back end.
+//! twins whatever the features). `plots`, `naga_oil`, `wesl`, `backends` and
+//! `gles` add the report's plots, naga_oil composition, WESL modules, naga's
+//! other back ends and wgpu's GL back end.
 #![forbid(unsafe_code)]
 
 extern crate self as lighting_core;
@@ -70,6 +70,8 @@ mod model;
 #[cfg(feature = "naga_oil")]
 pub mod naga_oil;
 pub mod report;
+#[cfg(feature = "wesl")]
+pub mod wesl;
 pub use compose::{compose, compose_with_names, ComposeError, ComposedName};
 pub mod scene;
 pub mod semantics {

@@ -679,16 +679,16 @@ impl Helper {
                 let t = vec_ty(n);
                 format!(
                     "// glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.\n\
-                     // Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves\n\
-                     // sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.\n\
+                     // Decided on dot(v, v) in [2^-126, f32::MAX] (finite: below the bits of infinity), never on\n\
+                     // sqrt(0) or 1 / 0: WGSL leaves sqrt undefined at 0 and below 2^-126, so a vector shorter\n\
+                     // than 2^-63 gives zero.\n\
                      fn {name}(v: {t}) -> {t} {{\n    let d = dot(v, v);\n    \
-                     return select({t}(0.0f), v * (1.0f / sqrt(d)), d >= {min} && d <= {max});\n}}\n",
-                    // Written as every other literal (`f32_lit`: a decimal
-                    // both naga and Tint read as the value, or a hex float):
-                    // `3.40282347e38` lies above f32::MAX, which naga
-                    // rounds down and Tint refuses.
+                     return select({t}(0.0f), v * (1.0f / sqrt(d)), d >= {min} && bitcast<u32>(d) < 0x7f800000u);\n}}\n",
+                    // Written as every other literal (`f32_lit`). f32::MAX
+                    // is no literal here: its shortest decimal lies above
+                    // it (Tint refuses it), and its hex float is one the
+                    // WESL compiler misreads (as infinity).
                     min = f32_lit(f32::MIN_POSITIVE),
-                    max = f32_lit(f32::MAX)
                 )
             }
             Helper::LengthSquared(n) => {

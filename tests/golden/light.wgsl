@@ -1,5 +1,23 @@
 // WGSL of light model `light`, generated from its Rust source by #[light_model].
 
+// Rust `f32::powi`: the square-and-multiply loop of compiler-rt's __powisf2.
+fn rs_powi(x: f32, n: i32) -> f32 {
+    var a = x;
+    var b = n;
+    var r = 1.0f;
+    loop {
+        if (b & 1) != 0 {
+            r = r * a;
+        }
+        b = b / 2;
+        if b == 0 {
+            break;
+        }
+        a = a * a;
+    }
+    return select(r, 1.0f / r, n < 0);
+}
+
 // Rust `f32::powf` (IEEE pow): zeros, infinities, 1, NaN and negative bases decided on the bits;
 // WGSL's pow (exp2(y * log2(x))) only for |x|^y with finite x != 0 and finite y.
 fn rs_powf(x: f32, y: f32) -> f32 {
@@ -34,11 +52,12 @@ fn rs_powf(x: f32, y: f32) -> f32 {
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
-// Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves
-// sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.
+// Decided on dot(v, v) in [2^-126, f32::MAX] (finite: below the bits of infinity), never on
+// sqrt(0) or 1 / 0: WGSL leaves sqrt undefined at 0 and below 2^-126, so a vector shorter
+// than 2^-63 gives zero.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
     let d = dot(v, v);
-    return select(vec3<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && d <= 0x1.fffffep127f);
+    return select(vec3<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && bitcast<u32>(d) < 0x7f800000u);
 }
 
 // glam `distance_squared`: |a - b|^2.
@@ -380,11 +399,22 @@ fn inverse_square_windowed(distance_: f32, range: f32) -> f32 {
 }
 
 // glTF KHR_lights_punctual: `clamp(1 - (d/r)^4, 0, 1) / d^2`, with the
-// same 1 cm guard as the engines (the extension itself leaves d = 0 open).
+// same 1 cm guard as the engines (the extension itself leaves d = 0
+// open). A light without a range (`range` 0, as the glTF Sample Viewer
+// passes it, or infinity) has no limit: `1 / max(d^2, 1e-4)`. The
+// distance comes first, then the range (the Sample Viewer's
+// `getRangeAttenuation(range, distance)` has them the other way round);
+// [`crate::GltfRange`] names them.
 fn gltf_range_attenuation(distance_: f32, range: f32) -> f32 {
-    let x: f32 = min(distance_ / range, 1.0f);
-    let x2: f32 = x * x;
-    return clamp(1.0f - (x2 * x2), 0.0f, 1.0f) / max(distance_ * distance_, MIN_DISTANCE_SQUARED);
+    var window: f32;
+    if range > 0.0f {
+        let x: f32 = min(distance_ / range, 1.0f);
+        let x2: f32 = x * x;
+        window = clamp(1.0f - (x2 * x2), 0.0f, 1.0f);
+    } else {
+        window = 1.0f;
+    }
+    return window / max(distance_ * distance_, MIN_DISTANCE_SQUARED);
 }
 
 // Unreal's inverse square with a 1 unit (cm) offset: `1 / (d^2 + 1)`.
@@ -398,6 +428,132 @@ fn unreal_inverse_square(distance_cm: f32) -> f32 {
 fn smooth_cone(cos_angle: f32, scale: f32, offset: f32) -> f32 {
     let t: f32 = clamp((cos_angle * scale) + offset, 0.0f, 1.0f);
     return t * t;
+}
+
+// Bevy's `getDistanceAttenuation(distanceSquare, inverseRangeSquared)`
+// (`bevy_pbr::lighting`), the windowed inverse square in the squared
+// form engines pass it: `saturate(1 - (d^2 / r^2)^2)^2 / max(d^2,
+// 1e-4)`, with no square root. An override of Bevy's function is one
+// call of this with its own arguments.
+fn inverse_square_windowed_from_squares(distance_squared: f32, inverse_range_squared: f32) -> f32 {
+    let factor: f32 = distance_squared * inverse_range_squared;
+    let smooth_: f32 = clamp(1.0f - (factor * factor), 0.0f, 1.0f);
+    return smooth_ * smooth_ / max(distance_squared, MIN_DISTANCE_SQUARED);
+}
+
+// The glTF Sample Viewer's spot edge (`punctual.glsl`):
+// `smoothstep(cos_outer, cos_inner, cos_angle)`, a cubic ramp. The
+// KHR_lights_punctual sample code (and Filament, Bevy) use a squared
+// linear ramp instead, [`smooth_cone`]: the two differ by up to 0.296
+// inside every cone. A cone with `cos_inner <= cos_outer` is a hard
+// edge at `cos_outer` (GLSL's smoothstep is undefined there).
+fn gltf_viewer_spot_edge(cos_angle: f32, cos_outer: f32, cos_inner: f32) -> f32 {
+    let width: f32 = cos_inner - cos_outer;
+    if width > 0.0f {
+        let t: f32 = clamp((cos_angle - cos_outer) / width, 0.0f, 1.0f);
+        return t * t * (3.0f - (2.0f * t));
+    } else if cos_angle >= cos_outer {
+        return 1.0f;
+    } else {
+        return 0.0f;
+    }
+}
+
+// Blinn-Phong specular factor as LearnOpenGL and learn-wgpu write it:
+// `max(dot(normal, h), 0)^shininess` with the half vector
+// `h = normalize(to_light + to_eye)`; zero where the surface faces
+// away from the light. `to_light` and `to_eye` are unit vectors; where
+// they are opposite the half vector has no direction and the factor
+// is 0.
+fn blinn_phong_specular(normal: vec3<f32>, to_light: vec3<f32>, to_eye: vec3<f32>, shininess: f32) -> f32 {
+    if dot(normal, to_light) <= 0.0f {
+        return 0.0f;
+    }
+    let h: vec3<f32> = rs_normalize_or_zero_vec3(to_light + to_eye);
+    return rs_powf(max(dot(normal, h), 0.0f), shininess);
+}
+
+// Energy-normalised Blinn-Phong: `(shininess + 8) / (8 pi)` times
+// [`blinn_phong_specular`], so that the highlight's total reflected
+// energy stays about constant as it narrows.
+fn blinn_phong_normalized(normal: vec3<f32>, to_light: vec3<f32>, to_eye: vec3<f32>, shininess: f32) -> f32 {
+    return (shininess + 8.0f) / (8.0f * 3.1415927f) * blinn_phong_specular(normal, to_light, to_eye, shininess);
+}
+
+// The GGX (Trowbridge-Reitz) normal distribution as the glTF Sample
+// Viewer evaluates it (`D_GGX`, operation for operation): `a^2 / (pi
+// ((n.h)^2 (a^2 - 1) + 1)^2)`, with `a = roughness` (the perceptual
+// roughness squared). For `a` near 0
+// and `n.h` near 1 the denominator cancels; [`ggx_distribution_stable`]
+// does not.
+fn ggx_distribution(n_dot_h: f32, roughness: f32) -> f32 {
+    let a2: f32 = roughness * roughness;
+    let f: f32 = (n_dot_h * n_dot_h * (a2 - 1.0f)) + 1.0f;
+    return a2 / (3.1415927f * f * f);
+}
+
+// Filament's stable GGX distribution (`D_GGX` in its shaders): `1 -
+// (n.h)^2` as `|n x h|^2`, computed without cancellation, so a smooth
+// surface's highlight keeps its peak in f32.
+fn ggx_distribution_stable(normal: vec3<f32>, h: vec3<f32>, roughness: f32) -> f32 {
+    let c: vec3<f32> = cross(normal, h);
+    let one_minus_n_dot_h_squared: f32 = dot(c, c);
+    let a: f32 = dot(normal, h) * roughness;
+    let k: f32 = roughness / (one_minus_n_dot_h_squared + (a * a));
+    return k * k * (1.0f / 3.1415927f);
+}
+
+// The height-correlated Smith visibility term for GGX (Heitz 2014) as
+// Filament and Bevy write it (`V_SmithGGXCorrelated`, operation for
+// operation): `0.5 / (n.l sqrt((n.v - a^2 n.v) n.v + a^2) + n.v
+// sqrt((n.l - a^2 n.l) n.l + a^2))`. Both dot products must be
+// positive; engines clamp `n.v` to at least 1e-4, as
+// [`microfacet_specular`] does.
+fn smith_ggx_correlated(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
+    let a2: f32 = roughness * roughness;
+    let lambda_v: f32 = n_dot_l * sqrt(((n_dot_v - (a2 * n_dot_v)) * n_dot_v) + a2);
+    let lambda_l: f32 = n_dot_v * sqrt(((n_dot_l - (a2 * n_dot_l)) * n_dot_l) + a2);
+    return 0.5f / (lambda_v + lambda_l);
+}
+
+// Schlick's Fresnel approximation: `f0 + (f90 - f0) (1 - v.h)^5`.
+fn fresnel_schlick(v_dot_h: f32, f0: vec3<f32>, f90: f32) -> vec3<f32> {
+    let m: f32 = clamp(1.0f - v_dot_h, 0.0f, 1.0f);
+    let m2: f32 = m * m;
+    return f0 + ((vec3<f32>(f90) - f0) * (m2 * m2 * m));
+}
+
+// Lambert's diffuse BRDF, `1 / pi`.
+fn lambert_diffuse() -> f32 {
+    return 1.0f / 3.1415927f;
+}
+
+// Burley's (Disney) diffuse BRDF as Filament writes it (`Fd_Burley`):
+// `F(n.l, 1, f90) F(n.v, 1, f90) / pi` with `f90 = 0.5 + 2 a (l.h)^2`.
+fn burley_diffuse(n_dot_v: f32, n_dot_l: f32, l_dot_h: f32, roughness: f32) -> f32 {
+    let f90: f32 = 0.5f + (2.0f * roughness * l_dot_h * l_dot_h);
+    let fl: f32 = 1.0f + ((f90 - 1.0f) * rs_powi(1.0f - n_dot_l, 5i));
+    let fv: f32 = 1.0f + ((f90 - 1.0f) * rs_powi(1.0f - n_dot_v, 5i));
+    return fl * fv * (1.0f / 3.1415927f);
+}
+
+// The microfacet specular BRDF as Filament and Bevy evaluate a light:
+// `D(h) V(v, l) F(v, h)` with the stable GGX distribution,
+// height-correlated Smith visibility and Schlick's Fresnel (`f90` 1),
+// `n.v` clamped to 1e-4 as the engines do; zero where the light is
+// behind the surface. Multiply by `n.l` and the light's radiance for
+// the reflected light.
+fn microfacet_specular(normal: vec3<f32>, to_light: vec3<f32>, to_eye: vec3<f32>, roughness: f32, f0: vec3<f32>) -> vec3<f32> {
+    let n_dot_l: f32 = dot(normal, to_light);
+    if n_dot_l <= 0.0f {
+        return vec3<f32>(0.0f, 0.0f, 0.0f);
+    }
+    let h: vec3<f32> = rs_normalize_or_zero_vec3(to_light + to_eye);
+    let n_dot_v: f32 = max(dot(normal, to_eye), 0.0001f);
+    let d: f32 = ggx_distribution_stable(normal, h, roughness);
+    let v: f32 = smith_ggx_correlated(n_dot_v, min(n_dot_l, 1.0f), roughness);
+    let f: vec3<f32> = fresnel_schlick(max(dot(to_eye, h), 0.0f), f0, 1.0f);
+    return f * (d * v);
 }
 
 // The lecture's distance between two points: `|a - b|`.

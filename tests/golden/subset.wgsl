@@ -115,27 +115,30 @@ fn rs_f32_to_u32(x: f32) -> u32 {
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
-// Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves
-// sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.
+// Decided on dot(v, v) in [2^-126, f32::MAX] (finite: below the bits of infinity), never on
+// sqrt(0) or 1 / 0: WGSL leaves sqrt undefined at 0 and below 2^-126, so a vector shorter
+// than 2^-63 gives zero.
 fn rs_normalize_or_zero_vec2(v: vec2<f32>) -> vec2<f32> {
     let d = dot(v, v);
-    return select(vec2<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && d <= 0x1.fffffep127f);
+    return select(vec2<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && bitcast<u32>(d) < 0x7f800000u);
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
-// Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves
-// sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.
+// Decided on dot(v, v) in [2^-126, f32::MAX] (finite: below the bits of infinity), never on
+// sqrt(0) or 1 / 0: WGSL leaves sqrt undefined at 0 and below 2^-126, so a vector shorter
+// than 2^-63 gives zero.
 fn rs_normalize_or_zero_vec3(v: vec3<f32>) -> vec3<f32> {
     let d = dot(v, v);
-    return select(vec3<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && d <= 0x1.fffffep127f);
+    return select(vec3<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && bitcast<u32>(d) < 0x7f800000u);
 }
 
 // glam `normalize_or_zero`: v * (1 / |v|) when that reciprocal is finite and positive, else zero.
-// Decided on dot(v, v) in [2^-126, f32::MAX], never on sqrt(0) or 1 / 0: WGSL leaves
-// sqrt undefined at 0 and below 2^-126, so a vector shorter than 2^-63 gives zero.
+// Decided on dot(v, v) in [2^-126, f32::MAX] (finite: below the bits of infinity), never on
+// sqrt(0) or 1 / 0: WGSL leaves sqrt undefined at 0 and below 2^-126, so a vector shorter
+// than 2^-63 gives zero.
 fn rs_normalize_or_zero_vec4(v: vec4<f32>) -> vec4<f32> {
     let d = dot(v, v);
-    return select(vec4<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && d <= 0x1.fffffep127f);
+    return select(vec4<f32>(0.0f), v * (1.0f / sqrt(d)), d >= 1.1754944e-38f && bitcast<u32>(d) < 0x7f800000u);
 }
 
 // glam `length_squared`: dot(v, v).
