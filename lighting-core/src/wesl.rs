@@ -345,6 +345,30 @@ mod tests {
         }
     }
 
+    /// Bevy's own signature, `getDistanceAttenuation(distanceSquare,
+    /// inverseRangeSquared)`, as one call of the model: no square root.
+    #[test]
+    fn an_override_of_bevys_distance_attenuation_is_one_call() {
+        let root = "import lighting::light::{inverse_square_windowed_from_squares, smooth_cone};\n\
+                    fn getDistanceAttenuation(distanceSquare: f32, inverseRangeSquared: f32) -> f32 {\n\
+                        return inverse_square_windowed_from_squares(distanceSquare, inverseRangeSquared);\n\
+                    }\n\
+                    @fragment fn main(@location(0) d2: f32, @location(1) cd: f32) -> @location(0) vec4<f32> {\n\
+                        return vec4<f32>(getDistanceAttenuation(d2, 0.01) * smooth_cone(cd, 20.0, -19.0));\n\
+                    }";
+        let wgsl = compile(
+            root,
+            &[("lighting::light", crate::light::WGSL, crate::light::ITEMS)],
+        )
+        .unwrap();
+        let body = &wgsl[wgsl.find("fn getDistanceAttenuation").unwrap()..];
+        let body = &body[..body.find('}').unwrap()];
+        assert!(!body.contains("sqrt"), "{body}");
+        assert!(wgsl.contains(
+            &mangled("lighting::light", "inverse_square_windowed_from_squares").unwrap()
+        ));
+    }
+
     #[test]
     fn bad_imports_and_paths_are_errors() {
         let items = crate::light::ITEMS;

@@ -478,7 +478,10 @@ pub fn check_items_named(
 
 /// One struct of each layout shape, for the tests of every output path
 /// (their WGSL; the Rust structs are never built).
-#[cfg(all(test, any(feature = "backends", feature = "naga_oil", feature = "wesl")))]
+#[cfg(all(
+    test,
+    any(feature = "backends", feature = "naga_oil", feature = "wesl")
+))]
 #[allow(dead_code)]
 #[crate::light_model]
 pub(crate) mod shapes {
