@@ -61,7 +61,7 @@ pub use gpu::backends;
 pub use gpu::buffers;
 pub use gpu::layouts;
 mod check;
-pub use check::{bound, domains, parity};
+pub use check::{attribution, bound, domains, parity};
 mod compose;
 pub mod corpus;
 pub mod gpu;

@@ -37,6 +37,12 @@ pub mod m {
         }
     }
 
+    pub fn cancel(x: f32) -> f32 {
+        // here: cancel (the next line)
+        let big = x + 1.0;
+        big - 1.0
+    }
+
     pub fn scaled(x: f32) -> f32 {
         x * 1.0e-30
     }
@@ -140,4 +146,20 @@ fn flushed_values_are_counted_apart_from_the_ulp_figures() {
     assert_eq!(r.cpu_vs_gpu.max_ulp, 0.0, "{r}");
     assert!(r.cpu_vs_gpu.max_abs > 0.0, "{r}");
     assert!(r.to_string().contains("below 2^-126"), "{r}");
+}
+
+/// Attribution names the operation that loses the bits: in `(x + 1) - 1`
+/// for small x, the rounding of `x + 1`; the subtraction is exact.
+#[test]
+fn attribution_ranks_the_rounding_that_loses_the_bits_first() {
+    let args: Vec<(f32,)> = (1..200).map(|i| (i as f32 * 1.0e-6,)).collect();
+    let a = lighting_core::attribution::attribute(m::kernels::cancel, &args).expect("twins");
+    assert_eq!(a.left_out, 0, "{a}");
+    assert!(a.total_mean_bits > 2.0, "{a}");
+    let top = &a.sites[0];
+    assert_eq!(top.site.line, line_of("cancel"), "{a}");
+    assert!(top.share > 0.99, "{a}");
+    // The exact subtraction changes nothing: it is not listed.
+    assert_eq!(a.sites.len(), 1, "{a}");
+    assert!(a.to_string().contains("x + 1.0"), "{a}");
 }

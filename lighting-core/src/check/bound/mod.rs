@@ -57,6 +57,59 @@ use std::ops::{
     Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign,
 };
 
+/// A place in the model's source: where an operation is called.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Site {
+    pub file: &'static str,
+    pub line: u32,
+    pub column: u32,
+}
+
+thread_local! {
+    /// Attribution: round only the result of the operation at this site to
+    /// f32 (every other operation keeps its f64 value).
+    static ROUND_AT: Cell<Option<Site>> = const { Cell::new(None) };
+    /// Attribution: the sites of the rounding operations evaluated, once
+    /// each, in order of first use.
+    static SITES: std::cell::RefCell<Option<Vec<Site>>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `f` with the twin's values exact (f64) except the results of the
+/// operations at `site`, rounded to f32 (`None`: none rounded), and returns
+/// its result with the sites of every rounding operation it evaluated
+/// (error attribution: what rounding at one place does to the output).
+pub fn with_rounding_at<T>(site: Option<Site>, f: impl FnOnce() -> T) -> (T, Vec<Site>) {
+    let before = ROUND_AT.with(|c| c.replace(site));
+    let sites_before = SITES.with(|s| s.replace(Some(Vec::new())));
+    let out = f();
+    ROUND_AT.with(|c| c.set(before));
+    let sites = SITES.with(|s| s.replace(sites_before)).unwrap_or_default();
+    (out, sites)
+}
+
+/// The attribution hook of every rounding operation (`rounded`).
+#[track_caller]
+fn attribution_hook(r: f64) -> f64 {
+    let at = std::panic::Location::caller();
+    let site = Site {
+        file: at.file(),
+        line: at.line(),
+        column: at.column(),
+    };
+    SITES.with(|s| {
+        if let Some(v) = s.borrow_mut().as_mut() {
+            if !v.contains(&site) {
+                v.push(site);
+            }
+        }
+    });
+    if ROUND_AT.with(|c| c.get()) == Some(site) {
+        (r as f32) as f64
+    } else {
+        r
+    }
+}
+
 thread_local! {
     static AMBIGUOUS: Cell<u32> = const { Cell::new(0) };
     static OUT_OF_DOMAIN: Cell<u32> = const { Cell::new(0) };
@@ -405,6 +458,7 @@ const LIBM_HYPERBOLIC_ULPS: f64 = 3.0;
 /// more for k ULP (`ulpInterval`), as [`accepted`] reads them.
 #[track_caller]
 fn rounded(r: f64, prop: [f64; 3], cpu_ulps: f64, gpu_ulps: f64, f64_ulps: f64) -> B {
+    let r = attribution_hook(r);
     if r.is_nan() {
         flag_domain(
             "the result is NaN (0 / 0, inf - inf, 0 * inf, or a NaN operand)",
