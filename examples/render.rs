@@ -82,6 +82,7 @@ sides). bounded_pixels: surface pixels the error-bound twin could bound; outside
 whose GPU-CPU difference exceeds the derived bound (must be 0); cpu_f64_outside, gpu_f64_outside: the \
 same against the f64 twin; missing: surface pixels an image lacks. *_ulp: units in the last place of \
 f32 between two images' linear colour, per channel, max or 99th percentile over bounded pixels; \
+flushable: channels left out of the GPU pairs' *_ulp because a value is below 2^-126 (a GPU may flush it to 0; still held to the bound); \
 *_8bit: difference of the 8-bit sRGB views. non_finite_gpu_cpu_f64: NaN or infinite surface pixels. \
 black_but_lit: pixels f64 lights that the GPU leaves black. wgsl_bytes: the shader's size. \
 *_frame_ms: milliseconds a frame (GPU: the render pass, median of 5; CPU: f32 shading on all cores). \
@@ -103,7 +104,7 @@ fn figures_json(
         .collect();
     format!(
         "{{\n  \"width\": {},\n  \"height\": {},\n  \"pixels\": {},\n  \"bounded_pixels\": {},\n  \
-         \"outside_bound\": {},\n  \"cpu_f64_outside\": {},\n  \"gpu_f64_outside\": {},\n  \"missing\": {},\n  \"gpu_cpu_max_ulp\": {},\n  \"gpu_cpu_p99_ulp\": {},\n  \
+         \"outside_bound\": {},\n  \"cpu_f64_outside\": {},\n  \"gpu_f64_outside\": {},\n  \"missing\": {},\n  \"flushable\": {},\n  \"gpu_cpu_max_ulp\": {},\n  \"gpu_cpu_p99_ulp\": {},\n  \
          \"gpu_cpu_max_8bit\": {},\n  \"gpu_f64_max_ulp\": {},\n  \"gpu_f64_p99_ulp\": {},\n  \
          \"cpu_f64_max_ulp\": {},\n  \"cpu_f64_p99_ulp\": {},\n  \"gpu_cpu_max_ulp_rgb\": [{}],\n  \
          \"non_finite_gpu_cpu_f64\": [{}, {}, {}],\n  \"black_but_lit\": {},\n  \"wgsl_bytes\": {wgsl_bytes},\n  \
@@ -116,6 +117,7 @@ fn figures_json(
         c.cpu_f64_outside,
         c.gpu_f64_outside,
         c.missing,
+        c.flushable,
         num(c.gpu_cpu.max()),
         num(c.gpu_cpu.p99()),
         c.gpu_cpu_max_8bit,

@@ -1255,6 +1255,11 @@ pub struct Comparison {
     /// The CPU shading panicked ([`CpuImages::panicked`], written out):
     /// nothing was compared.
     pub cpu_panicked: Option<String>,
+    /// Channels left out of the GPU pairs' ULP figures because the GPU's
+    /// value or the one it is held against is below 2^-126, which a GPU may
+    /// flush to 0 (millions of ULP of f32 for a difference WGSL allows);
+    /// their differences are still held to the bounds.
+    pub flushable: usize,
 }
 
 impl Comparison {
@@ -1318,6 +1323,13 @@ impl std::fmt::Display for Comparison {
                 "  {pair}: max {} ULP, p99 {} ULP",
                 u(st.max()),
                 u(st.p99())
+            )?;
+        }
+        if self.flushable > 0 {
+            writeln!(
+                f,
+                "  ({} channel(s) with a value below 2^-126, which a GPU may flush to 0, left out of the ULP figures; held to their bounds)",
+                self.flushable
             )?;
         }
         if self.non_finite.iter().any(|&n| n > 0) {
@@ -1499,12 +1511,19 @@ pub fn compare(g: &GBuffer, gpu: &Image, cpu: &CpuImages) -> Comparison {
                 }
             }
         }
+        let tiny = |x: f64| x.abs() < f32::MIN_POSITIVE as f64;
         for k in 0..3 {
+            let flushable =
+                |other: f64| ga[k] as f64 != other && (tiny(ga[k] as f64) || tiny(other));
             if ga[k].is_finite() && ca[k].is_finite() {
-                gc[k].push(ulp_distance(ga[k], ca[k]) as f64);
+                if flushable(ca[k] as f64) {
+                    c.flushable += 1;
+                } else {
+                    gc[k].push(ulp_distance(ga[k], ca[k]) as f64);
+                }
             }
             if fa[k].is_finite() {
-                if ga[k].is_finite() {
+                if ga[k].is_finite() && !flushable(fa[k]) {
                     gf[k].push(ulps_from_reference(ga[k] as f64, fa[k]));
                 }
                 if ca[k].is_finite() {
