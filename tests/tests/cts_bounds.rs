@@ -690,6 +690,57 @@ fn the_reference_reproduces_the_rules_on_the_table() {
     }
 }
 
+/// More builtins and operators, each with the interval the WebGPU CTS's
+/// own `FP.f32` interval functions give it (gpuweb/cts
+/// `src/webgpu/util/floating_point.ts`, run under node), which the
+/// reference reproduces to the bit.
+#[test]
+fn the_reference_gives_the_suites_intervals_bit_for_bit() {
+    let p = Interval::point;
+    #[rustfmt::skip]
+    let table: Vec<(&str, Interval, Interval)> = vec![
+        ("tan(1)", op::tan(p(1.0)), Interval { lo: 1.5550981163978577, hi: 1.5597215294837952 }),
+        ("sinh(0)", op::sinh(p(0.0)), Interval { lo: -2.086162567138672e-07, hi: 2.086162567138672e-07 }),
+        ("cosh(0)", op::cosh(p(0.0)), Interval { lo: 0.9999998211860657, hi: 1.000000238418579 }),
+        ("tanh(0.5)", op::tanh(p(0.5)), Interval { lo: 0.4621165245771408, hi: 0.46211783587932587 }),
+        ("floor(1.5)", op::floor(p(1.5)), Interval { lo: 1.0, hi: 1.0 }),
+        ("ceil(-1.5)", op::ceil(p(-1.5)), Interval { lo: -1.0, hi: -1.0 }),
+        ("trunc(-2.75)", op::trunc(p(-2.75)), Interval { lo: -2.0, hi: -2.0 }),
+        ("round(2.5)", op::round(p(2.5)), Interval { lo: 2.0, hi: 2.0 }),
+        ("pow(2,3)", op::pow(p(2.0), p(3.0)), Interval { lo: 7.999987602235251, hi: 8.000017166140424 }),
+        ("exp2(3)", op::exp2(p(3.0)), Interval { lo: 7.999995708465576, hi: 8.000004291534424 }),
+        ("log2(8)", op::log2(p(8.0)), Interval { lo: 2.9999992847442627, hi: 3.0000007152557373 }),
+        ("log(10)", op::ln(p(10.0)), Interval { lo: 2.302584171295166, hi: 2.3025858402252197 }),
+        ("atan(1)", op::atan(p(1.0)), Interval { lo: 0.7851539850234985, hi: 0.7856423258781433 }),
+        ("atan2(1,1)", op::atan2(p(1.0), p(1.0)), Interval { lo: 0.7851539850234985, hi: 0.7856423258781433 }),
+        ("atan2(1,-1)", op::atan2(p(1.0), p(-1.0)), Interval { lo: 2.355217695236206, hi: 2.357171058654785 }),
+        ("asin(0.5)", op::asin(p(0.5)), Interval { lo: 0.5233544111251831, hi: 0.5238431692123413 }),
+        ("acos(0.5)", op::acos(p(0.5)), Interval { lo: 1.0467089414596558, hi: 1.0476861000061035 }),
+        ("fma(2,3,4)", op::fma(p(2.0), p(3.0), p(4.0)), Interval { lo: 10.0, hi: 10.0 }),
+        ("sqrt(4)", op::sqrt(p(4.0)), Interval { lo: 1.999999463558197, hi: 2.000001072883606 }),
+        ("sqrt(2)", op::sqrt(p(2.0)), Interval { lo: 1.4142128825187683, hi: 1.4142141938209534 }),
+        ("div(1,3)", op::div(p(1.0), p(3.0)), Interval { lo: 0.33333323895931244, hi: 0.33333341777324677 }),
+        ("sub(1,0.1)", op::sub(p(1.0), iv(0.1)), Interval { lo: 0.8999999761581421, hi: 0.9000000357627869 }),
+        ("mul(0.1,0.1)", op::mul(iv(0.1), iv(0.1)), Interval { lo: 0.009999999776482582, hi: 0.010000000707805157 }),
+        ("cos(0)", op::cos(p(0.0)), Interval { lo: 0.99951171875, hi: 1.00048828125 }),
+        ("sin(1)", op::sin(p(1.0)), Interval { lo: 0.8409826755523682, hi: 0.8419592976570129 }),
+        ("dot", op::dot(&vec![p(1.0), p(2.0), p(3.0)], &vec![iv(0.1), iv(0.2), iv(0.3)]), Interval { lo: 1.3999998569488525, hi: 1.4000002145767212 }),
+        ("length(3,4,0)", op::length(&vec![p(3.0), p(4.0), p(0.0)]), Interval { lo: 4.999997854232788, hi: 5.00000262260437 }),
+        ("distance", op::distance(&vec![p(1.0), p(2.0), p(3.0)], &vec![p(4.0), p(6.0), p(3.0)]), Interval { lo: 4.999997854232788, hi: 5.00000262260437 }),
+        ("exp(1)", op::exp(p(1.0)), Interval { lo: 2.718280553817749, hi: 2.718283176422119 }),
+        ("min(1e-40,-1e-40)", op::min(iv(1.0e-40), iv(-1.0e-40)), Interval { lo: -9.99994610111476e-41, hi: 9.99994610111476e-41 }),
+        ("neg(1e-40)", op::neg(iv(1.0e-40)), Interval { lo: -9.99994610111476e-41, hi: 0.0 }),
+        ("abs(-2)", op::abs(p(-2.0)), Interval { lo: 2.0, hi: 2.0 }),
+    ];
+    for (name, got, want) in table {
+        assert_eq!(
+            (got.lo.to_bits(), got.hi.to_bits()),
+            (want.lo.to_bits(), want.hi.to_bits()),
+            "{name}: {got:?} against {want:?}"
+        );
+    }
+}
+
 /// The bound agrees with the table where a conforming GPU may return
 /// anything: flagged, not bounded.
 #[test]
