@@ -21,8 +21,14 @@ use crate::light_model;
 /// `one_minus_dot`, `spot_fade_stable`, `point_light_stable`,
 /// `spot_light_stable`, `cull_radius`) and the physically based falloffs
 /// (`inverse_square_windowed`, `gltf_range_attenuation`,
-/// `unreal_inverse_square`, `smooth_cone`), with the light structs
-/// (`PointLight`, `SpotLight`, `DirectionalLight`, `Material`).
+/// `unreal_inverse_square`, `smooth_cone`), the engines' own forms
+/// (`inverse_square_windowed_from_squares`: Bevy's; `gltf_viewer_spot_edge`:
+/// the glTF Sample Viewer's), the shading models engines and tutorials use
+/// (`blinn_phong_specular`, `blinn_phong_normalized`, `ggx_distribution`,
+/// `ggx_distribution_stable`, `smith_ggx_correlated`, `fresnel_schlick`,
+/// `lambert_diffuse`, `burley_diffuse`, `microfacet_specular`), with the
+/// light structs (`PointLight`, `SpotLight`, `DirectionalLight`,
+/// `Material`).
 ///
 /// Each function is an ordinary CPU function; the module's WGSL is [`WGSL`](light::WGSL),
 /// its f64 twins are in `light::f64`, and `light::kernels::NAME` runs one on
