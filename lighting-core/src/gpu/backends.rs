@@ -567,6 +567,21 @@ mod tests {
         spirv(&buffers_of("Matrices")).unwrap();
     }
 
+    /// A bare model (no entry point) through HLSL and MSL: libraries of
+    /// its structs and every function, their layouts checked as for any
+    /// shader.
+    #[test]
+    fn hlsl_and_msl_of_a_model_without_entry_points_are_libraries() {
+        for (name, text) in [
+            ("HLSL", hlsl(crate::light::WGSL).unwrap()),
+            ("MSL", msl(crate::light::WGSL).unwrap()),
+        ] {
+            for want in ["spot_fade(", "microfacet_specular(", "struct SpotLight"] {
+                assert!(text.contains(want), "{name}: {want}");
+            }
+        }
+    }
+
     #[test]
     fn a_glsl_library_keeps_every_function_and_checks_every_block() {
         // A model with a storage slice, a uniform and a plain function.
