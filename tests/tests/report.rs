@@ -129,12 +129,29 @@ fn a_user_family_runs_through_the_report_and_its_json_has_every_field() {
         "\"out_of_domain\"",
         "\"pareto_cpu\"",
         "\"pareto_gpu\"",
+        "\"errors_at\"",
     ] {
         assert!(json.contains(key), "{key} missing from {json}");
     }
     let md = r.to_markdown();
     assert!(
         md.contains("Calibration") && md.contains("`via_powi`"),
+        "{md}"
+    );
+    // Where each variant's error comes from: the user's own source (the
+    // family's model is in tests/src/lib.rs).
+    for row in &r.rows {
+        assert!(row.errors_at.len() <= 3, "{row:?}");
+        if row.cpu.bits_mean > 0.0 {
+            let top = row.errors_at.first().unwrap_or_else(|| panic!("{row:?}"));
+            assert!(
+                top.site.file.ends_with("tests/src/lib.rs") && top.share > 0.0,
+                "{row:?}"
+            );
+        }
+    }
+    assert!(
+        md.contains("CPU error mostly at") && md.contains("lib.rs:"),
         "{md}"
     );
     // The method is stated (the device's timing included), and so is a

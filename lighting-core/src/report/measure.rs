@@ -127,6 +127,9 @@ pub struct Row {
     /// domain, CPU and GPU separately.
     pub pareto_cpu: bool,
     pub pareto_gpu: bool,
+    /// Where the CPU's error comes from: the operations whose own rounding
+    /// costs the most bits ([`crate::attribution`]), at most three.
+    pub errors_at: Vec<crate::attribution::SiteError>,
 }
 
 /// The calibration row: `work_4` does four times the loop of `work_1`.
@@ -320,6 +323,8 @@ impl<A: CallShape, O: GpuValue> Runnable for Family<A, O> {
             for (vi, k) in self.variants.iter().enumerate() {
                 progress(&format!("{} / {} / {}", self.name, k.name, dname));
                 let (cpu, gpu, p) = errors(ctx, k, inputs)?;
+                let mut errors_at = crate::attribution::attribute(k, inputs)?.sites;
+                errors_at.truncate(3);
                 here.push(Row {
                     family: self.name.clone(),
                     variant: k.name.to_string(),
@@ -337,6 +342,7 @@ impl<A: CallShape, O: GpuValue> Runnable for Family<A, O> {
                     out_of_domain: p.out_of_domain,
                     pareto_cpu: false,
                     pareto_gpu: false,
+                    errors_at,
                 });
             }
             let base = here.get(self.baseline).map(|r| (r.cpu_ns, r.gpu_ns));
@@ -503,7 +509,7 @@ impl Report {
                 format!(
                     "    {{\"family\": {}, \"variant\": {}, \"baseline\": {}, \"domain\": {}, \"inputs\": {}, \
                      \"cpu_ns\": {}, \"gpu_ns\": {}, \"cpu_ratio\": {}, \"gpu_ratio\": {}, \"cpu\": {}, \"gpu\": {}, \
-                     \"bounded\": {}, \"ambiguous\": {}, \"out_of_domain\": {}, \"pareto_cpu\": {}, \"pareto_gpu\": {}}}",
+                     \"bounded\": {}, \"ambiguous\": {}, \"out_of_domain\": {}, \"pareto_cpu\": {}, \"pareto_gpu\": {}, \"errors_at\": [{}]}}",
                     json_str(&r.family),
                     json_str(&r.variant),
                     r.baseline,
@@ -519,7 +525,19 @@ impl Report {
                     r.ambiguous,
                     r.out_of_domain,
                     r.pareto_cpu,
-                    r.pareto_gpu
+                    r.pareto_gpu,
+                    r.errors_at
+                        .iter()
+                        .map(|e| format!(
+                            "{{\"file\": {}, \"line\": {}, \"column\": {}, \"share\": {}, \"mean_bits\": {}}}",
+                            json_str(e.site.file),
+                            e.site.line,
+                            e.site.column,
+                            num(e.share),
+                            num(e.mean_bits)
+                        ))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 )
             })
             .collect();
@@ -554,8 +572,8 @@ impl Report {
                 "THE COST METHOD FAILED: a 4x kernel did not measure between 2x and 8x, so the costs below are not trustworthy"
             }
         ));
-        s.push_str("| family | variant | domain | CPU ns/eval | CPU vs base | GPU ns/eval | GPU vs base | CPU ULP p50 / p99 / max | GPU ULP p50 / p99 / max | CPU bits mean / max | GPU bits mean / max | non-finite CPU / GPU | bounded / ambiguous / out of domain | Pareto CPU / GPU |\n");
-        s.push_str("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+        s.push_str("| family | variant | domain | CPU ns/eval | CPU vs base | GPU ns/eval | GPU vs base | CPU ULP p50 / p99 / max | GPU ULP p50 / p99 / max | CPU bits mean / max | GPU bits mean / max | non-finite CPU / GPU | bounded / ambiguous / out of domain | Pareto CPU / GPU | CPU error mostly at |\n");
+        s.push_str("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
         // Names are the user's: a `|`, a backtick or a line break would
         // break the table.
         let cell = |t: &str| -> String {
@@ -570,7 +588,7 @@ impl Report {
         };
         for r in &self.rows {
             s.push_str(&format!(
-                "| {} | `{}`{} | {} | {:.2} | {} | {:.3} | {} | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} | {} / {} / {} of {} | {} / {} |\n",
+                "| {} | `{}`{} | {} | {:.2} | {} | {:.3} | {} | {} / {} / {} | {} / {} / {} | {:.2} / {:.1} | {:.2} / {:.1} | {} / {} | {} / {} / {} of {} | {} / {} | {} |\n",
                 cell(&r.family),
                 cell(&r.variant),
                 if r.baseline { " (base)" } else { "" },
@@ -597,6 +615,16 @@ impl Report {
                 r.inputs,
                 if r.pareto_cpu { "yes" } else { "-" },
                 if r.pareto_gpu { "yes" } else { "-" },
+                r.errors_at
+                    .first()
+                    .map(|e| format!(
+                        "{}:{}:{} ({:.0} %)",
+                        cell(e.site.file.rsplit('/').next().unwrap_or(e.site.file)),
+                        e.site.line,
+                        e.site.column,
+                        100.0 * e.share
+                    ))
+                    .unwrap_or_else(|| "-".to_string()),
             ));
         }
         if self
@@ -646,6 +674,7 @@ mod tests {
             out_of_domain: 0,
             pareto_cpu: true,
             pareto_gpu: true,
+            errors_at: Vec::new(),
         };
         let r = Report {
             adapter: "test".to_string(),

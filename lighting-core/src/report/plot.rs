@@ -236,6 +236,7 @@ mod tests {
             out_of_domain: 0,
             pareto_cpu: true,
             pareto_gpu: front,
+            errors_at: Vec::new(),
         }
     }
 
