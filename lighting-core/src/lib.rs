@@ -33,6 +33,8 @@
 //! | call the model from your own pipeline | `MODEL::WGSL` or [`select`] (a function and exactly its dependencies), [`compose`] (several models in one source), [`buffers::Binding`] (declaration, layout entry and bytes), the `naga_oil` feature for `#import`, the `wesl` feature for WESL's `import` (Bevy 0.20) |
 //! | check your own pipeline against the CPU | [`gpu::GpuContext::from_wgpu`], then [`parity::check`] per function or [`scene::compare_target`] per pixel |
 //! | compare variants on error against cost | [`report`] |
+//! | find where a function loses its bits | [`attribution::attribute`] (each operation's share, by source line and column) |
+//! | know what a "bounded" lane promises | [`bound`] (WGSL's rules as the WebGPU CTS reads them) |
 //! | know what a Rust construct means in WGSL | [`semantics`] (the subset and every Rust-versus-WGSL choice) |
 //! | check a layout on another output path | [`layouts`], the `backends` feature (GLSL, HLSL, MSL, SPIR-V) |
 //!
