@@ -178,25 +178,11 @@ fn fate<K: KernelRef + Copy>(
     if validate_wgsl(&shader).is_err() {
         return Fate::Invalid;
     }
-    let info = kernel.info();
     let shader: &'static str = Box::leak(shader.into_boxed_str());
     let words_out = <K::Out as GpuValue>::WORDS;
     let mut changed = false;
     for (args, original) in inputs.iter().zip(originals) {
-        let mut words = Vec::new();
-        for a in args {
-            a.write_words(&mut words);
-        }
-        let words_in = words.len() / args.len().max(1);
-        let Ok(out) = ctx.run_words(
-            info.name,
-            shader,
-            info.entry,
-            &words,
-            args.len(),
-            words_in,
-            words_out,
-        ) else {
+        let Ok(out) = run(ctx, kernel, shader, args) else {
             return Fate::Invalid;
         };
         changed |= &out != original;
@@ -216,27 +202,35 @@ fn fate<K: KernelRef + Copy>(
     }
 }
 
-/// The kernel's own outputs, as words; its bounds hold on this adapter.
-fn original<K: KernelRef + Copy>(ctx: &GpuContext, kernel: K, args: &[K::Args]) -> Vec<u32> {
+/// `shader` in place of the kernel's own, over `args`: the output words.
+fn run<K: KernelRef>(
+    ctx: &GpuContext,
+    kernel: K,
+    shader: &'static str,
+    args: &[K::Args],
+) -> Result<Vec<u32>, lighting_core::gpu::GpuError> {
     let info = kernel.info();
-    let shader: &'static str = Box::leak(info.shader().into_boxed_str());
     let mut words = Vec::new();
     for a in args {
         a.write_words(&mut words);
     }
     let words_in = words.len() / args.len().max(1);
+    ctx.run_words(
+        info.name,
+        shader,
+        info.entry,
+        &words,
+        args.len(),
+        words_in,
+        <K::Out as GpuValue>::WORDS,
+    )
+}
+
+/// The kernel's own outputs, as words; its bounds hold on this adapter.
+fn original<K: KernelRef + Copy>(ctx: &GpuContext, kernel: K, args: &[K::Args]) -> Vec<u32> {
+    let shader: &'static str = Box::leak(kernel.info().shader().into_boxed_str());
     let words_out = <K::Out as GpuValue>::WORDS;
-    let out = ctx
-        .run_words(
-            info.name,
-            shader,
-            info.entry,
-            &words,
-            args.len(),
-            words_in,
-            words_out,
-        )
-        .expect("the kernel itself runs");
+    let out = run(ctx, kernel, shader, args).expect("the kernel itself runs");
     let outs: Vec<K::Out> = out
         .chunks_exact(words_out.max(1))
         .map(K::Out::read_words)
@@ -245,7 +239,7 @@ fn original<K: KernelRef + Copy>(ctx: &GpuContext, kernel: K, args: &[K::Args]) 
     assert!(
         r.within_bounds(),
         "the unmutated {} is outside its bounds: {}",
-        info.name,
+        kernel.info().name,
         r.failure_message()
     );
     out

@@ -89,11 +89,11 @@ impl fmt::Display for Attribution {
 
 /// The error of `got` against the exact `want`, per lane, worst lane, in
 /// ULPs of f32 at `want` (infinite where one is not finite and the other is).
-fn ulps(got: &[B], want: &[B]) -> f64 {
-    got.iter()
+fn ulps(got: impl IntoIterator<Item = f64>, want: &[B]) -> f64 {
+    got.into_iter()
         .zip(want)
         .map(|(g, w)| {
-            let d = (g.v - w.v).abs();
+            let d = (g - w.v).abs();
             if d == 0.0 {
                 0.0
             } else if d.is_finite() {
@@ -163,30 +163,21 @@ pub fn attribute<K: KernelRef>(kernel: K, args: &[K::Args]) -> Result<Attributio
                 continue;
             }
         }
-        let f32_err = cpu
-            .iter()
-            .zip(&exact)
-            .map(|(c, w)| {
-                let c = match *c {
-                    Lane::F32(x) => x as f64,
-                    Lane::Int(i) => i as f64,
-                    Lane::Bool(b) => b as u8 as f64,
-                };
-                let d = (c - w.v).abs();
-                if d.is_finite() {
-                    d / bound::ulp32(w.v)
-                } else {
-                    f64::INFINITY
-                }
-            })
-            .fold(0.0, f64::max);
+        let f32_err = ulps(
+            cpu.iter().map(|c| match *c {
+                Lane::F32(x) => x as f64,
+                Lane::Int(i) => i as f64,
+                Lane::Bool(b) => b as u8 as f64,
+            }),
+            &exact,
+        );
         total_bits += bits(f32_err);
         counted += 1;
         for site in sites {
             let Some((Some(got), _)) = run(a, Some(site)) else {
                 continue;
             };
-            let u = ulps(&got, &exact);
+            let u = ulps(got.iter().map(|b| b.v), &exact);
             let k = match totals.iter().position(|t| t.0 == site) {
                 Some(k) => k,
                 None => {

@@ -549,22 +549,28 @@ pub fn distances(d: Domain, n: usize) -> Vec<(f32,)> {
     gen(n, 17, |r| (distance(r, d),))
 }
 
+/// A cone's inner and outer half-angles in degrees: wide, narrow-ramped
+/// (stiff), or hard (inner = outer) on the extreme domain.
+fn cone_degrees(r: &mut Rng, d: Domain) -> (f64, f64) {
+    match d {
+        Domain::Typical => {
+            let o = r.range(10.0, 60.0) as f64;
+            (o * r.unit(), o)
+        }
+        Domain::Stiff => {
+            let o = r.range(1.0, 45.0) as f64;
+            (o - r.decades(-3.0, -1.0) as f64, o)
+        }
+        Domain::Extreme => {
+            let o = r.pick(&[1.0e-3, 45.0, 90.0]);
+            (o, o)
+        }
+    }
+}
+
 pub fn smooth_cone(d: Domain, n: usize) -> Vec<(f32, f32, f32)> {
     gen(n, 18, |r| {
-        let (inner, outer) = match d {
-            Domain::Typical => {
-                let o = r.range(10.0, 60.0) as f64;
-                (o * r.unit(), o)
-            }
-            Domain::Stiff => {
-                let o = r.range(1.0, 45.0) as f64;
-                (o - r.decades(-3.0, -1.0) as f64, o)
-            }
-            Domain::Extreme => {
-                let o = r.pick(&[1.0e-3, 45.0, 90.0]);
-                (o, o)
-            }
-        };
+        let (inner, outer) = cone_degrees(r, d);
         let cone = SmoothCone::from_degrees(inner, outer).unwrap_or(SmoothCone {
             scale: 1.0,
             offset: 0.0,
@@ -609,20 +615,7 @@ pub fn squares_and_inverse_range(d: Domain, n: usize) -> Vec<(f32, f32)> {
 /// extreme domain), angles inside, across and outside the edge.
 pub fn cone_cosines(d: Domain, n: usize) -> Vec<(f32, f32, f32)> {
     gen(n, 20, |r| {
-        let (inner, outer) = match d {
-            Domain::Typical => {
-                let o = r.range(10.0, 60.0) as f64;
-                (o * r.unit(), o)
-            }
-            Domain::Stiff => {
-                let o = r.range(1.0, 45.0) as f64;
-                (o - r.decades(-3.0, -1.0) as f64, o)
-            }
-            Domain::Extreme => {
-                let o = r.pick(&[1.0e-3, 45.0, 90.0]);
-                (o, o)
-            }
-        };
+        let (inner, outer) = cone_degrees(r, d);
         let angle = outer * 1.3 * r.unit();
         (
             angle.to_radians().cos() as f32,
